@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(sextic VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SEXTIC_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(SEXTIC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(sextic_warnings INTERFACE)
+target_compile_options(sextic_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
+if(SEXTIC_WARNINGS_AS_ERRORS)
+  target_compile_options(sextic_warnings INTERFACE -Werror)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(apps)
+
+if(SEXTIC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,28 @@
+# The two commands of the README:  make run  (set up, build, plan the paper scenario)
+#                                  make test (set up, build, run the whole test suite)
+BUILD ?= build
+JOBS ?= $(shell nproc)
+CONFIG ?= configs/paper.yaml
+OUT ?= results/paper
+
+.PHONY: all deps configure build run test clean
+
+all: build
+
+deps:
+	./scripts/install-deps.sh
+
+configure: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DSEXTIC_WARNINGS_AS_ERRORS=ON
+
+build: configure
+	cmake --build $(BUILD) -j$(JOBS)
+
+run: build
+	$(BUILD)/bin/sextic evaluate $(CONFIG) --params 0.2027e-4,0.5488e-4,-0.0171e-4,-0.3314e-4,0.0952e-4,0.2860e-4
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+
+clean:
+	rm -rf $(BUILD)

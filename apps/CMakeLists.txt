@@ -1,0 +1,9 @@
+add_executable(sextic_cli
+  sextic/main.cpp
+  sextic/cli_common.cpp
+  sextic/json_output.cpp
+  sextic/command_evaluate.cpp
+  sextic/command_list.cpp
+)
+set_target_properties(sextic_cli PROPERTIES OUTPUT_NAME sextic)
+target_link_libraries(sextic_cli PRIVATE sextic nlohmann_json::nlohmann_json CLI11::CLI11 sextic_warnings)

@@ -1,0 +1,79 @@
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "json_output.hpp"
+
+namespace sextic::cli {
+namespace {
+
+struct EvaluateArgs {
+  std::string config;
+  std::string params;
+  std::string collision;
+  bool json = false;
+};
+
+void print_report(const TrajectoryProblem& problem, const Evaluation& e) {
+  const Scenario& s = problem.scenario();
+  auto limit_text = [](bool ok) { return ok ? "within limit" : "LIMIT EXCEEDED"; };
+  std::cout << std::fixed;
+  std::cout << "scenario        " << (s.name.empty() ? "(unnamed)" : s.name) << " (" << s.source << ")\n"
+            << "checker         " << problem.checker().name() << ", " << s.samples << " samples on [0, "
+            << s.duration << "] s\n"
+            << "G               " << format_vector(e.params) << "\n"
+            << std::setprecision(5)
+            << "fitness         " << e.fitness << (e.feasible ? "  (feasible)" : "  (infeasible)") << "\n"
+            << "f_theta         " << std::setprecision(4) << e.f_theta << " rad\n"
+            << "f_c             " << std::setprecision(2) << e.f_c << " mm\n"
+            << "max |velocity|  " << std::setprecision(5) << e.max_velocity << " rad/s, "
+            << limit_text(e.within_velocity_limit) << "\n"
+            << "max |accel.|    " << e.max_acceleration << " rad/s^2, " << limit_text(e.within_acceleration_limit)
+            << "\n";
+  if (e.first_collision) {
+    std::cout << "collision       yes, first at t = " << std::setprecision(2) << e.first_collision->time << " s, "
+              << describe_link(s.robot, e.first_collision->link) << ", obstacle " << e.first_collision->obstacle
+              << "\n";
+  } else {
+    std::cout << "collision       none at the samples\n";
+  }
+  if (std::isfinite(e.min_clearance))
+    std::cout << "min clearance   " << std::setprecision(2) << e.min_clearance << " mm at t = " << e.min_clearance_time
+              << " s, " << describe_link(s.robot, e.min_clearance_link) << "\n";
+  else
+    std::cout << "min clearance   no obstacles\n";
+  if (std::isfinite(e.min_distance))
+    std::cout << "exact distance  " << std::setprecision(2) << e.min_distance << " mm (links to boxes, at the samples)\n";
+}
+
+}  // namespace
+
+CommandRunner add_evaluate_command(CLI::App& app) {
+  auto args = std::make_shared<EvaluateArgs>();
+  CLI::App* sub = app.add_subcommand("evaluate", "Evaluate one G vector on a scenario: every metric and the fitness");
+  sub->add_option("config", args->config, "Scenario file (YAML)")->required();
+  sub->add_option("--params,-p", args->params, "G, one value per joint, comma-separated (expressions allowed)")
+      ->required();
+  sub->add_option("--collision", args->collision, "Collision checker to use instead of the config's");
+  sub->add_flag("--json", args->json, "Print one JSON object instead of the report");
+  return [args]() {
+    const TrajectoryProblem problem(load_with_overrides(args->config, args->collision));
+    const std::vector<double> g = parse_vector(args->params, problem.dimension(), "--params");
+    const Evaluation e = problem.evaluate(g);
+    if (args->json) {
+      nlohmann::json j = to_json(e, problem.scenario().robot);
+      j["scenario"] = problem.scenario().name;
+      j["config"] = args->config;
+      j["checker"] = std::string(problem.checker().name());
+      std::cout << j.dump(2) << "\n";
+    } else {
+      print_report(problem, e);
+    }
+    return 0;
+  };
+}
+
+}  // namespace sextic::cli

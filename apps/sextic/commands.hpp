@@ -1,0 +1,16 @@
+#pragma once
+// Each sub-command adds itself to the CLI11 app and returns the function that runs it once the
+// command line has been parsed.
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace sextic::cli {
+
+using CommandRunner = std::function<int()>;
+
+CommandRunner add_evaluate_command(CLI::App& app);
+CommandRunner add_list_command(CLI::App& app);
+
+}  // namespace sextic::cli

@@ -1,0 +1,43 @@
+// sextic: plan obstacle-avoiding joint trajectories and compare optimizers on them.
+
+#include <exception>
+#include <iostream>
+#include <map>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace sextic::cli;
+  CLI::App app{"Sextic: obstacle-avoiding sextic joint trajectories for robot arms, solved by any optimizer"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "sextic 0.1.0");
+  std::map<const CLI::App*, CommandRunner> runners;
+  auto add = [&](CommandRunner runner) { runners[app.get_subcommands({}).back()] = std::move(runner); };
+  add(add_evaluate_command(app));
+  add(add_list_command(app));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "sextic: " << e.what() << "\n(run 'sextic --help' for usage)\n";
+    return kExitInputError;
+  }
+  try {
+    for (const auto& [sub, run] : runners)
+      if (sub->parsed()) return run();
+  } catch (const sextic::InputError& e) {
+    std::cerr << "sextic: " << e.what() << "\n";
+    return kExitInputError;
+  } catch (const std::exception& e) {
+    std::cerr << "sextic: internal error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  return kExitFailure;
+}

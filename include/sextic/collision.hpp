@@ -1,0 +1,70 @@
+#pragma once
+// Collision checkers test the arm (a polyline of links, each inflated by the link radius) against
+// the obstacles. They are chosen by name from a registry; see docs/collision.md.
+
+#include <functional>
+#include <limits>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sextic/obstacle.hpp"
+#include "sextic/options.hpp"
+
+namespace sextic {
+
+struct World {
+  std::vector<Obstacle> obstacles;
+  double link_radius = 0.0;  // mm
+};
+
+// The closest approach of one arm pose, in the checker's own clearance measure (mm, negative when
+// penetrating). link is the 0-based segment index of the polyline, obstacle the obstacle index.
+struct PoseClearance {
+  double clearance = std::numeric_limits<double>::infinity();
+  int link = -1;
+  int obstacle = -1;
+};
+
+class CollisionChecker {
+ public:
+  virtual ~CollisionChecker() = default;
+  virtual std::string_view name() const noexcept = 0;
+
+  // True when any link of the pose hits any obstacle. May stop at the first hit; the hot path.
+  virtual bool in_collision(std::span<const Vec3> arm) const = 0;
+
+  // The smallest clearance over all links and obstacles. clearance <= 0 exactly when
+  // in_collision() is true.
+  virtual PoseClearance clearance(std::span<const Vec3> arm) const = 0;
+};
+
+struct CheckerEntry {
+  std::string name;
+  std::string description;
+  std::vector<OptionSpec> options;
+  std::function<std::unique_ptr<CollisionChecker>(const World&, const Options&)> make;
+};
+
+class CheckerRegistry {
+ public:
+  static CheckerRegistry& instance();
+  void add(CheckerEntry entry);
+  const CheckerEntry* find(std::string_view name) const;
+  std::vector<std::string> names() const;
+  const std::vector<CheckerEntry>& entries() const noexcept { return entries_; }
+
+ private:
+  CheckerRegistry();
+  std::vector<CheckerEntry> entries_;
+};
+
+// Builds the checker `name` for `world`; throws InputError at `where` naming the valid checkers
+// when the name is unknown, or an option when it is invalid.
+std::unique_ptr<CollisionChecker> make_checker(const std::string& name, const World& world,
+                                               const RawOptions& options = {},
+                                               const SourceLocation& where = {});
+
+}  // namespace sextic

@@ -1,0 +1,91 @@
+#pragma once
+// The trajectory problem: the decision vector G (one per joint), its bounds, and its evaluation.
+// Every back end sees this one problem; see docs/problem.md for the model.
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "sextic/collision.hpp"
+#include "sextic/scenario.hpp"
+#include "sextic/trajectory.hpp"
+
+namespace sextic {
+
+struct CollisionEvent {
+  double time = 0.0;  // s, the first sample at which the arm is in collision
+  std::size_t sample = 0;
+  int link = -1;      // 0-based segment of the arm polyline
+  int obstacle = -1;
+};
+
+// Every metric of one G vector. Limits are checked on the continuous polynomials; collision and
+// the path metrics at the scenario's time samples.
+struct Evaluation {
+  std::vector<double> params;
+  double fitness = 0.0;  // the paper's eq. (13): -fp fj fs / (n1 f_theta + n2 f_c); minimized
+  double cost = 0.0;     // n1 f_theta + n2 f_c
+  double f_theta = 0.0;  // rad, summed |joint increments| over the samples
+  double f_c = 0.0;      // mm, end-effector path length over the samples
+  bool collision = false;
+  bool within_velocity_limit = true;
+  bool within_acceleration_limit = true;
+  bool feasible = false;  // no collision and both limits respected
+  double max_velocity = 0.0;      // rad/s, largest |qd| over joints and [0, T]
+  double max_acceleration = 0.0;  // rad/s^2
+  std::vector<double> max_velocity_per_joint;
+  std::vector<double> max_acceleration_per_joint;
+  double min_clearance = 0.0;  // mm, in the checker's measure, over the samples
+  double min_clearance_time = 0.0;
+  int min_clearance_link = -1;
+  int min_clearance_obstacle = -1;
+  // mm: exact signed distance between the links (segments inflated by the link radius) and the
+  // obstacles' true shapes over the samples, whatever the checker; +inf without obstacles.
+  double min_distance = 0.0;
+  std::optional<CollisionEvent> first_collision;
+};
+
+class TrajectoryProblem {
+ public:
+  // Uses the checker named in the scenario unless one is given.
+  explicit TrajectoryProblem(Scenario scenario, std::unique_ptr<CollisionChecker> checker = nullptr);
+
+  const Scenario& scenario() const noexcept { return scenario_; }
+  const CollisionChecker& checker() const noexcept { return *checker_; }
+  std::size_t dimension() const noexcept { return scenario_.robot.dof(); }
+  std::span<const double> lower() const noexcept { return scenario_.lower; }
+  std::span<const double> upper() const noexcept { return scenario_.upper; }
+  std::span<const double> sample_times() const noexcept { return times_; }
+
+  // The paper's fitness, with its early exits: limits first, then collision sample by sample,
+  // stopping at the first hit. Thread-safe and allocation-free.
+  double fitness(std::span<const double> g) const;
+
+  // All metrics, no early exit. Thread-safe.
+  Evaluation evaluate(std::span<const double> g) const;
+
+  SexticTrajectory trajectory(std::span<const double> g) const;
+
+  // Number of fitness() and evaluate() calls so far.
+  std::int64_t evaluation_count() const noexcept { return count_.load(std::memory_order_relaxed); }
+
+ private:
+  void check_dimension(std::span<const double> g) const;
+  struct Limits {
+    bool velocity_ok = true;
+    bool acceleration_ok = true;
+  };
+  void joint_positions(std::size_t sample, std::span<const double> g, std::span<double> q) const;
+
+  Scenario scenario_;
+  std::unique_ptr<CollisionChecker> checker_;
+  std::vector<double> times_;
+  std::vector<double> basis_;           // t^3 (t - T)^3 at each sample
+  std::vector<double> quintic_samples_; // q of the quintic at each sample, sample-major
+  mutable std::atomic<std::int64_t> count_{0};
+};
+
+}  // namespace sextic

@@ -1,0 +1,27 @@
+# The paper scenario is compiled in from configs/paper.yaml, so the file and the built-in copy
+# can never disagree.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/paper.yaml)
+file(READ ${PROJECT_SOURCE_DIR}/configs/paper.yaml SEXTIC_PAPER_CONFIG)
+configure_file(paper_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_config.hpp @ONLY)
+
+add_library(sextic STATIC
+  problem/error.cpp
+  problem/expression.cpp
+  problem/obstacle.cpp
+  problem/options.cpp
+  problem/polynomial.cpp
+  problem/problem.cpp
+  problem/robot.cpp
+  problem/scenario.cpp
+  problem/trajectory.cpp
+  collision/registry.cpp
+  collision/superquadric.cpp
+)
+add_library(sextic::sextic ALIAS sextic)
+target_include_directories(sextic
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(sextic
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE yaml-cpp $<BUILD_INTERFACE:sextic_warnings>)
+set_target_properties(sextic PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,364 @@
+#include "sextic/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "paper_config.hpp"  // generated from configs/paper.yaml
+#include "sextic/expression.hpp"
+
+namespace sextic {
+namespace {
+
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Null: return "nothing";
+    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
+    default: return "an undefined value";
+  }
+}
+
+std::string indexed(const std::string& field, std::size_t i) {
+  return field + "[" + std::to_string(i) + "]";
+}
+
+// Walks the YAML tree and turns every problem into an InputError with file, line, column and the
+// dotted path of the field.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  SourceLocation where(const YAML::Node& node) const {
+    const YAML::Mark mark = node.Mark();
+    SourceLocation loc{file_, 0, 0};
+    if (mark.line >= 0) loc.line = mark.line + 1;
+    if (mark.column >= 0) loc.column = mark.column + 1;
+    return loc;
+  }
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
+                         const std::string& message) const {
+    throw InputError(where(node), field, message);
+  }
+
+  void expect_map(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsMap()) fail(node, field, "expected a mapping, got " + describe(node));
+  }
+
+  // Rejects unknown and duplicated keys; `allowed` lists the valid ones.
+  void check_keys(const YAML::Node& map, const std::string& field,
+                  const std::vector<std::string>& allowed) const {
+    expect_map(map, field);
+    std::set<std::string> seen;
+    for (const auto& item : map) {
+      const std::string key = item.first.as<std::string>();
+      const std::string path = field.empty() ? key : field + "." + key;
+      if (!seen.insert(key).second) fail(item.first, path, "duplicated key");
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        std::string valid;
+        for (const auto& a : allowed) valid += (valid.empty() ? "" : ", ") + a;
+        fail(item.first, path, "unknown field" + did_you_mean(key, allowed) + "; valid fields: " + valid);
+      }
+    }
+  }
+
+  YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& field) const {
+    const YAML::Node node = map[key];
+    if (!node.IsDefined() || node.IsNull())
+      fail(map, join(field, key), "missing required field");
+    return node;
+  }
+
+  static std::string join(const std::string& field, const std::string& key) {
+    return field.empty() ? key : field + "." + key;
+  }
+
+  double number(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(node, field, "expected a number, got " + describe(node));
+    try {
+      return evaluate_expression(node.Scalar());
+    } catch (const std::invalid_argument& e) {
+      fail(node, field, std::string("expected a number or expression: ") + e.what());
+    }
+  }
+
+  double positive(const YAML::Node& node, const std::string& field) const {
+    const double value = number(node, field);
+    if (!(value > 0.0)) fail(node, field, "must be positive, got " + node.Scalar());
+    return value;
+  }
+
+  double non_negative(const YAML::Node& node, const std::string& field) const {
+    const double value = number(node, field);
+    if (value < 0.0) fail(node, field, "must not be negative, got " + node.Scalar());
+    return value;
+  }
+
+  std::int64_t integer(const YAML::Node& node, const std::string& field) const {
+    const double value = number(node, field);
+    if (value != std::floor(value) || std::abs(value) > 9.0e15)
+      fail(node, field, "expected a whole number, got " + node.Scalar());
+    return static_cast<std::int64_t>(value);
+  }
+
+  std::string text(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(node, field, "expected a name, got " + describe(node));
+    return node.Scalar();
+  }
+
+  std::vector<double> numbers(const YAML::Node& node, const std::string& field,
+                              std::size_t expected, const std::string& what) const {
+    if (!node.IsSequence()) fail(node, field, "expected a list of " + what + ", got " + describe(node));
+    if (expected != 0 && node.size() != expected)
+      fail(node, field, "expected " + std::to_string(expected) + " " + what + ", got " +
+                            std::to_string(node.size()));
+    std::vector<double> values;
+    for (std::size_t i = 0; i < node.size(); ++i) values.push_back(number(node[i], indexed(field, i)));
+    return values;
+  }
+
+  // A scalar applying to every joint, or a list with one value per joint.
+  std::vector<double> per_joint(const YAML::Node& node, const std::string& field,
+                                std::size_t joints) const {
+    if (node.IsScalar()) return std::vector<double>(joints, number(node, field));
+    return numbers(node, field, joints, "values (one per joint)");
+  }
+
+  const std::string& file() const noexcept { return file_; }
+
+ private:
+  std::string file_;
+};
+
+Robot read_robot(const Reader& r, const YAML::Node& node, double& link_radius) {
+  r.check_keys(node, "robot", {"name", "convention", "dh", "joint_limits", "link_radius"});
+  DhConvention convention = DhConvention::modified;
+  if (const YAML::Node c = node["convention"]; c.IsDefined()) {
+    const std::string name = r.text(c, "robot.convention");
+    if (name == "modified") convention = DhConvention::modified;
+    else if (name == "standard") convention = DhConvention::standard;
+    else r.fail(c, "robot.convention", "'" + name + "' is not one of: modified, standard");
+  }
+  const YAML::Node dh = r.require(node, "dh", "robot");
+  if (!dh.IsSequence() || dh.size() == 0)
+    r.fail(dh, "robot.dh", "expected a non-empty list of DH rows, got " + describe(dh));
+  if (dh.size() > kMaxJoints)
+    r.fail(dh, "robot.dh", "at most " + std::to_string(kMaxJoints) + " joints are supported, got " +
+                               std::to_string(dh.size()));
+  std::vector<DhRow> rows;
+  for (std::size_t i = 0; i < dh.size(); ++i) {
+    const std::string field = indexed("robot.dh", i);
+    const YAML::Node row = dh[i];
+    r.check_keys(row, field, {"a", "alpha", "d", "offset"});
+    DhRow out;
+    out.a = r.number(r.require(row, "a", field), field + ".a");
+    out.alpha = r.number(r.require(row, "alpha", field), field + ".alpha");
+    out.d = r.number(r.require(row, "d", field), field + ".d");
+    if (const YAML::Node o = row["offset"]; o.IsDefined()) out.offset = r.number(o, field + ".offset");
+    rows.push_back(out);
+  }
+  std::vector<std::optional<JointLimit>> limits(rows.size());
+  if (const YAML::Node jl = node["joint_limits"]; jl.IsDefined() && !jl.IsNull()) {
+    if (!jl.IsSequence() || jl.size() != rows.size())
+      r.fail(jl, "robot.joint_limits",
+             "expected " + std::to_string(rows.size()) + " [lower, upper] pairs (one per joint), got " +
+                 (jl.IsSequence() ? std::to_string(jl.size()) : describe(jl)));
+    for (std::size_t i = 0; i < jl.size(); ++i) {
+      const std::string field = indexed("robot.joint_limits", i);
+      if (jl[i].IsNull()) continue;  // this joint is unlimited
+      const std::vector<double> pair = r.numbers(jl[i], field, 2, "values [lower, upper]");
+      if (!(pair[0] < pair[1])) r.fail(jl[i], field, "lower limit must be below the upper limit");
+      limits[i] = JointLimit{pair[0], pair[1]};
+    }
+  }
+  link_radius = 0.0;
+  if (const YAML::Node lr = node["link_radius"]; lr.IsDefined())
+    link_radius = r.non_negative(lr, "robot.link_radius");
+  return Robot(std::move(rows), convention, std::move(limits));
+}
+
+Obstacle read_obstacle(const Reader& r, const YAML::Node& node, const std::string& field) {
+  r.expect_map(node, field);
+  const std::string type = r.text(r.require(node, "type", field), field + ".type");
+  if (type == "box") {
+    r.check_keys(node, field, {"type", "center", "size"});
+    Box box;
+    const auto center = r.numbers(r.require(node, "center", field), field + ".center", 3, "coordinates");
+    const YAML::Node size_node = r.require(node, "size", field);
+    const auto size = r.numbers(size_node, field + ".size", 3, "side lengths");
+    for (std::size_t k = 0; k < 3; ++k)
+      if (!(size[k] > 0.0))
+        r.fail(size_node[k], indexed(field + ".size", k), "side length must be positive");
+    box.center = Vec3(center[0], center[1], center[2]);
+    box.size = Vec3(size[0], size[1], size[2]);
+    return box;
+  }
+  r.fail(node["type"], field + ".type", "'" + type + "' is not a known obstacle type (known: box)");
+}
+
+RawOptions read_options(const Reader& r, const YAML::Node& node, const std::string& field) {
+  RawOptions options;
+  if (!node.IsDefined() || node.IsNull()) return options;
+  r.expect_map(node, field);
+  std::set<std::string> seen;
+  for (const auto& item : node) {
+    const std::string key = item.first.as<std::string>();
+    if (!seen.insert(key).second) r.fail(item.first, field + "." + key, "duplicated key");
+    if (!item.second.IsScalar())
+      r.fail(item.second, field + "." + key, "expected a single value, got " + describe(item.second));
+    options[key] = RawOption{item.second.Scalar(), r.where(item.second)};
+  }
+  return options;
+}
+
+void check_within_limits(const Reader& r, const YAML::Node& node, const std::string& field,
+                         const std::vector<double>& q, const Robot& robot) {
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const auto& limit = robot.joint_limits()[i];
+    if (limit && (q[i] < limit->lower || q[i] > limit->upper)) {
+      std::ostringstream msg;
+      msg << "joint " << i + 1 << " angle " << q[i] << " is outside its limits [" << limit->lower
+          << ", " << limit->upper << "]";
+      r.fail(node[i], indexed(field, i), msg.str());
+    }
+  }
+}
+
+Scenario read_scenario(const Reader& r, const YAML::Node& root) {
+  if (!root.IsDefined() || root.IsNull()) r.fail(root, "", "the file is empty");
+  r.check_keys(root, "", {"name", "robot", "motion", "limits", "fitness", "obstacles", "bounds",
+                          "collision", "optimizer", "budget"});
+  Scenario s;
+  s.source = r.file();
+  if (const YAML::Node n = root["name"]; n.IsDefined()) s.name = r.text(n, "name");
+  s.robot = read_robot(r, r.require(root, "robot", ""), s.link_radius);
+  const std::size_t n = s.robot.dof();
+
+  const YAML::Node motion = r.require(root, "motion", "");
+  r.check_keys(motion, "motion", {"start", "goal", "duration", "samples"});
+  const YAML::Node start = r.require(motion, "start", "motion");
+  const YAML::Node goal = r.require(motion, "goal", "motion");
+  s.start = r.numbers(start, "motion.start", n, "joint angles (one per joint of the robot)");
+  s.goal = r.numbers(goal, "motion.goal", n, "joint angles (one per joint of the robot)");
+  check_within_limits(r, start, "motion.start", s.start, s.robot);
+  check_within_limits(r, goal, "motion.goal", s.goal, s.robot);
+  s.duration = r.positive(r.require(motion, "duration", "motion"), "motion.duration");
+  if (const YAML::Node m = motion["samples"]; m.IsDefined()) {
+    const std::int64_t samples = r.integer(m, "motion.samples");
+    if (samples < 2) r.fail(m, "motion.samples", "at least 2 samples are needed, got " + m.Scalar());
+    if (samples > 1000000) r.fail(m, "motion.samples", "at most 1000000 samples, got " + m.Scalar());
+    s.samples = static_cast<std::size_t>(samples);
+  }
+
+  const YAML::Node limits = r.require(root, "limits", "");
+  r.check_keys(limits, "limits", {"velocity", "acceleration"});
+  s.velocity_limit = r.per_joint(r.require(limits, "velocity", "limits"), "limits.velocity", n);
+  s.acceleration_limit =
+      r.per_joint(r.require(limits, "acceleration", "limits"), "limits.acceleration", n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(s.velocity_limit[i] > 0.0)) r.fail(limits["velocity"], "limits.velocity", "must be positive");
+    if (!(s.acceleration_limit[i] > 0.0))
+      r.fail(limits["acceleration"], "limits.acceleration", "must be positive");
+  }
+
+  if (const YAML::Node f = root["fitness"]; f.IsDefined()) {
+    r.check_keys(f, "fitness", {"n1", "n2"});
+    if (f["n1"].IsDefined()) s.weights.n1 = r.non_negative(f["n1"], "fitness.n1");
+    if (f["n2"].IsDefined()) s.weights.n2 = r.non_negative(f["n2"], "fitness.n2");
+    if (s.weights.n1 == 0.0 && s.weights.n2 == 0.0) r.fail(f, "fitness", "n1 and n2 cannot both be 0");
+  }
+
+  if (const YAML::Node obstacles = root["obstacles"]; obstacles.IsDefined() && !obstacles.IsNull()) {
+    if (!obstacles.IsSequence())
+      r.fail(obstacles, "obstacles", "expected a list of obstacles, got " + describe(obstacles));
+    for (std::size_t i = 0; i < obstacles.size(); ++i)
+      s.obstacles.push_back(read_obstacle(r, obstacles[i], indexed("obstacles", i)));
+  }
+
+  const YAML::Node bounds = r.require(root, "bounds", "");
+  r.check_keys(bounds, "bounds", {"lower", "upper"});
+  s.lower = r.per_joint(r.require(bounds, "lower", "bounds"), "bounds.lower", n);
+  s.upper = r.per_joint(r.require(bounds, "upper", "bounds"), "bounds.upper", n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(s.lower[i] < s.upper[i]))
+      r.fail(bounds, "bounds", "lower bound of joint " + std::to_string(i + 1) +
+                                   " must be below its upper bound");
+
+  if (const YAML::Node c = root["collision"]; c.IsDefined()) {
+    s.collision_where = r.where(c);
+    if (c.IsMap()) {
+      r.check_keys(c, "collision", {"name", "options"});
+      s.collision = r.text(r.require(c, "name", "collision"), "collision.name");
+      s.collision_options = read_options(r, c["options"], "collision.options");
+    } else {
+      s.collision = r.text(c, "collision");
+    }
+  }
+
+  if (const YAML::Node o = root["optimizer"]; o.IsDefined()) {
+    r.check_keys(o, "optimizer", {"name", "options"});
+    s.optimizer.where = r.where(o);
+    s.optimizer.name = r.text(r.require(o, "name", "optimizer"), "optimizer.name");
+    s.optimizer.where = r.where(o["name"]);
+    s.optimizer.options = read_options(r, o["options"], "optimizer.options");
+  }
+
+  if (const YAML::Node b = root["budget"]; b.IsDefined()) {
+    r.check_keys(b, "budget", {"max_evaluations", "max_seconds", "target_fitness"});
+    if (b["max_evaluations"].IsDefined()) {
+      s.budget.max_evaluations = r.integer(b["max_evaluations"], "budget.max_evaluations");
+      if (s.budget.max_evaluations < 0)
+        r.fail(b["max_evaluations"], "budget.max_evaluations", "must not be negative");
+    }
+    if (b["max_seconds"].IsDefined()) s.budget.max_seconds = r.non_negative(b["max_seconds"], "budget.max_seconds");
+    if (b["target_fitness"].IsDefined()) {
+      s.budget.has_target = true;
+      s.budget.target_fitness = r.number(b["target_fitness"], "budget.target_fitness");
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view yaml_text, const std::string& source_name) {
+  const Reader reader(source_name);
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml_text));
+  } catch (const YAML::Exception& e) {
+    SourceLocation where{source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                         e.mark.column >= 0 ? e.mark.column + 1 : 0};
+    throw InputError(where, "", "malformed YAML: " + e.msg);
+  }
+  try {
+    return read_scenario(reader, root);
+  } catch (const YAML::Exception& e) {
+    // e.g. a key that is itself a list; yaml-cpp reports where.
+    SourceLocation where{source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                         e.mark.column >= 0 ? e.mark.column + 1 : 0};
+    throw InputError(where, "", "unexpected YAML structure: " + e.msg);
+  }
+}
+
+Scenario load_scenario(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(SourceLocation{path.string(), 0, 0}, "", "is a directory, not a config file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(SourceLocation{path.string(), 0, 0}, "", "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(SourceLocation{path.string(), 0, 0}, "", "cannot read the file");
+  return parse_scenario(text.str(), path.string());
+}
+
+Scenario paper_scenario() { return parse_scenario(kPaperConfig, "configs/paper.yaml"); }
+
+}  // namespace sextic

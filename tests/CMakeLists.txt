@@ -1,0 +1,20 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_executable(sextic_tests
+  main.cpp
+  test_expression.cpp
+  test_polynomial.cpp
+  test_trajectory.cpp
+  test_robot.cpp
+  test_superquadric.cpp
+  test_problem.cpp
+  test_scenario.cpp
+  test_cli.cpp
+)
+target_link_libraries(sextic_tests PRIVATE sextic Catch2::Catch2 sextic_warnings)
+target_compile_definitions(sextic_tests PRIVATE
+  SEXTIC_BINARY="$<TARGET_FILE:sextic_cli>"
+  SEXTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(sextic_tests sextic_cli)
+catch_discover_tests(sextic_tests)

@@ -1,0 +1,103 @@
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_helpers.hpp"
+
+using sextic_test::run_sextic;
+
+namespace {
+
+const std::string kPaper = std::string(SEXTIC_SOURCE_DIR) + "/configs/paper.yaml";
+const std::string kPaperG = "0.2027e-4,0.5488e-4,-0.0171e-4,-0.3314e-4,0.0952e-4,0.2860e-4";
+
+std::string write_config(const std::string& name, const std::string& text) {
+  const auto dir = sextic_test::temp_dir("cli");
+  const auto path = dir / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::string edited(const std::string& from, const std::string& to) {
+  std::string text = sextic_test::paper_yaml();
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("evaluate --json prints the contract fields") {
+  const auto r = run_sextic("evaluate " + kPaper + " --params " + kPaperG + " --json");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"feasible", "collision", "fitness", "f_theta", "f_c", "max_velocity", "max_acceleration",
+                          "min_clearance"})
+    CHECK(j.contains(key));
+  CHECK(j["feasible"] == true);
+  CHECK(j["collision"] == false);
+  CHECK(j["fitness"].get<double>() == Approx(-0.07778).margin(1e-4));
+  CHECK(j["f_theta"].get<double>() == Approx(7.1007).margin(1e-3));
+  CHECK(j["f_c"].get<double>() == Approx(1151.16).margin(0.5));
+}
+
+TEST_CASE("evaluate prints a readable report") {
+  const auto r = run_sextic("evaluate " + kPaper + " --params 0,0,0,0,0,0");
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("collision       yes"));
+  CHECK_THAT(r.out, Catch::Contains("f_theta         3.4558 rad"));
+}
+
+TEST_CASE("bad input exits with code 2 and one clear line") {
+  SECTION("wrong --params count") {
+    const auto r = run_sextic("evaluate " + kPaper + " --params 1,2,3");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err == "sextic: --params: expected 6 comma-separated values (one per joint), got 3\n");
+  }
+  SECTION("a non-number in --params") {
+    const auto r = run_sextic("evaluate " + kPaper + " --params 0,0,x,0,0,0");
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::StartsWith("sextic: --params: value 3: unknown name 'x'"));
+  }
+  SECTION("an unknown checker") {
+    const std::string text = edited("collision: superquadric", "collision: superquadrik");
+    const std::string path = write_config("c.yaml", text);
+    const auto r = run_sextic("evaluate " + path + " --params " + kPaperG);
+    CHECK(r.exit_code == 2);
+    const std::string line = std::to_string(sextic_test::line_of(text, "superquadrik"));
+    CHECK_THAT(r.err, Catch::Contains(path + ":" + line + ":12: collision: unknown collision checker 'superquadrik' "
+                                             "(did you mean 'superquadric'?); available: superquadric"));
+  }
+  SECTION("an unknown checker on the command line") {
+    const auto r = run_sextic("evaluate " + kPaper + " --params " + kPaperG + " --collision nope");
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("unknown collision checker 'nope'"));
+  }
+  SECTION("malformed YAML") {
+    const std::string path = write_config("m.yaml", "robot: [unclosed\n");
+    const auto r = run_sextic("evaluate " + path + " --params " + kPaperG);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::StartsWith("sextic: " + path + ":") && Catch::Contains("malformed YAML"));
+  }
+  SECTION("a negative duration") {
+    const std::string text = edited("  duration: 10", "  duration: -10");
+    const std::string path = write_config("d.yaml", text);
+    const auto r = run_sextic("evaluate " + path + " --params " + kPaperG);
+    CHECK(r.exit_code == 2);
+    const std::string line = std::to_string(sextic_test::line_of(text, "duration: -10"));
+    CHECK(r.err == "sextic: " + path + ":" + line + ":13: motion.duration: must be positive, got -10\n");
+  }
+  SECTION("a missing file") {
+    const auto r = run_sextic("evaluate /no/such.yaml --params " + kPaperG);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err == "sextic: /no/such.yaml: cannot open the file\n");
+  }
+  SECTION("an unknown command or flag") {
+    CHECK(run_sextic("frobnicate").exit_code == 2);
+    CHECK(run_sextic("evaluate " + kPaper + " --params 0 --bogus").exit_code == 2);
+  }
+  SECTION("help is not an error") {
+    const auto r = run_sextic("evaluate --help");
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.out, Catch::Contains("--params"));
+  }
+}

@@ -19,7 +19,7 @@ build: configure
 	cmake --build $(BUILD) -j$(JOBS)
 
 run: build
-	$(BUILD)/bin/sextic evaluate $(CONFIG) --params 0.2027e-4,0.5488e-4,-0.0171e-4,-0.3314e-4,0.0952e-4,0.2860e-4
+	$(BUILD)/bin/sextic plan $(CONFIG) --out $(OUT)
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)

@@ -16,6 +16,10 @@ add_library(sextic STATIC
   problem/trajectory.cpp
   collision/registry.cpp
   collision/superquadric.cpp
+  optimizers/ga.cpp
+  optimizers/objective.cpp
+  optimizers/registry.cpp
+  optimizers/thread_pool.cpp
 )
 add_library(sextic::sextic ALIAS sextic)
 target_include_directories(sextic
@@ -25,3 +29,18 @@ target_link_libraries(sextic
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE yaml-cpp $<BUILD_INTERFACE:sextic_warnings>)
 set_target_properties(sextic PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Installable package: find_package(sextic) gives sextic::sextic.
+include(CMakePackageConfigHelpers)
+install(TARGETS sextic EXPORT sexticTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/sextic DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT sexticTargets NAMESPACE sextic:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sextic)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/sexticConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/sexticConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sextic)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sexticConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sexticConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/sexticConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sextic)

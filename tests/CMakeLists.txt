@@ -11,10 +11,16 @@ add_executable(sextic_tests
   test_problem.cpp
   test_scenario.cpp
   test_cli.cpp
+  test_optimizers.cpp
+  test_plan_cli.cpp
 )
-target_link_libraries(sextic_tests PRIVATE sextic Catch2::Catch2 sextic_warnings)
+target_link_libraries(sextic_tests PRIVATE sextic Catch2::Catch2 nlohmann_json::nlohmann_json sextic_warnings)
 target_compile_definitions(sextic_tests PRIVATE
   SEXTIC_BINARY="$<TARGET_FILE:sextic_cli>"
   SEXTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(sextic_tests sextic_cli)
 catch_discover_tests(sextic_tests)
+
+add_test(NAME out_of_tree_example_solver
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree.cmake)

@@ -4,6 +4,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "sextic/collision.hpp"
+#include "sextic/optimizer.hpp"
 
 namespace sextic::cli {
 namespace {
@@ -24,7 +25,12 @@ void print_options(const std::vector<OptionSpec>& options) {
 CommandRunner add_list_command(CLI::App& app) {
   app.add_subcommand("list", "List every registered optimizer and collision checker with its options");
   return []() {
-    std::cout << "collision checkers:\n";
+    std::cout << "optimizers:\n";
+    for (const auto& entry : OptimizerRegistry::instance().entries()) {
+      std::cout << "  " << entry.name << "\n      " << entry.description << "\n";
+      print_options(entry.options);
+    }
+    std::cout << "\ncollision checkers:\n";
     for (const auto& entry : CheckerRegistry::instance().entries()) {
       std::cout << "  " << entry.name << "\n      " << entry.description << "\n";
       print_options(entry.options);

@@ -42,4 +42,74 @@ nlohmann::json to_json(const Evaluation& e, const Robot& robot) {
   return j;
 }
 
+nlohmann::json to_json(const Scenario& s) {
+  nlohmann::json j;
+  j["name"] = s.name;
+  j["source"] = s.source;
+  nlohmann::json dh = nlohmann::json::array();
+  for (const auto& row : s.robot.rows()) dh.push_back({{"a", row.a}, {"alpha", row.alpha}, {"d", row.d}, {"offset", row.offset}});
+  nlohmann::json limits = nlohmann::json::array();
+  for (const auto& l : s.robot.joint_limits())
+    limits.push_back(l ? nlohmann::json{l->lower, l->upper} : nlohmann::json(nullptr));
+  j["robot"] = {{"convention", s.robot.convention() == DhConvention::modified ? "modified" : "standard"},
+                {"dh", dh},
+                {"joint_limits", limits},
+                {"link_radius", s.link_radius}};
+  j["motion"] = {{"start", s.start}, {"goal", s.goal}, {"duration", s.duration}, {"samples", s.samples}};
+  j["limits"] = {{"velocity", s.velocity_limit}, {"acceleration", s.acceleration_limit}};
+  j["fitness"] = {{"n1", s.weights.n1}, {"n2", s.weights.n2}};
+  nlohmann::json obstacles = nlohmann::json::array();
+  for (const auto& o : s.obstacles) {
+    const Box& box = std::get<Box>(o);
+    obstacles.push_back({{"type", "box"},
+                         {"center", {box.center.x(), box.center.y(), box.center.z()}},
+                         {"size", {box.size.x(), box.size.y(), box.size.z()}}});
+  }
+  j["obstacles"] = obstacles;
+  j["bounds"] = {{"lower", s.lower}, {"upper", s.upper}};
+  j["collision"] = s.collision;
+  return j;
+}
+
+nlohmann::json to_json(const OptionValue& value) {
+  return std::visit([](const auto& v) { return nlohmann::json(v); }, value);
+}
+
+nlohmann::json to_json(const OptimizerResult& r, const TrajectoryProblem& problem) {
+  nlohmann::json j;
+  j["optimizer"] = r.optimizer;
+  nlohmann::json options = nlohmann::json::object();
+  for (const auto& [name, value] : r.options) options[name] = to_json(value);
+  j["options"] = options;
+  j["seed"] = r.seed;
+  j["threads"] = r.threads;
+  j["checker"] = std::string(problem.checker().name());
+  j["params"] = r.params;
+  j["evaluations"] = r.evaluations;
+  j["wall_seconds"] = r.wall_seconds;
+  j["stop_reason"] = r.stop_reason;
+  const Evaluation& e = r.evaluation;
+  j["feasible"] = e.feasible;
+  j["fitness"] = number_or_null(e.fitness);
+  j["f_theta"] = number_or_null(e.f_theta);
+  j["f_c"] = number_or_null(e.f_c);
+  j["collision"] = e.collision;
+  j["max_velocity"] = number_or_null(e.max_velocity);
+  j["max_acceleration"] = number_or_null(e.max_acceleration);
+  j["min_clearance"] = number_or_null(e.min_clearance);
+  j["evaluation"] = to_json(e, problem.scenario().robot);
+  j["scenario"] = to_json(problem.scenario());
+  nlohmann::json history = nlohmann::json::array();
+  for (const auto& h : r.history) history.push_back({{"evaluations", h.evaluations}, {"seconds", h.seconds}, {"best_fitness", number_or_null(h.best_fitness)}});
+  j["history"] = history;
+  nlohmann::json generations = nlohmann::json::array();
+  for (const auto& g : r.generations)
+    generations.push_back({{"generation", g.generation},
+                           {"evaluations", g.evaluations},
+                           {"best_fitness", number_or_null(g.best_fitness)},
+                           {"mean_fitness", number_or_null(g.mean_fitness)}});
+  j["generations"] = generations;
+  return j;
+}
+
 }  // namespace sextic::cli

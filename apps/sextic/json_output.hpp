@@ -3,11 +3,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sextic/optimizer.hpp"
 #include "sextic/problem.hpp"
 
 namespace sextic::cli {
 
 nlohmann::json number_or_null(double value);
 nlohmann::json to_json(const Evaluation& evaluation, const Robot& robot);
+nlohmann::json to_json(const Scenario& scenario);
+nlohmann::json to_json(const OptionValue& value);
+// result.json: the run, the best point's full evaluation, the scenario echo and the history.
+nlohmann::json to_json(const OptimizerResult& result, const TrajectoryProblem& problem);
 
 }  // namespace sextic::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   std::map<const CLI::App*, CommandRunner> runners;
   auto add = [&](CommandRunner runner) { runners[app.get_subcommands({}).back()] = std::move(runner); };
   add(add_evaluate_command(app));
+  add(add_plan_command(app));
   add(add_list_command(app));
 
   try {

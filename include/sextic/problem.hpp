@@ -48,21 +48,33 @@ struct Evaluation {
   std::optional<CollisionEvent> first_collision;
 };
 
-class TrajectoryProblem {
+// What a solver needs of a problem: a box of bounds and a fitness to minimize. TrajectoryProblem is
+// one; tests use simple functions with known minima.
+class BoundedProblem {
+ public:
+  virtual ~BoundedProblem() = default;
+  virtual std::size_t dimension() const noexcept = 0;
+  virtual std::span<const double> lower() const noexcept = 0;
+  virtual std::span<const double> upper() const noexcept = 0;
+  // Thread-safe: called concurrently when a population is evaluated in parallel.
+  virtual double fitness(std::span<const double> x) const = 0;
+};
+
+class TrajectoryProblem final : public BoundedProblem {
  public:
   // Uses the checker named in the scenario unless one is given.
   explicit TrajectoryProblem(Scenario scenario, std::unique_ptr<CollisionChecker> checker = nullptr);
 
   const Scenario& scenario() const noexcept { return scenario_; }
   const CollisionChecker& checker() const noexcept { return *checker_; }
-  std::size_t dimension() const noexcept { return scenario_.robot.dof(); }
-  std::span<const double> lower() const noexcept { return scenario_.lower; }
-  std::span<const double> upper() const noexcept { return scenario_.upper; }
+  std::size_t dimension() const noexcept override { return scenario_.robot.dof(); }
+  std::span<const double> lower() const noexcept override { return scenario_.lower; }
+  std::span<const double> upper() const noexcept override { return scenario_.upper; }
   std::span<const double> sample_times() const noexcept { return times_; }
 
   // The paper's fitness, with its early exits: limits first, then collision sample by sample,
   // stopping at the first hit. Thread-safe and allocation-free.
-  double fitness(std::span<const double> g) const;
+  double fitness(std::span<const double> g) const override;
 
   // All metrics, no early exit. Thread-safe.
   Evaluation evaluate(std::span<const double> g) const;

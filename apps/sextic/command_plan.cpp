@@ -1,0 +1,180 @@
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "json_output.hpp"
+#include "output_files.hpp"
+#include "sextic/optimizer.hpp"
+
+namespace sextic::cli {
+namespace {
+
+struct PlanArgs {
+  std::string config;
+  std::string optimizer;
+  std::vector<std::string> options;
+  std::uint64_t seed = 1;
+  std::size_t threads = 0;
+  std::string out;
+  std::string collision;
+  std::int64_t max_evaluations = -1;
+  double max_seconds = -1.0;
+  std::string target;
+  bool json = false;
+};
+
+std::string trajectory_csv(const TrajectoryProblem& problem, std::span<const double> g) {
+  const Scenario& s = problem.scenario();
+  const std::size_t n = problem.dimension();
+  const SexticTrajectory trajectory = problem.trajectory(g);
+  std::ostringstream csv;
+  csv << "t";
+  for (const char* kind : {"q", "qd", "qdd"})
+    for (std::size_t j = 1; j <= n; ++j) csv << "," << kind << j;
+  csv << ",x,y,z\n";
+  std::vector<double> q(n), qd(n), qdd(n);
+  for (double t : problem.sample_times()) {
+    trajectory.positions(t, q);
+    trajectory.velocities(t, qd);
+    trajectory.accelerations(t, qdd);
+    const Vec3 tip = s.robot.end_effector(q);
+    csv << format_number(t);
+    for (const auto* v : {&q, &qd, &qdd})
+      for (double x : *v) csv << "," << format_number(x);
+    csv << "," << format_number(tip.x()) << "," << format_number(tip.y()) << "," << format_number(tip.z()) << "\n";
+  }
+  return csv.str();
+}
+
+std::string arm_csv(const TrajectoryProblem& problem, std::span<const double> g) {
+  const Scenario& s = problem.scenario();
+  const SexticTrajectory trajectory = problem.trajectory(g);
+  std::vector<double> q(problem.dimension());
+  std::vector<Vec3> points(s.robot.arm_point_count());
+  std::ostringstream csv;
+  csv << "t,point,x,y,z\n";
+  for (double t : problem.sample_times()) {
+    trajectory.positions(t, q);
+    s.robot.arm_points(q, points);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      csv << format_number(t) << "," << i << "," << format_number(points[i].x()) << ","
+          << format_number(points[i].y()) << "," << format_number(points[i].z()) << "\n";
+  }
+  return csv.str();
+}
+
+std::string convergence_csv(const OptimizerResult& r) {
+  std::ostringstream csv;
+  csv << "evaluations,seconds,best_fitness\n";
+  for (const auto& h : r.history)
+    csv << h.evaluations << "," << format_number(h.seconds) << "," << format_number(h.best_fitness) << "\n";
+  return csv.str();
+}
+
+std::string generations_csv(const OptimizerResult& r) {
+  std::ostringstream csv;
+  csv << "generation,evaluations,best_fitness,mean_fitness\n";
+  for (const auto& g : r.generations)
+    csv << g.generation << "," << g.evaluations << "," << format_number(g.best_fitness) << ","
+        << format_number(g.mean_fitness) << "\n";
+  return csv.str();
+}
+
+RawOptions parse_option_flags(const std::vector<std::string>& flags) {
+  RawOptions options;
+  for (const auto& flag : flags) {
+    const auto eq = flag.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError({}, "--option", "expected NAME=VALUE, got '" + flag + "'");
+    options[flag.substr(0, eq)] = RawOption{flag.substr(eq + 1), SourceLocation{"--option", 0, 0}};
+  }
+  return options;
+}
+
+void print_summary(const OptimizerResult& r, const TrajectoryProblem& problem, const std::string& out) {
+  const Evaluation& e = r.evaluation;
+  std::cout << std::fixed << "optimizer       " << r.optimizer << " (seed " << r.seed << ", " << r.threads
+            << " thread" << (r.threads == 1 ? "" : "s") << ", checker " << problem.checker().name() << ")\n"
+            << "evaluations     " << r.evaluations << " in " << std::setprecision(3) << r.wall_seconds << " s, stopped by "
+            << r.stop_reason << "\n"
+            << "best G          " << format_vector(r.params) << "\n"
+            << "fitness         " << std::setprecision(5) << e.fitness << (e.feasible ? "  (feasible)" : "  (INFEASIBLE)")
+            << "\n"
+            << "f_theta         " << std::setprecision(4) << e.f_theta << " rad\n"
+            << "f_c             " << std::setprecision(2) << e.f_c << " mm\n"
+            << "max |velocity|  " << std::setprecision(5) << e.max_velocity << " rad/s\n"
+            << "max |accel.|    " << e.max_acceleration << " rad/s^2\n"
+            << "min clearance   " << std::setprecision(2) << e.min_clearance << " mm (checker), "
+            << e.min_distance << " mm exact, at the samples\n"
+            << "written to      " << out << "/{result.json,trajectory.csv,arm.csv,convergence.csv,generations.csv}\n";
+}
+
+}  // namespace
+
+CommandRunner add_plan_command(CLI::App& app) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* sub = app.add_subcommand("plan", "Solve a scenario with an optimizer and write the result");
+  sub->add_option("config", args->config, "Scenario file (YAML)")->required();
+  sub->add_option("--optimizer", args->optimizer, "Optimizer name (see 'sextic list'); overrides the config's");
+  sub->add_option("--option,-o", args->options, "Optimizer option NAME=VALUE (repeatable), over the config's");
+  sub->add_option("--seed", args->seed, "Random seed (default 1)");
+  sub->add_option("--threads", args->threads, "Threads for evaluating populations (default: all cores)");
+  sub->add_option("--out", args->out, "Output folder (default results/<scenario>/<optimizer>-seed<N>)");
+  sub->add_option("--collision", args->collision, "Collision checker to use instead of the config's");
+  sub->add_option("--max-evaluations", args->max_evaluations, "Evaluation budget (overrides the config's budget)");
+  sub->add_option("--max-seconds", args->max_seconds, "Wall-time budget in seconds");
+  sub->add_option("--target", args->target, "Stop once the fitness is at or below this value");
+  sub->add_flag("--json", args->json, "Print result.json on stdout instead of the summary");
+  return [args]() {
+    const Scenario scenario = load_with_overrides(args->config, args->collision);
+    const TrajectoryProblem problem(scenario);
+    RunSettings settings;
+    settings.optimizer = scenario.optimizer.name;
+    settings.options = scenario.optimizer.options;
+    settings.where = scenario.optimizer.where;
+    if (!args->optimizer.empty() && args->optimizer != scenario.optimizer.name) {
+      // The config's options belong to its own optimizer.
+      settings.optimizer = args->optimizer;
+      settings.options.clear();
+      settings.where = SourceLocation{"--optimizer", 0, 0};
+    }
+    for (auto& [name, raw] : parse_option_flags(args->options)) settings.options[name] = raw;
+    settings.budget.max_evaluations = scenario.budget.max_evaluations;
+    settings.budget.max_seconds = scenario.budget.max_seconds;
+    if (scenario.budget.has_target) settings.budget.target_fitness = scenario.budget.target_fitness;
+    if (args->max_evaluations >= 0) settings.budget.max_evaluations = args->max_evaluations;
+    if (args->max_seconds >= 0.0) settings.budget.max_seconds = args->max_seconds;
+    if (!args->target.empty())
+      settings.budget.target_fitness = parse_vector(args->target, 1, "--target").front();
+    settings.seed = args->seed;
+    settings.threads = args->threads;
+
+    const OptimizerResult result = run_optimizer(problem, settings);
+    nlohmann::json j = to_json(result, problem);
+    {
+      std::ifstream in(args->config);
+      std::ostringstream text;
+      text << in.rdbuf();
+      j["config"] = {{"path", args->config}, {"text", text.str()}};
+    }
+    const std::string out = !args->out.empty() ? args->out
+                                               : "results/" + (scenario.name.empty() ? std::string("scenario") : scenario.name) +
+                                                     "/" + result.optimizer + "-seed" + std::to_string(result.seed);
+    OutputSet files(out);
+    files.add("result.json", j.dump(2) + "\n");
+    files.add("trajectory.csv", trajectory_csv(problem, result.params));
+    files.add("arm.csv", arm_csv(problem, result.params));
+    files.add("convergence.csv", convergence_csv(result));
+    files.add("generations.csv", generations_csv(result));
+    files.commit();
+    if (args->json) std::cout << j.dump(2) << "\n";
+    else print_summary(result, problem, out);
+    return 0;
+  };
+}
+
+}  // namespace sextic::cli

@@ -1,0 +1,165 @@
+#pragma once
+// One optimizer interface for every back end. A solver receives an Objective, which wraps the
+// trajectory problem: the Objective, not the solver, counts evaluations, keeps the best point,
+// records best-so-far against evaluations and enforces the budget, so every back end is measured
+// the same way. Solvers are created by name from the OptimizerRegistry with typed options.
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "sextic/options.hpp"
+#include "sextic/problem.hpp"
+#include "sextic/thread_pool.hpp"
+
+namespace sextic {
+
+struct Budget {
+  std::int64_t max_evaluations = 0;  // 0: none (the solver's own rule stops it)
+  double max_seconds = 0.0;          // 0: none. A time limit makes a run depend on the machine.
+  std::optional<double> target_fitness;  // stop once best <= target
+};
+
+// Best fitness so far, recorded at every improvement.
+struct HistoryPoint {
+  std::int64_t evaluations = 0;
+  double seconds = 0.0;
+  double best_fitness = 0.0;
+};
+
+// For population methods: one row per generation (generation 0 is the initial population).
+struct GenerationRecord {
+  std::int64_t generation = 0;
+  std::int64_t evaluations = 0;
+  double best_fitness = 0.0;
+  double mean_fitness = 0.0;
+};
+
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void on_improvement(const HistoryPoint&) {}
+  virtual void on_generation(const GenerationRecord&) {}
+};
+
+class Objective {
+ public:
+  Objective(const BoundedProblem& problem, Budget budget, ThreadPool& pool, Observer* observer = nullptr);
+
+  const BoundedProblem& problem() const noexcept { return problem_; }
+  std::size_t dimension() const noexcept { return problem_.dimension(); }
+  std::span<const double> lower() const noexcept { return problem_.lower(); }
+  std::span<const double> upper() const noexcept { return problem_.upper(); }
+
+  // The paper's fitness of one point (counted). Past the budget it returns +inf without evaluating.
+  double operator()(std::span<const double> x);
+
+  // Fitness of many points, evaluated in parallel and recorded in index order (so the result does
+  // not depend on the thread count). Points past the evaluation budget get +inf and are not
+  // evaluated; returns how many were.
+  std::size_t evaluate_batch(const std::vector<std::vector<double>>& points, std::span<double> fitness);
+
+  // True once the evaluation or time budget is spent or the target reached.
+  bool done() const;
+  // Evaluations left (max of int64 when unlimited).
+  std::int64_t remaining() const noexcept;
+  // Why done() holds: "max_evaluations", "max_seconds" or "target_reached"; "" otherwise.
+  std::string budget_stop_reason() const;
+
+  std::int64_t evaluations() const noexcept { return evaluations_; }
+  double elapsed_seconds() const;
+  double best_fitness() const noexcept { return best_fitness_; }
+  const std::vector<double>& best_point() const noexcept { return best_point_; }
+
+  void record_generation(std::int64_t generation, std::span<const double> fitness);
+
+  const std::vector<HistoryPoint>& history() const noexcept { return history_; }
+  const std::vector<GenerationRecord>& generations() const noexcept { return generations_; }
+  ThreadPool& pool() noexcept { return pool_; }
+
+ private:
+  void record(std::span<const double> x, double fitness);
+
+  const BoundedProblem& problem_;
+  Budget budget_;
+  ThreadPool& pool_;
+  Observer* observer_;
+  std::chrono::steady_clock::time_point start_;
+  std::int64_t evaluations_ = 0;
+  double best_fitness_ = std::numeric_limits<double>::infinity();
+  std::vector<double> best_point_;
+  std::vector<HistoryPoint> history_;
+  std::vector<GenerationRecord> generations_;
+};
+
+class Optimizer {
+ public:
+  virtual ~Optimizer() = default;
+  // Minimizes the objective until its own rule or the objective's budget stops it; returns the
+  // stop reason in its own words (e.g. "generations", "stall_generations"). The objective keeps
+  // the best point.
+  virtual std::string minimize(Objective& objective, std::uint64_t seed) = 0;
+};
+
+struct OptimizerEntry {
+  std::string name;
+  std::string description;
+  std::vector<OptionSpec> options;
+  std::function<std::unique_ptr<Optimizer>(const Options&)> make;
+  // Options whose names start with this prefix are passed through unchecked (e.g. "ipopt.").
+  std::string passthrough_prefix;
+};
+
+class OptimizerRegistry {
+ public:
+  static OptimizerRegistry& instance();
+  // Throws std::invalid_argument when the name is taken.
+  void add(OptimizerEntry entry);
+  const OptimizerEntry* find(std::string_view name) const;
+  std::vector<std::string> names() const;
+  const std::vector<OptimizerEntry>& entries() const noexcept { return entries_; }
+
+ private:
+  OptimizerRegistry();
+  std::vector<OptimizerEntry> entries_;
+};
+
+// For solvers outside the library: `static const bool registered = sextic::register_optimizer({...});`
+bool register_optimizer(OptimizerEntry entry);
+
+struct OptimizerResult {
+  std::string optimizer;
+  std::map<std::string, OptionValue> options;
+  std::uint64_t seed = 0;
+  std::size_t threads = 1;
+  std::vector<double> params;  // best G found
+  Evaluation evaluation;       // its exact evaluation
+  std::int64_t evaluations = 0;
+  double wall_seconds = 0.0;
+  std::string stop_reason;
+  std::vector<HistoryPoint> history;
+  std::vector<GenerationRecord> generations;
+};
+
+struct RunSettings {
+  std::string optimizer;  // registry name
+  RawOptions options;
+  SourceLocation where;   // of the optimizer's name, for messages
+  Budget budget;
+  std::uint64_t seed = 1;
+  std::size_t threads = 0;  // 0: all cores
+  Observer* observer = nullptr;
+};
+
+// Builds the named optimizer (InputError on an unknown name or a bad option), runs it on the
+// problem and evaluates the best point exactly.
+OptimizerResult run_optimizer(const TrajectoryProblem& problem, const RunSettings& settings);
+
+}  // namespace sextic

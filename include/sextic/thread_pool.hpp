@@ -1,0 +1,48 @@
+#pragma once
+// A fixed set of worker threads for evaluating a batch of independent points. The caller takes
+// part in the work, so a pool of 1 runs everything on the calling thread.
+
+#include <condition_variable>
+#include <cstddef>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace sextic {
+
+class ThreadPool {
+ public:
+  // threads = 0 means one per hardware core.
+  explicit ThreadPool(std::size_t threads = 0);
+  ~ThreadPool();
+  ThreadPool(const ThreadPool&) = delete;
+  ThreadPool& operator=(const ThreadPool&) = delete;
+
+  std::size_t size() const noexcept { return workers_.size() + 1; }
+
+  // Calls body(i) for every i in [0, count), spread over the threads; returns when all are done.
+  // The first exception thrown by a body is rethrown here.
+  void parallel_for(std::size_t count, const std::function<void(std::size_t)>& body);
+
+  static std::size_t hardware_threads() noexcept;
+
+ private:
+  void work(std::size_t generation);
+  void worker_loop();
+
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::condition_variable done_;
+  const std::function<void(std::size_t)>* body_ = nullptr;
+  std::size_t count_ = 0;
+  std::size_t next_ = 0;
+  std::size_t active_ = 0;
+  std::size_t generation_ = 0;
+  bool stopping_ = false;
+  std::exception_ptr error_;
+};
+
+}  // namespace sextic

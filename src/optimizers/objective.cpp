@@ -1,0 +1,76 @@
+#include <cmath>
+
+#include "sextic/optimizer.hpp"
+
+namespace sextic {
+
+Objective::Objective(const BoundedProblem& problem, Budget budget, ThreadPool& pool, Observer* observer)
+    : problem_(problem),
+      budget_(budget),
+      pool_(pool),
+      observer_(observer),
+      start_(std::chrono::steady_clock::now()) {}
+
+double Objective::elapsed_seconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+std::int64_t Objective::remaining() const noexcept {
+  if (budget_.max_evaluations <= 0) return std::numeric_limits<std::int64_t>::max();
+  return std::max<std::int64_t>(0, budget_.max_evaluations - evaluations_);
+}
+
+std::string Objective::budget_stop_reason() const {
+  if (budget_.target_fitness && best_fitness_ <= *budget_.target_fitness) return "target_reached";
+  if (budget_.max_evaluations > 0 && evaluations_ >= budget_.max_evaluations) return "max_evaluations";
+  if (budget_.max_seconds > 0.0 && elapsed_seconds() >= budget_.max_seconds) return "max_seconds";
+  return "";
+}
+
+bool Objective::done() const { return !budget_stop_reason().empty(); }
+
+void Objective::record(std::span<const double> x, double fitness) {
+  ++evaluations_;
+  if (std::isnan(fitness)) {  // never the best, but a run always has some point to report
+    if (best_point_.empty()) best_point_.assign(x.begin(), x.end());
+    return;
+  }
+  if (fitness < best_fitness_) {
+    best_fitness_ = fitness;
+    best_point_.assign(x.begin(), x.end());
+    history_.push_back({evaluations_, elapsed_seconds(), best_fitness_});
+    if (observer_) observer_->on_improvement(history_.back());
+  }
+}
+
+double Objective::operator()(std::span<const double> x) {
+  if (remaining() <= 0) return std::numeric_limits<double>::infinity();
+  const double f = problem_.fitness(x);
+  record(x, f);
+  return f;
+}
+
+std::size_t Objective::evaluate_batch(const std::vector<std::vector<double>>& points, std::span<double> fitness) {
+  const std::size_t n = static_cast<std::size_t>(
+      std::min<std::int64_t>(static_cast<std::int64_t>(points.size()), remaining()));
+  pool_.parallel_for(n, [&](std::size_t i) { fitness[i] = problem_.fitness(points[i]); });
+  for (std::size_t i = 0; i < n; ++i) record(points[i], fitness[i]);
+  for (std::size_t i = n; i < points.size(); ++i) fitness[i] = std::numeric_limits<double>::infinity();
+  return n;
+}
+
+void Objective::record_generation(std::int64_t generation, std::span<const double> fitness) {
+  GenerationRecord record{generation, evaluations_, std::numeric_limits<double>::infinity(), 0.0};
+  std::size_t finite = 0;
+  for (double f : fitness) {
+    if (!std::isfinite(f)) continue;
+    record.best_fitness = std::min(record.best_fitness, f);
+    record.mean_fitness += f;
+    ++finite;
+  }
+  record.mean_fitness = finite ? record.mean_fitness / static_cast<double>(finite) : record.best_fitness;
+  generations_.push_back(record);
+  if (observer_) observer_->on_generation(record);
+}
+
+}  // namespace sextic

@@ -1,0 +1,23 @@
+# Installs Sextic into a scratch prefix, builds examples/random_search against it with
+# find_package(sextic), and solves the paper scenario with the out-of-tree solver.
+set(work ${BUILD_DIR}/out_of_tree)
+file(REMOVE_RECURSE ${work})
+function(run)
+  execute_process(COMMAND ${ARGV} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGV}\n${out}\n${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${work}/prefix)
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/random_search -B ${work}/build
+    -DCMAKE_PREFIX_PATH=${work}/prefix -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${work}/build)
+run(${work}/build/random_search_example ${SOURCE_DIR}/configs/paper.yaml 7 2000)
+message(STATUS "${last_output}")
+foreach(expected "optimizer: random_search" "evaluations: 2000" "feasible: true")
+  string(FIND "${last_output}" "${expected}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "expected '${expected}' in:\n${last_output}")
+  endif()
+endforeach()

@@ -1,0 +1,209 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+#include "sextic/ga.hpp"
+#include "sextic/optimizer.hpp"
+
+using namespace sextic;
+
+namespace {
+
+// f(x) = sum (x_i - c_i)^2 on [-5, 5]^3, minimum 0 at c.
+class ShiftedSphere final : public BoundedProblem {
+ public:
+  std::size_t dimension() const noexcept override { return 3; }
+  std::span<const double> lower() const noexcept override { return lo_; }
+  std::span<const double> upper() const noexcept override { return hi_; }
+  double fitness(std::span<const double> x) const override {
+    double f = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) f += (x[i] - c_[i]) * (x[i] - c_[i]);
+    return f;
+  }
+
+ private:
+  std::vector<double> lo_{-5, -5, -5}, hi_{5, 5, 5}, c_{1.0, -2.0, 0.5};
+};
+
+RunSettings ga_settings(std::uint64_t seed, std::size_t threads) {
+  RunSettings s;
+  s.optimizer = "ga";
+  s.seed = seed;
+  s.threads = threads;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("registry: unknown names and bad options are errors that list what is valid") {
+  const TrajectoryProblem problem(paper_scenario());
+  RunSettings s = ga_settings(1, 1);
+  s.optimizer = "gaa";
+  CHECK_THROWS_WITH(run_optimizer(problem, s), Catch::Contains("unknown optimizer 'gaa' (did you mean 'ga'?); available: ga"));
+  s = ga_settings(1, 1);
+  s.options["populaton"] = {"10", {}};
+  CHECK_THROWS_WITH(run_optimizer(problem, s),
+                    Catch::Contains("optimizer.options.populaton: unknown option (did you mean 'population'?)") &&
+                        Catch::Contains("valid options: population, generations"));
+  s = ga_settings(1, 1);
+  s.options["population"] = {"ten", {}};
+  CHECK_THROWS_WITH(run_optimizer(problem, s), Catch::Contains("optimizer.options.population: expected an integer"));
+  s.options["population"] = {"10.5", {}};
+  CHECK_THROWS_WITH(run_optimizer(problem, s), Catch::Contains("expected an integer, got '10.5'"));
+  s.options["population"] = {"1", {}};
+  CHECK_THROWS_WITH(run_optimizer(problem, s), Catch::Contains("must be in [2, 1e+06], got 1"));
+  s = ga_settings(1, 1);
+  s.options["selection"] = {"rulette", {}};
+  CHECK_THROWS_WITH(run_optimizer(problem, s),
+                    Catch::Contains("'rulette' is not one of: roulette, stochastic_uniform, tournament (did you mean 'roulette'?)"));
+  s = ga_settings(1, 1);
+  s.options["elite_count"] = {"50", {}};
+  CHECK_THROWS_WITH(run_optimizer(problem, s), Catch::Contains("elite_count: must be below the population (50)"));
+  CHECK_THROWS_AS(register_optimizer(GeneticAlgorithm::registry_entry()), std::invalid_argument);
+}
+
+TEST_CASE("the same seed gives a bit-identical result whatever the thread count") {
+  const TrajectoryProblem problem(paper_scenario());
+  const OptimizerResult one = run_optimizer(problem, ga_settings(42, 1));
+  for (std::size_t threads : {2, 3, 8}) {
+    const OptimizerResult many = run_optimizer(problem, ga_settings(42, threads));
+    CHECK(many.params == one.params);
+    CHECK(many.evaluation.fitness == one.evaluation.fitness);
+    REQUIRE(many.history.size() == one.history.size());
+    for (std::size_t i = 0; i < one.history.size(); ++i) {
+      CHECK(many.history[i].evaluations == one.history[i].evaluations);
+      CHECK(many.history[i].best_fitness == one.history[i].best_fitness);
+    }
+  }
+  const OptimizerResult other = run_optimizer(problem, ga_settings(43, 1));
+  CHECK(other.params != one.params);
+}
+
+TEST_CASE("GA generation composition: 3 elites, 38 crossover and 9 mutation children") {
+  const auto c = GeneticAlgorithm::composition(GaSettings{});
+  CHECK(c.elites == 3);
+  CHECK(c.crossover == 38);  // round(0.8 * 47) = round(37.6)
+  CHECK(c.mutation == 9);
+  CHECK(c.parents() == 85);
+  // A run evaluates 50, then 47 new children per generation (elites keep their scores), and the
+  // copied elites make the best of each generation never worse than the one before.
+  const TrajectoryProblem problem(paper_scenario());
+  const OptimizerResult r = run_optimizer(problem, ga_settings(3, 1));
+  REQUIRE(r.generations.size() == 21);
+  CHECK(r.evaluations == 50 + 20 * 47);
+  CHECK(r.stop_reason == "generations");
+  for (std::size_t g = 0; g < r.generations.size(); ++g) {
+    CHECK(r.generations[g].evaluations == static_cast<std::int64_t>(50 + 47 * g));
+    if (g > 0) CHECK(r.generations[g].best_fitness <= r.generations[g - 1].best_fitness);
+    CHECK(r.generations[g].mean_fitness >= r.generations[g].best_fitness);
+  }
+  CHECK(r.evaluation.fitness == Approx(r.generations.back().best_fitness));
+}
+
+TEST_CASE("rank scaling gives the i-th best 1/sqrt(i), summing to the parent count") {
+  const std::vector<double> scores{-3.0, -1.0, 0.0, -2.0};  // ranks: 1, 3, 4, 2
+  const auto e = GeneticAlgorithm::rank_scaling(scores, 10);
+  const double total = 1.0 + 1.0 / std::sqrt(2.0) + 1.0 / std::sqrt(3.0) + 0.5;
+  CHECK(e[0] == Approx(10.0 / total));
+  CHECK(e[3] == Approx(10.0 / std::sqrt(2.0) / total));
+  CHECK(e[1] == Approx(10.0 / std::sqrt(3.0) / total));
+  CHECK(e[2] == Approx(10.0 * 0.5 / total));
+  CHECK(std::accumulate(e.begin(), e.end(), 0.0) == Approx(10.0));
+}
+
+TEST_CASE("roulette selection frequencies match the rank expectations") {
+  // 50 distinct scores, 85 parents per spin, 4000 spins (seed 2024). Each individual's count is
+  // binomial with p = expectation / 85; every count must lie within 5 standard deviations and the
+  // chi-square statistic (49 degrees of freedom) below 90, its 0.9997 quantile.
+  std::vector<double> scores(50);
+  for (std::size_t i = 0; i < scores.size(); ++i) scores[i] = -static_cast<double>((i * 37) % 50);
+  const auto expectation = GeneticAlgorithm::rank_scaling(scores, 85);
+  Random random(2024);
+  std::vector<double> counts(50, 0.0);
+  const int spins = 4000;
+  for (int s = 0; s < spins; ++s)
+    for (std::size_t i : GeneticAlgorithm::select_roulette(expectation, 85, random)) counts[i] += 1.0;
+  const double draws = 85.0 * spins;
+  double chi_square = 0.0;
+  for (std::size_t i = 0; i < 50; ++i) {
+    const double p = expectation[i] / 85.0;
+    const double mean = draws * p;
+    const double sd = std::sqrt(draws * p * (1 - p));
+    CHECK(std::abs(counts[i] - mean) < 5 * sd);
+    chi_square += (counts[i] - mean) * (counts[i] - mean) / mean;
+  }
+  CHECK(chi_square < 90.0);
+}
+
+TEST_CASE("stochastic uniform and tournament selection follow the expectations") {
+  const std::vector<double> expectation{4.0, 3.0, 2.0, 1.0};
+  Random random(5);
+  // Stochastic uniform: each individual gets floor or ceil of its expectation, every spin.
+  for (int spin = 0; spin < 100; ++spin) {
+    std::vector<int> counts(4, 0);
+    for (std::size_t i : GeneticAlgorithm::select_stochastic_uniform(expectation, 10, random)) ++counts[i];
+    for (std::size_t i = 0; i < 4; ++i) CHECK(std::abs(counts[i] - expectation[i]) < 1.0 + 1e-12);
+  }
+  // Tournament of 2: P(best wins) = 1 - (3/4)^2 = 7/16.
+  int best = 0;
+  const int draws = 40000;
+  for (std::size_t i : GeneticAlgorithm::select_tournament(expectation, draws, 2, random)) best += i == 0;
+  CHECK(best / static_cast<double>(draws) == Approx(7.0 / 16.0).margin(0.01));
+}
+
+TEST_CASE("GA finds the minimum of a shifted sphere, with every operator") {
+  const ShiftedSphere sphere;
+  for (const char* variant : {"default", "gaussian", "intermediate", "arithmetic", "stochastic", "tournament"}) {
+    GaSettings s;
+    s.generations = 150;
+    s.stall_generations = 0;
+    const std::string v = variant;
+    if (v == "gaussian") s.mutation = "gaussian", s.mutation_scale = 0.1;
+    if (v == "intermediate") s.crossover = "intermediate";
+    if (v == "arithmetic") s.crossover = "arithmetic";
+    if (v == "stochastic") s.selection = "stochastic_uniform", s.scaling = "proportional";
+    if (v == "tournament") s.selection = "tournament";
+    GeneticAlgorithm ga(s);
+    ThreadPool pool(1);
+    Objective objective(sphere, Budget{}, pool);
+    const std::string reason = ga.minimize(objective, 11);
+    INFO(variant);
+    CHECK(reason == "generations");
+    CHECK(objective.best_fitness() < 1e-3);
+    CHECK(objective.best_point()[0] == Approx(1.0).margin(0.05));
+    CHECK(objective.best_point()[1] == Approx(-2.0).margin(0.05));
+    for (std::size_t j = 0; j < 3; ++j) {
+      CHECK(objective.best_point()[j] >= -5.0);
+      CHECK(objective.best_point()[j] <= 5.0);
+    }
+  }
+}
+
+TEST_CASE("budgets stop a run: evaluations, target, and stall") {
+  const ShiftedSphere sphere;
+  ThreadPool pool(2);
+  {
+    Objective objective(sphere, Budget{120, 0.0, {}}, pool);
+    GeneticAlgorithm(GaSettings{}).minimize(objective, 1);
+    CHECK(objective.evaluations() == 120);
+    CHECK(objective.budget_stop_reason() == "max_evaluations");
+  }
+  {
+    Objective objective(sphere, Budget{0, 0.0, 0.5}, pool);
+    GaSettings s;
+    s.generations = 1000;
+    GeneticAlgorithm(s).minimize(objective, 1);
+    CHECK(objective.best_fitness() <= 0.5);
+    CHECK(objective.budget_stop_reason() == "target_reached");
+    CHECK(objective.evaluations() < 50 + 1000 * 47);
+  }
+  {
+    Objective objective(sphere, Budget{}, pool);
+    GaSettings s;
+    s.generations = 100000;
+    s.stall_generations = 10;
+    CHECK(GeneticAlgorithm(s).minimize(objective, 1) == "stall_generations");
+  }
+}

@@ -1,0 +1,97 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "cli_helpers.hpp"
+
+using sextic_test::run_sextic;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kPaper = std::string(SEXTIC_SOURCE_DIR) + "/configs/paper.yaml";
+}
+
+TEST_CASE("plan solves the paper scenario and writes every result file") {
+  const auto dir = sextic_test::temp_dir("plan");
+  const auto r = run_sextic("plan " + kPaper + " --seed 5 --threads 2 --out " + dir.string() + " --json");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"optimizer", "seed", "params", "evaluations", "wall_seconds", "feasible", "fitness",
+                          "f_theta", "f_c", "stop_reason", "history", "generations", "scenario", "config"})
+    CHECK(j.contains(key));
+  CHECK(j["optimizer"] == "ga");
+  CHECK(j["seed"] == 5);
+  CHECK(j["evaluations"] == 990);
+  CHECK(j["stop_reason"] == "generations");
+  CHECK(j["feasible"] == true);
+  CHECK(j["fitness"].get<double>() < -0.07);
+  CHECK(j["params"].size() == 6);
+  // The printed JSON is result.json.
+  CHECK(nlohmann::json::parse(sextic_test::read_file(dir / "result.json")) == j);
+  const std::string trajectory = sextic_test::read_file(dir / "trajectory.csv");
+  CHECK_THAT(trajectory, Catch::StartsWith("t,q1,q2,q3,q4,q5,q6,qd1,"));
+  CHECK(std::count(trajectory.begin(), trajectory.end(), '\n') == 102);  // header + 101 samples
+  CHECK_THAT(sextic_test::read_file(dir / "convergence.csv"), Catch::StartsWith("evaluations,seconds,best_fitness\n"));
+  const std::string generations = sextic_test::read_file(dir / "generations.csv");
+  CHECK(std::count(generations.begin(), generations.end(), '\n') == 22);
+  CHECK(fs::exists(dir / "arm.csv"));
+  for (const auto& entry : fs::directory_iterator(dir))
+    CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("plan is reproducible from its seed whatever the thread count") {
+  const auto a = run_sextic("plan " + kPaper + " --seed 9 --threads 1 --json --out " + sextic_test::temp_dir("p1").string());
+  const auto b = run_sextic("plan " + kPaper + " --seed 9 --threads 2 --json --out " + sextic_test::temp_dir("p2").string());
+  REQUIRE(a.exit_code == 0);
+  REQUIRE(b.exit_code == 0);
+  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  CHECK(ja["params"] == jb["params"]);
+  CHECK(ja["fitness"] == jb["fitness"]);
+  CHECK(ja["history"].size() == jb["history"].size());
+}
+
+TEST_CASE("plan: options, overrides and bad input") {
+  const auto dir = sextic_test::temp_dir("plan_opts");
+  const auto r = run_sextic("plan " + kPaper + " -o population=20 -o generations=5 --max-evaluations 70 --json --out " +
+                            dir.string());
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["options"]["population"] == 20);
+  CHECK(j["evaluations"] == 70);
+  CHECK(j["stop_reason"] == "max_evaluations");
+
+  const auto unknown = run_sextic("plan " + kPaper + " --optimizer nope --out " + dir.string());
+  CHECK(unknown.exit_code == 2);
+  CHECK_THAT(unknown.err, Catch::Contains("unknown optimizer 'nope'") && Catch::Contains("available: ga"));
+  const auto bad_option = run_sextic("plan " + kPaper + " -o population=many --out " + dir.string());
+  CHECK(bad_option.exit_code == 2);
+  CHECK_THAT(bad_option.err, Catch::Contains("optimizer.options.population: expected an integer"));
+  const auto malformed = run_sextic("plan " + kPaper + " -o population --out " + dir.string());
+  CHECK(malformed.exit_code == 2);
+  CHECK_THAT(malformed.err, Catch::Contains("--option: expected NAME=VALUE"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a bad option in the config names its line") {
+  std::string text = sextic_test::paper_yaml();
+  text.replace(text.find("population: 50"), 14, "population: 1");
+  const auto dir = sextic_test::temp_dir("plan_cfg");
+  const auto path = dir / "bad.yaml";
+  std::ofstream(path) << text;
+  const auto r = run_sextic("plan " + path.string() + " --out " + (dir / "out").string());
+  CHECK(r.exit_code == 2);
+  const std::string line = std::to_string(sextic_test::line_of(text, "population: 1"));
+  CHECK_THAT(r.err, Catch::Contains(path.string() + ":" + line + ":17: optimizer.options.population: must be in [2"));
+  CHECK_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("list names every optimizer and checker with options") {
+  const auto r = run_sextic("list");
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("optimizers:") && Catch::Contains("  ga") &&
+                        Catch::Contains("population (int, default 50)") && Catch::Contains("collision checkers:") &&
+                        Catch::Contains("  superquadric"));
+}

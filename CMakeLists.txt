@@ -30,6 +30,10 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(apps)
+option(SEXTIC_BUILD_BENCHMARKS "Build the Google Benchmark binary sextic-perf" ON)
+if(SEXTIC_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 
 if(SEXTIC_BUILD_TESTS)
   enable_testing()

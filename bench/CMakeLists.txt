@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+add_executable(sextic_perf perf.cpp)
+set_target_properties(sextic_perf PROPERTIES OUTPUT_NAME sextic-perf)
+target_link_libraries(sextic_perf PRIVATE sextic benchmark::benchmark sextic_warnings)

@@ -20,6 +20,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(fcl 0.7 REQUIRED)
 
 add_library(sextic_warnings INTERFACE)
 target_compile_options(sextic_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

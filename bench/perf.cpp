@@ -2,9 +2,15 @@
 
 #include <benchmark/benchmark.h>
 
+#include <array>
+#include <map>
+#include <memory>
+#include <string>
 #include <vector>
 
+#include "sextic/fcl_checker.hpp"
 #include "sextic/ga.hpp"
+#include "sextic/superquadric.hpp"
 #include "sextic/optimizer.hpp"
 
 namespace {
@@ -43,6 +49,58 @@ void BM_ForwardKinematics(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ForwardKinematics);
+
+const sextic::TrajectoryProblem& paper_with(const char* checker) {
+  static std::map<std::string, std::unique_ptr<sextic::TrajectoryProblem>> problems;
+  auto& p = problems[checker];
+  if (!p) {
+    sextic::Scenario s = sextic::paper_scenario();
+    s.collision = checker;
+    p = std::make_unique<sextic::TrajectoryProblem>(s);
+  }
+  return *p;
+}
+
+void BM_Fitness_PaperG_Fcl(benchmark::State& state) {
+  const auto& problem = paper_with("fcl");
+  for (auto _ : state) benchmark::DoNotOptimize(problem.fitness(kPaperG));
+}
+BENCHMARK(BM_Fitness_PaperG_Fcl);
+
+// Continuous-time certification of the paper's G, against the 101-sample fitness above.
+void BM_Certify_PaperG(benchmark::State& state) {
+  const auto& problem = paper_with(state.range(0) == 0 ? "superquadric" : "fcl");
+  for (auto _ : state) benchmark::DoNotOptimize(problem.certify(kPaperG).collision_free);
+  state.SetLabel(state.range(0) == 0 ? "superquadric" : "fcl");
+}
+BENCHMARK(BM_Certify_PaperG)->Arg(0)->Arg(1);
+
+// One link against the paper's box: a link near the box (not rejected by bounding boxes) and one
+// far away.
+template <class Checker>
+void link_test(benchmark::State& state, bool near, bool distance) {
+  const sextic::World world{{sextic::Box{sextic::Vec3(-400, -200, 0), sextic::Vec3(300, 200, 500)}}, 0.0};
+  const Checker checker(world);
+  const std::array<sextic::Vec3, 2> link =
+      near ? std::array<sextic::Vec3, 2>{sextic::Vec3(-260, -150, 100), sextic::Vec3(-100, -150, 300)}
+           : std::array<sextic::Vec3, 2>{sextic::Vec3(200, 300, 100), sextic::Vec3(300, 300, 300)};
+  for (auto _ : state) {
+    if (distance) benchmark::DoNotOptimize(checker.clearance(link).clearance);
+    else benchmark::DoNotOptimize(checker.in_collision(link));
+  }
+}
+void BM_Link_Superquadric_HitTest_Near(benchmark::State& s) { link_test<sextic::SuperquadricChecker>(s, true, false); }
+void BM_Link_Superquadric_HitTest_Far(benchmark::State& s) { link_test<sextic::SuperquadricChecker>(s, false, false); }
+void BM_Link_Superquadric_Clearance(benchmark::State& s) { link_test<sextic::SuperquadricChecker>(s, true, true); }
+void BM_Link_Fcl_HitTest_Near(benchmark::State& s) { link_test<sextic::FclChecker>(s, true, false); }
+void BM_Link_Fcl_HitTest_Far(benchmark::State& s) { link_test<sextic::FclChecker>(s, false, false); }
+void BM_Link_Fcl_Distance(benchmark::State& s) { link_test<sextic::FclChecker>(s, true, true); }
+BENCHMARK(BM_Link_Superquadric_HitTest_Near);
+BENCHMARK(BM_Link_Superquadric_HitTest_Far);
+BENCHMARK(BM_Link_Superquadric_Clearance);
+BENCHMARK(BM_Link_Fcl_HitTest_Near);
+BENCHMARK(BM_Link_Fcl_HitTest_Far);
+BENCHMARK(BM_Link_Fcl_Distance);
 
 // One whole paper GA run (population 50, 20 generations: 990 evaluations) on one thread.
 void BM_PaperGaRun(benchmark::State& state) {

@@ -39,12 +39,34 @@ def joint_plot(data, kind, ylabel, title, out):
     plt.close(fig)
 
 
-def box_faces(center, size):
-    cx, cy, cz = center
-    hx, hy, hz = (s / 2 for s in size)
-    v = [(cx + sx * hx, cy + sy * hy, cz + sz * hz) for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]
+def place(obstacle, local):
+    """Local point of an obstacle -> base frame."""
+    r = obstacle.get("rotation", [[1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    c = obstacle["center"]
+    return tuple(c[i] + sum(r[i][k] * local[k] for k in range(3)) for i in range(3))
+
+
+def box_faces(obstacle):
+    hx, hy, hz = (s / 2 for s in obstacle["size"])
+    v = [place(obstacle, (sx * hx, sy * hy, sz * hz)) for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]
     idx = [(0, 1, 3, 2), (4, 5, 7, 6), (0, 1, 5, 4), (2, 3, 7, 6), (0, 2, 6, 4), (1, 3, 7, 5)]
     return [[v[i] for i in face] for face in idx]
+
+
+def outline_points(obstacle):
+    """Surface points of a sphere or cylinder, for a wireframe and for the axis limits."""
+    import math
+    rings = []
+    if obstacle["type"] == "sphere":
+        r = obstacle["radius"]
+        for lat in range(-60, 61, 30):
+            z, rr = r * math.sin(math.radians(lat)), r * math.cos(math.radians(lat))
+            rings.append([place(obstacle, (rr * math.cos(a / 10), rr * math.sin(a / 10), z)) for a in range(64)])
+    else:
+        r, h = obstacle["radius"], obstacle["length"] / 2
+        for z in (-h, 0.0, h):
+            rings.append([place(obstacle, (r * math.cos(a / 10), r * math.sin(a / 10), z)) for a in range(64)])
+    return rings
 
 
 def main() -> int:
@@ -78,9 +100,17 @@ def main() -> int:
     times = sorted(set(arm["t"]))
     fig = plt.figure(figsize=(7, 6))
     ax = fig.add_subplot(projection="3d")
+    obstacle_points = []
     for obstacle in result["scenario"]["obstacles"]:
-        ax.add_collection3d(Poly3DCollection(box_faces(obstacle["center"], obstacle["size"]),
-                                             facecolor="tab:red", alpha=0.25, edgecolor="tab:red"))
+        if obstacle["type"] == "box":
+            faces = box_faces(obstacle)
+            ax.add_collection3d(Poly3DCollection(faces, facecolor="tab:red", alpha=0.25, edgecolor="tab:red"))
+            obstacle_points += [p for face in faces for p in face]
+        else:
+            for ring in outline_points(obstacle):
+                xs, ys, zs = zip(*ring)
+                ax.plot(xs, ys, zs, color="tab:red", linewidth=0.8)
+                obstacle_points += ring
     shown = times[:: max(1, len(times) // 20)]
     cmap = plt.get_cmap("viridis")
     for i, t in enumerate(shown):
@@ -92,18 +122,17 @@ def main() -> int:
     ax.plot(xs, ys, zs, "k-", linewidth=2, label="end-effector path")
     # Axes that hold both the arm and every obstacle, at equal scale.
     xs_all, ys_all, zs_all = list(arm["x"]), list(arm["y"]), list(arm["z"])
-    for obstacle in result["scenario"]["obstacles"]:
-        for corner in (-0.5, 0.5):
-            xs_all.append(obstacle["center"][0] + corner * obstacle["size"][0])
-            ys_all.append(obstacle["center"][1] + corner * obstacle["size"][1])
-            zs_all.append(obstacle["center"][2] + corner * obstacle["size"][2])
+    for x, y, z in obstacle_points:
+        xs_all.append(x)
+        ys_all.append(y)
+        zs_all.append(z)
     for setter, values in ((ax.set_xlim, xs_all), (ax.set_ylim, ys_all), (ax.set_zlim, zs_all)):
         setter(min(values) - 20, max(values) + 20)
     ax.set_box_aspect((max(xs_all) - min(xs_all), max(ys_all) - min(ys_all), max(zs_all) - min(zs_all)))
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
     ax.set_zlabel("z (mm)")
-    ax.set_title("Arm motion past the box (colour: time)")
+    ax.set_title("Arm motion past the obstacles (colour: time)")
     ax.legend()
     ax.view_init(elev=25, azim=-130)
     fig.tight_layout()

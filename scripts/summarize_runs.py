@@ -41,9 +41,11 @@ def main() -> int:
     if exact:
         inside = sum(1 for d in exact if d < 0)
         print()
-        print(f"Exact distance to the box at the samples (feasible runs): min {min(exact):.2f} mm, "
-              f"median {statistics.median(exact):.2f} mm; {inside} of {len(exact)} feasible runs "
-              f"touch the true box although the superquadric test passes.")
+        certified = sum(1 for _, r in feasible if r.get("certified_collision_free"))
+        print(f"Exact distance to the true obstacles at the samples (feasible runs): min {min(exact):.2f} mm, "
+              f"median {statistics.median(exact):.2f} mm; {inside} of {len(exact)} feasible runs are inside "
+              f"an obstacle at some sample; {certified} of {len(exact)} are certified collision-free over [0, T] "
+              f"by their checker.")
     return 0
 
 

@@ -14,6 +14,7 @@ add_library(sextic STATIC
   problem/robot.cpp
   problem/scenario.cpp
   problem/trajectory.cpp
+  collision/fcl_checker.cpp
   collision/registry.cpp
   collision/superquadric.cpp
   optimizers/ga.cpp
@@ -27,7 +28,7 @@ target_include_directories(sextic
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(sextic
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE yaml-cpp $<BUILD_INTERFACE:sextic_warnings>)
+  PRIVATE yaml-cpp fcl $<BUILD_INTERFACE:sextic_warnings>)
 set_target_properties(sextic PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Installable package: find_package(sextic) gives sextic::sextic.

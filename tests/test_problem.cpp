@@ -60,7 +60,7 @@ TEST_CASE("the exact box is entered for t in about 4.2 .. 6.0 s by the quintic")
     scenario.robot.arm_points(q, arm);
     double d = 1e9;
     for (std::size_t i = 0; i + 1 < arm.size(); ++i)
-      d = std::min(d, segment_signed_distance(std::get<Box>(scenario.obstacles[0]), arm[i], arm[i + 1]));
+      d = std::min(d, segment_signed_distance(scenario.obstacles[0], arm[i], arm[i + 1]));
     if (d < 0.0) inside.push_back(t);
   }
   REQUIRE_FALSE(inside.empty());

@@ -171,3 +171,42 @@ TEST_CASE("bad configs name the file, line and field") {
 TEST_CASE("a missing file is an InputError naming it") {
   CHECK_THROWS_WITH(load_scenario("/nonexistent/x.yaml"), "/nonexistent/x.yaml: cannot open the file");
 }
+
+TEST_CASE("obstacles of every shape, rotations and collision_time parse") {
+  const std::string text = edited(
+      "  - {type: box, center: [-400, -200, 0], size: [300, 200, 500]}",
+      "  - {type: box, center: [-400, -200, 0], size: [300, 200, 500], rpy: [0, 0, pi/2]}\n"
+      "  - {type: sphere, center: [0, 300, 200], radius: 50}\n"
+      "  - {type: cylinder, center: [300, 0, 0], radius: 40, length: 600, rpy: [pi/2, 0, 0]}\n"
+      "collision_time: continuous\ncertify_tolerance: 0.25");
+  const Scenario s = parse_scenario(text, "ok.yaml");
+  REQUIRE(s.obstacles.size() == 3);
+  const Box& box = std::get<Box>(s.obstacles[0]);
+  CHECK((box.rotation * Vec3::UnitX() - Vec3::UnitY()).norm() < 1e-12);
+  CHECK(std::get<Sphere>(s.obstacles[1]).radius == 50.0);
+  const Cylinder& c = std::get<Cylinder>(s.obstacles[2]);
+  CHECK(c.length == 600.0);
+  CHECK((c.rotation * Vec3::UnitZ() - Vec3(0, -1, 0)).norm() < 1e-12);  // roll 90 deg: z -> -y
+  CHECK(s.collision_time == CollisionTime::continuous);
+  CHECK(s.certify_tolerance == 0.25);
+
+  SECTION("bad shapes") {
+    auto fail = [&](const std::string& from, const std::string& to) {
+      return parse_failure(edited("  - {type: box, center: [-400, -200, 0], size: [300, 200, 500]}", "  - " + from + to));
+    };
+    CHECK_THAT(fail("{type: cone, center: [0, 0, 0]}", "").message,
+               Catch::Contains("obstacles[0].type: 'cone' is not a known obstacle type (known: box, sphere, cylinder)"));
+    CHECK_THAT(fail("{type: sphere, center: [0, 0, 0], radius: -1}", "").message,
+               Catch::Contains("obstacles[0].radius: must be positive"));
+    CHECK_THAT(fail("{type: cylinder, center: [0, 0, 0], radius: 1}", "").message,
+               Catch::Contains("obstacles[0].length: missing required field"));
+    CHECK_THAT(fail("{type: box, center: [0, 0, 0], size: [1, 1, 1], rpy: [0, 0]}", "").message,
+               Catch::Contains("obstacles[0].rpy: expected 3 angles [roll, pitch, yaw], got 2"));
+    CHECK_THAT(fail("{type: sphere, center: [0, 0, 0], radius: 1, size: 3}", "").message,
+               Catch::Contains("obstacles[0].size: unknown field"));
+  }
+  SECTION("bad collision_time") {
+    const auto f = parse_failure(edited("collision: superquadric", "collision: superquadric\ncollision_time: always"));
+    CHECK_THAT(f.message, Catch::EndsWith("collision_time: 'always' is not one of: samples, continuous"));
+  }
+}

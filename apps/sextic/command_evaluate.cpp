@@ -45,6 +45,15 @@ void print_report(const TrajectoryProblem& problem, const Evaluation& e) {
               << " s, " << describe_link(s.robot, e.min_clearance_link) << "\n";
   else
     std::cout << "min clearance   no obstacles\n";
+  const Certification& c = e.certification;
+  std::cout << "continuous      " << (e.certified_collision_free ? "certified free" : "CONTACT")
+            << " over [0, T] (tolerance " << std::setprecision(2) << c.tolerance << " mm, " << c.steps
+            << " checks)";
+  if (c.first_contact_time) std::cout << ", first contact at t = " << std::setprecision(3) << *c.first_contact_time << " s";
+  if (std::isfinite(c.min_clearance))
+    std::cout << "; min clearance " << std::setprecision(2) << c.min_clearance << " mm at t = " << std::setprecision(3)
+              << c.min_clearance_time << " s";
+  std::cout << "\n";
   if (std::isfinite(e.min_distance))
     std::cout << "exact distance  " << std::setprecision(2) << e.min_distance << " mm (links to boxes, at the samples)\n";
 }

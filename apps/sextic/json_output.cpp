@@ -30,6 +30,14 @@ nlohmann::json to_json(const Evaluation& e, const Robot& robot) {
   j["min_clearance_link"] = e.min_clearance_link;
   j["min_clearance_obstacle"] = e.min_clearance_obstacle;
   j["min_distance"] = number_or_null(e.min_distance);
+  j["certified_collision_free"] = e.certified_collision_free;
+  j["continuous_min_clearance"] = number_or_null(e.certification.min_clearance);
+  j["continuous_min_clearance_time"] = number_or_null(e.certification.min_clearance_time);
+  j["continuous_first_contact_time"] =
+      e.certification.first_contact_time ? nlohmann::json(*e.certification.first_contact_time) : nlohmann::json(nullptr);
+  j["certification"] = {{"steps", e.certification.steps},
+                        {"speed_bound", number_or_null(e.certification.speed_bound)},
+                        {"tolerance", e.certification.tolerance}};
   if (e.first_collision) {
     j["first_collision"] = {{"time", e.first_collision->time},
                             {"sample", e.first_collision->sample},
@@ -59,15 +67,28 @@ nlohmann::json to_json(const Scenario& s) {
   j["limits"] = {{"velocity", s.velocity_limit}, {"acceleration", s.acceleration_limit}};
   j["fitness"] = {{"n1", s.weights.n1}, {"n2", s.weights.n2}};
   nlohmann::json obstacles = nlohmann::json::array();
+  auto vec = [](const Vec3& v) { return nlohmann::json{v.x(), v.y(), v.z()}; };
+  auto mat = [&](const Mat3& m) { return nlohmann::json{vec(m.row(0)), vec(m.row(1)), vec(m.row(2))}; };
   for (const auto& o : s.obstacles) {
-    const Box& box = std::get<Box>(o);
-    obstacles.push_back({{"type", "box"},
-                         {"center", {box.center.x(), box.center.y(), box.center.z()}},
-                         {"size", {box.size.x(), box.size.y(), box.size.z()}}});
+    nlohmann::json item{{"type", shape_name(o)}, {"center", vec(obstacle_center(o))}};
+    if (const auto* box = std::get_if<Box>(&o)) {
+      item["size"] = vec(box->size);
+      item["rotation"] = mat(box->rotation);
+    } else if (const auto* sphere = std::get_if<Sphere>(&o)) {
+      item["radius"] = sphere->radius;
+    } else {
+      const Cylinder& c = std::get<Cylinder>(o);
+      item["radius"] = c.radius;
+      item["length"] = c.length;
+      item["rotation"] = mat(c.rotation);
+    }
+    obstacles.push_back(item);
   }
   j["obstacles"] = obstacles;
   j["bounds"] = {{"lower", s.lower}, {"upper", s.upper}};
   j["collision"] = s.collision;
+  j["collision_time"] = s.collision_time == CollisionTime::samples ? "samples" : "continuous";
+  j["certify_tolerance"] = s.certify_tolerance;
   return j;
 }
 
@@ -97,6 +118,8 @@ nlohmann::json to_json(const OptimizerResult& r, const TrajectoryProblem& proble
   j["max_velocity"] = number_or_null(e.max_velocity);
   j["max_acceleration"] = number_or_null(e.max_acceleration);
   j["min_clearance"] = number_or_null(e.min_clearance);
+  j["certified_collision_free"] = e.certified_collision_free;
+  j["continuous_min_clearance"] = number_or_null(e.certification.min_clearance);
   j["evaluation"] = to_json(e, problem.scenario().robot);
   j["scenario"] = to_json(problem.scenario());
   nlohmann::json history = nlohmann::json::array();

@@ -39,6 +39,11 @@ class CollisionChecker {
   // The smallest clearance over all links and obstacles. clearance <= 0 exactly when
   // in_collision() is true.
   virtual PoseClearance clearance(std::span<const Vec3> arm) const = 0;
+
+  // A lower bound (mm) on the Euclidean distance between the arm's links (with their radius) and
+  // the checker's collision geometry; at most 0 when they may touch. Continuous-time
+  // certification advances in time by this distance over a bound on the arm's speed.
+  virtual double distance_lower_bound(std::span<const Vec3> arm) const = 0;
 };
 
 struct CheckerEntry {

@@ -1,5 +1,6 @@
 #pragma once
-// Obstacles in the robot's base frame (mm).
+// Obstacles in the robot's base frame (mm). Every shape has a centre and a rotation (local to base);
+// the exact signed distance functions here are the reference the checkers are tested against.
 
 #include <variant>
 #include <vector>
@@ -8,22 +9,41 @@
 
 namespace sextic {
 
-// An axis-aligned box given by its centre and full side lengths.
+// A box given by its centre, full side lengths along its local axes, and orientation.
 struct Box {
   Vec3 center = Vec3::Zero();
   Vec3 size = Vec3::Ones();
+  Mat3 rotation = Mat3::Identity();
   Vec3 half_extents() const { return 0.5 * size; }
 };
 
-using Obstacle = std::variant<Box>;
+struct Sphere {
+  Vec3 center = Vec3::Zero();
+  double radius = 1.0;
+};
 
-// Exact signed distance (mm) from a point to a box: negative inside.
-double signed_distance(const Box& box, const Vec3& p);
+// A capped cylinder whose axis is its local z axis.
+struct Cylinder {
+  Vec3 center = Vec3::Zero();
+  double radius = 1.0;
+  double length = 1.0;
+  Mat3 rotation = Mat3::Identity();
+};
 
-// Exact signed distance from the segment [a, b] to the box, minimized over the segment. The signed
+using Obstacle = std::variant<Box, Sphere, Cylinder>;
+
+// Rotation from roll, pitch, yaw (rad) about the fixed x, y, z axes: Rz(yaw) Ry(pitch) Rx(roll).
+Mat3 rotation_from_rpy(double roll, double pitch, double yaw);
+
+const char* shape_name(const Obstacle& obstacle);
+Vec3 obstacle_center(const Obstacle& obstacle);
+
+// Exact signed distance (mm) from a point to the shape: negative inside.
+double signed_distance(const Obstacle& obstacle, const Vec3& p);
+
+// Exact signed distance from the segment [a, b] to the shape, minimized over the segment. The signed
 // distance of a convex set is convex, so along the segment it is a convex function of one variable
 // and a golden-section search finds its minimum to `tolerance` mm.
-double segment_signed_distance(const Box& box, const Vec3& a, const Vec3& b,
-                               double tolerance = 1e-9);
+double segment_signed_distance(const Obstacle& obstacle, const Vec3& a, const Vec3& b, double tolerance = 1e-9);
 
 }  // namespace sextic

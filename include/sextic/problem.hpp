@@ -22,6 +22,19 @@ struct CollisionEvent {
   int obstacle = -1;
 };
 
+// Continuous-time certification over [0, T]: from each checked time the arm advances by
+// max(lower bound on its distance, tolerance) / (bound on the speed of any arm point), so no contact
+// deeper than `tolerance` mm can fall between two checked times.
+struct Certification {
+  bool collision_free = true;
+  std::optional<double> first_contact_time;  // s, the first checked time in contact
+  double min_clearance = 0.0;  // the checker's clearance, smallest over the checked times (if measured)
+  double min_clearance_time = 0.0;
+  std::size_t steps = 0;       // checked times
+  double speed_bound = 0.0;    // mm/s
+  double tolerance = 0.0;      // mm
+};
+
 // Every metric of one G vector. Limits are checked on the continuous polynomials; collision and
 // the path metrics at the scenario's time samples.
 struct Evaluation {
@@ -46,6 +59,9 @@ struct Evaluation {
   // obstacles' true shapes over the samples, whatever the checker; +inf without obstacles.
   double min_distance = 0.0;
   std::optional<CollisionEvent> first_collision;
+  // Over continuous time (see Certification): free of contact deeper than the tolerance?
+  bool certified_collision_free = false;
+  Certification certification;
 };
 
 // What a solver needs of a problem: a box of bounds and a fitness to minimize. TrajectoryProblem is
@@ -81,6 +97,10 @@ class TrajectoryProblem final : public BoundedProblem {
 
   SexticTrajectory trajectory(std::span<const double> g) const;
 
+  // Certifies the motion over [0, T]; with measure_clearance it also tracks the smallest clearance
+  // at the checked times (and does not stop at the first contact). Thread-safe.
+  Certification certify(std::span<const double> g, bool measure_clearance = false) const;
+
   // Number of fitness() and evaluate() calls so far.
   std::int64_t evaluation_count() const noexcept { return count_.load(std::memory_order_relaxed); }
 
@@ -97,6 +117,7 @@ class TrajectoryProblem final : public BoundedProblem {
   std::vector<double> times_;
   std::vector<double> basis_;           // t^3 (t - T)^3 at each sample
   std::vector<double> quintic_samples_; // q of the quintic at each sample, sample-major
+  std::vector<double> reach_;           // Robot::joint_reach()
   mutable std::atomic<std::int64_t> count_{0};
 };
 

@@ -70,6 +70,10 @@ class Robot {
 
   Vec3 end_effector(std::span<const double> q) const;
 
+  // reach[j] bounds the distance from joint j's axis to any point of the arm it moves:
+  // the sum of |a| + |d| over rows j.. n. So no arm point moves faster than sum_j |qd_j| reach[j].
+  std::vector<double> joint_reach() const;
+
   // Position Jacobian (3 x dof, mm/rad) of the origin of frame `frame` (1-based).
   Eigen::Matrix<double, 3, Eigen::Dynamic> position_jacobian(std::span<const double> q,
                                                              std::size_t frame) const;

@@ -32,6 +32,10 @@ struct BudgetSettings {
   double target_fitness = 0.0;
 };
 
+// Where the fitness's collision flag looks: at the time samples only (the paper), or over the
+// whole of [0, T] through continuous-time certification.
+enum class CollisionTime { samples, continuous };
+
 struct Scenario {
   std::string name;
   std::string source;  // file it came from, for messages
@@ -50,6 +54,8 @@ struct Scenario {
   std::string collision = "superquadric";
   RawOptions collision_options;
   SourceLocation collision_where;
+  CollisionTime collision_time = CollisionTime::samples;
+  double certify_tolerance = 0.5;  // mm: no contact deeper than this is missed by certification
   OptimizerChoice optimizer;
   BudgetSettings budget;
 };

@@ -1,18 +1,22 @@
 #pragma once
-// The paper's collision test. A box of half-extents (a, b, c) about its centre is written as the
-// superquadric ((x-x0)/a)^8 + ((y-y0)/b)^8 + ((z-z0)/c)^8 = 1 and a link is in collision when its
-// segment meets that surface or lies inside it. The link radius r inflates every half-extent by r.
+// The paper's collision test. A shape is written as a superquadric in its local frame,
+//   sum_k (x_k / h_k)^(e_k) = 1,
+// with exponents per shape: a box (8, 8, 8) with h = half side lengths (the paper's eq. 4), a sphere
+// (2, 2, 2), a cylinder (2, 2, 8) with h = (r, r, length/2) (the paper's eq. 2 with m = 1, p = 4).
+// A link is in collision when its segment meets that surface or lies inside it. The link radius r
+// inflates every h_k by r, as the paper describes.
 //
-// Substituting the segment p(s) = A + s (B - A) gives a degree-8 polynomial in s that is a sum of
-// eighth powers of affine functions, hence convex: it has a real root on [0, 1] or is negative at
-// an endpoint exactly when its minimum over [0, 1] is at most 0. The test finds that minimum by
-// safeguarded Newton steps on the (monotone) derivative, which is exact and cheaper than
-// computing all eight roots.
+// Substituting the segment p(s) = A + s (B - A) gives a sum of even powers of affine functions of s,
+// hence a convex function: it has a value at most 1 on [0, 1] exactly when the segment meets the
+// surface or an endpoint lies inside. The test finds its minimum by safeguarded Newton steps on the
+// (monotone) derivative, which is exact and cheaper than computing all eight roots.
 //
-// The exponent-8 surface lies inside the box and cuts its edges and corners (a corner is missed by
-// up to 1 - 3^(-1/8) of the half-diagonal); the `exponent` and `scale` settings exist for the
-// conservative variant that encloses the whole box.
+// The box and cylinder surfaces lie inside their shapes and cut edges and corners. The
+// `superquadric_conservative` checker scales every h by the factor that makes the surface enclose
+// the whole shape (3^(1/8) for a box, whose corner (1, 1, 1) gives 3 = s^8).
 
+#include <array>
+#include <string>
 #include <vector>
 
 #include "sextic/collision.hpp"
@@ -21,15 +25,16 @@ namespace sextic {
 
 class SuperquadricChecker final : public CollisionChecker {
  public:
-  // scale multiplies every half-extent (after inflation by the link radius).
-  explicit SuperquadricChecker(const World& world, double scale = 1.0, std::string name = "superquadric");
+  // conservative: scale every shape so that its superquadric encloses it.
+  explicit SuperquadricChecker(const World& world, bool conservative = false);
 
   std::string_view name() const noexcept override { return name_; }
   bool in_collision(std::span<const Vec3> arm) const override;
   PoseClearance clearance(std::span<const Vec3> arm) const override;
+  double distance_lower_bound(std::span<const Vec3> arm) const override;
 
   // For one segment and one obstacle: the minimum over the segment of the inside-outside value
-  // sum ((p - c) / h)^8 (at most 1 means contact) and the segment parameter where it is reached.
+  // sum (x_k / h_k)^(e_k) (at most 1 means contact) and the segment parameter where it is reached.
   struct SegmentMinimum {
     double value = 0.0;
     double s = 0.0;
@@ -37,15 +42,21 @@ class SuperquadricChecker final : public CollisionChecker {
   SegmentMinimum segment_minimum(const Vec3& a, const Vec3& b, std::size_t obstacle) const;
 
   // The checker's clearance for one segment (mm, negative inside): at the segment's point deepest
-  // in the superquadric's level sets, the first-order distance (F - 1) / |grad F| to the surface,
-  // F = (inside-outside value)^(1/8). Exact on the faces' normals, an estimate near edges.
+  // in the level sets, one Newton step towards the surface, (F - 1) / |grad F|, with F = phi^(1/e)
+  // for equal exponents e (exact along a face normal and for spheres) and F = phi otherwise.
   double segment_clearance(const Vec3& a, const Vec3& b, std::size_t obstacle) const;
+
+  // The factor by which the conservative variant scales a shape's half-extents.
+  static double conservative_scale(const Obstacle& obstacle);
 
  private:
   struct Shape {
     Vec3 center;
+    Mat3 to_local;  // base -> local rotation
     Vec3 half;      // inflated, scaled half-extents
-    Vec3 inv_half;  // 1 / half
+    Vec3 inv_half;
+    std::array<int, 3> exponent;
+    Obstacle bound;  // a shape containing the superquadric, for distance lower bounds
   };
   bool segment_hits(const Vec3& a, const Vec3& b, const Shape& shape) const;
 

@@ -1,16 +1,27 @@
 #include <algorithm>
 
 #include "sextic/collision.hpp"
+#include "sextic/fcl_checker.hpp"
 #include "sextic/superquadric.hpp"
 
 namespace sextic {
 
 CheckerRegistry::CheckerRegistry() {
   add({"superquadric",
-       "the paper's test: each link segment against the exponent-8 superquadric inside each box "
-       "(inflated by the link radius); clearance is the first-order distance (mm) to that surface",
+       "the paper's test: each link segment against the superquadric of each shape (box exponent 8, "
+       "inside the box), inflated by the link radius; clearance: first-order distance (mm) to it",
        {},
-       [](const World& world, const Options&) { return std::make_unique<SuperquadricChecker>(world); }});
+       [](const World& world, const Options&) { return std::make_unique<SuperquadricChecker>(world, false); }});
+  add({"superquadric_conservative",
+       "the superquadric test with every shape scaled so its surface encloses it (box: 3^(1/8)); "
+       "never misses a contact with the true shape",
+       {},
+       [](const World& world, const Options&) { return std::make_unique<SuperquadricChecker>(world, true); }});
+  add({"fcl",
+       "exact: each link a capsule of the link radius against the true shapes with FCL/libccd "
+       "(broadphase AABB tree); clearance: signed distance (mm)",
+       {},
+       [](const World& world, const Options&) { return std::make_unique<FclChecker>(world); }});
 }
 
 CheckerRegistry& CheckerRegistry::instance() {

@@ -6,38 +6,37 @@
 namespace sextic {
 namespace {
 
-inline double pow8(double x) {
-  const double x2 = x * x;
-  const double x4 = x2 * x2;
-  return x4 * x4;
+inline double ipow(double x, int e) {
+  double r = 1.0;
+  for (int i = 0; i < e; ++i) r *= x;
+  return r;
 }
 
-// phi(s) = sum_k (alpha_k + s beta_k)^8 and its first two derivatives.
+// phi(s) = sum_k (alpha_k + s beta_k)^(e_k) and its first two derivatives.
 struct Phi {
   Vec3 alpha;
   Vec3 beta;
+  std::array<int, 3> e;
   double value(double s) const {
     double v = 0.0;
-    for (int k = 0; k < 3; ++k) v += pow8(alpha[k] + s * beta[k]);
+    for (int k = 0; k < 3; ++k) v += ipow(alpha[k] + s * beta[k], e[static_cast<std::size_t>(k)]);
     return v;
   }
   void derivatives(double s, double& d1, double& d2) const {
     d1 = 0.0;
     d2 = 0.0;
     for (int k = 0; k < 3; ++k) {
+      const int n = e[static_cast<std::size_t>(k)];
       const double u = alpha[k] + s * beta[k];
-      const double u2 = u * u;
-      const double u6 = u2 * u2 * u2;
-      d1 += beta[k] * u6 * u;
-      d2 += beta[k] * beta[k] * u6;
+      const double u_n2 = ipow(u, n - 2);
+      d1 += n * beta[k] * u_n2 * u;
+      d2 += n * (n - 1) * beta[k] * beta[k] * u_n2;
     }
-    d1 *= 8.0;
-    d2 *= 56.0;
   }
 };
 
-// Minimum of the convex phi on [0, 1]. With `stop_below` > 0 it returns as soon as a value at or
-// below it is seen (the hit test needs no more).
+// Minimum of the convex phi on [0, 1]. It returns as soon as a value at or below `stop_below` is
+// seen (the hit test needs no more; pass a negative value for the true minimum).
 SuperquadricChecker::SegmentMinimum minimize(const Phi& phi, double stop_below) {
   const double f0 = phi.value(0.0);
   if (f0 <= stop_below) return {f0, 0.0};
@@ -50,7 +49,7 @@ SuperquadricChecker::SegmentMinimum minimize(const Phi& phi, double stop_below) 
   if (g1 <= 0.0) return {f1, 1.0};
   // phi' is increasing with phi'(0) < 0 < phi'(1): Newton on phi', kept inside the bracket.
   double lo = 0.0, hi = 1.0;
-  double s = g1 - g0 > 0.0 ? -g0 / (g1 - g0) : 0.5;
+  double s = -g0 / (g1 - g0);
   double best = std::min(f0, f1), best_s = f0 <= f1 ? 0.0 : 1.0;
   for (int iteration = 0; iteration < 100; ++iteration) {
     const double f = phi.value(s);
@@ -66,30 +65,56 @@ SuperquadricChecker::SegmentMinimum minimize(const Phi& phi, double stop_below) 
     if (g == 0.0 || hi - lo < 1e-13) break;
     double next = h > 0.0 ? s - g / h : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - s) < 1e-14) {
-      s = next;
-      break;
-    }
+    if (std::abs(next - s) < 1e-14) break;
     s = next;
-  }
-  const double f = phi.value(s);
-  if (f < best) {
-    best = f;
-    best_s = s;
   }
   return {best, best_s};
 }
 
 }  // namespace
 
-SuperquadricChecker::SuperquadricChecker(const World& world, double scale, std::string name)
-    : name_(std::move(name)) {
+double SuperquadricChecker::conservative_scale(const Obstacle& obstacle) {
+  if (std::holds_alternative<Sphere>(obstacle)) return 1.0;  // exponent 2: the surface is the sphere
+  if (std::holds_alternative<Box>(obstacle)) return std::pow(3.0, 1.0 / 8.0);
+  // Cylinder (2, 2, 8): the rim (radial 1, axial 1) is the farthest point; solve s^-2 + s^-8 = 1.
+  double lo = 1.0, hi = 2.0;
+  for (int i = 0; i < 200; ++i) {
+    const double s = 0.5 * (lo + hi);
+    (std::pow(s, -2.0) + std::pow(s, -8.0) > 1.0 ? lo : hi) = s;
+  }
+  return hi;
+}
+
+SuperquadricChecker::SuperquadricChecker(const World& world, bool conservative)
+    : name_(conservative ? "superquadric_conservative" : "superquadric") {
   for (const Obstacle& obstacle : world.obstacles) {
-    const Box& box = std::get<Box>(obstacle);
     Shape shape;
-    shape.center = box.center;
-    shape.half = (box.half_extents().array() + world.link_radius).matrix() * scale;
+    const double scale = conservative ? conservative_scale(obstacle) : 1.0;
+    const double r = world.link_radius;
+    Mat3 rotation = Mat3::Identity();
+    if (const auto* box = std::get_if<Box>(&obstacle)) {
+      shape.center = box->center;
+      rotation = box->rotation;
+      shape.half = box->half_extents();
+      shape.exponent = {8, 8, 8};
+    } else if (const auto* sphere = std::get_if<Sphere>(&obstacle)) {
+      shape.center = sphere->center;
+      shape.half = Vec3::Constant(sphere->radius);
+      shape.exponent = {2, 2, 2};
+    } else {
+      const Cylinder& c = std::get<Cylinder>(obstacle);
+      shape.center = c.center;
+      rotation = c.rotation;
+      shape.half = Vec3(c.radius, c.radius, 0.5 * c.length);
+      shape.exponent = {2, 2, 8};
+    }
+    shape.half = (shape.half.array() + r).matrix() * scale;
     shape.inv_half = shape.half.cwiseInverse();
+    shape.to_local = rotation.transpose();
+    // Every point with sum |u_k|^e_k <= 1 has |u_k| <= 1: the box of half-extents h contains the
+    // superquadric (for a sphere, the sphere itself is tighter).
+    if (std::holds_alternative<Sphere>(obstacle)) shape.bound = Sphere{shape.center, shape.half.x()};
+    else shape.bound = Box{shape.center, 2.0 * shape.half, rotation};
     shapes_.push_back(shape);
   }
 }
@@ -97,34 +122,41 @@ SuperquadricChecker::SuperquadricChecker(const World& world, double scale, std::
 SuperquadricChecker::SegmentMinimum SuperquadricChecker::segment_minimum(const Vec3& a, const Vec3& b,
                                                                          std::size_t obstacle) const {
   const Shape& shape = shapes_.at(obstacle);
-  const Phi phi{(a - shape.center).cwiseProduct(shape.inv_half), (b - a).cwiseProduct(shape.inv_half)};
+  const Vec3 la = shape.to_local * (a - shape.center);
+  const Vec3 lb = shape.to_local * (b - shape.center);
+  const Phi phi{la.cwiseProduct(shape.inv_half), (lb - la).cwiseProduct(shape.inv_half), shape.exponent};
   return minimize(phi, -1.0);
 }
 
 bool SuperquadricChecker::segment_hits(const Vec3& a, const Vec3& b, const Shape& shape) const {
-  // The surface lies inside the box, so a segment whose bounding box misses the box misses it.
-  const Vec3 lo = a.cwiseMin(b) - shape.center;
-  const Vec3 hi = a.cwiseMax(b) - shape.center;
+  const Vec3 la = shape.to_local * (a - shape.center);
+  const Vec3 lb = shape.to_local * (b - shape.center);
+  // The surface lies inside the box of half-extents h, so a segment whose bounding box misses
+  // that box misses the surface.
+  const Vec3 lo = la.cwiseMin(lb);
+  const Vec3 hi = la.cwiseMax(lb);
   if ((lo.array() > shape.half.array()).any() || (hi.array() < -shape.half.array()).any()) return false;
-  const Phi phi{(a - shape.center).cwiseProduct(shape.inv_half), (b - a).cwiseProduct(shape.inv_half)};
+  const Phi phi{la.cwiseProduct(shape.inv_half), (lb - la).cwiseProduct(shape.inv_half), shape.exponent};
   return minimize(phi, 1.0).value <= 1.0;
 }
 
 double SuperquadricChecker::segment_clearance(const Vec3& a, const Vec3& b, std::size_t obstacle) const {
   const Shape& shape = shapes_.at(obstacle);
   const SegmentMinimum m = segment_minimum(a, b, obstacle);
-  const Vec3 u = (a + m.s * (b - a) - shape.center).cwiseProduct(shape.inv_half);
-  // F = phi^(1/8) is the gauge of the superquadric (1 on its surface, growing linearly with the
-  // scale). One Newton step towards F = 1 gives the first-order distance (F - 1) / |grad F|.
-  const double f = std::pow(m.value, 0.125);
-  if (f <= 1e-12) return -shape.half.minCoeff();  // at the centre
-  Vec3 grad;
+  const Vec3 u = (shape.to_local * (a + m.s * (b - a) - shape.center)).cwiseProduct(shape.inv_half);
+  Vec3 grad;  // of phi with respect to the local point
   for (int k = 0; k < 3; ++k) {
-    const double u3 = u[k] * u[k] * u[k];
-    grad[k] = u3 * u3 * u[k] * shape.inv_half[k];
+    const int n = shape.exponent[static_cast<std::size_t>(k)];
+    grad[k] = n * ipow(u[k], n - 1) * shape.inv_half[k];
   }
-  const double f7 = std::pow(f, 7.0);
-  return (f - 1.0) * f7 / grad.norm();
+  const double grad_norm = grad.norm();
+  if (grad_norm <= 1e-300) return -shape.half.minCoeff();  // at the centre
+  const bool uniform = shape.exponent[0] == shape.exponent[1] && shape.exponent[1] == shape.exponent[2];
+  if (!uniform) return (m.value - 1.0) / grad_norm;
+  // F = phi^(1/e) is the gauge of the shape: 1 on the surface, growing linearly with the scale.
+  const double e = shape.exponent[0];
+  const double f = std::pow(m.value, 1.0 / e);
+  return (f - 1.0) / (f / (e * m.value) * grad_norm);
 }
 
 bool SuperquadricChecker::in_collision(std::span<const Vec3> arm) const {
@@ -142,6 +174,14 @@ PoseClearance SuperquadricChecker::clearance(std::span<const Vec3> arm) const {
       if (c < best.clearance) best = {c, static_cast<int>(i), static_cast<int>(k)};
     }
   return best;
+}
+
+double SuperquadricChecker::distance_lower_bound(std::span<const Vec3> arm) const {
+  double bound = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < arm.size(); ++i)
+    for (const Shape& shape : shapes_)
+      bound = std::min(bound, segment_signed_distance(shape.bound, arm[i], arm[i + 1], 1e-3) - 1e-3);
+  return bound;
 }
 
 }  // namespace sextic

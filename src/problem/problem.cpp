@@ -30,6 +30,7 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
   if (!checker_)
     checker_ = make_checker(scenario_.collision, World{scenario_.obstacles, scenario_.link_radius},
                             scenario_.collision_options, scenario_.collision_where);
+  reach_ = scenario_.robot.joint_reach();
   const std::size_t m = scenario_.samples;
   const double T = scenario_.duration;
   times_.resize(m);
@@ -94,7 +95,58 @@ double TrajectoryProblem::fitness(std::span<const double> g) const {
     previous = q;
     previous_tip = tip;
   }
+  if (s.collision_time == CollisionTime::continuous && !certify(g).collision_free) return 0.0;
   return paper_fitness(s.weights.n1 * f_theta + s.weights.n2 * f_c);
+}
+
+Certification TrajectoryProblem::certify(std::span<const double> g, bool measure_clearance) const {
+  check_dimension(g);
+  const std::size_t n = dimension();
+  const Scenario& s = scenario_;
+  std::array<SexticJoint, kMaxJoints> joints;
+  Certification c;
+  c.tolerance = s.certify_tolerance;
+  for (std::size_t j = 0; j < n; ++j) {
+    joints[j] = SexticJoint(s.start[j], s.goal[j], s.duration, g[j]);
+    c.speed_bound += joints[j].max_abs_velocity().value * reach_[j];
+  }
+  c.min_clearance = std::numeric_limits<double>::infinity();
+  JointBuffer q{};
+  ArmBuffer arm;
+  const std::size_t points = s.robot.arm_point_count();
+  const std::span<const Vec3> arm_view(arm.data(), points);
+  // Steps are at least tolerance / speed, so their number is bounded by the arm's travel over the
+  // tolerance; the cap only guards against absurd inputs and then reports "not certified".
+  constexpr std::size_t kMaxSteps = 50'000'000;
+  double t = 0.0;
+  for (;;) {
+    for (std::size_t j = 0; j < n; ++j) q[j] = joints[j].position(t);
+    s.robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
+    ++c.steps;
+    if (measure_clearance) {
+      const PoseClearance pc = checker_->clearance(arm_view);
+      if (pc.clearance < c.min_clearance) {
+        c.min_clearance = pc.clearance;
+        c.min_clearance_time = t;
+      }
+    }
+    if (checker_->in_collision(arm_view)) {
+      if (!c.first_contact_time) c.first_contact_time = t;
+      c.collision_free = false;
+      if (!measure_clearance) return c;
+    }
+    if (t >= s.duration) return c;
+    if (c.steps >= kMaxSteps) {
+      c.collision_free = false;
+      return c;
+    }
+    if (c.speed_bound <= 0.0) {  // the arm does not move: the first pose is every pose
+      t = s.duration;
+      continue;
+    }
+    const double clearance = checker_->distance_lower_bound(arm_view);
+    t = std::min(s.duration, t + std::max(clearance, c.tolerance) / c.speed_bound);
+  }
 }
 
 Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
@@ -135,7 +187,7 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
     for (std::size_t i = 0; i + 1 < points; ++i)
       for (const Obstacle& obstacle : s.obstacles)
         e.min_distance = std::min(
-            e.min_distance, segment_signed_distance(std::get<Box>(obstacle), arm[i], arm[i + 1], 1e-6) - s.link_radius);
+            e.min_distance, segment_signed_distance(obstacle, arm[i], arm[i + 1], 1e-6) - s.link_radius);
     if (!e.first_collision && checker_->in_collision(arm_view))
       e.first_collision = CollisionEvent{times_[k], k, c.link, c.obstacle};
     const Vec3& tip = arm[points - 1];
@@ -149,6 +201,12 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
   e.collision = e.first_collision.has_value();
   e.feasible = !e.collision && e.within_velocity_limit && e.within_acceleration_limit;
   e.cost = s.weights.n1 * e.f_theta + s.weights.n2 * e.f_c;
+  e.certification = certify(g, true);
+  e.certified_collision_free = e.certification.collision_free;
+  if (s.collision_time == CollisionTime::continuous && !e.certified_collision_free) {
+    e.collision = true;
+    e.feasible = false;
+  }
   e.fitness = e.feasible ? paper_fitness(e.cost) : 0.0;
   return e;
 }

@@ -76,6 +76,18 @@ Vec3 Robot::end_effector(std::span<const double> q) const {
   return frames[rows_.size() - 1].translation;
 }
 
+std::vector<double> Robot::joint_reach() const {
+  // Every arm point is a convex combination of frame origins; frame k's origin is reached from
+  // joint j's axis through the a and d offsets of rows j..k, in either convention.
+  std::vector<double> reach(rows_.size(), 0.0);
+  double sum = 0.0;
+  for (std::size_t j = rows_.size(); j-- > 0;) {
+    sum += std::abs(rows_[j].a) + std::abs(rows_[j].d);
+    reach[j] = sum;
+  }
+  return reach;
+}
+
 Eigen::Matrix<double, 3, Eigen::Dynamic> Robot::position_jacobian(std::span<const double> q,
                                                                   std::size_t frame) const {
   if (frame < 1 || frame > rows_.size()) throw std::out_of_range("frame index out of range");

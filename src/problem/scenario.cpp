@@ -183,23 +183,50 @@ Robot read_robot(const Reader& r, const YAML::Node& node, double& link_radius) {
   return Robot(std::move(rows), convention, std::move(limits));
 }
 
+Mat3 read_rotation(const Reader& r, const YAML::Node& node, const std::string& field) {
+  const YAML::Node rpy = node["rpy"];
+  if (!rpy.IsDefined()) return Mat3::Identity();
+  const auto angles = r.numbers(rpy, field + ".rpy", 3, "angles [roll, pitch, yaw]");
+  return rotation_from_rpy(angles[0], angles[1], angles[2]);
+}
+
+Vec3 read_point(const Reader& r, const YAML::Node& node, const std::string& key, const std::string& field) {
+  const auto v = r.numbers(r.require(node, key, field), field + "." + key, 3, "coordinates");
+  return Vec3(v[0], v[1], v[2]);
+}
+
 Obstacle read_obstacle(const Reader& r, const YAML::Node& node, const std::string& field) {
   r.expect_map(node, field);
   const std::string type = r.text(r.require(node, "type", field), field + ".type");
   if (type == "box") {
-    r.check_keys(node, field, {"type", "center", "size"});
+    r.check_keys(node, field, {"type", "center", "size", "rpy"});
     Box box;
-    const auto center = r.numbers(r.require(node, "center", field), field + ".center", 3, "coordinates");
+    box.center = read_point(r, node, "center", field);
     const YAML::Node size_node = r.require(node, "size", field);
     const auto size = r.numbers(size_node, field + ".size", 3, "side lengths");
     for (std::size_t k = 0; k < 3; ++k)
-      if (!(size[k] > 0.0))
-        r.fail(size_node[k], indexed(field + ".size", k), "side length must be positive");
-    box.center = Vec3(center[0], center[1], center[2]);
+      if (!(size[k] > 0.0)) r.fail(size_node[k], indexed(field + ".size", k), "side length must be positive");
     box.size = Vec3(size[0], size[1], size[2]);
+    box.rotation = read_rotation(r, node, field);
     return box;
   }
-  r.fail(node["type"], field + ".type", "'" + type + "' is not a known obstacle type (known: box)");
+  if (type == "sphere") {
+    r.check_keys(node, field, {"type", "center", "radius"});
+    Sphere sphere;
+    sphere.center = read_point(r, node, "center", field);
+    sphere.radius = r.positive(r.require(node, "radius", field), field + ".radius");
+    return sphere;
+  }
+  if (type == "cylinder") {
+    r.check_keys(node, field, {"type", "center", "radius", "length", "rpy"});
+    Cylinder cylinder;
+    cylinder.center = read_point(r, node, "center", field);
+    cylinder.radius = r.positive(r.require(node, "radius", field), field + ".radius");
+    cylinder.length = r.positive(r.require(node, "length", field), field + ".length");
+    cylinder.rotation = read_rotation(r, node, field);
+    return cylinder;
+  }
+  r.fail(node["type"], field + ".type", "'" + type + "' is not a known obstacle type (known: box, sphere, cylinder)");
 }
 
 RawOptions read_options(const Reader& r, const YAML::Node& node, const std::string& field) {
@@ -233,7 +260,7 @@ void check_within_limits(const Reader& r, const YAML::Node& node, const std::str
 Scenario read_scenario(const Reader& r, const YAML::Node& root) {
   if (!root.IsDefined() || root.IsNull()) r.fail(root, "", "the file is empty");
   r.check_keys(root, "", {"name", "robot", "motion", "limits", "fitness", "obstacles", "bounds",
-                          "collision", "optimizer", "budget"});
+                          "collision", "collision_time", "certify_tolerance", "optimizer", "budget"});
   Scenario s;
   s.source = r.file();
   if (const YAML::Node n = root["name"]; n.IsDefined()) s.name = r.text(n, "name");
@@ -300,6 +327,15 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
       s.collision = r.text(c, "collision");
     }
   }
+
+  if (const YAML::Node ct = root["collision_time"]; ct.IsDefined()) {
+    const std::string mode = r.text(ct, "collision_time");
+    if (mode == "samples") s.collision_time = CollisionTime::samples;
+    else if (mode == "continuous") s.collision_time = CollisionTime::continuous;
+    else r.fail(ct, "collision_time", "'" + mode + "' is not one of: samples, continuous");
+  }
+  if (const YAML::Node tol = root["certify_tolerance"]; tol.IsDefined())
+    s.certify_tolerance = r.positive(tol, "certify_tolerance");
 
   if (const YAML::Node o = root["optimizer"]; o.IsDefined()) {
     r.check_keys(o, "optimizer", {"name", "options"});

@@ -1,0 +1,33 @@
+#pragma once
+// Exact collision checking with FCL: each link is a capsule (the link radius around its segment; a
+// radius of 0 is a plain segment) tested against the obstacles' true shapes. Obstacles sit in an
+// FCL dynamic AABB tree, so a query visits only the obstacles whose boxes are near. Distances are
+// signed (negative: penetration depth), from libccd's GJK/EPA, accurate to about 1e-4 mm.
+
+#include <memory>
+
+#include "sextic/collision.hpp"
+
+namespace sextic {
+
+class FclChecker final : public CollisionChecker {
+ public:
+  explicit FclChecker(const World& world);
+  ~FclChecker() override;
+  FclChecker(const FclChecker&) = delete;
+  FclChecker& operator=(const FclChecker&) = delete;
+
+  std::string_view name() const noexcept override { return "fcl"; }
+  bool in_collision(std::span<const Vec3> arm) const override;
+  PoseClearance clearance(std::span<const Vec3> arm) const override;
+  double distance_lower_bound(std::span<const Vec3> arm) const override;
+
+  // Signed distance (mm) between one link segment (with the link radius) and all obstacles.
+  double segment_distance(const Vec3& a, const Vec3& b, int* obstacle = nullptr) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sextic

@@ -1,0 +1,126 @@
+#include "sextic/fcl_checker.hpp"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/broadphase/default_broadphase_callbacks.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <limits>
+#include <vector>
+
+namespace sextic {
+namespace {
+
+using S = double;
+
+fcl::Transform3<S> pose(const Mat3& rotation, const Vec3& center) {
+  fcl::Transform3<S> tf = fcl::Transform3<S>::Identity();
+  tf.linear() = rotation;
+  tf.translation() = center;
+  return tf;
+}
+
+// The capsule around segment [a, b]: FCL capsules are centred, with their axis along local z.
+struct LinkObject {
+  fcl::Capsule<S> geometry;
+  std::shared_ptr<fcl::CollisionGeometry<S>> handle;
+  fcl::CollisionObject<S> object;
+
+  LinkObject(const Vec3& a, const Vec3& b, double radius)
+      : geometry(radius, std::max((b - a).norm(), 1e-12)),
+        // A non-owning handle: the geometry lives in this object, as long as the query.
+        handle(&geometry, [](fcl::CollisionGeometry<S>*) {}),
+        object(handle, pose(Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), b - a).toRotationMatrix(),
+                            0.5 * (a + b))) {
+    object.computeAABB();
+  }
+};
+
+}  // namespace
+
+struct FclChecker::Impl {
+  double radius = 0.0;
+  std::vector<std::unique_ptr<fcl::CollisionObject<S>>> obstacles;
+  fcl::DynamicAABBTreeCollisionManager<S> manager;
+
+  int index_of(const fcl::CollisionGeometry<S>* geometry) const {
+    for (std::size_t i = 0; i < obstacles.size(); ++i)
+      if (obstacles[i]->collisionGeometry().get() == geometry) return static_cast<int>(i);
+    return -1;
+  }
+};
+
+FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
+  impl_->radius = world.link_radius;
+  for (const Obstacle& obstacle : world.obstacles) {
+    std::shared_ptr<fcl::CollisionGeometry<S>> geometry;
+    fcl::Transform3<S> tf;
+    if (const auto* box = std::get_if<Box>(&obstacle)) {
+      geometry = std::make_shared<fcl::Box<S>>(box->size);
+      tf = pose(box->rotation, box->center);
+    } else if (const auto* sphere = std::get_if<Sphere>(&obstacle)) {
+      geometry = std::make_shared<fcl::Sphere<S>>(sphere->radius);
+      tf = pose(Mat3::Identity(), sphere->center);
+    } else {
+      const Cylinder& c = std::get<Cylinder>(obstacle);
+      geometry = std::make_shared<fcl::Cylinder<S>>(c.radius, c.length);
+      tf = pose(c.rotation, c.center);
+    }
+    auto object = std::make_unique<fcl::CollisionObject<S>>(geometry, tf);
+    object->computeAABB();  // after placing it, or the broadphase misses it
+    impl_->obstacles.push_back(std::move(object));
+  }
+  std::vector<fcl::CollisionObject<S>*> raw;
+  for (auto& o : impl_->obstacles) raw.push_back(o.get());
+  impl_->manager.registerObjects(raw);
+  impl_->manager.setup();
+}
+
+FclChecker::~FclChecker() = default;
+
+double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle) const {
+  if (impl_->obstacles.empty()) return std::numeric_limits<double>::infinity();
+  LinkObject link(a, b, impl_->radius);
+  fcl::DefaultDistanceData<S> data;
+  data.request.enable_signed_distance = true;
+  data.request.gjk_solver_type = fcl::GST_LIBCCD;
+  impl_->manager.distance(&link.object, &data, fcl::DefaultDistanceFunction<S>);
+  if (obstacle) {
+    const auto* other = data.result.o1 == &link.geometry ? data.result.o2 : data.result.o1;
+    *obstacle = impl_->index_of(other);
+  }
+  return data.result.min_distance;
+}
+
+bool FclChecker::in_collision(std::span<const Vec3> arm) const {
+  if (impl_->obstacles.empty()) return false;
+  for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
+    LinkObject link(arm[i], arm[i + 1], impl_->radius);
+    fcl::DefaultCollisionData<S> data;
+    data.request.gjk_solver_type = fcl::GST_LIBCCD;
+    impl_->manager.collide(&link.object, &data, fcl::DefaultCollisionFunction<S>);
+    if (data.result.isCollision()) return true;
+  }
+  return false;
+}
+
+PoseClearance FclChecker::clearance(std::span<const Vec3> arm) const {
+  PoseClearance best;
+  for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
+    int obstacle = -1;
+    const double d = segment_distance(arm[i], arm[i + 1], &obstacle);
+    if (d < best.clearance) best = {d, static_cast<int>(i), obstacle};
+  }
+  return best;
+}
+
+double FclChecker::distance_lower_bound(std::span<const Vec3> arm) const {
+  // GJK is accurate to about 1e-4 mm; keep a margin so the bound stays a bound.
+  return clearance(arm).clearance - 1e-3;
+}
+
+}  // namespace sextic

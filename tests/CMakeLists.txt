@@ -14,6 +14,7 @@ add_executable(sextic_tests
   test_optimizers.cpp
   test_plan_cli.cpp
   test_collision.cpp
+  test_forms.cpp
 )
 target_link_libraries(sextic_tests PRIVATE sextic Catch2::Catch2 nlohmann_json::nlohmann_json sextic_warnings)
 target_compile_definitions(sextic_tests PRIVATE

@@ -41,9 +41,32 @@ Vec3 obstacle_center(const Obstacle& obstacle);
 // Exact signed distance (mm) from a point to the shape: negative inside.
 double signed_distance(const Obstacle& obstacle, const Vec3& p);
 
+// Gradient of signed_distance at p (unit length away from the surface; one face normal where the
+// distance is not differentiable inside a box or cylinder).
+Vec3 signed_distance_gradient(const Obstacle& obstacle, const Vec3& p);
+
+struct SegmentDistance {
+  double distance = 0.0;
+  double s = 0.0;  // where on the segment, a + s (b - a)
+};
+
 // Exact signed distance from the segment [a, b] to the shape, minimized over the segment. The signed
 // distance of a convex set is convex, so along the segment it is a convex function of one variable
 // and a golden-section search finds its minimum to `tolerance` mm.
 double segment_signed_distance(const Obstacle& obstacle, const Vec3& a, const Vec3& b, double tolerance = 1e-9);
+
+// The same minimum with its derivatives with respect to the segment's endpoints. Where the minimum
+// sits on a kink of the distance along the segment (inside a box, where two faces are equally
+// near), the value still moves smoothly with the endpoints: its derivative blends the two sides'
+// gradients with weights from their slopes along the segment.
+struct SegmentDistanceGradient {
+  double distance = 0.0;
+  double s = 0.0;
+  Vec3 d_a = Vec3::Zero();
+  Vec3 d_b = Vec3::Zero();
+};
+SegmentDistanceGradient segment_distance_gradient(const Obstacle& obstacle, const Vec3& a, const Vec3& b);
+
+SegmentDistance closest_on_segment(const Obstacle& obstacle, const Vec3& a, const Vec3& b, double tolerance = 1e-9);
 
 }  // namespace sextic

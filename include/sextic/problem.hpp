@@ -64,8 +64,17 @@ struct Evaluation {
   Certification certification;
 };
 
-// What a solver needs of a problem: a box of bounds and a fitness to minimize. TrajectoryProblem is
-// one; tests use simple functions with known minima.
+// The smoothed penalty form's settings; see docs/problem.md.
+struct PenaltySettings {
+  double weight = 1.0;           // multiplies every penalty term
+  double smooth_angle = 1e-4;    // rad: |x| -> sqrt(x^2 + e^2) - e in f_theta
+  double smooth_length = 1e-2;   // mm: the same for the end-effector steps in f_c
+  double margin = 1.0;           // mm: clearance below this is penalized
+};
+
+// What a solver needs of a problem: a box of bounds and a fitness to minimize, and, where the
+// problem has them, a constrained form and a smoothed penalty form with gradient. TrajectoryProblem
+// has all three; tests use simple functions with known minima.
 class BoundedProblem {
  public:
   virtual ~BoundedProblem() = default;
@@ -74,6 +83,16 @@ class BoundedProblem {
   virtual std::span<const double> upper() const noexcept = 0;
   // Thread-safe: called concurrently when a population is evaluated in parallel.
   virtual double fitness(std::span<const double> x) const = 0;
+
+  // Constrained form: returns the objective and fills `constraints` (feasible when all <= 0);
+  // `fitness` receives the fitness of the same point. Problems without it have 0 constraints and
+  // throw std::logic_error.
+  virtual std::size_t constraint_count() const noexcept { return 0; }
+  virtual double constrained(std::span<const double> x, std::span<double> constraints, double& fitness) const;
+
+  // Smoothed penalty form; fills `gradient` (d/dx) unless it is empty.
+  virtual bool has_penalty_form() const noexcept { return false; }
+  virtual double penalty(std::span<const double> x, const PenaltySettings& settings, std::span<double> gradient) const;
 };
 
 class TrajectoryProblem final : public BoundedProblem {
@@ -94,6 +113,31 @@ class TrajectoryProblem final : public BoundedProblem {
 
   // All metrics, no early exit. Thread-safe.
   Evaluation evaluate(std::span<const double> g) const;
+
+  // Constrained form: objective n1 f_theta + n2 f_c (exact), constraints
+  //   [0]            margin-free clearance: -(smallest checker clearance over the samples, mm), or
+  //                  over continuous time with collision_time: continuous;
+  //   [1 .. n]       max |qd_j| / limit_j - 1;   [n+1 .. 2n]  max |qdd_j| / limit_j - 1.
+  std::size_t constraint_count() const noexcept override { return 1 + 2 * dimension(); }
+  double constrained(std::span<const double> g, std::span<double> constraints, double& fitness) const override;
+
+  // Smoothed penalty form with exact gradient:
+  //   n1 sum sqrt(dq^2 + ea^2) - ea  +  n2 sum sqrt(|dp|^2 + el^2) - el
+  //   + weight * [ sum_j (100 relu(max|qd_j|/lim - 1))^2 + the same for qdd
+  //                + sum_{samples, links, obstacles} relu(margin - d)^2 ]
+  // with d the exact signed distance (mm) from the link segment, less the link radius, to the true
+  // obstacle shape. Gradients: dq_j/dG_j = t^3 (t - T)^3, the arm's Jacobians, and the envelope
+  // theorem for the maxima and the closest points.
+  bool has_penalty_form() const noexcept override { return true; }
+  double penalty(std::span<const double> g, const PenaltySettings& settings, std::span<double> gradient) const override;
+
+  // Per-sample constraints for solvers that take many (Ipopt's `formulation: constraints`):
+  // values[c] >= 0 is feasible, the first samples x links x obstacles are d - margin (mm), then
+  // 1 - max|qd_j|/lim and 1 - max|qdd_j|/lim. jacobian is row-major (count x n), optional. Returns
+  // the smoothed cost n1 f_theta + n2 f_c, with its gradient in cost_gradient (optional).
+  std::size_t sample_constraint_count() const noexcept;
+  double sample_constraints(std::span<const double> g, const PenaltySettings& settings, std::span<double> values,
+                            std::span<double> jacobian, std::span<double> cost_gradient) const;
 
   SexticTrajectory trajectory(std::span<const double> g) const;
 

@@ -74,6 +74,10 @@ class Robot {
   // the sum of |a| + |d| over rows j.. n. So no arm point moves faster than sum_j |qd_j| reach[j].
   std::vector<double> joint_reach() const;
 
+  // Joint j turns about axis_directions[j] through axis_points[j] (base frame), and moves every
+  // frame after it: d(frame k origin)/dq_j = dir_j x (origin_k - point_j) for j < k.
+  void joint_axes(std::span<const Rigid> frames, std::span<Vec3> axis_points, std::span<Vec3> axis_directions) const;
+
   // Position Jacobian (3 x dof, mm/rad) of the origin of frame `frame` (1-based).
   Eigen::Matrix<double, 3, Eigen::Dynamic> position_jacobian(std::span<const double> q,
                                                              std::size_t frame) const;

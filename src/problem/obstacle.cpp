@@ -42,10 +42,77 @@ double signed_distance(const Obstacle& obstacle, const Vec3& p) {
   return std::hypot(std::max(radial, 0.0), std::max(axial, 0.0)) + std::min(std::max(radial, axial), 0.0);
 }
 
+Vec3 signed_distance_gradient(const Obstacle& obstacle, const Vec3& p) {
+  auto sign = [](double x) { return x < 0.0 ? -1.0 : 1.0; };
+  if (const auto* box = std::get_if<Box>(&obstacle)) {
+    const Vec3 local = box->rotation.transpose() * (p - box->center);
+    const Vec3 q = local.cwiseAbs() - box->half_extents();
+    Vec3 g = Vec3::Zero();
+    const Vec3 outside = q.cwiseMax(0.0);
+    if (outside.squaredNorm() > 0.0) {
+      for (int k = 0; k < 3; ++k) g[k] = sign(local[k]) * outside[k];
+      g /= outside.norm();
+    } else {
+      Eigen::Index k = 0;
+      q.maxCoeff(&k);
+      g[k] = sign(local[k]);
+    }
+    return box->rotation * g;
+  }
+  if (const auto* sphere = std::get_if<Sphere>(&obstacle)) {
+    const Vec3 d = p - sphere->center;
+    const double n = d.norm();
+    return n > 0.0 ? Vec3(d / n) : Vec3(Vec3::UnitX());
+  }
+  const Cylinder& c = std::get<Cylinder>(obstacle);
+  const Vec3 local = c.rotation.transpose() * (p - c.center);
+  const double rho = std::hypot(local.x(), local.y());
+  const Vec3 radial_dir = rho > 0.0 ? Vec3(local.x() / rho, local.y() / rho, 0.0) : Vec3(Vec3::UnitX());
+  const Vec3 axial_dir(0.0, 0.0, sign(local.z()));
+  const double radial = rho - c.radius;
+  const double axial = std::abs(local.z()) - 0.5 * c.length;
+  Vec3 g;
+  if (radial > 0.0 || axial > 0.0) {
+    const double r = std::max(radial, 0.0), a = std::max(axial, 0.0);
+    g = (r * radial_dir + a * axial_dir) / std::hypot(r, a);
+  } else {
+    g = radial > axial ? radial_dir : axial_dir;
+  }
+  return c.rotation * g;
+}
+
 double segment_signed_distance(const Obstacle& obstacle, const Vec3& a, const Vec3& b, double tolerance) {
+  return closest_on_segment(obstacle, a, b, tolerance).distance;
+}
+
+SegmentDistanceGradient segment_distance_gradient(const Obstacle& obstacle, const Vec3& a, const Vec3& b) {
+  const SegmentDistance closest = closest_on_segment(obstacle, a, b, 1e-10);
+  SegmentDistanceGradient out{closest.distance, closest.s, Vec3::Zero(), Vec3::Zero()};
+  const Vec3 d = b - a;
+  const double s = closest.s;
+  Vec3 g;  // gradient of the distance at the minimizing point, per unit move of that point
+  constexpr double kSide = 1e-6;  // in s: beyond the search's accuracy, well inside one face's piece
+  if (s <= kSide || s >= 1.0 - kSide || d.norm() == 0.0) {
+    g = signed_distance_gradient(obstacle, a + s * d);
+  } else {
+    // v = f(s*) with s* where the left and right pieces meet (or a smooth minimum, where both
+    // sides agree): dv = lambda dv_left + (1 - lambda) dv_right, lambda = f'_r / (f'_r - f'_l).
+    const Vec3 left = signed_distance_gradient(obstacle, a + (s - kSide) * d);
+    const Vec3 right = signed_distance_gradient(obstacle, a + (s + kSide) * d);
+    const double slope_left = left.dot(d), slope_right = right.dot(d);
+    double lambda = 0.5;
+    if (slope_right - slope_left > 1e-12 * d.norm()) lambda = std::clamp(slope_right / (slope_right - slope_left), 0.0, 1.0);
+    g = lambda * left + (1.0 - lambda) * right;
+  }
+  out.d_a = (1.0 - s) * g;
+  out.d_b = s * g;
+  return out;
+}
+
+SegmentDistance closest_on_segment(const Obstacle& obstacle, const Vec3& a, const Vec3& b, double tolerance) {
   const double length = (b - a).norm();
   auto f = [&](double s) { return signed_distance(obstacle, a + s * (b - a)); };
-  if (length == 0.0) return f(0.0);
+  if (length == 0.0) return {f(0.0), 0.0};
   // Golden-section search on [0, 1]; the bracket ends shorter than tolerance/length in s, so the
   // point is within `tolerance` mm of the minimizer and, f being 1-Lipschitz, so is the value.
   constexpr double kInvPhi = 0.6180339887498949;
@@ -68,7 +135,10 @@ double segment_signed_distance(const Obstacle& obstacle, const Vec3& a, const Ve
       f2 = f(x2);
     }
   }
-  return std::min({f(0.0), f(1.0), f1, f2});
+  SegmentDistance best{f(0.0), 0.0};
+  for (const SegmentDistance candidate : {SegmentDistance{f(1.0), 1.0}, SegmentDistance{f1, x1}, SegmentDistance{f2, x2}})
+    if (candidate.distance < best.distance) best = candidate;
+  return best;
 }
 
 }  // namespace sextic

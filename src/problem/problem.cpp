@@ -212,3 +212,243 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
 }
 
 }  // namespace sextic
+
+namespace sextic {
+
+double BoundedProblem::constrained(std::span<const double>, std::span<double>, double&) const {
+  throw std::logic_error("this problem has no constrained form");
+}
+
+double BoundedProblem::penalty(std::span<const double>, const PenaltySettings&, std::span<double>) const {
+  throw std::logic_error("this problem has no penalty form");
+}
+
+namespace {
+
+// Derivatives in t of the G basis b(t) = (t (t - T))^3: with s = t (t - T), s' = 2t - T, s'' = 2,
+// b' = 3 s^2 s' and b'' = 6 s s'^2 + 6 s^2.
+double basis_d1(double t, double T) {
+  const double s = t * (t - T), ds = 2.0 * t - T;
+  return 3.0 * s * s * ds;
+}
+double basis_d2(double t, double T) {
+  const double s = t * (t - T), ds = 2.0 * t - T;
+  return 6.0 * s * ds * ds + 6.0 * s * s;
+}
+
+double relu(double x) { return x > 0.0 ? x : 0.0; }
+
+}  // namespace
+
+double TrajectoryProblem::constrained(std::span<const double> g, std::span<double> constraints,
+                                      double& fitness) const {
+  count_.fetch_add(1, std::memory_order_relaxed);
+  check_dimension(g);
+  const std::size_t n = dimension();
+  const Scenario& s = scenario_;
+  bool within_limits = true;
+  for (std::size_t j = 0; j < n; ++j) {
+    const SexticJoint joint(s.start[j], s.goal[j], s.duration, g[j]);
+    constraints[1 + j] = joint.max_abs_velocity().value / s.velocity_limit[j] - 1.0;
+    constraints[1 + n + j] = joint.max_abs_acceleration().value / s.acceleration_limit[j] - 1.0;
+    within_limits = within_limits && constraints[1 + j] <= 0.0 && constraints[1 + n + j] <= 0.0;
+  }
+  JointBuffer q{}, previous{};
+  ArmBuffer arm;
+  const std::size_t points = s.robot.arm_point_count();
+  const std::span<const Vec3> arm_view(arm.data(), points);
+  double f_theta = 0.0, f_c = 0.0, min_clearance = std::numeric_limits<double>::infinity();
+  bool collision = false;
+  Vec3 previous_tip = Vec3::Zero();
+  for (std::size_t k = 0; k < times_.size(); ++k) {
+    joint_positions(k, g, q);
+    s.robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
+    min_clearance = std::min(min_clearance, checker_->clearance(arm_view).clearance);
+    collision = collision || checker_->in_collision(arm_view);
+    const Vec3& tip = arm[points - 1];
+    if (k > 0) {
+      for (std::size_t j = 0; j < n; ++j) f_theta += std::abs(q[j] - previous[j]);
+      f_c += (tip - previous_tip).norm();
+    }
+    previous = q;
+    previous_tip = tip;
+  }
+  if (s.collision_time == CollisionTime::continuous) {
+    const Certification c = certify(g, true);
+    min_clearance = std::min(min_clearance, c.min_clearance);
+    collision = collision || !c.collision_free;
+  }
+  // With no obstacles the clearance constraint is slack by a fixed amount.
+  constraints[0] = std::isfinite(min_clearance) ? -min_clearance : -1.0;
+  const double cost = s.weights.n1 * f_theta + s.weights.n2 * f_c;
+  fitness = within_limits && !collision ? paper_fitness(cost) : 0.0;
+  return cost;
+}
+
+std::size_t TrajectoryProblem::sample_constraint_count() const noexcept {
+  return times_.size() * (scenario_.robot.arm_point_count() - 1) * scenario_.obstacles.size() + 2 * dimension();
+}
+
+namespace {
+
+// Everything the smoothed forms need, computed in one pass over the samples. Each clearance term
+// (sample, link, obstacle) is handed to `on_clearance(index, d, gradient-or-null)`, where the
+// gradient is d(d)/dG per joint.
+template <class OnClearance>
+double smooth_pass(const Scenario& s, std::span<const double> times, std::span<const double> basis,
+                   std::span<const double> quintic, std::span<const double> g, const PenaltySettings& settings,
+                   std::span<double> cost_gradient, bool want_clearance_gradient, double prune_beyond,
+                   OnClearance&& on_clearance) {
+  const std::size_t n = g.size();
+  const Robot& robot = s.robot;
+  const std::size_t points = robot.arm_point_count();
+  const auto& arm_frames = robot.arm_frames();
+  const bool want_cost_gradient = !cost_gradient.empty();
+  std::array<Rigid, kMaxJoints> frames;
+  std::array<Vec3, kMaxJoints> axis_points, axis_dirs;
+  std::array<double, kMaxJoints> q{}, previous{}, dclear{};
+  std::array<Vec3, kMaxJoints + 1> arm;
+  Vec3 previous_tip = Vec3::Zero();
+  std::array<Vec3, kMaxJoints> tip_jacobian, previous_tip_jacobian;
+  double cost = 0.0;
+  const double ea = settings.smooth_angle, el = settings.smooth_length;
+  std::size_t clearance_index = 0;
+  // Joint j moves polyline point i (i >= 1, frame arm_frames[i-1]) when j < that frame.
+  auto moves = [&](std::size_t j, std::size_t i) { return i > 0 && j < arm_frames[i - 1]; };
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const double b = basis[k];
+    for (std::size_t j = 0; j < n; ++j) q[j] = quintic[k * n + j] + g[j] * b;
+    robot.forward_kinematics(std::span<const double>(q.data(), n), std::span<Rigid>(frames.data(), n));
+    arm[0] = Vec3::Zero();
+    for (std::size_t i = 1; i < points; ++i) arm[i] = frames[arm_frames[i - 1] - 1].translation;
+    const bool need_axes = want_cost_gradient || want_clearance_gradient;
+    if (need_axes)
+      robot.joint_axes(std::span<const Rigid>(frames.data(), n), std::span<Vec3>(axis_points.data(), n),
+                       std::span<Vec3>(axis_dirs.data(), n));
+    const Vec3& tip = arm[points - 1];
+    if (want_cost_gradient)
+      for (std::size_t j = 0; j < n; ++j)
+        tip_jacobian[j] = moves(j, points - 1) ? Vec3(axis_dirs[j].cross(tip - axis_points[j])) : Vec3(Vec3::Zero());
+    if (k > 0) {
+      const double b_prev = basis[k - 1];
+      for (std::size_t j = 0; j < n; ++j) {
+        const double dq = q[j] - previous[j];
+        const double r = std::sqrt(dq * dq + ea * ea);
+        cost += s.weights.n1 * (r - ea);
+        if (want_cost_gradient) cost_gradient[j] += s.weights.n1 * dq / r * (b - b_prev);
+      }
+      const Vec3 dp = tip - previous_tip;
+      const double r = std::sqrt(dp.squaredNorm() + el * el);
+      cost += s.weights.n2 * (r - el);
+      if (want_cost_gradient)
+        for (std::size_t j = 0; j < n; ++j)
+          cost_gradient[j] += s.weights.n2 * dp.dot(tip_jacobian[j] * b - previous_tip_jacobian[j] * b_prev) / r;
+    }
+    previous = q;
+    previous_tip = tip;
+    previous_tip_jacobian = tip_jacobian;
+
+    for (std::size_t i = 0; i + 1 < points; ++i) {
+      const Vec3& a = arm[i];
+      const Vec3& c = arm[i + 1];
+      for (const Obstacle& obstacle : s.obstacles) {
+        const std::size_t index = clearance_index++;
+        // Signed distance is 1-Lipschitz: from the midpoint, no point of the link is nearer
+        // than this, so far links can be skipped where only near ones matter.
+        const double half = 0.5 * (c - a).norm();
+        if (signed_distance(obstacle, 0.5 * (a + c)) - half - s.link_radius > prune_beyond) continue;
+        if (!want_clearance_gradient) {
+          on_clearance(index, closest_on_segment(obstacle, a, c, 1e-10).distance - s.link_radius, nullptr);
+          continue;
+        }
+        const SegmentDistanceGradient closest = segment_distance_gradient(obstacle, a, c);
+        const double d = closest.distance - s.link_radius;
+        for (std::size_t j = 0; j < n; ++j) {
+          double v = 0.0;
+          if (moves(j, i)) v += closest.d_a.dot(axis_dirs[j].cross(a - axis_points[j]));
+          if (moves(j, i + 1)) v += closest.d_b.dot(axis_dirs[j].cross(c - axis_points[j]));
+          dclear[j] = v * b;
+        }
+        on_clearance(index, d, dclear.data());
+      }
+    }
+  }
+  return cost;
+}
+
+}  // namespace
+
+double TrajectoryProblem::penalty(std::span<const double> g, const PenaltySettings& settings,
+                                  std::span<double> gradient) const {
+  count_.fetch_add(1, std::memory_order_relaxed);
+  check_dimension(g);
+  const std::size_t n = dimension();
+  const Scenario& s = scenario_;
+  const bool want = !gradient.empty();
+  if (want) std::fill(gradient.begin(), gradient.end(), 0.0);
+  const double w = settings.weight;
+  double penalty_sum = 0.0;
+  const double cost = smooth_pass(
+      s, times_, basis_, quintic_samples_, g, settings, gradient, want, settings.margin,
+      [&](std::size_t, double d, const double* dd) {
+        const double v = relu(settings.margin - d);
+        if (v <= 0.0) return;
+        penalty_sum += v * v;
+        if (dd)
+          for (std::size_t j = 0; j < n; ++j) gradient[j] -= w * 2.0 * v * dd[j];
+      });
+  // Limits: the exact maxima, differentiated by the envelope theorem at the maximizing time.
+  for (std::size_t j = 0; j < n; ++j) {
+    const SexticJoint joint(s.start[j], s.goal[j], s.duration, g[j]);
+    const auto v = joint.max_abs_velocity();
+    const auto a = joint.max_abs_acceleration();
+    const double over_v = 100.0 * relu(v.value / s.velocity_limit[j] - 1.0);
+    const double over_a = 100.0 * relu(a.value / s.acceleration_limit[j] - 1.0);
+    penalty_sum += over_v * over_v + over_a * over_a;
+    if (want) {
+      if (over_v > 0.0)
+        gradient[j] += w * 2.0 * over_v * 100.0 / s.velocity_limit[j] *
+                       (joint.velocity(v.at) < 0.0 ? -1.0 : 1.0) * basis_d1(v.at, s.duration);
+      if (over_a > 0.0)
+        gradient[j] += w * 2.0 * over_a * 100.0 / s.acceleration_limit[j] *
+                       (joint.acceleration(a.at) < 0.0 ? -1.0 : 1.0) * basis_d2(a.at, s.duration);
+    }
+  }
+  return cost + w * penalty_sum;
+}
+
+double TrajectoryProblem::sample_constraints(std::span<const double> g, const PenaltySettings& settings,
+                                             std::span<double> values, std::span<double> jacobian,
+                                             std::span<double> cost_gradient) const {
+  count_.fetch_add(1, std::memory_order_relaxed);
+  check_dimension(g);
+  const std::size_t n = dimension();
+  const Scenario& s = scenario_;
+  const bool want = !jacobian.empty();
+  if (!cost_gradient.empty()) std::fill(cost_gradient.begin(), cost_gradient.end(), 0.0);
+  const double cost = smooth_pass(s, times_, basis_, quintic_samples_, g, settings, cost_gradient, want,
+                                  std::numeric_limits<double>::infinity(),
+                                  [&](std::size_t index, double d, const double* dd) {
+                                    values[index] = d - settings.margin;
+                                    if (dd)
+                                      for (std::size_t j = 0; j < n; ++j) jacobian[index * n + j] = dd[j];
+                                  });
+  const std::size_t base = sample_constraint_count() - 2 * n;
+  if (want) std::fill(jacobian.begin() + static_cast<long>(base * n), jacobian.end(), 0.0);
+  for (std::size_t j = 0; j < n; ++j) {
+    const SexticJoint joint(s.start[j], s.goal[j], s.duration, g[j]);
+    const auto v = joint.max_abs_velocity();
+    const auto a = joint.max_abs_acceleration();
+    values[base + j] = 1.0 - v.value / s.velocity_limit[j];
+    values[base + n + j] = 1.0 - a.value / s.acceleration_limit[j];
+    if (want) {
+      jacobian[(base + j) * n + j] =
+          -(joint.velocity(v.at) < 0.0 ? -1.0 : 1.0) * basis_d1(v.at, s.duration) / s.velocity_limit[j];
+      jacobian[(base + n + j) * n + j] =
+          -(joint.acceleration(a.at) < 0.0 ? -1.0 : 1.0) * basis_d2(a.at, s.duration) / s.acceleration_limit[j];
+    }
+  }
+  return cost;
+}
+
+}  // namespace sextic

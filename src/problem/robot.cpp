@@ -76,6 +76,18 @@ Vec3 Robot::end_effector(std::span<const double> q) const {
   return frames[rows_.size() - 1].translation;
 }
 
+void Robot::joint_axes(std::span<const Rigid> frames, std::span<Vec3> axis_points,
+                       std::span<Vec3> axis_directions) const {
+  Rigid parent;
+  for (std::size_t j = 0; j < rows_.size(); ++j) {
+    // Joint j turns about the z axis of parent * Before_j, through that frame's origin.
+    const Rigid axis_frame = parent * before_[j];
+    axis_points[j] = axis_frame.translation;
+    axis_directions[j] = axis_frame.rotation.col(2);
+    parent = frames[j];
+  }
+}
+
 std::vector<double> Robot::joint_reach() const {
   // Every arm point is a convex combination of frame origins; frame k's origin is reached from
   // joint j's axis through the a and d offsets of rows j..k, in either convention.
@@ -94,16 +106,12 @@ Eigen::Matrix<double, 3, Eigen::Dynamic> Robot::position_jacobian(std::span<cons
   std::array<Rigid, kMaxJoints> frames;
   forward_kinematics(q, std::span<Rigid>(frames.data(), rows_.size()));
   const Vec3 p = frames[frame - 1].translation;
+  std::array<Vec3, kMaxJoints> points, directions;
+  joint_axes(std::span<const Rigid>(frames.data(), rows_.size()), points, directions);
   Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian =
       Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, static_cast<Eigen::Index>(rows_.size()));
-  Rigid parent;
-  for (std::size_t j = 0; j < frame; ++j) {
-    // Joint j turns about the z axis of parent * Before_j, through that frame's origin.
-    const Rigid axis_frame = parent * before_[j];
-    const Vec3 z = axis_frame.rotation.col(2);
-    jacobian.col(static_cast<Eigen::Index>(j)) = z.cross(p - axis_frame.translation);
-    parent = frames[j];
-  }
+  for (std::size_t j = 0; j < frame; ++j)
+    jacobian.col(static_cast<Eigen::Index>(j)) = directions[j].cross(p - points[j]);
   return jacobian;
 }
 

@@ -1,0 +1,130 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "sextic/problem.hpp"
+
+using namespace sextic;
+
+namespace {
+
+const std::vector<double> kPaperG{0.2027e-4, 0.5488e-4, -0.0171e-4, -0.3314e-4, 0.0952e-4, 0.2860e-4};
+const std::vector<double> kBetweenSamples{0.0211e-4, 0.0, 0.1111e-4, 0.0, 0.1031e-4, 0.0};
+
+// max over components |analytic - central difference| / |central difference| (vector norm).
+// A step of 1e-5 of the bound range: larger steps straddle the kinks where a link's deepest point
+// changes from one pair of box faces to another, and the difference quotient stops being the derivative.
+double kStep = 1e-5;
+double gradient_error(const TrajectoryProblem& problem, const std::vector<double>& g, const PenaltySettings& settings) {
+  std::vector<double> analytic(g.size());
+  (void)problem.penalty(g, settings, analytic);
+  std::vector<double> fd(g.size());
+  for (std::size_t j = 0; j < g.size(); ++j) {
+    const double h = kStep * (problem.upper()[j] - problem.lower()[j]);
+    auto plus = g, minus = g;
+    plus[j] += h;
+    minus[j] -= h;
+    fd[j] = (problem.penalty(plus, settings, {}) - problem.penalty(minus, settings, {})) / (2 * h);
+  }
+  double diff = 0.0, norm = 0.0;
+  for (std::size_t j = 0; j < g.size(); ++j) {
+    diff += (analytic[j] - fd[j]) * (analytic[j] - fd[j]);
+    norm += fd[j] * fd[j];
+  }
+  return std::sqrt(diff / norm);
+}
+
+}  // namespace
+
+TEST_CASE("smoothed penalty: analytic gradient matches central differences") {
+  const TrajectoryProblem problem(paper_scenario());
+  PenaltySettings settings;
+  settings.weight = 3.0;
+  SECTION("paper's G, clearance terms active (margin 100 mm, it is 86 mm away)") {
+    settings.margin = 100.0;
+    CHECK(gradient_error(problem, kPaperG, settings) < 1e-5);
+  }
+  SECTION("near contact: inside the box by a few mm") {
+    settings.margin = 1.0;
+    CHECK(gradient_error(problem, kBetweenSamples, settings) < 1e-5);
+  }
+  SECTION("limits violated: the envelope gradients of the exact maxima") {
+    const std::vector<double> fast{0.0, 11e-5, 0.0, -9e-5, 0.0, 0.0};
+    CHECK(gradient_error(problem, fast, settings) < 1e-5);
+  }
+  SECTION("random G") {
+    std::mt19937_64 rng(12);
+    std::uniform_real_distribution<double> u(-4e-5, 4e-5);
+    settings.margin = 30.0;
+    for (int trial = 0; trial < 15; ++trial) {
+      std::vector<double> g(6);
+      for (double& v : g) v = u(rng);
+      INFO("trial " << trial);
+      CHECK(gradient_error(problem, g, settings) < 1e-5);
+    }
+  }
+}
+
+TEST_CASE("smoothed penalty reduces to the exact cost when nothing is violated") {
+  const TrajectoryProblem problem(paper_scenario());
+  PenaltySettings settings;
+  settings.smooth_angle = 1e-9;
+  settings.smooth_length = 1e-9;
+  const Evaluation e = problem.evaluate(kPaperG);
+  CHECK(problem.penalty(kPaperG, settings, {}) == Approx(e.cost).epsilon(1e-7));
+  // Inside the box: the clearance term adds (margin - d)^2 per sample and link.
+  const Evaluation inside = problem.evaluate(kBetweenSamples);
+  CHECK(problem.penalty(kBetweenSamples, settings, {}) > inside.cost + 8.0 * 8.0);
+}
+
+TEST_CASE("constrained form: exact objective, clearance and limit constraints") {
+  const TrajectoryProblem problem(paper_scenario());
+  std::vector<double> c(problem.constraint_count());
+  REQUIRE(c.size() == 13);
+  double fitness = 0.0;
+  const double cost = problem.constrained(kPaperG, c, fitness);
+  const Evaluation e = problem.evaluate(kPaperG);
+  CHECK(cost == Approx(e.cost));
+  CHECK(fitness == Approx(e.fitness));
+  CHECK(c[0] == Approx(-e.min_clearance));
+  CHECK(c[2] == Approx(e.max_velocity_per_joint[1] / 0.5 - 1.0));
+  CHECK(c[8] == Approx(e.max_acceleration_per_joint[1] / 0.4 - 1.0));
+  for (double v : c) CHECK(v < 0.0);
+  (void)problem.constrained(std::vector<double>(6, 0.0), c, fitness);
+  CHECK(c[0] > 0.0);  // the quintic collides
+  CHECK(fitness == 0.0);
+}
+
+TEST_CASE("per-sample constraints and their Jacobian match central differences") {
+  const TrajectoryProblem problem(paper_scenario());
+  PenaltySettings settings;
+  const std::size_t m = problem.sample_constraint_count(), n = 6;
+  REQUIRE(m == 101 * 5 * 1 + 12);
+  std::vector<double> values(m), jacobian(m * n), grad(n);
+  (void)problem.sample_constraints(kPaperG, settings, values, jacobian, grad);
+  std::vector<double> plus(m), minus(m), fd(m * n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double h = kStep * 24e-5;
+    auto gp = kPaperG, gm = kPaperG;
+    gp[j] += h;
+    gm[j] -= h;
+    const double cp = problem.sample_constraints(gp, settings, plus, {}, {});
+    const double cm = problem.sample_constraints(gm, settings, minus, {}, {});
+    CHECK(grad[j] == Approx((cp - cm) / (2 * h)).epsilon(1e-5));
+    for (std::size_t i = 0; i < m; ++i) fd[i * n + j] = (plus[i] - minus[i]) / (2 * h);
+  }
+  // Each constraint's gradient (a row) against its difference quotients, relative to the row's norm.
+  double worst = 0.0;
+  for (std::size_t i = 0; i < m; ++i) {
+    double diff = 0.0, norm = 0.0;
+    for (std::size_t j = 0; j < n; ++j) {
+      diff += std::pow(jacobian[i * n + j] - fd[i * n + j], 2);
+      norm += std::pow(fd[i * n + j], 2);
+    }
+    if (norm > 0.0) worst = std::max(worst, std::sqrt(diff / norm));
+  }
+  CHECK(worst < 1e-5);
+  CHECK(*std::min_element(values.begin(), values.begin() + 505) == Approx(86.05 - 1.0).margin(0.05));
+}

@@ -21,6 +21,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(fcl 0.7 REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian ships Ipopt 3.11 with a pkg-config file only.
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_library(sextic_warnings INTERFACE)
 target_compile_options(sextic_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

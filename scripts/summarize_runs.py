@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Summarizes a folder of `sextic plan` results (one sub-folder per run with result.json).
 
-    summarize_runs.py DIR            prints a Markdown table
-    summarize_runs.py DIR --best-dir prints the folder of the best feasible run
+    summarize_runs.py DIR              prints a Markdown table
+    summarize_runs.py DIR --best-dir   prints the folder of the best feasible run
+    summarize_runs.py DIR --row LABEL  prints one table row (for scripts/compare_solvers.sh)
 """
 import json
 import statistics
@@ -28,6 +29,18 @@ def main() -> int:
         print(min(pool, key=lambda dr: dr[1]["fitness"])[0])
         return 0
     fitness = sorted(r["fitness"] for _, r in feasible)
+    if "--row" in sys.argv:
+        label = sys.argv[sys.argv.index("--row") + 1]
+        evals = [r["evaluations"] for _, r in runs]
+        wall = [r["wall_seconds"] for _, r in runs]
+        certified = sum(1 for _, r in feasible if r.get("certified_collision_free"))
+        inside = sum(1 for _, r in feasible if r["evaluation"]["min_distance"] < 0)
+        cells = [label, f"{len(feasible)}/{len(runs)}"]
+        cells += [f"{fitness[0]:.5f}", f"{statistics.median(fitness):.5f}", f"{fitness[-1]:.5f}"] if fitness else ["-"] * 3
+        cells += [f"{statistics.median(evals):.0f}", f"{1000 * statistics.median(wall):.1f} ms",
+                  f"{certified}/{len(feasible)}", f"{inside}/{len(feasible)}"]
+        print("| " + " | ".join(cells) + " |")
+        return 0
     exact = [r["evaluation"]["min_distance"] for _, r in feasible]
     evals = [r["evaluations"] for _, r in runs]
     wall = [r["wall_seconds"] for _, r in runs]

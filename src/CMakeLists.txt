@@ -18,6 +18,9 @@ add_library(sextic STATIC
   collision/registry.cpp
   collision/superquadric.cpp
   optimizers/ga.cpp
+  optimizers/ipopt_optimizer.cpp
+  optimizers/local_search.cpp
+  optimizers/nlopt_optimizer.cpp
   optimizers/objective.cpp
   optimizers/registry.cpp
   optimizers/thread_pool.cpp
@@ -28,7 +31,7 @@ target_include_directories(sextic
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(sextic
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE yaml-cpp fcl $<BUILD_INTERFACE:sextic_warnings>)
+  PRIVATE yaml-cpp fcl NLopt::nlopt PkgConfig::IPOPT $<BUILD_INTERFACE:sextic_warnings>)
 set_target_properties(sextic PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Installable package: find_package(sextic) gives sextic::sextic.

@@ -37,7 +37,8 @@ struct GaSettings {
 
 class GeneticAlgorithm final : public Optimizer {
  public:
-  explicit GeneticAlgorithm(GaSettings settings);
+  // `where` locates elite_count or population for the error when elites fill the population.
+  explicit GeneticAlgorithm(GaSettings settings, SourceLocation where = {});
   std::string minimize(Objective& objective, std::uint64_t seed) override;
 
   static OptimizerEntry registry_entry();

@@ -66,6 +66,17 @@ class Objective {
   // evaluated; returns how many were.
   std::size_t evaluate_batch(const std::vector<std::vector<double>>& points, std::span<double> fitness);
 
+  // The constrained form of one point (see BoundedProblem): counted as one evaluation and recorded
+  // by the point's fitness. Returns the objective.
+  double constrained(std::span<const double> x, std::span<double> constraints);
+  // The smoothed penalty form, with its gradient unless `gradient` is empty. Counted as one
+  // evaluation; the point's exact fitness is computed too and recorded, so the best point and the
+  // history mean the same for every solver.
+  double penalty(std::span<const double> x, const PenaltySettings& settings, std::span<double> gradient);
+  // The per-sample constraints, counted and recorded the same way.
+  double sample_constraints(std::span<const double> x, const PenaltySettings& settings, std::span<double> values,
+                            std::span<double> jacobian, std::span<double> cost_gradient);
+
   // True once the evaluation or time budget is spent or the target reached.
   bool done() const;
   // Evaluations left (max of int64 when unlimited).

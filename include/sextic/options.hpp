@@ -52,6 +52,8 @@ class Options {
   double real(const std::string& name) const;
   const std::string& text(const std::string& name) const;
   const std::map<std::string, OptionValue>& values() const noexcept { return values_; }
+  // Where the user set an option (empty when it has its default), for errors found later.
+  SourceLocation where(const std::string& name) const;
   // Options the user set that the declaration left open (only where allow_extra was declared).
   const RawOptions& extra() const noexcept { return extra_; }
 
@@ -63,6 +65,7 @@ class Options {
  private:
   const OptionValue& at(const std::string& name) const;
   std::map<std::string, OptionValue> values_;
+  std::map<std::string, SourceLocation> where_;
   RawOptions extra_;
 };
 

@@ -93,6 +93,12 @@ class BoundedProblem {
   // Smoothed penalty form; fills `gradient` (d/dx) unless it is empty.
   virtual bool has_penalty_form() const noexcept { return false; }
   virtual double penalty(std::span<const double> x, const PenaltySettings& settings, std::span<double> gradient) const;
+
+  // Many smooth constraints (values >= 0 feasible) with a dense Jacobian, and a smooth cost with
+  // its gradient; see TrajectoryProblem. 0 constraints: not available.
+  virtual std::size_t sample_constraint_count() const noexcept { return 0; }
+  virtual double sample_constraints(std::span<const double> x, const PenaltySettings& settings, std::span<double> values,
+                                    std::span<double> jacobian, std::span<double> cost_gradient) const;
 };
 
 class TrajectoryProblem final : public BoundedProblem {
@@ -135,9 +141,9 @@ class TrajectoryProblem final : public BoundedProblem {
   // values[c] >= 0 is feasible, the first samples x links x obstacles are d - margin (mm), then
   // 1 - max|qd_j|/lim and 1 - max|qdd_j|/lim. jacobian is row-major (count x n), optional. Returns
   // the smoothed cost n1 f_theta + n2 f_c, with its gradient in cost_gradient (optional).
-  std::size_t sample_constraint_count() const noexcept;
+  std::size_t sample_constraint_count() const noexcept override;
   double sample_constraints(std::span<const double> g, const PenaltySettings& settings, std::span<double> values,
-                            std::span<double> jacobian, std::span<double> cost_gradient) const;
+                            std::span<double> jacobian, std::span<double> cost_gradient) const override;
 
   SexticTrajectory trajectory(std::span<const double> g) const;
 

@@ -29,9 +29,9 @@ std::vector<double> cumulative(std::span<const double> expectation) {
 
 }  // namespace
 
-GeneticAlgorithm::GeneticAlgorithm(GaSettings settings) : settings_(std::move(settings)) {
+GeneticAlgorithm::GeneticAlgorithm(GaSettings settings, SourceLocation where) : settings_(std::move(settings)) {
   if (settings_.elite_count >= settings_.population)
-    throw InputError({}, "optimizer.options.elite_count",
+    throw InputError(std::move(where), "optimizer.options.elite_count",
                      "must be below the population (" + std::to_string(settings_.population) + ")");
 }
 
@@ -275,7 +275,8 @@ OptimizerEntry GeneticAlgorithm::registry_entry() {
     s.mutation_shrink = o.real("mutation_shrink");
     s.stall_generations = o.integer("stall_generations");
     s.function_tolerance = o.real("function_tolerance");
-    return std::make_unique<GeneticAlgorithm>(s);
+    return std::make_unique<GeneticAlgorithm>(s, o.where("elite_count").file.empty() ? o.where("population")
+                                                                                     : o.where("elite_count"));
   };
   return entry;
 }

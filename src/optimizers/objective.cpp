@@ -50,6 +50,27 @@ double Objective::operator()(std::span<const double> x) {
   return f;
 }
 
+double Objective::constrained(std::span<const double> x, std::span<double> constraints) {
+  double fitness = 0.0;
+  const double value = problem_.constrained(x, constraints, fitness);
+  record(x, fitness);
+  return value;
+}
+
+double Objective::penalty(std::span<const double> x, const PenaltySettings& settings, std::span<double> gradient) {
+  const double value = problem_.penalty(x, settings, gradient);
+  record(x, problem_.fitness(x));
+  return value;
+}
+
+double Objective::sample_constraints(std::span<const double> x, const PenaltySettings& settings,
+                                     std::span<double> values, std::span<double> jacobian,
+                                     std::span<double> cost_gradient) {
+  const double value = problem_.sample_constraints(x, settings, values, jacobian, cost_gradient);
+  record(x, problem_.fitness(x));
+  return value;
+}
+
 std::size_t Objective::evaluate_batch(const std::vector<std::vector<double>>& points, std::span<double> fitness) {
   const std::size_t n = static_cast<std::size_t>(
       std::min<std::int64_t>(static_cast<std::int64_t>(points.size()), remaining()));

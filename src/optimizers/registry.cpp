@@ -2,6 +2,8 @@
 #include <stdexcept>
 
 #include "sextic/ga.hpp"
+#include "sextic/ipopt_optimizer.hpp"
+#include "sextic/nlopt_optimizer.hpp"
 #include "sextic/optimizer.hpp"
 
 namespace sextic {
@@ -10,6 +12,10 @@ OptimizerRegistry::OptimizerRegistry() {
   // Built-in solvers are listed here rather than self-registered from their own files: a static
   // registrar in a static library is dropped by the linker when nothing else references its file.
   add(GeneticAlgorithm::registry_entry());
+  add(NloptOptimizer::registry_entry());
+  add(IpoptOptimizer::registry_entry());
+  add(NloptOptimizer::short_entry("crs2", "GN_CRS2_LM", "NLopt's controlled random search with local mutation (GN_CRS2_LM) on the paper's fitness"));
+  add(NloptOptimizer::short_entry("isres", "GN_ISRES", "NLopt's improved stochastic ranking evolution strategy (GN_ISRES) on the constrained form"));
 }
 
 OptimizerRegistry& OptimizerRegistry::instance() {

@@ -146,8 +146,14 @@ Options Options::resolve_with_extra(const std::vector<OptionSpec>& specs, const 
                        "unknown option" + did_you_mean(name, names) + "; valid options: " + valid);
     }
     options.values_[name] = parse_value(*spec, raw, field);
+    options.where_[name] = raw.where;
   }
   return options;
+}
+
+SourceLocation Options::where(const std::string& name) const {
+  const auto it = where_.find(name);
+  return it == where_.end() ? SourceLocation{} : it->second;
 }
 
 const OptionValue& Options::at(const std::string& name) const {

@@ -223,6 +223,11 @@ double BoundedProblem::penalty(std::span<const double>, const PenaltySettings&, 
   throw std::logic_error("this problem has no penalty form");
 }
 
+double BoundedProblem::sample_constraints(std::span<const double>, const PenaltySettings&, std::span<double>,
+                                          std::span<double>, std::span<double>) const {
+  throw std::logic_error("this problem has no per-sample constraints");
+}
+
 namespace {
 
 // Derivatives in t of the G basis b(t) = (t (t - T))^3: with s = t (t - T), s' = 2t - T, s'' = 2,

@@ -1,0 +1,296 @@
+#include "sextic/nlopt_optimizer.hpp"
+
+#include <nlopt.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <exception>
+#include <set>
+
+#include "local_search.hpp"
+
+namespace sextic {
+namespace {
+
+const std::set<std::string> kConstrained{"GN_ORIG_DIRECT", "GN_ORIG_DIRECT_L", "GN_ISRES",   "GN_AGS",
+                                         "LN_COBYLA",      "LD_MMA",           "LD_CCSAQ",   "LD_SLSQP",
+                                         "LN_AUGLAG",      "LD_AUGLAG",        "LN_AUGLAG_EQ", "LD_AUGLAG_EQ",
+                                         "AUGLAG",         "AUGLAG_EQ"};
+const std::set<std::string> kNeedsLocal{"G_MLSL", "G_MLSL_LDS", "AUGLAG", "AUGLAG_EQ"};
+const std::set<std::string> kAcceptsLocal{"G_MLSL",     "G_MLSL_LDS", "AUGLAG",      "AUGLAG_EQ",
+                                          "GN_MLSL",    "GD_MLSL",    "GN_MLSL_LDS", "GD_MLSL_LDS",
+                                          "LN_AUGLAG",  "LD_AUGLAG",  "LN_AUGLAG_EQ", "LD_AUGLAG_EQ"};
+
+bool derivative_prefix(const std::string& name) { return name.size() > 2 && name[1] == 'D' && name[2] == '_'; }
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+nlopt_algorithm algorithm_id(const std::string& name) {
+  (void)nlopt_traits(name);  // throws on an unknown name
+  return nlopt_algorithm_from_string(name.c_str());
+}
+
+// Everything the C callbacks need; exceptions are caught here and rethrown after nlopt_optimize.
+struct Context {
+  Objective* objective = nullptr;
+  nlopt_opt opt = nullptr;
+  detail::UnitBox* box = nullptr;
+  ProblemForm form = ProblemForm::fitness;
+  PenaltySettings penalty;
+  std::vector<double> g, gradient;
+  // The constrained form computes objective and constraints together; NLopt asks for them in
+  // separate calls at the same point, so the last point's values are kept.
+  std::vector<double> cached_u, cached_constraints;
+  double cached_value = 0.0;
+  std::exception_ptr error;
+
+  bool stop_now() {
+    if (!objective->done()) return false;
+    nlopt_force_stop(opt);
+    return true;
+  }
+  void compute_constrained(const double* u) {
+    const std::size_t n = box->size();
+    if (cached_u.size() == n && std::equal(cached_u.begin(), cached_u.end(), u)) return;
+    box->to_problem(u, g);
+    cached_constraints.resize(objective->problem().constraint_count());
+    cached_value = objective->constrained(g, cached_constraints);
+    cached_u.assign(u, u + n);
+  }
+};
+
+double objective_callback(unsigned n, const double* u, double* grad, void* data) {
+  auto& c = *static_cast<Context*>(data);
+  try {
+    if (c.stop_now()) return HUGE_VAL;
+    switch (c.form) {
+      case ProblemForm::fitness:
+        c.box->to_problem(u, c.g);
+        return (*c.objective)(c.g);
+      case ProblemForm::constrained:
+        c.compute_constrained(u);
+        return c.cached_value;
+      case ProblemForm::penalty: {
+        c.box->to_problem(u, c.g);
+        c.gradient.assign(n, 0.0);
+        const double value = c.objective->penalty(c.g, c.penalty, grad ? std::span<double>(c.gradient) : std::span<double>());
+        if (grad)
+          for (unsigned j = 0; j < n; ++j) grad[j] = c.gradient[j] * c.box->range(j);  // dG/du = range
+        return value;
+      }
+    }
+  } catch (...) {
+    c.error = std::current_exception();
+    nlopt_force_stop(c.opt);
+  }
+  return HUGE_VAL;
+}
+
+void constraint_callback(unsigned m, double* result, unsigned, const double* u, double*, void* data) {
+  auto& c = *static_cast<Context*>(data);
+  try {
+    if (c.stop_now()) {
+      std::fill(result, result + m, 0.0);
+      return;
+    }
+    c.compute_constrained(u);
+    std::copy(c.cached_constraints.begin(), c.cached_constraints.end(), result);
+  } catch (...) {
+    c.error = std::current_exception();
+    nlopt_force_stop(c.opt);
+  }
+}
+
+struct OptHandle {
+  nlopt_opt opt;
+  explicit OptHandle(nlopt_opt o) : opt(o) {}
+  ~OptHandle() { nlopt_destroy(opt); }
+  OptHandle(const OptHandle&) = delete;
+  OptHandle& operator=(const OptHandle&) = delete;
+};
+
+std::vector<OptionSpec> common_options() {
+  std::vector<OptionSpec> specs{
+      {"form", OptionType::text, std::string("auto"),
+       "problem form: auto (from the algorithm), fitness, constrained, penalty",
+       {"auto", "fitness", "constrained", "penalty"}},
+      {"local_algorithm", OptionType::text, std::string(""), "for MLSL and AUGLAG: the local algorithm's NLopt name", {}},
+      {"population", OptionType::integer, std::int64_t{0}, "population for CRS2, ISRES, ESCH, MLSL (0: NLopt's default)",
+       {}, 0, 1e7},
+      {"max_evaluations", OptionType::integer, std::int64_t{2000},
+       "evaluations at most when no budget is set (NLopt needs a stopping rule)", {}, 1, 1e12},
+      {"xtol_rel", OptionType::real, 0.0, "relative tolerance on the (unit-box) variables; 0: off", {}, 0, 1},
+      {"ftol_rel", OptionType::real, 0.0, "relative tolerance on the objective; 0: off", {}, 0, 1},
+      {"initial_step", OptionType::real, 0.0, "initial step in the unit box for derivative-free algorithms; 0: NLopt's",
+       {}, 0, 1},
+      {"constraint_tolerance", OptionType::real, 1e-6, "tolerance of the inequality constraints", {}, 0, 1},
+  };
+  for (auto& o : detail::start_options()) specs.push_back(o);
+  for (auto& o : detail::penalty_options()) specs.push_back(o);
+  return specs;
+}
+
+}  // namespace
+
+std::vector<std::string> nlopt_algorithm_names() {
+  std::vector<std::string> names;
+  for (int a = 0; a < NLOPT_NUM_ALGORITHMS; ++a)
+    names.emplace_back(nlopt_algorithm_to_string(static_cast<nlopt_algorithm>(a)));
+  return names;
+}
+
+NloptAlgorithmTraits nlopt_traits(const std::string& name) {
+  const auto names = nlopt_algorithm_names();
+  if (std::find(names.begin(), names.end(), name) == names.end())
+    throw InputError({}, "optimizer.options.algorithm",
+                     "unknown NLopt algorithm '" + name + "'" + did_you_mean(name, names) + "; NLopt's are: " + join(names));
+  NloptAlgorithmTraits t;
+  t.uses_gradient = derivative_prefix(name);
+  t.takes_constraints = kConstrained.count(name) > 0;
+  t.needs_local = kNeedsLocal.count(name) > 0;
+  t.accepts_local = kAcceptsLocal.count(name) > 0;
+  t.takes_bounds = name != "LN_NEWUOA";  // NEWUOA is unconstrained; LN_NEWUOA_BOUND takes bounds
+  return t;
+}
+
+ProblemForm nlopt_form(const std::string& algorithm, const std::string& local, const std::string& requested) {
+  const NloptAlgorithmTraits t = nlopt_traits(algorithm);
+  if (!t.takes_bounds)
+    throw InputError({}, "optimizer.options.algorithm",
+                     algorithm + " ignores bounds, and G must stay within them; use LN_NEWUOA_BOUND or LN_BOBYQA");
+  if (t.needs_local && local.empty())
+    throw InputError({}, "optimizer.options.local_algorithm", algorithm + " needs a local algorithm, e.g. LN_COBYLA or LD_LBFGS");
+  if (!local.empty() && !t.accepts_local)
+    throw InputError({}, "optimizer.options.local_algorithm",
+                     algorithm + " takes no local algorithm (MLSL and AUGLAG variants do)");
+  const bool gradient = t.uses_gradient || (!local.empty() && nlopt_traits(local).uses_gradient);
+  std::vector<std::string> constraint_capable;
+  for (const auto& n : nlopt_algorithm_names())
+    if (kConstrained.count(n) && !derivative_prefix(n)) constraint_capable.push_back(n);
+  if (requested == "auto") {
+    if (gradient) return ProblemForm::penalty;
+    return t.takes_constraints ? ProblemForm::constrained : ProblemForm::fitness;
+  }
+  if (requested == "penalty") return ProblemForm::penalty;
+  if (requested == "fitness") {
+    if (gradient)
+      throw InputError({}, "optimizer.options.form",
+                       algorithm + " needs gradients and the paper's fitness has none; use form: penalty (or auto)");
+    return ProblemForm::fitness;
+  }
+  if (!t.takes_constraints || gradient)
+    throw InputError({}, "optimizer.options.form",
+                     algorithm + " cannot take the constrained form (inequality constraints without gradients); "
+                                 "algorithms that can: " + join(constraint_capable));
+  return ProblemForm::constrained;
+}
+
+namespace {
+// nlopt_form with the error moved to where the user wrote the option it names.
+ProblemForm located_form(const Options& o) {
+  try {
+    return nlopt_form(o.text("algorithm"), o.text("local_algorithm"), o.text("form"));
+  } catch (const InputError& e) {
+    const std::string option = e.field().substr(e.field().rfind('.') + 1);
+    SourceLocation where = o.where(option);
+    if (where.file.empty()) where = o.where("algorithm");
+    throw InputError(where, e.field(), e.message());
+  }
+}
+}  // namespace
+
+NloptOptimizer::NloptOptimizer(Options options)
+    : options_(std::move(options)), algorithm_(options_.text("algorithm")), form_(located_form(options_)) {}
+
+std::string NloptOptimizer::minimize(Objective& objective, std::uint64_t seed) {
+  // NLopt's generator is per thread: seed it in the thread that optimizes.
+  nlopt_srand(static_cast<unsigned long>(seed));
+  Random random(seed);
+  detail::UnitBox box(objective);
+  const unsigned n = static_cast<unsigned>(objective.dimension());
+  std::vector<double> g = detail::start_point(objective, options_, random);
+
+  auto run_once = [&](const PenaltySettings& penalty, std::vector<double>& x) -> std::string {
+    OptHandle handle(nlopt_create(algorithm_id(algorithm_), n));
+    nlopt_opt opt = handle.opt;
+    Context context;
+    context.objective = &objective;
+    context.opt = opt;
+    context.box = &box;
+    context.form = form_;
+    context.penalty = penalty;
+    const std::vector<double> zeros(n, 0.0), ones(n, 1.0);
+    nlopt_set_lower_bounds(opt, zeros.data());
+    nlopt_set_upper_bounds(opt, ones.data());
+    nlopt_set_min_objective(opt, objective_callback, &context);
+    const std::size_t m = objective.problem().constraint_count();
+    std::vector<double> tolerances(m, options_.real("constraint_tolerance"));
+    if (form_ == ProblemForm::constrained)
+      nlopt_add_inequality_mconstraint(opt, static_cast<unsigned>(m), constraint_callback, &context, tolerances.data());
+    const std::int64_t own = options_.integer("max_evaluations");
+    nlopt_set_maxeval(opt, static_cast<int>(std::min<std::int64_t>(own, std::min<std::int64_t>(objective.remaining(), 2'000'000'000))));
+    if (options_.real("xtol_rel") > 0) nlopt_set_xtol_rel(opt, options_.real("xtol_rel"));
+    if (options_.real("ftol_rel") > 0) nlopt_set_ftol_rel(opt, options_.real("ftol_rel"));
+    if (options_.integer("population") > 0) nlopt_set_population(opt, static_cast<unsigned>(options_.integer("population")));
+    if (options_.real("initial_step") > 0) nlopt_set_initial_step1(opt, options_.real("initial_step"));
+    OptHandle local_handle(nullptr);
+    if (const std::string& local = options_.text("local_algorithm"); !local.empty()) {
+      local_handle.opt = nlopt_create(algorithm_id(local), n);
+      if (options_.real("xtol_rel") > 0) nlopt_set_xtol_rel(local_handle.opt, options_.real("xtol_rel"));
+      else nlopt_set_xtol_rel(local_handle.opt, 1e-6);
+      nlopt_set_local_optimizer(opt, local_handle.opt);
+    }
+    std::vector<double> u = box.to_unit(x);
+    double value = 0.0;
+    const nlopt_result result = nlopt_optimize(opt, u.data(), &value);
+    if (context.error) std::rethrow_exception(context.error);
+    if (result == NLOPT_INVALID_ARGS)
+      throw InputError({}, "optimizer.options.algorithm",
+                       "NLopt rejected " + algorithm_ + " for this problem (not built into this NLopt, or unsuited)");
+    box.to_problem(u.data(), x);
+    return lower(nlopt_result_to_string(result));
+  };
+
+  if (form_ != ProblemForm::penalty) return run_once(PenaltySettings{}, g);
+  return detail::penalty_continuation(objective, options_, g, run_once);
+}
+
+OptimizerEntry NloptOptimizer::registry_entry() {
+  OptimizerEntry entry;
+  entry.name = "nlopt";
+  entry.description = "any NLopt algorithm by its NLopt name (option algorithm); the problem form follows from it";
+  entry.options = common_options();
+  entry.options.insert(entry.options.begin(),
+                       OptionSpec{"algorithm", OptionType::text, std::string("GN_CRS2_LM"),
+                                  "NLopt algorithm name, e.g. GN_CRS2_LM, GN_ISRES, LN_COBYLA, LD_SLSQP, G_MLSL_LDS", {}});
+  entry.make = [](const Options& o) { return std::make_unique<NloptOptimizer>(o); };
+  return entry;
+}
+
+OptimizerEntry NloptOptimizer::short_entry(const std::string& name, const std::string& algorithm,
+                                           const std::string& description) {
+  OptimizerEntry entry;
+  entry.name = name;
+  entry.description = description;
+  entry.options = common_options();
+  entry.make = [algorithm](const Options& o) {
+    // The same solver as `nlopt`, with its algorithm fixed.
+    RawOptions raw{{"algorithm", RawOption{algorithm, {}}}};
+    std::vector<OptionSpec> specs = NloptOptimizer::registry_entry().options;
+    for (const auto& [key, value] : o.values()) raw[key] = RawOption{to_string(value), o.where(key)};
+    return std::make_unique<NloptOptimizer>(Options::resolve(specs, raw, "optimizer.options"));
+  };
+  return entry;
+}
+
+}  // namespace sextic

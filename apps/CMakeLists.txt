@@ -5,6 +5,8 @@ add_executable(sextic_cli
   sextic/command_evaluate.cpp
   sextic/command_list.cpp
   sextic/command_plan.cpp
+  sextic/command_bench.cpp
+  sextic/command_scenarios.cpp
   sextic/output_files.cpp
 )
 set_target_properties(sextic_cli PROPERTIES OUTPUT_NAME sextic)

@@ -14,6 +14,10 @@ add_library(sextic STATIC
   problem/robot.cpp
   problem/scenario.cpp
   problem/trajectory.cpp
+  bench/generator.cpp
+  bench/runner.cpp
+  bench/statistics.cpp
+  bench/suite.cpp
   collision/fcl_checker.cpp
   collision/registry.cpp
   collision/superquadric.cpp
@@ -30,7 +34,7 @@ target_include_directories(sextic
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(sextic
-  PUBLIC Eigen3::Eigen Threads::Threads
+  PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp fcl NLopt::nlopt PkgConfig::IPOPT $<BUILD_INTERFACE:sextic_warnings>)
 set_target_properties(sextic PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

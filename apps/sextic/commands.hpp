@@ -13,5 +13,7 @@ using CommandRunner = std::function<int()>;
 CommandRunner add_evaluate_command(CLI::App& app);
 CommandRunner add_list_command(CLI::App& app);
 CommandRunner add_plan_command(CLI::App& app);
+CommandRunner add_bench_command(CLI::App& app);
+CommandRunner add_scenarios_command(CLI::App& app);
 
 }  // namespace sextic::cli

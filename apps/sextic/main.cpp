@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   auto add = [&](CommandRunner runner) { runners[app.get_subcommands({}).back()] = std::move(runner); };
   add(add_evaluate_command(app));
   add(add_plan_command(app));
+  add(add_bench_command(app));
+  add(add_scenarios_command(app));
   add(add_list_command(app));
 
   try {

@@ -1,8 +1,10 @@
 #pragma once
 // Exact collision checking with FCL: each link is a capsule (the link radius around its segment; a
 // radius of 0 is a plain segment) tested against the obstacles' true shapes. Obstacles sit in an
-// FCL dynamic AABB tree, so a query visits only the obstacles whose boxes are near. Distances are
-// signed (negative: penetration depth), from libccd's GJK/EPA, accurate to about 1e-4 mm.
+// FCL dynamic AABB tree, so a query visits only the obstacles whose boxes are near. Hit tests and
+// distances between separated shapes come from libccd's GJK (accurate to about 1e-4 mm). For a link
+// in contact the clearance is the depth of its deepest point (exact signed distance, less the link
+// radius): FCL 0.7's EPA, which would give the penetration depth, can abort on an assertion.
 
 #include <memory>
 

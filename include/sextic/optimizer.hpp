@@ -85,7 +85,10 @@ class Objective {
   std::string budget_stop_reason() const;
 
   std::int64_t evaluations() const noexcept { return evaluations_; }
+  // Wall time of the run so far, less any time the solver reported as waiting (for a lock shared
+  // with other runs), so runs in parallel are timed fairly.
   double elapsed_seconds() const;
+  void exclude_waiting(double seconds) noexcept { waiting_ += seconds; }
   double best_fitness() const noexcept { return best_fitness_; }
   const std::vector<double>& best_point() const noexcept { return best_point_; }
 
@@ -103,6 +106,7 @@ class Objective {
   ThreadPool& pool_;
   Observer* observer_;
   std::chrono::steady_clock::time_point start_;
+  double waiting_ = 0.0;
   std::int64_t evaluations_ = 0;
   double best_fitness_ = std::numeric_limits<double>::infinity();
   std::vector<double> best_point_;

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -58,6 +59,9 @@ struct Scenario {
   double certify_tolerance = 0.5;  // mm: no contact deeper than this is missed by certification
   OptimizerChoice optimizer;
   BudgetSettings budget;
+  // The best fitness known for this scenario and how it was found (for fixed-target statistics).
+  std::optional<double> best_known;
+  std::string best_known_method;
 };
 
 // Throws InputError (file, line, column, field) on any problem with the file or its content.

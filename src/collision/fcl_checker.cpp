@@ -44,6 +44,7 @@ struct LinkObject {
 
 struct FclChecker::Impl {
   double radius = 0.0;
+  std::vector<Obstacle> shapes;
   std::vector<std::unique_ptr<fcl::CollisionObject<S>>> obstacles;
   fcl::DynamicAABBTreeCollisionManager<S> manager;
 
@@ -56,6 +57,7 @@ struct FclChecker::Impl {
 
 FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
   impl_->radius = world.link_radius;
+  impl_->shapes = world.obstacles;
   for (const Obstacle& obstacle : world.obstacles) {
     std::shared_ptr<fcl::CollisionGeometry<S>> geometry;
     fcl::Transform3<S> tf;
@@ -85,8 +87,24 @@ FclChecker::~FclChecker() = default;
 double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle) const {
   if (impl_->obstacles.empty()) return std::numeric_limits<double>::infinity();
   LinkObject link(a, b, impl_->radius);
+  fcl::DefaultCollisionData<S> hit;
+  hit.request.gjk_solver_type = fcl::GST_LIBCCD;
+  impl_->manager.collide(&link.object, &hit, fcl::DefaultCollisionFunction<S>);
+  if (hit.result.isCollision()) {
+    // FCL 0.7's EPA (its signed distance under penetration) can fail an internal assertion and
+    // abort the process, so the depth comes from the exact signed distance instead: how deep the
+    // link's deepest point lies, less the link radius.
+    double depth = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < impl_->shapes.size(); ++i) {
+      const double d = segment_signed_distance(impl_->shapes[i], a, b, 1e-6) - impl_->radius;
+      if (d < depth) {
+        depth = d;
+        if (obstacle) *obstacle = static_cast<int>(i);
+      }
+    }
+    return std::min(depth, -1e-9);  // in contact: never positive
+  }
   fcl::DefaultDistanceData<S> data;
-  data.request.enable_signed_distance = true;
   data.request.gjk_solver_type = fcl::GST_LIBCCD;
   impl_->manager.distance(&link.object, &data, fcl::DefaultDistanceFunction<S>);
   if (obstacle) {

@@ -19,7 +19,7 @@ CheckerRegistry::CheckerRegistry() {
        [](const World& world, const Options&) { return std::make_unique<SuperquadricChecker>(world, true); }});
   add({"fcl",
        "exact: each link a capsule of the link radius against the true shapes with FCL/libccd "
-       "(broadphase AABB tree); clearance: signed distance (mm)",
+       "(broadphase AABB tree); clearance: distance (mm), or the depth of the deepest point in contact",
        {},
        [](const World& world, const Options&) { return std::make_unique<FclChecker>(world); }});
 }

@@ -187,7 +187,9 @@ std::string IpoptOptimizer::minimize(Objective& objective, std::uint64_t seed) {
     throw InputError({}, "optimizer.options.formulation", "this problem has no per-sample constraints");
 
   auto solve = [&](const PenaltySettings& penalty, std::vector<double>& x) -> std::string {
+    const auto waiting_since = std::chrono::steady_clock::now();
     std::lock_guard lock(ipopt_mutex());
+    objective.exclude_waiting(std::chrono::duration<double>(std::chrono::steady_clock::now() - waiting_since).count());
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->Options()->SetStringValue("hessian_approximation", "limited-memory");
     app->Options()->SetIntegerValue("print_level", static_cast<Index>(options_.integer("print_level")));

@@ -12,7 +12,7 @@ Objective::Objective(const BoundedProblem& problem, Budget budget, ThreadPool& p
       start_(std::chrono::steady_clock::now()) {}
 
 double Objective::elapsed_seconds() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() - waiting_;
 }
 
 std::int64_t Objective::remaining() const noexcept {

@@ -9,132 +9,16 @@
 #include <yaml-cpp/yaml.h>
 
 #include "paper_config.hpp"  // generated from configs/paper.yaml
+#include "yaml_reader.hpp"
 #include "sextic/expression.hpp"
 
 namespace sextic {
 namespace {
 
-std::string describe(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
-    default: return "an undefined value";
-  }
-}
-
-std::string indexed(const std::string& field, std::size_t i) {
-  return field + "[" + std::to_string(i) + "]";
-}
-
-// Walks the YAML tree and turns every problem into an InputError with file, line, column and the
-// dotted path of the field.
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  SourceLocation where(const YAML::Node& node) const {
-    const YAML::Mark mark = node.Mark();
-    SourceLocation loc{file_, 0, 0};
-    if (mark.line >= 0) loc.line = mark.line + 1;
-    if (mark.column >= 0) loc.column = mark.column + 1;
-    return loc;
-  }
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
-                         const std::string& message) const {
-    throw InputError(where(node), field, message);
-  }
-
-  void expect_map(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsMap()) fail(node, field, "expected a mapping, got " + describe(node));
-  }
-
-  // Rejects unknown and duplicated keys; `allowed` lists the valid ones.
-  void check_keys(const YAML::Node& map, const std::string& field,
-                  const std::vector<std::string>& allowed) const {
-    expect_map(map, field);
-    std::set<std::string> seen;
-    for (const auto& item : map) {
-      const std::string key = item.first.as<std::string>();
-      const std::string path = field.empty() ? key : field + "." + key;
-      if (!seen.insert(key).second) fail(item.first, path, "duplicated key");
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        std::string valid;
-        for (const auto& a : allowed) valid += (valid.empty() ? "" : ", ") + a;
-        fail(item.first, path, "unknown field" + did_you_mean(key, allowed) + "; valid fields: " + valid);
-      }
-    }
-  }
-
-  YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& field) const {
-    const YAML::Node node = map[key];
-    if (!node.IsDefined() || node.IsNull())
-      fail(map, join(field, key), "missing required field");
-    return node;
-  }
-
-  static std::string join(const std::string& field, const std::string& key) {
-    return field.empty() ? key : field + "." + key;
-  }
-
-  double number(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "expected a number, got " + describe(node));
-    try {
-      return evaluate_expression(node.Scalar());
-    } catch (const std::invalid_argument& e) {
-      fail(node, field, std::string("expected a number or expression: ") + e.what());
-    }
-  }
-
-  double positive(const YAML::Node& node, const std::string& field) const {
-    const double value = number(node, field);
-    if (!(value > 0.0)) fail(node, field, "must be positive, got " + node.Scalar());
-    return value;
-  }
-
-  double non_negative(const YAML::Node& node, const std::string& field) const {
-    const double value = number(node, field);
-    if (value < 0.0) fail(node, field, "must not be negative, got " + node.Scalar());
-    return value;
-  }
-
-  std::int64_t integer(const YAML::Node& node, const std::string& field) const {
-    const double value = number(node, field);
-    if (value != std::floor(value) || std::abs(value) > 9.0e15)
-      fail(node, field, "expected a whole number, got " + node.Scalar());
-    return static_cast<std::int64_t>(value);
-  }
-
-  std::string text(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "expected a name, got " + describe(node));
-    return node.Scalar();
-  }
-
-  std::vector<double> numbers(const YAML::Node& node, const std::string& field,
-                              std::size_t expected, const std::string& what) const {
-    if (!node.IsSequence()) fail(node, field, "expected a list of " + what + ", got " + describe(node));
-    if (expected != 0 && node.size() != expected)
-      fail(node, field, "expected " + std::to_string(expected) + " " + what + ", got " +
-                            std::to_string(node.size()));
-    std::vector<double> values;
-    for (std::size_t i = 0; i < node.size(); ++i) values.push_back(number(node[i], indexed(field, i)));
-    return values;
-  }
-
-  // A scalar applying to every joint, or a list with one value per joint.
-  std::vector<double> per_joint(const YAML::Node& node, const std::string& field,
-                                std::size_t joints) const {
-    if (node.IsScalar()) return std::vector<double>(joints, number(node, field));
-    return numbers(node, field, joints, "values (one per joint)");
-  }
-
-  const std::string& file() const noexcept { return file_; }
-
- private:
-  std::string file_;
-};
+using detail::describe;
+using detail::indexed;
+using detail::Reader;
+using detail::read_options;
 
 Robot read_robot(const Reader& r, const YAML::Node& node, double& link_radius) {
   r.check_keys(node, "robot", {"name", "convention", "dh", "joint_limits", "link_radius"});
@@ -229,21 +113,6 @@ Obstacle read_obstacle(const Reader& r, const YAML::Node& node, const std::strin
   r.fail(node["type"], field + ".type", "'" + type + "' is not a known obstacle type (known: box, sphere, cylinder)");
 }
 
-RawOptions read_options(const Reader& r, const YAML::Node& node, const std::string& field) {
-  RawOptions options;
-  if (!node.IsDefined() || node.IsNull()) return options;
-  r.expect_map(node, field);
-  std::set<std::string> seen;
-  for (const auto& item : node) {
-    const std::string key = item.first.as<std::string>();
-    if (!seen.insert(key).second) r.fail(item.first, field + "." + key, "duplicated key");
-    if (!item.second.IsScalar())
-      r.fail(item.second, field + "." + key, "expected a single value, got " + describe(item.second));
-    options[key] = RawOption{item.second.Scalar(), r.where(item.second)};
-  }
-  return options;
-}
-
 void check_within_limits(const Reader& r, const YAML::Node& node, const std::string& field,
                          const std::vector<double>& q, const Robot& robot) {
   for (std::size_t i = 0; i < q.size(); ++i) {
@@ -260,7 +129,7 @@ void check_within_limits(const Reader& r, const YAML::Node& node, const std::str
 Scenario read_scenario(const Reader& r, const YAML::Node& root) {
   if (!root.IsDefined() || root.IsNull()) r.fail(root, "", "the file is empty");
   r.check_keys(root, "", {"name", "robot", "motion", "limits", "fitness", "obstacles", "bounds",
-                          "collision", "collision_time", "certify_tolerance", "optimizer", "budget"});
+                          "collision", "collision_time", "certify_tolerance", "optimizer", "budget", "best_known"});
   Scenario s;
   s.source = r.file();
   if (const YAML::Node n = root["name"]; n.IsDefined()) s.name = r.text(n, "name");
@@ -343,6 +212,13 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
     s.optimizer.name = r.text(r.require(o, "name", "optimizer"), "optimizer.name");
     s.optimizer.where = r.where(o["name"]);
     s.optimizer.options = read_options(r, o["options"], "optimizer.options");
+  }
+
+  if (const YAML::Node bk = root["best_known"]; bk.IsDefined()) {
+    r.check_keys(bk, "best_known", {"fitness", "method", "params"});
+    s.best_known = r.number(r.require(bk, "fitness", "best_known"), "best_known.fitness");
+    if (bk["method"].IsDefined()) s.best_known_method = r.text(bk["method"], "best_known.method");
+    if (bk["params"].IsDefined()) (void)r.numbers(bk["params"], "best_known.params", n, "values (one per joint)");
   }
 
   if (const YAML::Node b = root["budget"]; b.IsDefined()) {

@@ -1,0 +1,150 @@
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <unistd.h>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "sextic/bench.hpp"
+
+namespace sextic::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
+
+extern "C" void on_signal(int signal) {
+  g_signal = signal;
+  g_stop = true;
+  std::signal(signal, SIG_DFL);  // a second Ctrl-C ends the process at once
+}
+
+struct BenchArgs {
+  std::string suite;
+  std::string out;
+  std::size_t threads = 0;
+  bool resume = false;
+  std::string shard;
+  bool quiet = false;
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  std::string summarize_dir;
+};
+
+std::string duration_text(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  const long s = static_cast<long>(seconds + 0.5);
+  char buffer[32];
+  if (s >= 3600) std::snprintf(buffer, sizeof buffer, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else if (s >= 60) std::snprintf(buffer, sizeof buffer, "%ldm%02lds", s / 60, s % 60);
+  else std::snprintf(buffer, sizeof buffer, "%lds", s);
+  return buffer;
+}
+
+void write_summary(const bench::Suite& suite, const std::filesystem::path& dir) {
+  const auto runs = bench::read_log(dir / "runs.jsonl");
+  const auto report = bench::summarize(suite, runs);
+  bench::write_report(suite, runs, report, dir);
+}
+
+bench::Suite suite_of_folder(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "suite.json");
+  if (!in) throw InputError({(dir / "suite.json").string(), 0, 0}, "", "not a bench folder (no suite.json)");
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  if (!j.is_object() || !j.contains("source")) throw InputError({(dir / "suite.json").string(), 0, 0}, "", "not a suite record");
+  bench::Suite suite = bench::load_suite(j["source"].get<std::string>());
+  if (suite.hash != j.value("hash", ""))
+    throw InputError({j["source"].get<std::string>(), 0, 0}, "",
+                     "the suite or its scenarios changed since these runs were made (hash " + suite.hash + ", runs have " +
+                         j.value("hash", "") + ")");
+  return suite;
+}
+
+}  // namespace
+
+CommandRunner add_bench_command(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* sub = app.add_subcommand("bench", "Run a comparison suite: scenarios x solvers x seeds, with statistics");
+  sub->add_option("suite", args->suite, "Suite file (YAML); see docs/bench.md");
+  sub->add_option("--out", args->out, "Output folder (default results/bench/<suite name>)");
+  sub->add_option("--threads", args->threads, "Runs in parallel (default: all cores)");
+  sub->add_flag("--resume", args->resume, "Continue a stopped bench in --out without repeating runs");
+  sub->add_option("--shard", args->shard, "Run slice K of N (K/N, 1-based) for a cluster; merge with 'bench merge'");
+  sub->add_flag("--quiet", args->quiet, "No progress output");
+  CLI::App* merge = sub->add_subcommand("merge", "Merge shard folders into one (rejects duplicated or foreign runs)");
+  merge->add_option("dirs", args->merge_dirs, "Shard output folders")->required();
+  merge->add_option("--out", args->merge_out, "Merged folder")->required();
+  CLI::App* summarize = sub->add_subcommand("summarize", "Rewrite summary.csv, summary.md and ompl/*.log from a folder's runs");
+  summarize->add_option("dir", args->summarize_dir, "Bench output folder")->required();
+
+  return [args, sub, merge, summarize]() -> int {
+    if (merge->parsed()) {
+      const std::size_t n = bench::merge_logs({args->merge_dirs.begin(), args->merge_dirs.end()}, args->merge_out);
+      const bench::Suite suite = suite_of_folder(args->merge_out);
+      write_summary(suite, args->merge_out);
+      const std::size_t planned = bench::enumerate_runs(suite).size();
+      std::cout << "merged " << n << " runs of " << planned << " into " << args->merge_out << "\n";
+      if (n < planned) std::cout << (planned - n) << " runs are missing: run the missing shards, or --resume\n";
+      return 0;
+    }
+    if (summarize->parsed()) {
+      write_summary(suite_of_folder(args->summarize_dir), args->summarize_dir);
+      std::cout << "wrote " << args->summarize_dir << "/{summary.csv,summary.md,ompl/}\n";
+      return 0;
+    }
+    if (args->suite.empty()) throw InputError({}, "suite", "name a suite file (or use 'bench merge' / 'bench summarize')");
+    const bench::Suite suite = bench::load_suite(args->suite);
+    bench::RunOptions options;
+    options.threads = args->threads;
+    options.resume = args->resume;
+    if (!args->shard.empty()) {
+      unsigned k = 0, n = 0;
+      char extra = 0;
+      if (std::sscanf(args->shard.c_str(), "%u/%u%c", &k, &n, &extra) != 2 || n == 0 || k == 0 || k > n)
+        throw InputError({}, "--shard", "expected K/N with 1 <= K <= N, got '" + args->shard + "'");
+      options.shard = k;
+      options.shards = n;
+    }
+    const std::string out = !args->out.empty() ? args->out : "results/bench/" + suite.name;
+    const bool tty = ::isatty(STDERR_FILENO);
+    std::size_t last_reported = 0;
+    if (!args->quiet)
+      options.progress = [&](std::size_t done, std::size_t total, double elapsed) {
+        const double rate = elapsed > 0 ? static_cast<double>(done - last_reported) / elapsed : 0;
+        (void)rate;
+        const double eta = done > 0 ? elapsed / static_cast<double>(done) * static_cast<double>(total - done) : -1;
+        if (tty) {
+          const int width = 30;
+          const int filled = static_cast<int>(width * static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(1, total)));
+          std::fprintf(stderr, "\r[%s%s] %zu/%zu runs  ETA %s   ", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                       std::string(static_cast<std::size_t>(width - filled), '-').c_str(), done, total, duration_text(eta).c_str());
+          if (done == total) std::fprintf(stderr, "\n");
+        } else if (done == total || done * 20 / std::max<std::size_t>(1, total) != (done - 1) * 20 / std::max<std::size_t>(1, total)) {
+          std::fprintf(stderr, "bench: %zu/%zu runs done, ETA %s\n", done, total, duration_text(eta).c_str());
+        }
+      };
+    g_stop = false;
+    options.stop = &g_stop;
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    const bench::RunSummary summary = bench::run_suite(suite, out, options);
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    if (tty && !args->quiet && summary.interrupted) std::fprintf(stderr, "\n");
+    write_summary(suite, out);
+    std::cout << "bench " << suite.name << ": " << summary.ran << " runs done now, " << summary.skipped
+              << " already done, of " << summary.planned << (options.shards > 1 ? " in this shard" : "")
+              << (summary.failed ? ", " + std::to_string(summary.failed) + " failed (see their error in runs.jsonl)" : "") << "\n"
+              << "wrote " << out << "/{runs.jsonl,summary.csv,summary.md,ompl/}; plots: scripts/plot_bench.py " << out << "\n";
+    if (summary.interrupted) {
+      std::cout << "interrupted: the finished runs are saved; continue with\n  sextic bench " << args->suite << " --out " << out
+                << " --resume" << (args->shard.empty() ? "" : " --shard " + args->shard) << "\n";
+      return 128 + (g_signal.load() ? g_signal.load() : SIGINT);
+    }
+    return 0;
+  };
+}
+
+}  // namespace sextic::cli

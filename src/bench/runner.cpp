@@ -1,0 +1,277 @@
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+
+#include "sextic/bench.hpp"
+#include "sextic/thread_pool.hpp"
+
+namespace sextic::bench {
+namespace {
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+double number_from(const nlohmann::json& j) { return j.is_null() ? std::numeric_limits<double>::infinity() : j.get<double>(); }
+
+nlohmann::json suite_json(const Suite& suite) {
+  nlohmann::json j{{"name", suite.name},   {"source", suite.source},          {"hash", suite.hash},
+                   {"seed", suite.seed},   {"seeds", suite.seeds},            {"checkpoints", suite.checkpoints},
+                   {"targets", suite.targets}};
+  for (std::size_t i = 0; i < suite.scenarios.size(); ++i)
+    j["scenarios"].push_back({{"name", suite.scenarios[i].name}, {"file", suite.scenario_files[i].string()}});
+  for (const auto& s : suite.solvers) {
+    nlohmann::json options = nlohmann::json::object();
+    for (const auto& [k, v] : s.options) options[k] = v.text;
+    j["solvers"].push_back({{"label", s.label}, {"optimizer", s.optimizer}, {"options", options}});
+  }
+  for (const auto& b : suite.budgets) j["budgets"].push_back({{"max_evaluations", b.max_evaluations}, {"max_seconds", b.max_seconds}});
+  return j;
+}
+
+// Writes a whole file under a temporary name, then renames it into place.
+void write_atomically(const std::filesystem::path& path, const std::string& content) {
+  const auto temp = path.string() + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.flush();
+    if (!out) {
+      std::filesystem::remove(temp);
+      throw InputError({path.string(), 0, 0}, "", "cannot write the file");
+    }
+  }
+  std::filesystem::rename(temp, path);
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+nlohmann::json to_json(const RunRecord& r) {
+  nlohmann::json history = nlohmann::json::array();
+  for (const auto& h : r.history) history.push_back({h.evaluations, h.seconds, number_or_null(h.best_fitness)});
+  nlohmann::json j{{"run_id", r.run_id},
+                   {"suite_hash", r.suite_hash},
+                   {"scenario", r.scenario},
+                   {"solver", r.solver},
+                   {"optimizer", r.optimizer},
+                   {"budget", r.budget},
+                   {"seed_index", r.seed_index},
+                   {"seed", r.seed},
+                   {"feasible", r.feasible},
+                   {"certified_collision_free", r.certified},
+                   {"fitness", number_or_null(r.fitness)},
+                   {"f_theta", number_or_null(r.f_theta)},
+                   {"f_c", number_or_null(r.f_c)},
+                   {"min_distance", number_or_null(r.min_distance)},
+                   {"evaluations", r.evaluations},
+                   {"wall_seconds", r.wall_seconds},
+                   {"stop_reason", r.stop_reason},
+                   {"params", r.params},
+                   {"history", history}};
+  if (!r.error.empty()) j["error"] = r.error;
+  return j;
+}
+
+RunRecord record_from_json(const nlohmann::json& j) {
+  try {
+    RunRecord r;
+    r.run_id = j.at("run_id").get<std::string>();
+    r.suite_hash = j.at("suite_hash").get<std::string>();
+    r.scenario = j.at("scenario").get<std::string>();
+    r.solver = j.at("solver").get<std::string>();
+    r.optimizer = j.at("optimizer").get<std::string>();
+    r.budget = j.at("budget").get<std::int64_t>();
+    r.seed_index = j.at("seed_index").get<std::int64_t>();
+    r.seed = j.at("seed").get<std::uint64_t>();
+    r.feasible = j.at("feasible").get<bool>();
+    r.certified = j.at("certified_collision_free").get<bool>();
+    r.fitness = number_from(j.at("fitness"));
+    r.f_theta = number_from(j.at("f_theta"));
+    r.f_c = number_from(j.at("f_c"));
+    r.min_distance = number_from(j.at("min_distance"));
+    r.evaluations = j.at("evaluations").get<std::int64_t>();
+    r.wall_seconds = j.at("wall_seconds").get<double>();
+    r.stop_reason = j.at("stop_reason").get<std::string>();
+    r.params = j.at("params").get<std::vector<double>>();
+    for (const auto& h : j.at("history"))
+      r.history.push_back({h.at(0).get<std::int64_t>(), h.at(1).get<double>(), number_from(h.at(2))});
+    if (j.contains("error")) r.error = j["error"].get<std::string>();
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("not a run record: ") + e.what());
+  }
+}
+
+std::vector<RunRecord> read_log(const std::filesystem::path& path, bool repair) {
+  std::vector<RunRecord> records;
+  if (!std::filesystem::exists(path)) return records;
+  const std::string text = read_text(path);
+  std::size_t start = 0, line = 0, good_end = 0;
+  while (start < text.size()) {
+    ++line;
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) {
+      // A line without its newline was being written when the bench was killed: drop it.
+      if (repair) std::filesystem::resize_file(path, good_end);
+      break;
+    }
+    const std::string content = text.substr(start, end - start);
+    if (!content.empty()) {
+      try {
+        records.push_back(record_from_json(nlohmann::json::parse(content)));
+      } catch (const std::exception& e) {
+        throw InputError({path.string(), static_cast<int>(line), 0}, "", std::string("bad run record: ") + e.what());
+      }
+    }
+    start = end + 1;
+    good_end = start;
+  }
+  return records;
+}
+
+RunRecord run_one(const Suite& suite, const RunSpec& spec, const TrajectoryProblem& problem) {
+  const SolverConfig& solver = suite.solvers[spec.solver];
+  const SuiteBudget& budget = suite.budgets[spec.budget];
+  RunRecord r;
+  r.run_id = spec.id;
+  r.suite_hash = suite.hash;
+  r.scenario = suite.scenarios[spec.scenario].name;
+  r.solver = solver.label;
+  r.optimizer = solver.optimizer;
+  r.budget = static_cast<std::int64_t>(spec.budget);
+  r.seed_index = spec.seed_index;
+  r.seed = spec.seed;
+  RunSettings settings;
+  settings.optimizer = solver.optimizer;
+  settings.options = solver.options;
+  settings.budget.max_evaluations = budget.max_evaluations;
+  settings.budget.max_seconds = budget.max_seconds;
+  settings.seed = spec.seed;
+  settings.threads = 1;  // runs are spread over the threads; each run is one thread
+  try {
+    const OptimizerResult result = run_optimizer(problem, settings);
+    const Evaluation& e = result.evaluation;
+    r.feasible = e.feasible;
+    r.certified = e.feasible && e.certified_collision_free;
+    r.fitness = e.fitness;
+    r.f_theta = e.f_theta;
+    r.f_c = e.f_c;
+    r.min_distance = e.min_distance;
+    r.evaluations = result.evaluations;
+    r.wall_seconds = result.wall_seconds;
+    r.stop_reason = result.stop_reason;
+    r.params = result.params;
+    r.history = result.history;
+  } catch (const std::exception& e) {
+    // A failing solver is a failed run with its reason; the bench goes on.
+    r.error = e.what();
+    r.stop_reason = "error";
+  }
+  return r;
+}
+
+RunSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir, const RunOptions& options) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw InputError({out_dir.string(), 0, 0}, "--out", "cannot create the folder: " + ec.message());
+  const auto log_path = out_dir / "runs.jsonl";
+  const auto suite_path = out_dir / "suite.json";
+  if (std::filesystem::exists(suite_path)) {
+    const auto existing = nlohmann::json::parse(read_text(suite_path), nullptr, false);
+    if (!existing.is_object() || existing.value("hash", "") != suite.hash)
+      throw InputError({suite_path.string(), 0, 0}, "--out",
+                       "this folder holds a different suite's runs; use another --out");
+  }
+  std::set<std::string> done;
+  if (std::filesystem::exists(log_path) && std::filesystem::file_size(log_path) > 0) {
+    if (!options.resume)
+      throw InputError({log_path.string(), 0, 0}, "--out", "already holds runs; pass --resume to continue them, or use another --out");
+    for (const auto& r : read_log(log_path, true)) {
+      if (r.suite_hash != suite.hash)
+        throw InputError({log_path.string(), 0, 0}, "", "holds run " + r.run_id + " of a different suite");
+      done.insert(r.run_id);
+    }
+  }
+  write_atomically(suite_path, suite_json(suite).dump(2) + "\n");
+
+  std::vector<RunSpec> todo;
+  RunSummary summary;
+  for (const RunSpec& spec : enumerate_runs(suite)) {
+    if (spec.index % options.shards != options.shard - 1) continue;
+    ++summary.planned;
+    if (done.count(spec.id)) ++summary.skipped;
+    else todo.push_back(spec);
+  }
+  std::vector<std::unique_ptr<TrajectoryProblem>> problems;
+  for (const auto& scenario : suite.scenarios) problems.push_back(std::make_unique<TrajectoryProblem>(scenario));
+
+  std::FILE* log = std::fopen(log_path.c_str(), "ab");
+  if (!log) throw InputError({log_path.string(), 0, 0}, "--out", "cannot open the run log for appending");
+  std::mutex mutex;
+  std::size_t finished = 0;
+  const auto start = std::chrono::steady_clock::now();
+  ThreadPool pool(options.threads);
+  pool.parallel_for(todo.size(), [&](std::size_t i) {
+    if (options.stop && options.stop->load()) return;
+    const RunRecord record = run_one(suite, todo[i], *problems[todo[i].scenario]);
+    const std::string line = to_json(record).dump() + "\n";
+    std::lock_guard lock(mutex);
+    // One whole line per run, flushed at once: a kill loses at most the run in progress.
+    std::fwrite(line.data(), 1, line.size(), log);
+    std::fflush(log);
+    ++finished;
+    if (!record.error.empty()) ++summary.failed;
+    if (options.progress)
+      options.progress(summary.skipped + finished, summary.planned,
+                       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  });
+  std::fclose(log);
+  summary.ran = finished;
+  summary.interrupted = finished < todo.size();
+  return summary;
+}
+
+std::size_t merge_logs(const std::vector<std::filesystem::path>& shard_dirs, const std::filesystem::path& out_dir) {
+  if (shard_dirs.empty()) throw InputError({}, "merge", "name at least one bench folder");
+  std::string hash, suite_text;
+  std::map<std::string, std::string> seen;  // run id -> folder
+  std::vector<RunRecord> all;
+  for (const auto& dir : shard_dirs) {
+    const auto suite_path = dir / "suite.json";
+    if (!std::filesystem::exists(suite_path)) throw InputError({suite_path.string(), 0, 0}, "", "not a bench folder (no suite.json)");
+    const std::string text = read_text(suite_path);
+    const auto j = nlohmann::json::parse(text, nullptr, false);
+    const std::string h = j.is_object() ? j.value("hash", "") : "";
+    if (hash.empty()) {
+      hash = h;
+      suite_text = text;
+    } else if (h != hash) {
+      throw InputError({suite_path.string(), 0, 0}, "", "is a different suite (hash " + h + ", expected " + hash + ")");
+    }
+    const auto log_path = dir / "runs.jsonl";
+    for (auto& r : read_log(log_path)) {
+      if (r.suite_hash != hash)
+        throw InputError({log_path.string(), 0, 0}, "", "run " + r.run_id + " belongs to a different suite");
+      const auto [it, inserted] = seen.emplace(r.run_id, dir.string());
+      if (!inserted)
+        throw InputError({log_path.string(), 0, 0}, "", "run " + r.run_id + " is also in " + it->second + ": duplicated");
+      all.push_back(std::move(r));
+    }
+  }
+  std::filesystem::create_directories(out_dir);
+  std::string lines;
+  for (const auto& r : all) lines += to_json(r).dump() + "\n";
+  write_atomically(out_dir / "suite.json", suite_text);
+  write_atomically(out_dir / "runs.jsonl", lines);
+  return all.size();
+}
+
+}  // namespace sextic::bench

@@ -40,11 +40,25 @@ class CollisionChecker {
   // in_collision() is true.
   virtual PoseClearance clearance(std::span<const Vec3> arm) const = 0;
 
+  // The same where it is below `cutoff`; pairs of link and obstacle that provably cannot come
+  // below it (by bounding spheres) may be skipped, and then the result is only known to be
+  // >= cutoff. For callers that want the minimum over many poses.
+  virtual PoseClearance clearance_below(std::span<const Vec3> arm, double cutoff) const {
+    (void)cutoff;
+    return clearance(arm);
+  }
+
   // A lower bound (mm) on the Euclidean distance between the arm's links (with their radius) and
   // the checker's collision geometry; at most 0 when they may touch. Continuous-time
   // certification advances in time by this distance over a bound on the arm's speed.
   virtual double distance_lower_bound(std::span<const Vec3> arm) const = 0;
 };
+
+// A radius around obstacle_center() that contains the obstacle.
+double bounding_radius(const Obstacle& obstacle);
+
+// Lower bound on the distance between segment [a, b] inflated by `radius` and the obstacle.
+double distance_lower_bound(const Obstacle& obstacle, const Vec3& a, const Vec3& b, double radius);
 
 struct CheckerEntry {
   std::string name;

@@ -22,6 +22,7 @@ class FclChecker final : public CollisionChecker {
   std::string_view name() const noexcept override { return "fcl"; }
   bool in_collision(std::span<const Vec3> arm) const override;
   PoseClearance clearance(std::span<const Vec3> arm) const override;
+  PoseClearance clearance_below(std::span<const Vec3> arm, double cutoff) const override;
   double distance_lower_bound(std::span<const Vec3> arm) const override;
 
   // Signed distance (mm) between one link segment (with the link radius) and all obstacles.

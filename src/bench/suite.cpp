@@ -167,7 +167,7 @@ Suite load_suite(const std::filesystem::path& path) {
       if (!(v >= 0 && v < 1)) r.fail(t, "targets", "each target is a relative gap in [0, 1)");
   }
   // The hash covers everything that decides a run's result.
-  nlohmann::json identity{{"seed", suite.seed}, {"seeds", suite.seeds}};
+  nlohmann::json identity{{"name", suite.name}, {"seed", suite.seed}, {"seeds", suite.seeds}};
   for (std::size_t i = 0; i < suite.scenarios.size(); ++i)
     identity["scenarios"].push_back({suite.scenarios[i].name, hex(fnv1a(read_text(suite.scenario_files[i])))});
   for (const auto& s : suite.solvers) {

@@ -87,31 +87,28 @@ FclChecker::~FclChecker() = default;
 double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle) const {
   if (impl_->obstacles.empty()) return std::numeric_limits<double>::infinity();
   LinkObject link(a, b, impl_->radius);
-  fcl::DefaultCollisionData<S> hit;
-  hit.request.gjk_solver_type = fcl::GST_LIBCCD;
-  impl_->manager.collide(&link.object, &hit, fcl::DefaultCollisionFunction<S>);
-  if (hit.result.isCollision()) {
-    // FCL 0.7's EPA (its signed distance under penetration) can fail an internal assertion and
-    // abort the process, so the depth comes from the exact signed distance instead: how deep the
-    // link's deepest point lies, less the link radius.
-    double depth = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < impl_->shapes.size(); ++i) {
-      const double d = segment_signed_distance(impl_->shapes[i], a, b, 1e-6) - impl_->radius;
-      if (d < depth) {
-        depth = d;
-        if (obstacle) *obstacle = static_cast<int>(i);
-      }
-    }
-    return std::min(depth, -1e-9);  // in contact: never positive
-  }
   fcl::DefaultDistanceData<S> data;
   data.request.gjk_solver_type = fcl::GST_LIBCCD;
   impl_->manager.distance(&link.object, &data, fcl::DefaultDistanceFunction<S>);
-  if (obstacle) {
-    const auto* other = data.result.o1 == &link.geometry ? data.result.o2 : data.result.o1;
-    *obstacle = impl_->index_of(other);
+  if (data.result.min_distance > 0.0) {
+    if (obstacle) {
+      const auto* other = data.result.o1 == &link.geometry ? data.result.o2 : data.result.o1;
+      *obstacle = impl_->index_of(other);
+    }
+    return data.result.min_distance;
   }
-  return data.result.min_distance;
+  // In contact (FCL reports distance <= 0). FCL 0.7's EPA, which would give the penetration depth,
+  // can fail an internal assertion and abort the process, so the depth comes from the exact signed
+  // distance instead: how deep the link's deepest point lies, less the link radius.
+  double depth = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < impl_->shapes.size(); ++i) {
+    const double d = segment_signed_distance(impl_->shapes[i], a, b, 1e-6) - impl_->radius;
+    if (d < depth) {
+      depth = d;
+      if (obstacle) *obstacle = static_cast<int>(i);
+    }
+  }
+  return std::min(depth, -1e-9);  // in contact: never positive
 }
 
 bool FclChecker::in_collision(std::span<const Vec3> arm) const {
@@ -129,6 +126,20 @@ bool FclChecker::in_collision(std::span<const Vec3> arm) const {
 PoseClearance FclChecker::clearance(std::span<const Vec3> arm) const {
   PoseClearance best;
   for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
+    int obstacle = -1;
+    const double d = segment_distance(arm[i], arm[i + 1], &obstacle);
+    if (d < best.clearance) best = {d, static_cast<int>(i), obstacle};
+  }
+  return best;
+}
+
+PoseClearance FclChecker::clearance_below(std::span<const Vec3> arm, double cutoff) const {
+  PoseClearance best;
+  for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
+    bool near = false;
+    for (const Obstacle& o : impl_->shapes)
+      near = near || sextic::distance_lower_bound(o, arm[i], arm[i + 1], impl_->radius) < std::min(cutoff, best.clearance);
+    if (!near) continue;
     int obstacle = -1;
     const double d = segment_distance(arm[i], arm[i + 1], &obstacle);
     if (d < best.clearance) best = {d, static_cast<int>(i), obstacle};

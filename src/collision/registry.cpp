@@ -1,10 +1,22 @@
 #include <algorithm>
+#include <cmath>
 
 #include "sextic/collision.hpp"
 #include "sextic/fcl_checker.hpp"
 #include "sextic/superquadric.hpp"
 
 namespace sextic {
+
+double bounding_radius(const Obstacle& obstacle) {
+  if (const auto* box = std::get_if<Box>(&obstacle)) return box->half_extents().norm();
+  if (const auto* sphere = std::get_if<Sphere>(&obstacle)) return sphere->radius;
+  const Cylinder& c = std::get<Cylinder>(obstacle);
+  return std::hypot(c.radius, 0.5 * c.length);
+}
+
+double distance_lower_bound(const Obstacle& obstacle, const Vec3& a, const Vec3& b, double radius) {
+  return (0.5 * (a + b) - obstacle_center(obstacle)).norm() - 0.5 * (b - a).norm() - bounding_radius(obstacle) - radius;
+}
 
 CheckerRegistry::CheckerRegistry() {
   add({"superquadric",

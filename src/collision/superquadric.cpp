@@ -176,6 +176,22 @@ PoseClearance SuperquadricChecker::clearance(std::span<const Vec3> arm) const {
   return best;
 }
 
+PoseClearance SuperquadricChecker::clearance_below(std::span<const Vec3> arm, double cutoff) const {
+  PoseClearance best;
+  for (std::size_t i = 0; i + 1 < arm.size(); ++i)
+    for (std::size_t k = 0; k < shapes_.size(); ++k) {
+      // The first-order clearance is no smaller than the distance to the shape's bounding box
+      // less its size; the bounding sphere of that box gives a cheap test.
+      const Shape& shape = shapes_[k];
+      const double bound = (0.5 * (arm[i] + arm[i + 1]) - shape.center).norm() - 0.5 * (arm[i + 1] - arm[i]).norm() -
+                           2.0 * shape.half.norm();
+      if (bound >= std::min(cutoff, best.clearance)) continue;
+      const double c = segment_clearance(arm[i], arm[i + 1], k);
+      if (c < best.clearance) best = {c, static_cast<int>(i), static_cast<int>(k)};
+    }
+  return best;
+}
+
 double SuperquadricChecker::distance_lower_bound(std::span<const Vec3> arm) const {
   double bound = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i + 1 < arm.size(); ++i)

@@ -268,8 +268,8 @@ double TrajectoryProblem::constrained(std::span<const double> g, std::span<doubl
   for (std::size_t k = 0; k < times_.size(); ++k) {
     joint_positions(k, g, q);
     s.robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
-    min_clearance = std::min(min_clearance, checker_->clearance(arm_view).clearance);
-    collision = collision || checker_->in_collision(arm_view);
+    // A checker's clearance is <= 0 exactly when it reports a collision, so one query serves both.
+    min_clearance = std::min(min_clearance, checker_->clearance_below(arm_view, min_clearance).clearance);
     const Vec3& tip = arm[points - 1];
     if (k > 0) {
       for (std::size_t j = 0; j < n; ++j) f_theta += std::abs(q[j] - previous[j]);
@@ -278,6 +278,7 @@ double TrajectoryProblem::constrained(std::span<const double> g, std::span<doubl
     previous = q;
     previous_tip = tip;
   }
+  collision = min_clearance <= 0.0;
   if (s.collision_time == CollisionTime::continuous) {
     const Certification c = certify(g, true);
     min_clearance = std::min(min_clearance, c.min_clearance);

@@ -12,6 +12,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SEXTIC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(SEXTIC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(SEXTIC_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SEXTIC_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 include(GNUInstallDirs)
 
@@ -38,6 +40,10 @@ add_subdirectory(apps)
 option(SEXTIC_BUILD_BENCHMARKS "Build the Google Benchmark binary sextic-perf" ON)
 if(SEXTIC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(SEXTIC_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(SEXTIC_BUILD_TESTS)

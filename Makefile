@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 CONFIG ?= configs/paper.yaml
 OUT ?= results/paper
 
-.PHONY: all deps configure build run test clean
+.PHONY: all deps configure build run test check test-sanitize fuzz-smoke clean
 
 all: build
 
@@ -21,8 +21,26 @@ build: configure
 run: build
 	$(BUILD)/bin/sextic plan $(CONFIG) --out $(OUT)
 
-test: build
+# The whole suite: the tests, the tests again under AddressSanitizer + UndefinedBehaviorSanitizer,
+# and a short run of each fuzz target over its corpus.
+test: check test-sanitize fuzz-smoke
+
+check: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
+test-sanitize: deps
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEXTIC_SANITIZE=ON \
+	  -DSEXTIC_BUILD_BENCHMARKS=OFF -DSEXTIC_WARNINGS_AS_ERRORS=ON
+	cmake --build build-asan -j$(JOBS)
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS)
+
+FUZZ_SECONDS ?= 20
+fuzz-smoke: deps
+	cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DSEXTIC_FUZZ=ON \
+	  -DSEXTIC_BUILD_TESTS=OFF -DSEXTIC_BUILD_BENCHMARKS=OFF
+	cmake --build build-fuzz -j$(JOBS) --target fuzz_config fuzz_evaluate
+	scripts/fuzz_smoke.sh build-fuzz $(FUZZ_SECONDS)
+
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) build-asan build-fuzz

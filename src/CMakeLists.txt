@@ -37,6 +37,16 @@ target_link_libraries(sextic
   PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp fcl NLopt::nlopt PkgConfig::IPOPT $<BUILD_INTERFACE:sextic_warnings>)
 set_target_properties(sextic PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Sanitizer and fuzzing flags travel with the target (and the installed package), so everything
+# linked against it is instrumented alike.
+if(SEXTIC_SANITIZE OR SEXTIC_FUZZ)
+  set(SEXTIC_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  if(SEXTIC_FUZZ)
+    list(APPEND SEXTIC_SANITIZER_FLAGS -fsanitize=fuzzer-no-link)
+  endif()
+  target_compile_options(sextic PUBLIC ${SEXTIC_SANITIZER_FLAGS})
+  target_link_options(sextic PUBLIC ${SEXTIC_SANITIZER_FLAGS})
+endif()
 
 # Installable package: find_package(sextic) gives sextic::sextic.
 include(CMakePackageConfigHelpers)

@@ -17,6 +17,7 @@ add_executable(sextic_tests
   test_forms.cpp
   test_backends.cpp
   test_bench.cpp
+  test_reliability.cpp
 )
 target_link_libraries(sextic_tests PRIVATE sextic Catch2::Catch2 nlohmann_json::nlohmann_json sextic_warnings)
 target_compile_definitions(sextic_tests PRIVATE

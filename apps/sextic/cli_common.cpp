@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include <csignal>
 #include <iomanip>
 #include <sstream>
 
@@ -45,6 +46,30 @@ std::string describe_link(const Robot& robot, int link) {
   const std::size_t to = frames.at(i);
   return "link " + std::to_string(link) + " (frame " + std::to_string(from) + " -> " + std::to_string(to) + ")";
 }
+
+namespace {
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
+extern "C" void on_stop_signal(int signal) {
+  g_signal = signal;
+  g_stop = true;
+  std::signal(signal, SIG_DFL);  // a second one ends the process at once
+}
+}  // namespace
+
+SignalStop::SignalStop() {
+  g_stop = false;
+  g_signal = 0;
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+}
+SignalStop::~SignalStop() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+const std::atomic<bool>* SignalStop::flag() const noexcept { return &g_stop; }
+bool SignalStop::stopped() const noexcept { return g_stop.load(); }
+int SignalStop::exit_code() const noexcept { return 128 + (g_signal.load() ? g_signal.load() : SIGINT); }
 
 std::string format_vector(const std::vector<double>& values) {
   std::ostringstream out;

@@ -1,6 +1,7 @@
 #pragma once
 // Pieces shared by the sub-commands of the `sextic` tool.
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,5 +24,18 @@ std::vector<double> parse_vector(const std::string& text, std::size_t expected, 
 std::string describe_link(const Robot& robot, int link);
 
 std::string format_vector(const std::vector<double>& values);
+
+// While alive, SIGINT and SIGTERM set a flag instead of ending the process (a second signal ends it
+// at once), so a long command can stop cleanly and save what it finished.
+class SignalStop {
+ public:
+  SignalStop();
+  ~SignalStop();
+  SignalStop(const SignalStop&) = delete;
+  SignalStop& operator=(const SignalStop&) = delete;
+  const std::atomic<bool>* flag() const noexcept;
+  bool stopped() const noexcept;
+  int exit_code() const noexcept;  // 128 + the signal
+};
 
 }  // namespace sextic::cli

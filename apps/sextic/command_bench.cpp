@@ -12,15 +12,6 @@
 namespace sextic::cli {
 namespace {
 
-std::atomic<bool> g_stop{false};
-std::atomic<int> g_signal{0};
-
-extern "C" void on_signal(int signal) {
-  g_signal = signal;
-  g_stop = true;
-  std::signal(signal, SIG_DFL);  // a second Ctrl-C ends the process at once
-}
-
 struct BenchArgs {
   std::string suite;
   std::string out;
@@ -125,13 +116,14 @@ CommandRunner add_bench_command(CLI::App& app) {
           std::fprintf(stderr, "bench: %zu/%zu runs done, ETA %s\n", done, total, duration_text(eta).c_str());
         }
       };
-    g_stop = false;
-    options.stop = &g_stop;
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    const bench::RunSummary summary = bench::run_suite(suite, out, options);
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+    bench::RunSummary summary;
+    int interrupted_code = 0;
+    {
+      const SignalStop signals;
+      options.stop = signals.flag();
+      summary = bench::run_suite(suite, out, options);
+      interrupted_code = signals.exit_code();
+    }
     if (tty && !args->quiet && summary.interrupted) std::fprintf(stderr, "\n");
     write_summary(suite, out);
     std::cout << "bench " << suite.name << ": " << summary.ran << " runs done now, " << summary.skipped
@@ -141,7 +133,7 @@ CommandRunner add_bench_command(CLI::App& app) {
     if (summary.interrupted) {
       std::cout << "interrupted: the finished runs are saved; continue with\n  sextic bench " << args->suite << " --out " << out
                 << " --resume" << (args->shard.empty() ? "" : " --shard " + args->shard) << "\n";
-      return 128 + (g_signal.load() ? g_signal.load() : SIGINT);
+      return interrupted_code;
     }
     return 0;
   };

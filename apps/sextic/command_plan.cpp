@@ -152,7 +152,13 @@ CommandRunner add_plan_command(CLI::App& app) {
       settings.budget.target_fitness = parse_vector(args->target, 1, "--target").front();
     settings.seed = args->seed;
     settings.threads = args->threads;
+    // A start or goal pose in collision makes every trajectory collide: say so before searching.
+    if (const auto blocked = problem.endpoint_collision())
+      throw InputError(blocked->field == "motion.start" ? scenario.start_where : scenario.goal_where, blocked->field,
+                       blocked->message);
 
+    const SignalStop signals;
+    settings.budget.stop = signals.flag();
     const OptimizerResult result = run_optimizer(problem, settings);
     nlohmann::json j = to_json(result, problem);
     {
@@ -173,6 +179,11 @@ CommandRunner add_plan_command(CLI::App& app) {
     files.commit();
     if (args->json) std::cout << j.dump(2) << "\n";
     else print_summary(result, problem, out);
+    if (result.stop_reason == "interrupted") {
+      std::cerr << "sextic: interrupted after " << result.evaluations << " evaluations; the best trajectory found so far is in "
+                << out << " (stop_reason \"interrupted\"); run again to search in full\n";
+      return signals.exit_code();
+    }
     return 0;
   };
 }

@@ -13,6 +13,7 @@ nlohmann::json number_or_null(double value) {
 nlohmann::json to_json(const Evaluation& e, const Robot& robot) {
   nlohmann::json j;
   j["params"] = e.params;
+  if (!e.error.empty()) j["error"] = e.error;
   j["feasible"] = e.feasible;
   j["collision"] = e.collision;
   j["within_velocity_limit"] = e.within_velocity_limit;

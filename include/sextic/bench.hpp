@@ -95,7 +95,8 @@ struct RunSummary {
 
 // Runs the suite (or its shard) into out_dir: suite.json and runs.jsonl, appended as runs finish.
 RunSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir, const RunOptions& options);
-RunRecord run_one(const Suite& suite, const RunSpec& spec, const TrajectoryProblem& problem);
+RunRecord run_one(const Suite& suite, const RunSpec& spec, const TrajectoryProblem& problem,
+                  const std::atomic<bool>* stop = nullptr);
 
 // Merges shard folders into out_dir; rejects logs of different suites and duplicated runs.
 std::size_t merge_logs(const std::vector<std::filesystem::path>& shard_dirs, const std::filesystem::path& out_dir);

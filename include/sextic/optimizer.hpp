@@ -4,6 +4,7 @@
 // records best-so-far against evaluations and enforces the budget, so every back end is measured
 // the same way. Solvers are created by name from the OptimizerRegistry with typed options.
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -25,6 +26,7 @@ struct Budget {
   std::int64_t max_evaluations = 0;  // 0: none (the solver's own rule stops it)
   double max_seconds = 0.0;          // 0: none. A time limit makes a run depend on the machine.
   std::optional<double> target_fitness;  // stop once best <= target
+  const std::atomic<bool>* stop = nullptr;  // set from outside (a signal): stop as soon as possible
 };
 
 // Best fitness so far, recorded at every improvement.
@@ -81,7 +83,7 @@ class Objective {
   bool done() const;
   // Evaluations left (max of int64 when unlimited).
   std::int64_t remaining() const noexcept;
-  // Why done() holds: "max_evaluations", "max_seconds" or "target_reached"; "" otherwise.
+  // Why done() holds: "interrupted", "max_evaluations", "max_seconds" or "target_reached"; "" otherwise.
   std::string budget_stop_reason() const;
 
   std::int64_t evaluations() const noexcept { return evaluations_; }

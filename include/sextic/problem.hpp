@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <span>
 #include <vector>
 
@@ -62,6 +63,9 @@ struct Evaluation {
   // Over continuous time (see Certification): free of contact deeper than the tolerance?
   bool certified_collision_free = false;
   Certification certification;
+  // Set when a metric could not be computed (not finite: e.g. an absurd duration); such a point is
+  // infeasible with fitness 0, and the reason is reported rather than a NaN.
+  std::string error;
 };
 
 // The smoothed penalty form's settings; see docs/problem.md.
@@ -146,6 +150,14 @@ class TrajectoryProblem final : public BoundedProblem {
                             std::span<double> jacobian, std::span<double> cost_gradient) const override;
 
   SexticTrajectory trajectory(std::span<const double> g) const;
+
+  // Every G starts at the start pose and ends at the goal pose: if either is in collision no
+  // trajectory can be free. Returns which, with a message, or nothing.
+  struct Blocked {
+    std::string field;  // "motion.start" or "motion.goal"
+    std::string message;
+  };
+  std::optional<Blocked> endpoint_collision() const;
 
   // Certifies the motion over [0, T]; with measure_clearance it also tracks the smallest clearance
   // at the checked times (and does not stop at the first contact). Thread-safe.

@@ -44,6 +44,7 @@ struct Scenario {
   double link_radius = 0.0;  // mm
   std::vector<double> start;
   std::vector<double> goal;
+  SourceLocation start_where, goal_where;  // of motion.start and motion.goal, for messages
   double duration = 10.0;    // s
   std::size_t samples = 101; // time samples on [0, T], both ends included
   std::vector<double> velocity_limit;      // rad/s per joint

@@ -137,7 +137,8 @@ std::vector<RunRecord> read_log(const std::filesystem::path& path, bool repair) 
   return records;
 }
 
-RunRecord run_one(const Suite& suite, const RunSpec& spec, const TrajectoryProblem& problem) {
+RunRecord run_one(const Suite& suite, const RunSpec& spec, const TrajectoryProblem& problem,
+                  const std::atomic<bool>* stop) {
   const SolverConfig& solver = suite.solvers[spec.solver];
   const SuiteBudget& budget = suite.budgets[spec.budget];
   RunRecord r;
@@ -156,6 +157,7 @@ RunRecord run_one(const Suite& suite, const RunSpec& spec, const TrajectoryProbl
   settings.budget.max_seconds = budget.max_seconds;
   settings.seed = spec.seed;
   settings.threads = 1;  // runs are spread over the threads; each run is one thread
+  settings.budget.stop = stop;
   try {
     const OptimizerResult result = run_optimizer(problem, settings);
     const Evaluation& e = result.evaluation;
@@ -221,7 +223,9 @@ RunSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir, c
   ThreadPool pool(options.threads);
   pool.parallel_for(todo.size(), [&](std::size_t i) {
     if (options.stop && options.stop->load()) return;
-    const RunRecord record = run_one(suite, todo[i], *problems[todo[i].scenario]);
+    const RunRecord record = run_one(suite, todo[i], *problems[todo[i].scenario], options.stop);
+    // A run cut short by a signal is not a result: leave it to --resume.
+    if (record.stop_reason == "interrupted") return;
     const std::string line = to_json(record).dump() + "\n";
     std::lock_guard lock(mutex);
     // One whole line per run, flushed at once: a kill loses at most the run in progress.

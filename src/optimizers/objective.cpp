@@ -16,11 +16,13 @@ double Objective::elapsed_seconds() const {
 }
 
 std::int64_t Objective::remaining() const noexcept {
+  if (budget_.stop && budget_.stop->load(std::memory_order_relaxed)) return 0;
   if (budget_.max_evaluations <= 0) return std::numeric_limits<std::int64_t>::max();
   return std::max<std::int64_t>(0, budget_.max_evaluations - evaluations_);
 }
 
 std::string Objective::budget_stop_reason() const {
+  if (budget_.stop && budget_.stop->load(std::memory_order_relaxed)) return "interrupted";
   if (budget_.target_fitness && best_fitness_ <= *budget_.target_fitness) return "target_reached";
   if (budget_.max_evaluations > 0 && evaluations_ >= budget_.max_evaluations) return "max_evaluations";
   if (budget_.max_seconds > 0.0 && elapsed_seconds() >= budget_.max_seconds) return "max_seconds";

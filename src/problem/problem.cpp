@@ -51,6 +51,8 @@ void TrajectoryProblem::check_dimension(std::span<const double> g) const {
   if (g.size() != dimension())
     throw std::invalid_argument("expected " + std::to_string(dimension()) + " parameters, got " +
                                 std::to_string(g.size()));
+  for (std::size_t j = 0; j < g.size(); ++j)
+    if (!std::isfinite(g[j])) throw std::invalid_argument("G of joint " + std::to_string(j + 1) + " is not a finite number");
 }
 
 void TrajectoryProblem::joint_positions(std::size_t sample, std::span<const double> g,
@@ -59,6 +61,22 @@ void TrajectoryProblem::joint_positions(std::size_t sample, std::span<const doub
   const double b = basis_[sample];
   const double* base = &quintic_samples_[sample * n];
   for (std::size_t j = 0; j < n; ++j) q[j] = base[j] + g[j] * b;
+}
+
+std::optional<TrajectoryProblem::Blocked> TrajectoryProblem::endpoint_collision() const {
+  const Scenario& s = scenario_;
+  std::vector<Vec3> arm(s.robot.arm_point_count());
+  for (const auto* pose : {&s.start, &s.goal}) {
+    s.robot.arm_points(*pose, arm);
+    if (!checker_->in_collision(arm)) continue;
+    const PoseClearance c = checker_->clearance(arm);
+    const bool start = pose == &s.start;
+    return Blocked{start ? "motion.start" : "motion.goal",
+                   std::string("the ") + (start ? "start" : "goal") + " pose is already in collision (arm segment " +
+                       std::to_string(c.link) + " with obstacle " + std::to_string(c.obstacle) + ", " +
+                       checker_->name().data() + " checker): no trajectory can be collision-free"};
+  }
+  return std::nullopt;
 }
 
 SexticTrajectory TrajectoryProblem::trajectory(std::span<const double> g) const {
@@ -96,7 +114,9 @@ double TrajectoryProblem::fitness(std::span<const double> g) const {
     previous_tip = tip;
   }
   if (s.collision_time == CollisionTime::continuous && !certify(g).collision_free) return 0.0;
-  return paper_fitness(s.weights.n1 * f_theta + s.weights.n2 * f_c);
+  const double cost = s.weights.n1 * f_theta + s.weights.n2 * f_c;
+  if (!std::isfinite(cost)) return 0.0;  // cannot be judged: infeasible (evaluate() reports why)
+  return paper_fitness(cost);
 }
 
 Certification TrajectoryProblem::certify(std::span<const double> g, bool measure_clearance) const {
@@ -207,6 +227,12 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
     e.collision = true;
     e.feasible = false;
   }
+  for (const double v : {e.cost, e.max_velocity, e.max_acceleration, e.min_clearance == e.min_clearance ? 0.0 : e.min_clearance})
+    if (!std::isfinite(v) && e.error.empty()) {
+      e.error = "a metric is not finite (cost " + std::to_string(e.cost) + ", max velocity " + std::to_string(e.max_velocity) +
+                "): the scenario's scale is beyond double precision";
+      e.feasible = false;
+    }
   e.fitness = e.feasible ? paper_fitness(e.cost) : 0.0;
   return e;
 }

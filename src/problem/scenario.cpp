@@ -141,7 +141,9 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
   const YAML::Node start = r.require(motion, "start", "motion");
   const YAML::Node goal = r.require(motion, "goal", "motion");
   s.start = r.numbers(start, "motion.start", n, "joint angles (one per joint of the robot)");
+  s.start_where = r.where(start);
   s.goal = r.numbers(goal, "motion.goal", n, "joint angles (one per joint of the robot)");
+  s.goal_where = r.where(goal);
   check_within_limits(r, start, "motion.start", s.start, s.robot);
   check_within_limits(r, goal, "motion.goal", s.goal, s.robot);
   s.duration = r.positive(r.require(motion, "duration", "motion"), "motion.duration");

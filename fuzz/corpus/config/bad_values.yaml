@@ -1,0 +1,2 @@
+name: x
+motion: {start: [1], goal: [2], duration: -1}

@@ -1,0 +1,42 @@
+// libFuzzer target: arbitrary G (any bit pattern, so NaN, infinities, huge and tiny values) on the
+// paper scenario with each checker, through every form of the problem. Non-finite G must be
+// rejected with std::invalid_argument; anything else must evaluate without crashing.
+
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "sextic/problem.hpp"
+
+namespace {
+const sextic::TrajectoryProblem& problem(int which) {
+  static const auto make = [](const char* checker) {
+    sextic::Scenario s = sextic::paper_scenario();
+    s.collision = checker;
+    return std::make_unique<sextic::TrajectoryProblem>(s);
+  };
+  static const auto superquadric = make("superquadric");
+  static const auto fcl = make("fcl");
+  return which ? *fcl : *superquadric;
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size < 1 + 6 * sizeof(double)) return 0;
+  std::vector<double> g(6);
+  std::memcpy(g.data(), data + 1, 6 * sizeof(double));
+  const sextic::TrajectoryProblem& p = problem(data[0] & 1);
+  try {
+    (void)p.fitness(g);
+    const sextic::Evaluation e = p.evaluate(g);
+    if (e.fitness != e.fitness) __builtin_trap();  // a NaN fitness must never come out
+    std::vector<double> c(p.constraint_count()), grad(6);
+    double fitness = 0.0;
+    (void)p.constrained(g, c, fitness);
+    (void)p.penalty(g, sextic::PenaltySettings{}, grad);
+  } catch (const std::invalid_argument&) {
+  }
+  return 0;
+}

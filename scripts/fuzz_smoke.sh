@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# A short fuzz run of each target over its corpus (fuzz/corpus/<target>), as part of `make test`.
+# New inputs go to a scratch folder, so the committed corpus changes only by hand:
+#   scripts/fuzz_smoke.sh BUILD_DIR SECONDS
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build-fuzz}
+seconds=${2:-20}
+for target in config evaluate; do
+  scratch=$(mktemp -d)
+  trap 'rm -rf "$scratch"' EXIT
+  echo "fuzz_$target: ${seconds}s over fuzz/corpus/$target"
+  "$build/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+    "$scratch" "fuzz/corpus/$target" 2>&1 | tail -n 12
+  rm -rf "$scratch"
+done
+echo "fuzz smoke: 2 passed, 0 failed"

@@ -10,8 +10,10 @@ for target in config evaluate; do
   scratch=$(mktemp -d)
   trap 'rm -rf "$scratch"' EXIT
   echo "fuzz_$target: ${seconds}s over fuzz/corpus/$target"
+  # A crash, leak or hang fails the run; its input is kept in $build/artifacts to reproduce it.
+  mkdir -p "$build/artifacts"
   "$build/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
-    "$scratch" "fuzz/corpus/$target" 2>&1 | tail -n 12
+    -artifact_prefix="$build/artifacts/" "$scratch" "fuzz/corpus/$target" 2>&1 | tail -n 12
   rm -rf "$scratch"
 done
 echo "fuzz smoke: 2 passed, 0 failed"

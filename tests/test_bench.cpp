@@ -166,7 +166,7 @@ TEST_CASE("SIGINT stops a bench cleanly and says how to resume") {
   fs::remove_all(dir);
 }
 
-TEST_CASE("shards merged equal the unsharded bench; merge rejects duplicates and other suites") {
+TEST_CASE("shards merged equal the unsharded bench, and merge rejects duplicates and other suites") {
   const auto dir = sextic_test::temp_dir("bench_shards");
   const fs::path suite = write_suite(dir, 4, "small", 20);
   REQUIRE(run_sextic("bench " + suite.string() + " --quiet --out " + (dir / "full").string()).exit_code == 0);

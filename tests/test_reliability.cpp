@@ -179,7 +179,7 @@ const bool registered = register_optimizer({"test_throws", "throws (tests only)"
                         register_optimizer({"test_nan", "evaluates NaN (tests only)", {}, [](const Options&) { return std::make_unique<NanPoints>(); }, {}});
 }  // namespace
 
-TEST_CASE("a solver that throws or feeds NaN is a failed run with its reason; the bench goes on") {
+TEST_CASE("a solver that throws or feeds NaN is a failed run with its reason, and the bench goes on") {
   REQUIRE(registered);
   const auto dir = sextic_test::temp_dir("bench_failures");
   std::ofstream(dir / "s.yaml") << "name: failing\nseeds: 2\nscenarios: [" << SEXTIC_SOURCE_DIR << "/configs/paper.yaml]\n"

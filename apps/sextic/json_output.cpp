@@ -39,6 +39,7 @@ nlohmann::json to_json(const Evaluation& e, const Robot& robot) {
   j["certification"] = {{"steps", e.certification.steps},
                         {"speed_bound", number_or_null(e.certification.speed_bound)},
                         {"tolerance", e.certification.tolerance}};
+  if (!e.certification.note.empty()) j["certification"]["note"] = e.certification.note;
   if (e.first_collision) {
     j["first_collision"] = {{"time", e.first_collision->time},
                             {"sample", e.first_collision->sample},

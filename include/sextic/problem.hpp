@@ -34,6 +34,7 @@ struct Certification {
   std::size_t steps = 0;       // checked times
   double speed_bound = 0.0;    // mm/s
   double tolerance = 0.0;      // mm
+  std::string note;            // why a motion was not certified without a contact being found
 };
 
 // Every metric of one G vector. Limits are checked on the continuous polynomials; collision and

@@ -138,8 +138,8 @@ Options Options::resolve_with_extra(const std::vector<OptionSpec>& specs, const 
       options.extra_[name.substr(extra_prefix.size())] = raw;
       continue;
     }
-    const auto spec = std::find_if(specs.begin(), specs.end(),
-                                   [&](const OptionSpec& s) { return s.name == name; });
+    const std::string& key = name;  // clang 14 cannot capture a structured binding
+    const auto spec = std::find_if(specs.begin(), specs.end(), [&](const OptionSpec& s) { return s.name == key; });
     if (spec == specs.end()) {
       const std::string valid = names.empty() ? "none" : join(names);
       throw InputError(raw.where, field,

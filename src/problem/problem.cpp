@@ -135,9 +135,15 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
   ArmBuffer arm;
   const std::size_t points = s.robot.arm_point_count();
   const std::span<const Vec3> arm_view(arm.data(), points);
-  // Steps are at least tolerance / speed, so their number is bounded by the arm's travel over the
-  // tolerance; the cap only guards against absurd inputs and then reports "not certified".
-  constexpr std::size_t kMaxSteps = 50'000'000;
+  // Steps are at least tolerance / speed, so there are at most speed * T / tolerance of them. A
+  // motion needing more than this many checks (an arm sweeping kilometres, e.g. for an absurd G) is
+  // reported as not certified rather than checked for minutes.
+  constexpr double kMaxSteps = 2e6;
+  if (!(c.speed_bound * s.duration / c.tolerance <= kMaxSteps)) {
+    c.collision_free = false;
+    c.note = "not certified: the arm moves too far for the tolerance (more than 2e6 checks)";
+    return c;
+  }
   double t = 0.0;
   for (;;) {
     for (std::size_t j = 0; j < n; ++j) q[j] = joints[j].position(t);
@@ -156,10 +162,6 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
       if (!measure_clearance) return c;
     }
     if (t >= s.duration) return c;
-    if (c.steps >= kMaxSteps) {
-      c.collision_free = false;
-      return c;
-    }
     if (c.speed_bound <= 0.0) {  // the arm does not move: the first pose is every pose
       t = s.duration;
       continue;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <sys/wait.h>
 
@@ -54,5 +55,14 @@ inline int line_of(const std::string& text, const std::string& needle) {
 }
 
 inline std::string paper_yaml() { return read_file(std::string(SEXTIC_SOURCE_DIR) + "/configs/paper.yaml"); }
+
+// The paper config with the first `from` replaced by `to`; throws if `from` is not there.
+inline std::string edited_paper(const std::string& from, const std::string& to) {
+  std::string text = paper_yaml();
+  const auto at = text.find(from);
+  if (at == std::string::npos) throw std::logic_error("edited_paper: '" + from + "' is not in configs/paper.yaml");
+  text.replace(at, from.size(), to);
+  return text;
+}
 
 }  // namespace sextic_test

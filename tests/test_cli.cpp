@@ -18,11 +18,7 @@ std::string write_config(const std::string& name, const std::string& text) {
   return path.string();
 }
 
-std::string edited(const std::string& from, const std::string& to) {
-  std::string text = sextic_test::paper_yaml();
-  text.replace(text.find(from), from.size(), to);
-  return text;
-}
+std::string edited(const std::string& from, const std::string& to) { return sextic_test::edited_paper(from, to); }
 
 }  // namespace
 

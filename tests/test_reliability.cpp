@@ -22,13 +22,7 @@ extern char** environ;
 
 namespace {
 
-std::string edited(const std::string& from, const std::string& to) {
-  std::string text = sextic_test::paper_yaml();
-  const auto at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  text.replace(at, from.size(), to);
-  return text;
-}
+std::string edited(const std::string& from, const std::string& to) { return sextic_test::edited_paper(from, to); }
 
 std::string message_for(const std::string& text) {
   try {

@@ -11,14 +11,7 @@ constexpr double pi = std::numbers::pi;
 
 namespace {
 
-// The paper config with `from` replaced by `to` (which must occur once).
-std::string edited(const std::string& from, const std::string& to) {
-  std::string text = sextic_test::paper_yaml();
-  const auto at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  text.replace(at, from.size(), to);
-  return text;
-}
+std::string edited(const std::string& from, const std::string& to) { return sextic_test::edited_paper(from, to); }
 
 using sextic_test::line_of;
 

@@ -174,6 +174,14 @@ class TrajectoryProblem final : public BoundedProblem {
     bool acceleration_ok = true;
   };
   void joint_positions(std::size_t sample, std::span<const double> g, std::span<double> q) const;
+  // Walks the time samples of g: calls visit(sample, arm polyline) at each, stopping early when it
+  // returns false (then the result is false), and sums f_theta and f_c over the samples walked.
+  struct PathMetrics {
+    double f_theta = 0.0;
+    double f_c = 0.0;
+  };
+  template <class Visit>
+  bool walk_samples(std::span<const double> g, PathMetrics& path, Visit&& visit) const;
 
   Scenario scenario_;
   std::unique_ptr<CollisionChecker> checker_;

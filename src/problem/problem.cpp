@@ -63,6 +63,30 @@ void TrajectoryProblem::joint_positions(std::size_t sample, std::span<const doub
   for (std::size_t j = 0; j < n; ++j) q[j] = base[j] + g[j] * b;
 }
 
+template <class Visit>
+bool TrajectoryProblem::walk_samples(std::span<const double> g, PathMetrics& path, Visit&& visit) const {
+  const std::size_t n = dimension();
+  const Robot& robot = scenario_.robot;
+  JointBuffer q{}, previous{};
+  ArmBuffer arm;
+  const std::size_t points = robot.arm_point_count();
+  const std::span<const Vec3> arm_view(arm.data(), points);
+  Vec3 previous_tip = Vec3::Zero();
+  for (std::size_t k = 0; k < times_.size(); ++k) {
+    joint_positions(k, g, q);
+    robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
+    if (!visit(k, arm_view)) return false;
+    const Vec3& tip = arm[points - 1];
+    if (k > 0) {
+      for (std::size_t j = 0; j < n; ++j) path.f_theta += std::abs(q[j] - previous[j]);
+      path.f_c += (tip - previous_tip).norm();
+    }
+    previous = q;
+    previous_tip = tip;
+  }
+  return true;
+}
+
 std::optional<TrajectoryProblem::Blocked> TrajectoryProblem::endpoint_collision() const {
   const Scenario& s = scenario_;
   std::vector<Vec3> arm(s.robot.arm_point_count());
@@ -95,26 +119,11 @@ double TrajectoryProblem::fitness(std::span<const double> g) const {
     if (joint.max_abs_velocity().value > s.velocity_limit[j]) return 0.0;
     if (joint.max_abs_acceleration().value > s.acceleration_limit[j]) return 0.0;
   }
-  JointBuffer q{}, previous{};
-  ArmBuffer arm;
-  const std::size_t points = s.robot.arm_point_count();
-  const std::span<const Vec3> arm_view(arm.data(), points);
-  double f_theta = 0.0, f_c = 0.0;
-  Vec3 previous_tip = Vec3::Zero();
-  for (std::size_t k = 0; k < times_.size(); ++k) {
-    joint_positions(k, g, q);
-    s.robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
-    if (checker_->in_collision(arm_view)) return 0.0;
-    const Vec3& tip = arm[points - 1];
-    if (k > 0) {
-      for (std::size_t j = 0; j < n; ++j) f_theta += std::abs(q[j] - previous[j]);
-      f_c += (tip - previous_tip).norm();
-    }
-    previous = q;
-    previous_tip = tip;
-  }
+  PathMetrics path;
+  if (!walk_samples(g, path, [&](std::size_t, std::span<const Vec3> arm) { return !checker_->in_collision(arm); }))
+    return 0.0;
   if (s.collision_time == CollisionTime::continuous && !certify(g).collision_free) return 0.0;
-  const double cost = s.weights.n1 * f_theta + s.weights.n2 * f_c;
+  const double cost = s.weights.n1 * path.f_theta + s.weights.n2 * path.f_c;
   if (!std::isfinite(cost)) return 0.0;  // cannot be judged: infeasible (evaluate() reports why)
   return paper_fitness(cost);
 }
@@ -189,37 +198,26 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
     if (v > s.velocity_limit[j]) e.within_velocity_limit = false;
     if (a > s.acceleration_limit[j]) e.within_acceleration_limit = false;
   }
-  JointBuffer q{}, previous{};
-  ArmBuffer arm;
-  const std::size_t points = s.robot.arm_point_count();
-  const std::span<const Vec3> arm_view(arm.data(), points);
-  Vec3 previous_tip = Vec3::Zero();
   e.min_clearance = std::numeric_limits<double>::infinity();
   e.min_distance = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < times_.size(); ++k) {
-    joint_positions(k, g, q);
-    s.robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
-    const PoseClearance c = checker_->clearance(arm_view);
+  PathMetrics path;
+  walk_samples(g, path, [&](std::size_t k, std::span<const Vec3> arm) {
+    const PoseClearance c = checker_->clearance(arm);
     if (c.clearance < e.min_clearance) {
       e.min_clearance = c.clearance;
       e.min_clearance_time = times_[k];
       e.min_clearance_link = c.link;
       e.min_clearance_obstacle = c.obstacle;
     }
-    for (std::size_t i = 0; i + 1 < points; ++i)
+    for (std::size_t i = 0; i + 1 < arm.size(); ++i)
       for (const Obstacle& obstacle : s.obstacles)
-        e.min_distance = std::min(
-            e.min_distance, segment_signed_distance(obstacle, arm[i], arm[i + 1], 1e-6) - s.link_radius);
-    if (!e.first_collision && checker_->in_collision(arm_view))
-      e.first_collision = CollisionEvent{times_[k], k, c.link, c.obstacle};
-    const Vec3& tip = arm[points - 1];
-    if (k > 0) {
-      for (std::size_t j = 0; j < n; ++j) e.f_theta += std::abs(q[j] - previous[j]);
-      e.f_c += (tip - previous_tip).norm();
-    }
-    previous = q;
-    previous_tip = tip;
-  }
+        e.min_distance = std::min(e.min_distance,
+                                  segment_signed_distance(obstacle, arm[i], arm[i + 1], 1e-6) - s.link_radius);
+    if (!e.first_collision && checker_->in_collision(arm)) e.first_collision = CollisionEvent{times_[k], k, c.link, c.obstacle};
+    return true;
+  });
+  e.f_theta = path.f_theta;
+  e.f_c = path.f_c;
   e.collision = e.first_collision.has_value();
   e.feasible = !e.collision && e.within_velocity_limit && e.within_acceleration_limit;
   e.cost = s.weights.n1 * e.f_theta + s.weights.n2 * e.f_c;
@@ -229,12 +227,13 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
     e.collision = true;
     e.feasible = false;
   }
-  for (const double v : {e.cost, e.max_velocity, e.max_acceleration, e.min_clearance == e.min_clearance ? 0.0 : e.min_clearance})
-    if (!std::isfinite(v) && e.error.empty()) {
-      e.error = "a metric is not finite (cost " + std::to_string(e.cost) + ", max velocity " + std::to_string(e.max_velocity) +
-                "): the scenario's scale is beyond double precision";
-      e.feasible = false;
-    }
+  // The clearance may be +inf (no obstacles); nothing else may be other than finite.
+  if (!std::isfinite(e.cost) || !std::isfinite(e.max_velocity) || !std::isfinite(e.max_acceleration) ||
+      std::isnan(e.min_clearance)) {
+    e.error = "a metric is not finite (cost " + std::to_string(e.cost) + ", max velocity " + std::to_string(e.max_velocity) +
+              "): the scenario's scale is beyond double precision";
+    e.feasible = false;
+  }
   e.fitness = e.feasible ? paper_fitness(e.cost) : 0.0;
   return e;
 }
@@ -286,26 +285,14 @@ double TrajectoryProblem::constrained(std::span<const double> g, std::span<doubl
     constraints[1 + n + j] = joint.max_abs_acceleration().value / s.acceleration_limit[j] - 1.0;
     within_limits = within_limits && constraints[1 + j] <= 0.0 && constraints[1 + n + j] <= 0.0;
   }
-  JointBuffer q{}, previous{};
-  ArmBuffer arm;
-  const std::size_t points = s.robot.arm_point_count();
-  const std::span<const Vec3> arm_view(arm.data(), points);
-  double f_theta = 0.0, f_c = 0.0, min_clearance = std::numeric_limits<double>::infinity();
-  bool collision = false;
-  Vec3 previous_tip = Vec3::Zero();
-  for (std::size_t k = 0; k < times_.size(); ++k) {
-    joint_positions(k, g, q);
-    s.robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
+  double min_clearance = std::numeric_limits<double>::infinity();
+  PathMetrics path;
+  walk_samples(g, path, [&](std::size_t, std::span<const Vec3> arm) {
     // A checker's clearance is <= 0 exactly when it reports a collision, so one query serves both.
-    min_clearance = std::min(min_clearance, checker_->clearance_below(arm_view, min_clearance).clearance);
-    const Vec3& tip = arm[points - 1];
-    if (k > 0) {
-      for (std::size_t j = 0; j < n; ++j) f_theta += std::abs(q[j] - previous[j]);
-      f_c += (tip - previous_tip).norm();
-    }
-    previous = q;
-    previous_tip = tip;
-  }
+    min_clearance = std::min(min_clearance, checker_->clearance_below(arm, min_clearance).clearance);
+    return true;
+  });
+  bool collision = false;
   collision = min_clearance <= 0.0;
   if (s.collision_time == CollisionTime::continuous) {
     const Certification c = certify(g, true);
@@ -314,8 +301,8 @@ double TrajectoryProblem::constrained(std::span<const double> g, std::span<doubl
   }
   // With no obstacles the clearance constraint is slack by a fixed amount.
   constraints[0] = std::isfinite(min_clearance) ? -min_clearance : -1.0;
-  const double cost = s.weights.n1 * f_theta + s.weights.n2 * f_c;
-  fitness = within_limits && !collision ? paper_fitness(cost) : 0.0;
+  const double cost = s.weights.n1 * path.f_theta + s.weights.n2 * path.f_c;
+  fitness = within_limits && !collision && std::isfinite(cost) ? paper_fitness(cost) : 0.0;
   return cost;
 }
 

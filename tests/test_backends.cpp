@@ -82,6 +82,10 @@ TEST_CASE("the form follows the algorithm, and unsuited algorithms are clear err
   CHECK(bad_ipopt.exit_code == 2);
   CHECK(bad_ipopt.err == "sextic: --option: optimizer.options.ipopt.no_such_option: Ipopt does not accept this option "
                          "or value '1' (see Ipopt's option list)\n");
+  const auto bad_start = run_sextic("plan " + kPaper + " --optimizer ipopt -o start=given -o start_point=1,2 --out /tmp/x_sextic");
+  CHECK(bad_start.exit_code == 2);
+  CHECK(bad_start.err == "sextic: --option: optimizer.options.start_point: expected 6 comma-separated values (one per "
+                         "joint), got 2\n");
   std::filesystem::remove_all("/tmp/x_sextic");
 }
 

@@ -100,11 +100,8 @@ CommandRunner add_bench_command(CLI::App& app) {
     }
     const std::string out = !args->out.empty() ? args->out : "results/bench/" + suite.name;
     const bool tty = ::isatty(STDERR_FILENO);
-    std::size_t last_reported = 0;
     if (!args->quiet)
       options.progress = [&](std::size_t done, std::size_t total, double elapsed) {
-        const double rate = elapsed > 0 ? static_cast<double>(done - last_reported) / elapsed : 0;
-        (void)rate;
         const double eta = done > 0 ? elapsed / static_cast<double>(done) * static_cast<double>(total - done) : -1;
         if (tty) {
           const int width = 30;

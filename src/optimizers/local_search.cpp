@@ -41,20 +41,24 @@ std::vector<double> start_point(const Objective& objective, const Options& optio
   const std::string& start = options.text("start");
   if (start == "given") {
     const std::string& text = options.text("start_point");
-    std::size_t begin = 0;
-    for (std::size_t j = 0; j < n; ++j) {
+    std::vector<std::string> items;
+    for (std::size_t begin = 0;;) {
       const std::size_t comma = text.find(',', begin);
-      const std::string item = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
-      try {
-        g[j] = evaluate_expression(item);
-      } catch (const std::invalid_argument& e) {
-        throw InputError({}, "optimizer.options.start_point", "value " + std::to_string(j + 1) + ": " + e.what());
-      }
-      if (comma == std::string::npos && j + 1 < n)
-        throw InputError({}, "optimizer.options.start_point",
-                         "expected " + std::to_string(n) + " comma-separated values (one per joint)");
-      begin = comma + 1;
+      items.push_back(text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
       if (comma == std::string::npos) break;
+      begin = comma + 1;
+    }
+    if (items.size() != n)
+      throw InputError(options.where("start_point"), "optimizer.options.start_point",
+                       "expected " + std::to_string(n) + " comma-separated values (one per joint), got " +
+                           std::to_string(items.size()));
+    for (std::size_t j = 0; j < n; ++j) {
+      try {
+        g[j] = evaluate_expression(items[j]);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(options.where("start_point"), "optimizer.options.start_point",
+                         "value " + std::to_string(j + 1) + ": " + e.what());
+      }
     }
   }
   for (std::size_t j = 0; j < n; ++j) {

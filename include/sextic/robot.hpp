@@ -88,6 +88,7 @@ class Robot {
   std::vector<std::optional<JointLimit>> limits_;
   std::vector<Rigid> before_;
   std::vector<Rigid> after_;
+  std::vector<double> cos_alpha_, sin_alpha_;
   std::vector<std::size_t> arm_frames_;
 };
 

@@ -16,16 +16,6 @@ Rigid trans(double x, double y, double z) {
   r.translation = Vec3(x, y, z);
   return r;
 }
-// Before * RotZ(theta) * After, with RotZ written out so the hot loop does one sin/cos pair.
-Rigid joint_transform(const Rigid& before, double theta, const Rigid& after) {
-  const double c = std::cos(theta);
-  const double s = std::sin(theta);
-  Mat3 rz;
-  rz << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
-  const Mat3 r = before.rotation * rz;
-  return {r * after.rotation, r * after.translation + before.translation};
-}
-
 }  // namespace
 
 Robot::Robot(std::vector<DhRow> rows, DhConvention convention,
@@ -41,6 +31,8 @@ Robot::Robot(std::vector<DhRow> rows, DhConvention convention,
   after_.reserve(rows_.size());
   for (std::size_t i = 0; i < rows_.size(); ++i) {
     const DhRow& row = rows_[i];
+    cos_alpha_.push_back(std::cos(row.alpha));
+    sin_alpha_.push_back(std::sin(row.alpha));
     if (convention_ == DhConvention::modified) {
       before_.push_back(rot_x(row.alpha) * trans(row.a, 0.0, 0.0));
       after_.push_back(trans(0.0, 0.0, row.d));
@@ -55,9 +47,24 @@ Robot::Robot(std::vector<DhRow> rows, DhConvention convention,
 }
 
 void Robot::forward_kinematics(std::span<const double> q, std::span<Rigid> frames) const {
+  // The link transform in closed form, so each joint costs one sin/cos pair and one 3x3 product:
+  //   modified: RotX(alpha) TransX(a) RotZ(t) TransZ(d) = [RotX(alpha) RotZ(t) | (a, -d sin alpha, d cos alpha)]
+  //   standard: RotZ(t) TransZ(d) TransX(a) RotX(alpha) = [RotZ(t) RotX(alpha) | (a cos t, a sin t, d)]
   Rigid pose;
+  Rigid link;
   for (std::size_t i = 0; i < rows_.size(); ++i) {
-    pose = pose * joint_transform(before_[i], q[i] + rows_[i].offset, after_[i]);
+    const DhRow& row = rows_[i];
+    const double theta = q[i] + row.offset;
+    const double c = std::cos(theta), s = std::sin(theta);
+    const double ca = cos_alpha_[i], sa = sin_alpha_[i];
+    if (convention_ == DhConvention::modified) {
+      link.rotation << c, -s, 0.0, ca * s, ca * c, -sa, sa * s, sa * c, ca;
+      link.translation << row.a, -row.d * sa, row.d * ca;
+    } else {
+      link.rotation << c, -s * ca, s * sa, s, c * ca, -c * sa, 0.0, sa, ca;
+      link.translation << row.a * c, row.a * s, row.d;
+    }
+    pose = i == 0 ? link : pose * link;
     frames[i] = pose;
   }
 }

@@ -10,6 +10,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 namespace sextic {
@@ -84,8 +85,16 @@ FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
 
 FclChecker::~FclChecker() = default;
 
+namespace {
+// FCL asserts (and aborts the process) on non-finite coordinates; refuse them here instead.
+void require_finite(const Vec3& a, const Vec3& b) {
+  if (!a.allFinite() || !b.allFinite()) throw std::invalid_argument("an arm point is not finite; the fcl checker cannot test it");
+}
+}  // namespace
+
 double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle) const {
   if (impl_->obstacles.empty()) return std::numeric_limits<double>::infinity();
+  require_finite(a, b);
   LinkObject link(a, b, impl_->radius);
   fcl::DefaultDistanceData<S> data;
   data.request.gjk_solver_type = fcl::GST_LIBCCD;
@@ -114,6 +123,7 @@ double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle)
 bool FclChecker::in_collision(std::span<const Vec3> arm) const {
   if (impl_->obstacles.empty()) return false;
   for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
+    require_finite(arm[i], arm[i + 1]);
     LinkObject link(arm[i], arm[i + 1], impl_->radius);
     fcl::DefaultCollisionData<S> data;
     data.request.gjk_solver_type = fcl::GST_LIBCCD;

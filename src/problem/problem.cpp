@@ -31,6 +31,7 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
     checker_ = make_checker(scenario_.collision, World{scenario_.obstacles, scenario_.link_radius},
                             scenario_.collision_options, scenario_.collision_where);
   reach_ = scenario_.robot.joint_reach();
+  basis_peak_ = std::pow(scenario_.duration / 2.0, 6);
   const std::size_t m = scenario_.samples;
   const double T = scenario_.duration;
   times_.resize(m);
@@ -51,8 +52,12 @@ void TrajectoryProblem::check_dimension(std::span<const double> g) const {
   if (g.size() != dimension())
     throw std::invalid_argument("expected " + std::to_string(dimension()) + " parameters, got " +
                                 std::to_string(g.size()));
-  for (std::size_t j = 0; j < g.size(); ++j)
+  for (std::size_t j = 0; j < g.size(); ++j) {
     if (!std::isfinite(g[j])) throw std::invalid_argument("G of joint " + std::to_string(j + 1) + " is not a finite number");
+    // |G t^3 (t - T)^3| peaks at G (T/2)^6: beyond double range the angle is no number at all.
+    if (!std::isfinite(g[j] * basis_peak_))
+      throw std::invalid_argument("G of joint " + std::to_string(j + 1) + " is too large: the joint angle overflows");
+  }
 }
 
 void TrajectoryProblem::joint_positions(std::size_t sample, std::span<const double> g,

@@ -204,13 +204,13 @@ RunSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir, c
   }
   write_atomically(suite_path, suite_json(suite).dump(2) + "\n");
 
-  std::vector<RunSpec> todo;
+  std::vector<RunSpec> pending;
   RunSummary summary;
   for (const RunSpec& spec : enumerate_runs(suite)) {
     if (spec.index % options.shards != options.shard - 1) continue;
     ++summary.planned;
     if (done.count(spec.id)) ++summary.skipped;
-    else todo.push_back(spec);
+    else pending.push_back(spec);
   }
   std::vector<std::unique_ptr<TrajectoryProblem>> problems;
   for (const auto& scenario : suite.scenarios) problems.push_back(std::make_unique<TrajectoryProblem>(scenario));
@@ -221,9 +221,9 @@ RunSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir, c
   std::size_t finished = 0;
   const auto start = std::chrono::steady_clock::now();
   ThreadPool pool(options.threads);
-  pool.parallel_for(todo.size(), [&](std::size_t i) {
+  pool.parallel_for(pending.size(), [&](std::size_t i) {
     if (options.stop && options.stop->load()) return;
-    const RunRecord record = run_one(suite, todo[i], *problems[todo[i].scenario], options.stop);
+    const RunRecord record = run_one(suite, pending[i], *problems[pending[i].scenario], options.stop);
     // A run cut short by a signal is not a result: leave it to --resume.
     if (record.stop_reason == "interrupted") return;
     const std::string line = to_json(record).dump() + "\n";
@@ -239,7 +239,7 @@ RunSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir, c
   });
   std::fclose(log);
   summary.ran = finished;
-  summary.interrupted = finished < todo.size();
+  summary.interrupted = finished < pending.size();
   return summary;
 }
 

@@ -12,6 +12,7 @@
 
 #include "sextic/obstacle.hpp"
 #include "sextic/options.hpp"
+#include "sextic/registry.hpp"
 
 namespace sextic {
 
@@ -67,17 +68,12 @@ struct CheckerEntry {
   std::function<std::unique_ptr<CollisionChecker>(const World&, const Options&)> make;
 };
 
-class CheckerRegistry {
+class CheckerRegistry final : public NamedRegistry<CheckerEntry> {
  public:
   static CheckerRegistry& instance();
-  void add(CheckerEntry entry);
-  const CheckerEntry* find(std::string_view name) const;
-  std::vector<std::string> names() const;
-  const std::vector<CheckerEntry>& entries() const noexcept { return entries_; }
 
  private:
   CheckerRegistry();
-  std::vector<CheckerEntry> entries_;
 };
 
 // Builds the checker `name` for `world`; throws InputError at `where` naming the valid checkers

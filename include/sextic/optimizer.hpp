@@ -18,6 +18,7 @@
 
 #include "sextic/options.hpp"
 #include "sextic/problem.hpp"
+#include "sextic/registry.hpp"
 #include "sextic/thread_pool.hpp"
 
 namespace sextic {
@@ -134,18 +135,12 @@ struct OptimizerEntry {
   std::string passthrough_prefix;
 };
 
-class OptimizerRegistry {
+class OptimizerRegistry final : public NamedRegistry<OptimizerEntry> {
  public:
   static OptimizerRegistry& instance();
-  // Throws std::invalid_argument when the name is taken.
-  void add(OptimizerEntry entry);
-  const OptimizerEntry* find(std::string_view name) const;
-  std::vector<std::string> names() const;
-  const std::vector<OptimizerEntry>& entries() const noexcept { return entries_; }
 
  private:
   OptimizerRegistry();
-  std::vector<OptimizerEntry> entries_;
 };
 
 // For solvers outside the library: `static const bool registered = sextic::register_optimizer({...});`

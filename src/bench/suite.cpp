@@ -124,13 +124,7 @@ Suite load_suite(const std::filesystem::path& path) {
     solver.options = detail::read_options(r, solvers[i]["options"], field + ".options");
     // Check the name and options now, not an hour into the bench.
     const OptimizerEntry* entry = OptimizerRegistry::instance().find(solver.optimizer);
-    if (!entry) {
-      const auto valid = OptimizerRegistry::instance().names();
-      std::string list;
-      for (const auto& n : valid) list += (list.empty() ? "" : ", ") + n;
-      r.fail(solvers[i]["optimizer"], field + ".optimizer",
-             "unknown optimizer '" + solver.optimizer + "'" + did_you_mean(solver.optimizer, valid) + "; available: " + list);
-    }
+    if (!entry) r.fail(solvers[i]["optimizer"], field + ".optimizer", OptimizerRegistry::instance().unknown(solver.optimizer));
     const Options options = entry->passthrough_prefix.empty()
                                 ? Options::resolve(entry->options, solver.options, field + ".options")
                                 : Options::resolve_with_extra(entry->options, solver.options, field + ".options",

@@ -18,7 +18,7 @@ double distance_lower_bound(const Obstacle& obstacle, const Vec3& a, const Vec3&
   return (0.5 * (a + b) - obstacle_center(obstacle)).norm() - 0.5 * (b - a).norm() - bounding_radius(obstacle) - radius;
 }
 
-CheckerRegistry::CheckerRegistry() {
+CheckerRegistry::CheckerRegistry() : NamedRegistry("collision checker") {
   add({"superquadric",
        "the paper's test: each link segment against the superquadric of each shape (box exponent 8, "
        "inside the box), inflated by the link radius; clearance: first-order distance (mm) to it",
@@ -41,36 +41,11 @@ CheckerRegistry& CheckerRegistry::instance() {
   return registry;
 }
 
-void CheckerRegistry::add(CheckerEntry entry) {
-  const auto same = [&](const CheckerEntry& e) { return e.name == entry.name; };
-  if (std::any_of(entries_.begin(), entries_.end(), same))
-    throw std::invalid_argument("collision checker '" + entry.name + "' is registered twice");
-  entries_.push_back(std::move(entry));
-}
-
-const CheckerEntry* CheckerRegistry::find(std::string_view name) const {
-  for (const auto& entry : entries_)
-    if (entry.name == name) return &entry;
-  return nullptr;
-}
-
-std::vector<std::string> CheckerRegistry::names() const {
-  std::vector<std::string> out;
-  for (const auto& entry : entries_) out.push_back(entry.name);
-  return out;
-}
-
 std::unique_ptr<CollisionChecker> make_checker(const std::string& name, const World& world,
                                                const RawOptions& options, const SourceLocation& where) {
   const CheckerRegistry& registry = CheckerRegistry::instance();
   const CheckerEntry* entry = registry.find(name);
-  if (!entry) {
-    std::string valid;
-    for (const auto& n : registry.names()) valid += (valid.empty() ? "" : ", ") + n;
-    throw InputError(where, "collision",
-                     "unknown collision checker '" + name + "'" + did_you_mean(name, registry.names()) +
-                         "; available: " + valid);
-  }
+  if (!entry) throw InputError(where, "collision", registry.unknown(name));
   return entry->make(world, Options::resolve(entry->options, options, "collision.options"));
 }
 

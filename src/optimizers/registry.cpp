@@ -8,7 +8,7 @@
 
 namespace sextic {
 
-OptimizerRegistry::OptimizerRegistry() {
+OptimizerRegistry::OptimizerRegistry() : NamedRegistry("optimizer") {
   // Built-in solvers are listed here rather than self-registered from their own files: a static
   // registrar in a static library is dropped by the linker when nothing else references its file.
   add(GeneticAlgorithm::registry_entry());
@@ -23,23 +23,6 @@ OptimizerRegistry& OptimizerRegistry::instance() {
   return registry;
 }
 
-void OptimizerRegistry::add(OptimizerEntry entry) {
-  if (find(entry.name)) throw std::invalid_argument("optimizer '" + entry.name + "' is registered twice");
-  entries_.push_back(std::move(entry));
-}
-
-const OptimizerEntry* OptimizerRegistry::find(std::string_view name) const {
-  for (const auto& entry : entries_)
-    if (entry.name == name) return &entry;
-  return nullptr;
-}
-
-std::vector<std::string> OptimizerRegistry::names() const {
-  std::vector<std::string> out;
-  for (const auto& entry : entries_) out.push_back(entry.name);
-  return out;
-}
-
 bool register_optimizer(OptimizerEntry entry) {
   OptimizerRegistry::instance().add(std::move(entry));
   return true;
@@ -48,13 +31,7 @@ bool register_optimizer(OptimizerEntry entry) {
 OptimizerResult run_optimizer(const TrajectoryProblem& problem, const RunSettings& settings) {
   const OptimizerRegistry& registry = OptimizerRegistry::instance();
   const OptimizerEntry* entry = registry.find(settings.optimizer);
-  if (!entry) {
-    std::string valid;
-    for (const auto& n : registry.names()) valid += (valid.empty() ? "" : ", ") + n;
-    throw InputError(settings.where, "optimizer.name",
-                     "unknown optimizer '" + settings.optimizer + "'" + did_you_mean(settings.optimizer, registry.names()) +
-                         "; available: " + valid);
-  }
+  if (!entry) throw InputError(settings.where, "optimizer.name", registry.unknown(settings.optimizer));
   const Options options = entry->passthrough_prefix.empty()
                               ? Options::resolve(entry->options, settings.options, "optimizer.options")
                               : Options::resolve_with_extra(entry->options, settings.options, "optimizer.options",

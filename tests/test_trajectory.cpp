@@ -85,3 +85,29 @@ TEST_CASE("exact maxima bound dense sampling for random G") {
     CHECK(joint.max_abs_acceleration().value == Approx(a).epsilon(1e-7));
   }
 }
+
+TEST_CASE("closed-form maxima equal the generic polynomial root finder") {
+  // The closed forms (factored derivatives) against Polynomial::max_abs on the same motion, over
+  // durations, G far outside the paper's bounds, G = 0 and no motion at all.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  std::uniform_real_distribution<double> exponent(-9.0, 1.0);
+  std::uniform_real_distribution<double> duration(0.2, 30.0);
+  int checked = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double T = duration(rng);
+    const double q0 = angle(rng), qf = trial % 50 == 0 ? q0 : angle(rng);
+    const double G = trial % 7 == 0 ? 0.0 : (trial % 2 ? 1.0 : -1.0) * std::pow(10.0, exponent(rng));
+    const SexticJoint joint(q0, qf, T, G);
+    const auto v = joint.max_abs_velocity(), a = joint.max_abs_acceleration();
+    const auto v_ref = joint.velocity_polynomial().max_abs(0.0, T);
+    const auto a_ref = joint.acceleration_polynomial().max_abs(0.0, T);
+    CHECK(v.value == Approx(v_ref.value).epsilon(1e-11).margin(1e-300));
+    CHECK(a.value == Approx(a_ref.value).epsilon(1e-11).margin(1e-300));
+    // Where it is attained: the same place, unless two peaks are equally high (G = 0).
+    if (v.value > 0.0 && std::abs(joint.velocity(T - v.at) + joint.velocity(v.at)) > 1e-9 * v.value)
+      CHECK(std::abs(joint.velocity(v_ref.at)) == Approx(v.value).epsilon(1e-11));
+    ++checked;
+  }
+  CHECK(checked == 20000);
+}

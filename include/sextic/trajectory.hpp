@@ -21,19 +21,25 @@ class SexticJoint {
   double acceleration(double t) const noexcept { return acceleration_(t); }
   double jerk(double t) const noexcept { return acceleration_.derivative()(t); }
 
-  // Exact maxima over [0, T], from the roots of the next derivative.
+  // Exact maxima over [0, T], in closed form from the factored derivatives (see trajectory.cpp);
+  // the generic Polynomial::max_abs on velocity_polynomial() gives the same.
   Polynomial::Extremum max_abs_velocity() const noexcept;
   Polynomial::Extremum max_abs_acceleration() const noexcept;
 
   // a0..a6 of q(t) = sum a_k t^k.
   double coefficient(int k) const noexcept { return position_.coefficient(k); }
   double duration() const noexcept { return duration_; }
+  const Polynomial& position_polynomial() const noexcept { return position_; }
+  const Polynomial& velocity_polynomial() const noexcept { return velocity_; }
+  const Polynomial& acceleration_polynomial() const noexcept { return acceleration_; }
 
   // The basis function multiplying G: t^3 (t - T)^3 (also dq/dG).
   static double g_basis(double t, double duration) noexcept;
 
  private:
   double duration_ = 1.0;
+  double g_ = 0.0;
+  double alpha_ = 0.0;  // 30 D / T^5: the quintic's velocity is alpha s^2
   Polynomial position_;
   Polynomial velocity_;
   Polynomial acceleration_;

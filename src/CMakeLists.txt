@@ -37,6 +37,9 @@ target_link_libraries(sextic
   PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp fcl NLopt::nlopt PkgConfig::IPOPT $<BUILD_INTERFACE:sextic_warnings>)
 set_target_properties(sextic PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# No contraction of a*b+c into FMA: the batched and scalar kinematics, and the versions compiled
+# for different instruction sets, then give the same bits (results do not depend on the machine).
+target_compile_options(sextic PRIVATE -ffp-contract=off)
 # Sanitizer and fuzzing flags travel with the target (and the installed package), so everything
 # linked against it is instrumented alike.
 if(SEXTIC_SANITIZE OR SEXTIC_FUZZ)

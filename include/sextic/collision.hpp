@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "sextic/arm_batch.hpp"
 #include "sextic/obstacle.hpp"
 #include "sextic/options.hpp"
 #include "sextic/registry.hpp"
@@ -53,6 +54,11 @@ class CollisionChecker {
   // the checker's collision geometry; at most 0 when they may touch. Continuous-time
   // certification advances in time by this distance over a bound on the arm's speed.
   virtual double distance_lower_bound(std::span<const Vec3> arm) const = 0;
+
+  // The first sample of the block at which in_collision() would be true, or batch.samples when
+  // there is none: the fitness's hot path. The default asks in_collision() sample by sample;
+  // checkers override it to reject a link over the whole block, or over vectors of samples, first.
+  virtual std::size_t first_collision(const ArmBatch& batch) const;
 };
 
 // A radius around obstacle_center() that contains the obstacle.

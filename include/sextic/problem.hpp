@@ -173,13 +173,17 @@ class TrajectoryProblem final : public BoundedProblem {
     bool velocity_ok = true;
     bool acceleration_ok = true;
   };
-  void joint_positions(std::size_t sample, std::span<const double> g, std::span<double> q) const;
-  // Walks the time samples of g: calls visit(sample, arm polyline) at each, stopping early when it
-  // returns false (then the result is false), and sums f_theta and f_c over the samples walked.
+  // Walks the time samples of g in blocks of kBatchSamples: visit(first sample, block) returns how
+  // many of the block's samples to accept; the walk stops (returning false) when that is fewer than
+  // all. f_theta and f_c are summed over the accepted samples. Every evaluation path walks this
+  // way, so they agree to the last bit.
   struct PathMetrics {
     double f_theta = 0.0;
     double f_c = 0.0;
   };
+  template <class Visit>
+  bool walk_blocks(std::span<const double> g, PathMetrics& path, Visit&& visit) const;
+  // The same sample by sample: visit(sample, arm polyline) returns false to stop.
   template <class Visit>
   bool walk_samples(std::span<const double> g, PathMetrics& path, Visit&& visit) const;
 
@@ -187,7 +191,7 @@ class TrajectoryProblem final : public BoundedProblem {
   std::unique_ptr<CollisionChecker> checker_;
   std::vector<double> times_;
   std::vector<double> basis_;           // t^3 (t - T)^3 at each sample
-  std::vector<double> quintic_samples_; // q of the quintic at each sample, sample-major
+  std::vector<double> quintic_samples_; // q of the quintic at each sample, joint-major
   std::vector<double> reach_;           // Robot::joint_reach()
   double basis_peak_ = 0.0;             // max |t^3 (t - T)^3| = (T/2)^6
   mutable std::atomic<std::int64_t> count_{0};

@@ -21,6 +21,9 @@ using Mat3 = Eigen::Matrix3d;
 // Joint vectors live in fixed-size stack buffers on the hot path; this is their capacity.
 inline constexpr std::size_t kMaxJoints = 16;
 
+struct JointBatch;  // arm_batch.hpp
+struct ArmBatch;
+
 enum class DhConvention { modified, standard };
 
 struct DhRow {
@@ -64,6 +67,9 @@ class Robot {
   // non-zero length (a link of zero length adds no segment). Its size is arm_point_count().
   std::size_t arm_point_count() const noexcept { return arm_frames_.size() + 1; }
   void arm_points(std::span<const double> q, std::span<Vec3> points) const;
+  // The same for a block of samples at once (vectorized across samples); the points agree with
+  // arm_points() to the last bit.
+  void arm_points(const JointBatch& q, ArmBatch& out) const;
 
   // Which frame (1-based) each polyline point after the base is; useful for naming links.
   const std::vector<std::size_t>& arm_frames() const noexcept { return arm_frames_; }

@@ -33,6 +33,7 @@ class SuperquadricChecker final : public CollisionChecker {
   PoseClearance clearance(std::span<const Vec3> arm) const override;
   PoseClearance clearance_below(std::span<const Vec3> arm, double cutoff) const override;
   double distance_lower_bound(std::span<const Vec3> arm) const override;
+  std::size_t first_collision(const ArmBatch& batch) const override;
 
   // For one segment and one obstacle: the minimum over the segment of the inside-outside value
   // sum (x_k / h_k)^(e_k) (at most 1 means contact) and the segment parameter where it is reached.
@@ -58,8 +59,11 @@ class SuperquadricChecker final : public CollisionChecker {
     Vec3 inv_half;
     std::array<int, 3> exponent;
     Obstacle bound;  // a shape containing the superquadric, for distance lower bounds
+    Aabb world_bounds;  // of `bound`, in the base frame
   };
   bool segment_hits(const Vec3& a, const Vec3& b, const Shape& shape) const;
+  // segment_hits() after its bounding-box test: the minimum of the inside-outside function.
+  static bool segment_meets_surface(const Vec3& local_a, const Vec3& local_b, const Shape& shape);
 
   std::string name_;
   std::vector<Shape> shapes_;

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "sextic/collision.hpp"
@@ -6,6 +7,16 @@
 #include "sextic/superquadric.hpp"
 
 namespace sextic {
+
+std::size_t CollisionChecker::first_collision(const ArmBatch& batch) const {
+  std::array<Vec3, kMaxJoints + 1> arm;
+  const std::span<Vec3> view(arm.data(), batch.points);
+  for (std::size_t k = 0; k < batch.samples; ++k) {
+    batch.gather(k, view);
+    if (in_collision(view)) return k;
+  }
+  return batch.samples;
+}
 
 double bounding_radius(const Obstacle& obstacle) {
   if (const auto* box = std::get_if<Box>(&obstacle)) return box->half_extents().norm();

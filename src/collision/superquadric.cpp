@@ -115,6 +115,9 @@ SuperquadricChecker::SuperquadricChecker(const World& world, bool conservative)
     // superquadric (for a sphere, the sphere itself is tighter).
     if (std::holds_alternative<Sphere>(obstacle)) shape.bound = Sphere{shape.center, shape.half.x()};
     else shape.bound = Box{shape.center, 2.0 * shape.half, rotation};
+    // The local box [-h, h] rotated into the base frame: its extent on axis i is sum_j |R_ij| h_j.
+    const Vec3 extent = rotation.cwiseAbs() * shape.half;
+    shape.world_bounds = Aabb{shape.center - extent, shape.center + extent};
     shapes_.push_back(shape);
   }
 }
@@ -129,15 +132,69 @@ SuperquadricChecker::SegmentMinimum SuperquadricChecker::segment_minimum(const V
 }
 
 bool SuperquadricChecker::segment_hits(const Vec3& a, const Vec3& b, const Shape& shape) const {
-  const Vec3 la = shape.to_local * (a - shape.center);
-  const Vec3 lb = shape.to_local * (b - shape.center);
+  // The same arithmetic, in the same order, as first_collision()'s vector loops, so both agree.
+  const Mat3& m = shape.to_local;
+  auto local = [&](const Vec3& p) {
+    const double dx = p.x() - shape.center.x(), dy = p.y() - shape.center.y(), dz = p.z() - shape.center.z();
+    return Vec3(m(0, 0) * dx + m(0, 1) * dy + m(0, 2) * dz, m(1, 0) * dx + m(1, 1) * dy + m(1, 2) * dz,
+                m(2, 0) * dx + m(2, 1) * dy + m(2, 2) * dz);
+  };
+  const Vec3 la = local(a);
+  const Vec3 lb = local(b);
   // The surface lies inside the box of half-extents h, so a segment whose bounding box misses
   // that box misses the surface.
-  const Vec3 lo = la.cwiseMin(lb);
-  const Vec3 hi = la.cwiseMax(lb);
-  if ((lo.array() > shape.half.array()).any() || (hi.array() < -shape.half.array()).any()) return false;
+  for (int axis = 0; axis < 3; ++axis)
+    if (std::min(la[axis], lb[axis]) > shape.half[axis] || std::max(la[axis], lb[axis]) < -shape.half[axis]) return false;
+  return segment_meets_surface(la, lb, shape);
+}
+
+bool SuperquadricChecker::segment_meets_surface(const Vec3& la, const Vec3& lb, const Shape& shape) {
   const Phi phi{la.cwiseProduct(shape.inv_half), (lb - la).cwiseProduct(shape.inv_half), shape.exponent};
   return minimize(phi, 1.0).value <= 1.0;
+}
+
+std::size_t SuperquadricChecker::first_collision(const ArmBatch& batch) const {
+  constexpr std::size_t K = kBatchSamples;
+  std::size_t first = batch.samples;
+  alignas(64) double lx[2][K], ly[2][K], lz[2][K];
+  alignas(64) int candidate[K];
+  for (std::size_t link = 0; link + 1 < batch.points; ++link) {
+    const Aabb swept = link_bounds(batch, link, 0.0);
+    for (const Shape& shape : shapes_) {
+      if (!swept.overlaps(shape.world_bounds)) continue;  // the link stays clear over the whole block
+      // Per sample, in vector loops: both endpoints in the shape's frame, and the test of the
+      // segment's bounding box against the box that holds the surface (segment_hits' first step).
+      const Mat3& m = shape.to_local;
+      const double m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2), m10 = m(1, 0), m11 = m(1, 1), m12 = m(1, 2),
+                   m20 = m(2, 0), m21 = m(2, 1), m22 = m(2, 2);
+      const double cx = shape.center.x(), cy = shape.center.y(), cz = shape.center.z();
+      const double hx = shape.half.x(), hy = shape.half.y(), hz = shape.half.z();
+      for (std::size_t end = 0; end < 2; ++end) {
+        const double* px = batch.x[link + end];
+        const double* py = batch.y[link + end];
+        const double* pz = batch.z[link + end];
+        for (std::size_t k = 0; k < K; ++k) {
+          const double dx = px[k] - cx, dy = py[k] - cy, dz = pz[k] - cz;
+          lx[end][k] = m00 * dx + m01 * dy + m02 * dz;
+          ly[end][k] = m10 * dx + m11 * dy + m12 * dz;
+          lz[end][k] = m20 * dx + m21 * dy + m22 * dz;
+        }
+      }
+      for (std::size_t k = 0; k < K; ++k) {
+        const bool clear_x = std::min(lx[0][k], lx[1][k]) > hx || std::max(lx[0][k], lx[1][k]) < -hx;
+        const bool clear_y = std::min(ly[0][k], ly[1][k]) > hy || std::max(ly[0][k], ly[1][k]) < -hy;
+        const bool clear_z = std::min(lz[0][k], lz[1][k]) > hz || std::max(lz[0][k], lz[1][k]) < -hz;
+        candidate[k] = !(clear_x || clear_y || clear_z);
+      }
+      // Only samples before the earliest hit found so far can change the answer.
+      for (std::size_t k = 0; k < first; ++k)
+        if (candidate[k] && segment_meets_surface(Vec3(lx[0][k], ly[0][k], lz[0][k]), Vec3(lx[1][k], ly[1][k], lz[1][k]), shape)) {
+          first = k;
+          break;
+        }
+    }
+  }
+  return first;
 }
 
 double SuperquadricChecker::segment_clearance(const Vec3& a, const Vec3& b, std::size_t obstacle) const {

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sextic/arm_batch.hpp"
+
 namespace sextic {
 namespace {
 
@@ -44,7 +46,7 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
     const double t = k + 1 == m ? T : T * static_cast<double>(k) / static_cast<double>(m - 1);
     times_[k] = t;
     basis_[k] = SexticJoint::g_basis(t, T);
-    for (std::size_t j = 0; j < n; ++j) quintic_samples_[k * n + j] = quintic[j].position(t);
+    for (std::size_t j = 0; j < n; ++j) quintic_samples_[j * m + k] = quintic[j].position(t);
   }
 }
 
@@ -60,36 +62,69 @@ void TrajectoryProblem::check_dimension(std::span<const double> g) const {
   }
 }
 
-void TrajectoryProblem::joint_positions(std::size_t sample, std::span<const double> g,
-                                        std::span<double> q) const {
+template <class Visit>
+bool TrajectoryProblem::walk_blocks(std::span<const double> g, PathMetrics& path, Visit&& visit) const {
+  constexpr std::size_t K = kBatchSamples;
   const std::size_t n = dimension();
-  const double b = basis_[sample];
-  const double* base = &quintic_samples_[sample * n];
-  for (std::size_t j = 0; j < n; ++j) q[j] = base[j] + g[j] * b;
+  const std::size_t m = times_.size();
+  const Robot& robot = scenario_.robot;
+  JointBatch q;
+  ArmBatch arm;
+  JointBuffer previous{}, theta_sum{};
+  double previous_tip[3] = {0.0, 0.0, 0.0};
+  alignas(64) double step[K];
+  for (std::size_t first = 0; first < m; first += K) {
+    const std::size_t count = std::min(K, m - first);
+    q.samples = count;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double* quintic = &quintic_samples_[j * m + first];
+      const double* basis = &basis_[first];
+      double* row = q.q[j];
+      for (std::size_t k = 0; k < count; ++k) row[k] = quintic[k] + g[j] * basis[k];
+      for (std::size_t k = count; k < K; ++k) row[k] = row[count - 1];  // finite filler
+    }
+    robot.arm_points(q, arm);
+    const std::size_t accepted = visit(first, static_cast<const ArmBatch&>(arm));
+    // The path metrics: joint increments summed per joint, then over joints; tip steps in order.
+    const std::size_t from = first == 0 ? 1 : 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double* row = q.q[j];
+      double sum = theta_sum[j], before = first == 0 ? row[0] : previous[j];
+      for (std::size_t k = from; k < accepted; ++k) {
+        sum += std::abs(row[k] - before);
+        before = row[k];
+      }
+      theta_sum[j] = sum;
+      previous[j] = row[count - 1];
+    }
+    const std::size_t tip = arm.points - 1;
+    for (std::size_t k = 0; k < K; ++k) {
+      const double dx = arm.x[tip][k] - (k == 0 ? previous_tip[0] : arm.x[tip][k - 1]);
+      const double dy = arm.y[tip][k] - (k == 0 ? previous_tip[1] : arm.y[tip][k - 1]);
+      const double dz = arm.z[tip][k] - (k == 0 ? previous_tip[2] : arm.z[tip][k - 1]);
+      step[k] = std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
+    for (std::size_t k = from; k < accepted; ++k) path.f_c += step[k];
+    previous_tip[0] = arm.x[tip][count - 1];
+    previous_tip[1] = arm.y[tip][count - 1];
+    previous_tip[2] = arm.z[tip][count - 1];
+    if (accepted < count) return false;
+  }
+  for (std::size_t j = 0; j < n; ++j) path.f_theta += theta_sum[j];
+  return true;
 }
 
 template <class Visit>
 bool TrajectoryProblem::walk_samples(std::span<const double> g, PathMetrics& path, Visit&& visit) const {
-  const std::size_t n = dimension();
-  const Robot& robot = scenario_.robot;
-  JointBuffer q{}, previous{};
   ArmBuffer arm;
-  const std::size_t points = robot.arm_point_count();
-  const std::span<const Vec3> arm_view(arm.data(), points);
-  Vec3 previous_tip = Vec3::Zero();
-  for (std::size_t k = 0; k < times_.size(); ++k) {
-    joint_positions(k, g, q);
-    robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
-    if (!visit(k, arm_view)) return false;
-    const Vec3& tip = arm[points - 1];
-    if (k > 0) {
-      for (std::size_t j = 0; j < n; ++j) path.f_theta += std::abs(q[j] - previous[j]);
-      path.f_c += (tip - previous_tip).norm();
+  return walk_blocks(g, path, [&](std::size_t first, const ArmBatch& batch) {
+    const std::span<Vec3> view(arm.data(), batch.points);
+    for (std::size_t k = 0; k < batch.samples; ++k) {
+      batch.gather(k, view);
+      if (!visit(first + k, std::span<const Vec3>(view))) return k;
     }
-    previous = q;
-    previous_tip = tip;
-  }
-  return true;
+    return batch.samples;
+  });
 }
 
 std::optional<TrajectoryProblem::Blocked> TrajectoryProblem::endpoint_collision() const {
@@ -125,7 +160,7 @@ double TrajectoryProblem::fitness(std::span<const double> g) const {
     if (joint.max_abs_acceleration().value > s.acceleration_limit[j]) return 0.0;
   }
   PathMetrics path;
-  if (!walk_samples(g, path, [&](std::size_t, std::span<const Vec3> arm) { return !checker_->in_collision(arm); }))
+  if (!walk_blocks(g, path, [&](std::size_t, const ArmBatch& arm) { return checker_->first_collision(arm); }))
     return 0.0;
   if (s.collision_time == CollisionTime::continuous && !certify(g).collision_free) return 0.0;
   const double cost = s.weights.n1 * path.f_theta + s.weights.n2 * path.f_c;
@@ -343,7 +378,7 @@ double smooth_pass(const Scenario& s, std::span<const double> times, std::span<c
   auto moves = [&](std::size_t j, std::size_t i) { return i > 0 && j < arm_frames[i - 1]; };
   for (std::size_t k = 0; k < times.size(); ++k) {
     const double b = basis[k];
-    for (std::size_t j = 0; j < n; ++j) q[j] = quintic[k * n + j] + g[j] * b;
+    for (std::size_t j = 0; j < n; ++j) q[j] = quintic[j * times.size() + k] + g[j] * b;
     robot.forward_kinematics(std::span<const double>(q.data(), n), std::span<Rigid>(frames.data(), n));
     arm[0] = Vec3::Zero();
     for (std::size_t i = 1; i < points; ++i) arm[i] = frames[arm_frames[i - 1] - 1].translation;

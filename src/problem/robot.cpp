@@ -1,5 +1,9 @@
 #include "sextic/robot.hpp"
 
+#include "fast_sincos.hpp"
+#include "sextic/arm_batch.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -46,27 +50,197 @@ Robot::Robot(std::vector<DhRow> rows, DhConvention convention,
   }
 }
 
-void Robot::forward_kinematics(std::span<const double> q, std::span<Rigid> frames) const {
-  // The link transform in closed form, so each joint costs one sin/cos pair and one 3x3 product:
-  //   modified: RotX(alpha) TransX(a) RotZ(t) TransZ(d) = [RotX(alpha) RotZ(t) | (a, -d sin alpha, d cos alpha)]
-  //   standard: RotZ(t) TransZ(d) TransX(a) RotX(alpha) = [RotZ(t) RotX(alpha) | (a cos t, a sin t, d)]
-  Rigid pose;
-  Rigid link;
-  for (std::size_t i = 0; i < rows_.size(); ++i) {
-    const DhRow& row = rows_[i];
-    const double theta = q[i] + row.offset;
-    const double c = std::cos(theta), s = std::sin(theta);
-    const double ca = cos_alpha_[i], sa = sin_alpha_[i];
-    if (convention_ == DhConvention::modified) {
-      link.rotation << c, -s, 0.0, ca * s, ca * c, -sa, sa * s, sa * c, ca;
-      link.translation << row.a, -row.d * sa, row.d * ca;
-    } else {
-      link.rotation << c, -s * ca, s * sa, s, c * ca, -c * sa, 0.0, sa, ca;
-      link.translation << row.a * c, row.a * s, row.d;
+namespace {
+
+// A block of K poses, structure of arrays: r[3 * row + col][k], p[i][k].
+template <std::size_t K>
+struct PoseBlock {
+  double r[9][K];
+  double p[3][K];
+};
+
+// pose <- pose * link_i (or link_i itself for the first joint), from the cos/sin of the joint
+// angles. Plain loops over the block, so K = 1 (the scalar kinematics) and K = kBatchSamples
+// (vectorized) run the same arithmetic in the same order and agree to the last bit. The
+// closed-form link transforms:
+//   modified: RotX(alpha) TransX(a) RotZ(t) TransZ(d) = [RotX(alpha) RotZ(t) | (a, -d sin alpha, d cos alpha)]
+//   standard: RotZ(t) TransZ(d) TransX(a) RotX(alpha) = [RotZ(t) RotX(alpha) | (a cos t, a sin t, d)]
+template <std::size_t K>
+[[gnu::always_inline]] inline void apply_link(PoseBlock<K>& pose, const double (&c)[K], const double (&s)[K], const DhRow& row, double ca,
+                double sa, DhConvention convention, bool first, bool need_rotation) {
+  const double a = row.a, d = row.d;
+  if (convention == DhConvention::modified) {
+    const double ty = -d * sa, tz = d * ca;
+    if (first) {
+      for (std::size_t k = 0; k < K; ++k) {
+        pose.r[0][k] = c[k], pose.r[1][k] = -s[k], pose.r[2][k] = 0.0;
+        pose.r[3][k] = ca * s[k], pose.r[4][k] = ca * c[k], pose.r[5][k] = -sa;
+        pose.r[6][k] = sa * s[k], pose.r[7][k] = sa * c[k], pose.r[8][k] = ca;
+        pose.p[0][k] = a, pose.p[1][k] = ty, pose.p[2][k] = tz;
+      }
+      return;
     }
-    pose = i == 0 ? link : pose * link;
-    frames[i] = pose;
+    // Rows unrolled and the two cases in separate loops: no control flow inside, so they vectorize.
+    if (!need_rotation) {
+      for (std::size_t k = 0; k < K; ++k) {
+        pose.p[0][k] = pose.r[0][k] * a + pose.r[1][k] * ty + pose.r[2][k] * tz + pose.p[0][k];
+        pose.p[1][k] = pose.r[3][k] * a + pose.r[4][k] * ty + pose.r[5][k] * tz + pose.p[1][k];
+        pose.p[2][k] = pose.r[6][k] * a + pose.r[7][k] * ty + pose.r[8][k] * tz + pose.p[2][k];
+      }
+      return;
+    }
+    for (std::size_t k = 0; k < K; ++k) {
+      const double cs = ca * s[k], ss = sa * s[k], cc = ca * c[k], sc = sa * c[k];
+#define SEXTIC_MODIFIED_ROW(i)                                                                  \
+  {                                                                                             \
+    const double r0 = pose.r[3 * (i)][k], r1 = pose.r[3 * (i) + 1][k], r2 = pose.r[3 * (i) + 2][k]; \
+    pose.p[i][k] = r0 * a + r1 * ty + r2 * tz + pose.p[i][k];                                   \
+    pose.r[3 * (i)][k] = r0 * c[k] + r1 * cs + r2 * ss;                                         \
+    pose.r[3 * (i) + 1][k] = r1 * cc + r2 * sc - r0 * s[k];                                     \
+    pose.r[3 * (i) + 2][k] = r2 * ca - r1 * sa;                                                 \
   }
+      SEXTIC_MODIFIED_ROW(0)
+      SEXTIC_MODIFIED_ROW(1)
+      SEXTIC_MODIFIED_ROW(2)
+#undef SEXTIC_MODIFIED_ROW
+    }
+    return;
+  }
+  if (first) {
+    for (std::size_t k = 0; k < K; ++k) {
+      pose.r[0][k] = c[k], pose.r[1][k] = -s[k] * ca, pose.r[2][k] = s[k] * sa;
+      pose.r[3][k] = s[k], pose.r[4][k] = c[k] * ca, pose.r[5][k] = -c[k] * sa;
+      pose.r[6][k] = 0.0, pose.r[7][k] = sa, pose.r[8][k] = ca;
+      pose.p[0][k] = a * c[k], pose.p[1][k] = a * s[k], pose.p[2][k] = d;
+    }
+    return;
+  }
+  if (!need_rotation) {
+    for (std::size_t k = 0; k < K; ++k) {
+      const double ac = a * c[k], as = a * s[k];
+      pose.p[0][k] = pose.r[0][k] * ac + pose.r[1][k] * as + pose.r[2][k] * d + pose.p[0][k];
+      pose.p[1][k] = pose.r[3][k] * ac + pose.r[4][k] * as + pose.r[5][k] * d + pose.p[1][k];
+      pose.p[2][k] = pose.r[6][k] * ac + pose.r[7][k] * as + pose.r[8][k] * d + pose.p[2][k];
+    }
+    return;
+  }
+  for (std::size_t k = 0; k < K; ++k) {
+    const double ac = a * c[k], as = a * s[k], cca = c[k] * ca, sca = s[k] * ca, ssa = s[k] * sa, csa = c[k] * sa;
+#define SEXTIC_STANDARD_ROW(i)                                                                  \
+  {                                                                                             \
+    const double r0 = pose.r[3 * (i)][k], r1 = pose.r[3 * (i) + 1][k], r2 = pose.r[3 * (i) + 2][k]; \
+    pose.p[i][k] = r0 * ac + r1 * as + r2 * d + pose.p[i][k];                                   \
+    pose.r[3 * (i)][k] = r0 * c[k] + r1 * s[k];                                                 \
+    pose.r[3 * (i) + 1][k] = r1 * cca + r2 * sa - r0 * sca;                                     \
+    pose.r[3 * (i) + 2][k] = r0 * ssa + r2 * ca - r1 * csa;                                     \
+  }
+    SEXTIC_STANDARD_ROW(0)
+    SEXTIC_STANDARD_ROW(1)
+    SEXTIC_STANDARD_ROW(2)
+#undef SEXTIC_STANDARD_ROW
+  }
+}
+
+// cos and sin of K angles; the fast branch-free form unless an angle is beyond its range.
+template <std::size_t K>
+[[gnu::always_inline]] inline void sincos_block(const double (&x)[K], double (&s)[K], double (&c)[K]) {
+  int out_of_range = 0;
+  for (std::size_t k = 0; k < K; ++k) out_of_range |= std::abs(x[k]) > detail::kFastSincosRange;
+  if (!out_of_range) {
+    for (std::size_t k = 0; k < K; ++k) detail::fast_sincos(x[k], s[k], c[k]);
+  } else {
+    for (std::size_t k = 0; k < K; ++k) detail::sincos(x[k], s[k], c[k]);
+  }
+}
+
+}  // namespace
+
+void Robot::forward_kinematics(std::span<const double> q, std::span<Rigid> frames) const {
+  PoseBlock<1> pose;
+  for (std::size_t i = 0; i < rows_.size(); ++i) {
+    const double theta[1] = {q[i] + rows_[i].offset};
+    double c[1], s[1];
+    sincos_block(theta, s, c);
+    apply_link(pose, c, s, rows_[i], cos_alpha_[i], sin_alpha_[i], convention_, i == 0, true);
+    Rigid& frame = frames[i];
+    for (int r = 0; r < 3; ++r) {
+      for (int col = 0; col < 3; ++col) frame.rotation(r, col) = pose.r[3 * r + col][0];
+      frame.translation[r] = pose.p[r][0];
+    }
+  }
+}
+
+// The batched kinematics, compiled for several instruction sets and chosen when the program
+// loads: the vector loops use the widest the machine has. With contraction to FMA off (see
+// src/CMakeLists.txt) every version computes the same bits.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#define SEXTIC_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define SEXTIC_VECTOR_CLONES
+#endif
+
+namespace {
+SEXTIC_VECTOR_CLONES
+void batch_arm_points(const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& cos_alpha,
+                      const std::vector<double>& sin_alpha, const std::vector<std::size_t>& arm_frames,
+                      const JointBatch& q, ArmBatch& out) {
+  static_assert(kBatchSamples % 8 == 0);
+  constexpr std::size_t K = kBatchSamples;
+  const std::size_t n = rows.size();
+  const auto& rows_ = rows;
+  const auto& cos_alpha_ = cos_alpha;
+  const auto& sin_alpha_ = sin_alpha;
+  const auto& arm_frames_ = arm_frames;
+  const DhConvention convention_ = convention;
+  out.samples = q.samples;
+  out.points = arm_frames.size() + 1;
+  PoseBlock<K> pose;
+  double theta[K], c[K], s[K];
+  for (std::size_t k = 0; k < K; ++k) out.x[0][k] = out.y[0][k] = out.z[0][k] = 0.0;
+  std::size_t point = 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double offset = rows_[i].offset;
+    for (std::size_t k = 0; k < K; ++k) theta[k] = q.q[i][k] + offset;
+    // The last frame's orientation moves no polyline point; in the modified convention its angle
+    // does not move its origin either.
+    const bool last = i + 1 == n;
+    if (!(last && convention_ == DhConvention::modified && i > 0)) sincos_block(theta, s, c);
+    apply_link(pose, c, s, rows_[i], cos_alpha_[i], sin_alpha_[i], convention_, i == 0, !last);
+    if (point < out.points && arm_frames_[point - 1] == i + 1) {
+      for (std::size_t k = 0; k < K; ++k) {
+        out.x[point][k] = pose.p[0][k];
+        out.y[point][k] = pose.p[1][k];
+        out.z[point][k] = pose.p[2][k];
+      }
+      ++point;
+    }
+  }
+  // Per-point bounds over the block, lane-wise first so that the loops vectorize.
+  for (std::size_t p = 0; p < out.points; ++p) {
+    const double* axes[3] = {out.x[p], out.y[p], out.z[p]};
+    for (int axis = 0; axis < 3; ++axis) {
+      const double* v = axes[axis];
+      double lo[8], hi[8];
+      for (std::size_t l = 0; l < 8; ++l) lo[l] = hi[l] = v[l];
+      for (std::size_t k = 8; k < K; k += 8)
+        for (std::size_t l = 0; l < 8; ++l) {
+          lo[l] = v[k + l] < lo[l] ? v[k + l] : lo[l];
+          hi[l] = v[k + l] > hi[l] ? v[k + l] : hi[l];
+        }
+      double low = lo[0], high = hi[0];
+      for (std::size_t l = 1; l < 8; ++l) {
+        low = std::min(low, lo[l]);
+        high = std::max(high, hi[l]);
+      }
+      out.bounds[p].lo[axis] = low;
+      out.bounds[p].hi[axis] = high;
+    }
+  }
+}
+}  // namespace
+
+void Robot::arm_points(const JointBatch& q, ArmBatch& out) const {
+  batch_arm_points(rows_, convention_, cos_alpha_, sin_alpha_, arm_frames_, q, out);
 }
 
 void Robot::arm_points(std::span<const double> q, std::span<Vec3> points) const {

@@ -52,7 +52,8 @@ struct Factored {
   double cubic(double v) const noexcept { return ((5.0 * gamma * v + 3.0 * alpha) * v - 3.0 * gamma) * v - alpha; }
   double cubic_slope(double v) const noexcept { return (15.0 * gamma * v + 6.0 * alpha) * v - 3.0 * gamma; }
   // The root of the cubic in (a, b), where it changes sign (Rolle: one between consecutive
-  // zeros of qdd), by Newton steps kept inside the shrinking bracket.
+  // zeros of qdd), by Newton steps kept inside the shrinking bracket. qdd is flat at the root, so
+  // an error e in v changes the peak by O(e^2): 1e-10 in v is below rounding in the value.
   double cubic_root(double a, double b) const noexcept {
     double fa = cubic(a);
     double x = 0.5 * (a + b);
@@ -68,7 +69,7 @@ struct Factored {
       const double slope = cubic_slope(x);
       double next = slope != 0.0 ? x - fx / slope : 0.5 * (a + b);
       if (!(next > a && next < b)) next = 0.5 * (a + b);
-      if (std::abs(next - x) <= 1e-15 || b - a <= 1e-15) return next;
+      if (std::abs(next - x) <= 1e-10 || b - a <= 1e-10) return next;
       x = next;
     }
     return x;

@@ -4,24 +4,15 @@
 // collision tests then run as vector loops across samples; see docs/performance.md.
 
 #include <cstddef>
-#include <limits>
 #include <span>
 
+#include "sextic/aabb.hpp"
 #include "sextic/robot.hpp"
 
 namespace sextic {
 
 // Samples per block: a multiple of every vector width, and small enough to live on the stack.
 inline constexpr std::size_t kBatchSamples = 32;
-
-// An axis-aligned box, for rejecting whole links over a block.
-struct Aabb {
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-  Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
-  bool overlaps(const Aabb& other) const {
-    return (lo.array() <= other.hi.array()).all() && (other.lo.array() <= hi.array()).all();
-  }
-};
 
 // Joint angles q[j][k] of joint j at sample k of the block.
 struct JointBatch {

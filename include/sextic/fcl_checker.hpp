@@ -21,6 +21,7 @@ class FclChecker final : public CollisionChecker {
 
   std::string_view name() const noexcept override { return "fcl"; }
   bool in_collision(std::span<const Vec3> arm) const override;
+  std::size_t first_collision(const ArmBatch& batch) const override;
   PoseClearance clearance(std::span<const Vec3> arm) const override;
   PoseClearance clearance_below(std::span<const Vec3> arm, double cutoff) const override;
   double distance_lower_bound(std::span<const Vec3> arm) const override;
@@ -29,6 +30,8 @@ class FclChecker final : public CollisionChecker {
   double segment_distance(const Vec3& a, const Vec3& b, int* obstacle = nullptr) const;
 
  private:
+  // FCL's narrow phase for one link capsule and one obstacle.
+  bool link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

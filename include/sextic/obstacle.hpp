@@ -5,6 +5,7 @@
 #include <variant>
 #include <vector>
 
+#include "sextic/aabb.hpp"
 #include "sextic/robot.hpp"
 
 namespace sextic {
@@ -37,6 +38,8 @@ Mat3 rotation_from_rpy(double roll, double pitch, double yaw);
 
 const char* shape_name(const Obstacle& obstacle);
 Vec3 obstacle_center(const Obstacle& obstacle);
+// An axis-aligned box containing the obstacle.
+Aabb obstacle_bounds(const Obstacle& obstacle);
 
 // Exact signed distance (mm) from a point to the shape: negative inside.
 double signed_distance(const Obstacle& obstacle, const Vec3& p);

@@ -9,6 +9,7 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -17,6 +18,16 @@ namespace sextic {
 namespace {
 
 using S = double;
+
+// Contact is decided by FCL's GJK, whose tolerance is about 1e-6 mm; the bounding-box rejection
+// before it keeps this much slack so it never rejects a pair GJK would call touching.
+constexpr double kBoundsSlack = 1e-5;
+
+bool segment_overlaps(const Vec3& a, const Vec3& b, const Aabb& box) {
+  for (int axis = 0; axis < 3; ++axis)
+    if (std::min(a[axis], b[axis]) > box.hi[axis] || std::max(a[axis], b[axis]) < box.lo[axis]) return false;
+  return true;
+}
 
 fcl::Transform3<S> pose(const Mat3& rotation, const Vec3& center) {
   fcl::Transform3<S> tf = fcl::Transform3<S>::Identity();
@@ -46,6 +57,7 @@ struct LinkObject {
 struct FclChecker::Impl {
   double radius = 0.0;
   std::vector<Obstacle> shapes;
+  std::vector<Aabb> bounds;  // each obstacle's, grown by the link radius and GJK's tolerance
   std::vector<std::unique_ptr<fcl::CollisionObject<S>>> obstacles;
   fcl::DynamicAABBTreeCollisionManager<S> manager;
 
@@ -73,6 +85,8 @@ FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
       geometry = std::make_shared<fcl::Cylinder<S>>(c.radius, c.length);
       tf = pose(c.rotation, c.center);
     }
+    const Aabb box = obstacle_bounds(obstacle);
+    impl_->bounds.push_back({box.lo.array() - (world.link_radius + kBoundsSlack), box.hi.array() + (world.link_radius + kBoundsSlack)});
     auto object = std::make_unique<fcl::CollisionObject<S>>(geometry, tf);
     object->computeAABB();  // after placing it, or the broadphase misses it
     impl_->obstacles.push_back(std::move(object));
@@ -120,17 +134,45 @@ double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle)
   return std::min(depth, -1e-9);  // in contact: never positive
 }
 
+bool FclChecker::link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle) const {
+  require_finite(a, b);
+  LinkObject link(a, b, impl_->radius);
+  fcl::CollisionRequest<S> request;
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::CollisionResult<S> result;
+  fcl::collide(&link.object, impl_->obstacles[obstacle].get(), request, result);
+  return result.isCollision();
+}
+
 bool FclChecker::in_collision(std::span<const Vec3> arm) const {
-  if (impl_->obstacles.empty()) return false;
+  // Bounding boxes, then FCL's narrow phase for the pairs that may touch (the same tests, in the
+  // same order, as first_collision()).
   for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
     require_finite(arm[i], arm[i + 1]);
-    LinkObject link(arm[i], arm[i + 1], impl_->radius);
-    fcl::DefaultCollisionData<S> data;
-    data.request.gjk_solver_type = fcl::GST_LIBCCD;
-    impl_->manager.collide(&link.object, &data, fcl::DefaultCollisionFunction<S>);
-    if (data.result.isCollision()) return true;
+    for (std::size_t o = 0; o < impl_->obstacles.size(); ++o)
+      if (segment_overlaps(arm[i], arm[i + 1], impl_->bounds[o]) && link_hits(arm[i], arm[i + 1], o)) return true;
   }
   return false;
+}
+
+std::size_t FclChecker::first_collision(const ArmBatch& batch) const {
+  std::size_t first = batch.samples;
+  for (std::size_t link = 0; link + 1 < batch.points; ++link) {
+    const Aabb swept = link_bounds(batch, link, 0.0);
+    if (!swept.lo.allFinite() || !swept.hi.allFinite())
+      throw std::invalid_argument("an arm point is not finite; the fcl checker cannot test it");
+    for (std::size_t o = 0; o < impl_->obstacles.size(); ++o) {
+      if (!swept.overlaps(impl_->bounds[o])) continue;  // clear over the whole block
+      for (std::size_t k = 0; k < first; ++k) {
+        const Vec3 a = batch.point(link, k), b = batch.point(link + 1, k);
+        if (segment_overlaps(a, b, impl_->bounds[o]) && link_hits(a, b, o)) {
+          first = k;
+          break;
+        }
+      }
+    }
+  }
+  return first;
 }
 
 PoseClearance FclChecker::clearance(std::span<const Vec3> arm) const {

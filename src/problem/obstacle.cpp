@@ -27,6 +27,22 @@ const char* shape_name(const Obstacle& obstacle) {
   }
 }
 
+Aabb obstacle_bounds(const Obstacle& obstacle) {
+  Vec3 center, half;
+  Mat3 rotation = Mat3::Identity();
+  if (const auto* box = std::get_if<Box>(&obstacle)) {
+    center = box->center, half = box->half_extents(), rotation = box->rotation;
+  } else if (const auto* sphere = std::get_if<Sphere>(&obstacle)) {
+    center = sphere->center, half = Vec3::Constant(sphere->radius);
+  } else {
+    const Cylinder& c = std::get<Cylinder>(obstacle);
+    center = c.center, half = Vec3(c.radius, c.radius, 0.5 * c.length), rotation = c.rotation;
+  }
+  // The local box [-h, h] rotated: its extent along base axis i is sum_j |R_ij| h_j.
+  const Vec3 extent = rotation.cwiseAbs() * half;
+  return {center - extent, center + extent};
+}
+
 Vec3 obstacle_center(const Obstacle& obstacle) {
   return std::visit([](const auto& shape) { return shape.center; }, obstacle);
 }

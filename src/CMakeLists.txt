@@ -11,6 +11,7 @@ add_library(sextic STATIC
   problem/options.cpp
   problem/polynomial.cpp
   problem/problem.cpp
+  problem/reference.cpp
   problem/robot.cpp
   problem/scenario.cpp
   problem/trajectory.cpp

@@ -45,7 +45,8 @@ class SuperquadricChecker final : public CollisionChecker {
 
   // The checker's clearance for one segment (mm, negative inside): at the segment's point deepest
   // in the level sets, one Newton step towards the surface, (F - 1) / |grad F|, with F = phi^(1/e)
-  // for equal exponents e (exact along a face normal and for spheres) and F = phi otherwise.
+  // for equal exponents e (exact along a face normal and for spheres) and F = phi otherwise (then
+  // bounded below by minus the largest half-extent).
   double segment_clearance(const Vec3& a, const Vec3& b, std::size_t obstacle) const;
 
   // The factor by which the conservative variant scales a shape's half-extents.

@@ -37,20 +37,27 @@ fcl::Transform3<S> pose(const Mat3& rotation, const Vec3& center) {
 }
 
 // The capsule around segment [a, b]: FCL capsules are centred, with their axis along local z.
+// FCL holds geometry by shared_ptr, so making one per query would allocate on the hot path; each
+// thread keeps one capsule and reshapes it instead.
 struct LinkObject {
-  fcl::Capsule<S> geometry;
-  std::shared_ptr<fcl::CollisionGeometry<S>> handle;
-  fcl::CollisionObject<S> object;
+  std::shared_ptr<fcl::Capsule<S>> geometry = std::make_shared<fcl::Capsule<S>>(1.0, 1.0);
+  fcl::CollisionObject<S> object{geometry};
+  fcl::CollisionResult<S> result;  // reused: clear() keeps its storage
 
-  LinkObject(const Vec3& a, const Vec3& b, double radius)
-      : geometry(radius, std::max((b - a).norm(), 1e-12)),
-        // A non-owning handle: the geometry lives in this object, as long as the query.
-        handle(&geometry, [](fcl::CollisionGeometry<S>*) {}),
-        object(handle, pose(Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), b - a).toRotationMatrix(),
-                            0.5 * (a + b))) {
+  void place(const Vec3& a, const Vec3& b, double radius) {
+    geometry->radius = radius;
+    geometry->lz = std::max((b - a).norm(), 1e-12);
+    geometry->computeLocalAABB();
+    object.setTransform(pose(Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), b - a).toRotationMatrix(), 0.5 * (a + b)));
     object.computeAABB();
   }
 };
+
+LinkObject& link_object(const Vec3& a, const Vec3& b, double radius) {
+  thread_local LinkObject link;
+  link.place(a, b, radius);
+  return link;
+}
 
 }  // namespace
 
@@ -109,13 +116,13 @@ void require_finite(const Vec3& a, const Vec3& b) {
 double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle) const {
   if (impl_->obstacles.empty()) return std::numeric_limits<double>::infinity();
   require_finite(a, b);
-  LinkObject link(a, b, impl_->radius);
+  LinkObject& link = link_object(a, b, impl_->radius);
   fcl::DefaultDistanceData<S> data;
   data.request.gjk_solver_type = fcl::GST_LIBCCD;
   impl_->manager.distance(&link.object, &data, fcl::DefaultDistanceFunction<S>);
   if (data.result.min_distance > 0.0) {
     if (obstacle) {
-      const auto* other = data.result.o1 == &link.geometry ? data.result.o2 : data.result.o1;
+      const auto* other = data.result.o1 == link.geometry.get() ? data.result.o2 : data.result.o1;
       *obstacle = impl_->index_of(other);
     }
     return data.result.min_distance;
@@ -136,12 +143,12 @@ double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle)
 
 bool FclChecker::link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle) const {
   require_finite(a, b);
-  LinkObject link(a, b, impl_->radius);
+  LinkObject& link = link_object(a, b, impl_->radius);
   fcl::CollisionRequest<S> request;
   request.gjk_solver_type = fcl::GST_LIBCCD;
-  fcl::CollisionResult<S> result;
-  fcl::collide(&link.object, impl_->obstacles[obstacle].get(), request, result);
-  return result.isCollision();
+  link.result.clear();
+  fcl::collide(&link.object, impl_->obstacles[obstacle].get(), request, link.result);
+  return link.result.isCollision();
 }
 
 bool FclChecker::in_collision(std::span<const Vec3> arm) const {

@@ -209,7 +209,10 @@ double SuperquadricChecker::segment_clearance(const Vec3& a, const Vec3& b, std:
   const double grad_norm = grad.norm();
   if (grad_norm <= 1e-300) return -shape.half.minCoeff();  // at the centre
   const bool uniform = shape.exponent[0] == shape.exponent[1] && shape.exponent[1] == shape.exponent[2];
-  if (!uniform) return (m.value - 1.0) / grad_norm;
+  // Unequal exponents (a cylinder): phi itself, whose step (phi - 1) / |grad phi| grows without
+  // bound near the centre where the gradient vanishes; no point is deeper than the largest
+  // half-extent, so the value is kept above minus that (clearance_below's pruning relies on it).
+  if (!uniform) return std::max((m.value - 1.0) / grad_norm, -shape.half.maxCoeff());
   // F = phi^(1/e) is the gauge of the shape: 1 on the surface, growing linearly with the scale.
   const double e = shape.exponent[0];
   const double f = std::pow(m.value, 1.0 / e);

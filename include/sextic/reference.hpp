@@ -1,0 +1,28 @@
+#pragma once
+// A straightforward evaluation of the paper's fitness, kept as the yardstick for the fast path:
+// generic 4x4 homogeneous DH transforms with std::sin/std::cos, the limits' maxima from the generic
+// polynomial root finder, every sample tested, no early exit, no batching. Benchmarked beside
+// TrajectoryProblem::fitness (build/bin/sextic-perf) and tested to give the same metrics.
+
+#include <span>
+
+#include "sextic/collision.hpp"
+#include "sextic/scenario.hpp"
+
+namespace sextic {
+
+struct ReferenceMetrics {
+  double fitness = 0.0;
+  double f_theta = 0.0;
+  double f_c = 0.0;
+  double max_velocity = 0.0;
+  double max_acceleration = 0.0;
+  bool within_limits = true;
+  bool collision = false;
+  double min_clearance = 0.0;  // the checker's clearance, smallest over the samples
+};
+
+ReferenceMetrics reference_evaluate(const Scenario& scenario, const CollisionChecker& checker,
+                                    std::span<const double> g);
+
+}  // namespace sextic

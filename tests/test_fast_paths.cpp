@@ -1,0 +1,140 @@
+// The fast evaluation (batched kinematics, closed-form limits, early exits) against the
+// straightforward reference (4x4 transforms, std::sin/cos, generic root finding, every sample).
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sextic/problem.hpp"
+#include "sextic/reference.hpp"
+#include "sextic/trajectory.hpp"
+
+using namespace sextic;
+
+namespace {
+
+Scenario with_standard_dh(Scenario s) {
+  // The same rows read in the standard convention: a different arm, to exercise that code path.
+  s.robot = Robot(s.robot.rows(), DhConvention::standard, s.robot.joint_limits());
+  s.name += "-standard";
+  return s;
+}
+
+struct Counts {
+  int feasible = 0, limits = 0, collision = 0, borderline = 0;
+};
+
+Counts compare_on_random_g(const Scenario& scenario, int trials, std::uint64_t seed) {
+  const TrajectoryProblem problem(scenario);
+  std::mt19937_64 rng(seed);
+  Counts counts;
+  std::vector<double> g(problem.dimension());
+  for (int trial = 0; trial < trials; ++trial) {
+    // Up to twice beyond the bounds (limits fail), within them, and near the middle (feasible).
+    for (std::size_t j = 0; j < g.size(); ++j) {
+      const double spread = trial % 3 == 0 ? 2.0 : trial % 3 == 1 ? 1.0 : 0.15;
+      const double mid = 0.5 * (problem.lower()[j] + problem.upper()[j]), half = 0.5 * (problem.upper()[j] - problem.lower()[j]);
+      g[j] = std::uniform_real_distribution<double>(mid - spread * half, mid + spread * half)(rng);
+    }
+    const double fast = problem.fitness(g);
+    const ReferenceMetrics ref = reference_evaluate(scenario, problem.checker(), g);
+    INFO(scenario.name << " trial " << trial);
+    // The fast path's metrics: constrained() walks the same samples without early exit.
+    std::vector<double> constraints(problem.constraint_count());
+    double constrained_fitness = 0.0;
+    const double cost = problem.constrained(g, constraints, constrained_fitness);
+    CHECK(fast == constrained_fitness);
+    CHECK(cost == Approx(scenario.weights.n1 * ref.f_theta + scenario.weights.n2 * ref.f_c).epsilon(1e-11));
+    bool limits = true, near_limit = false;
+    double max_velocity = 0.0, max_acceleration = 0.0;
+    for (std::size_t j = 0; j < g.size(); ++j) {
+      const SexticJoint joint(scenario.start[j], scenario.goal[j], scenario.duration, g[j]);
+      const double v = joint.max_abs_velocity().value / scenario.velocity_limit[j];
+      const double a = joint.max_abs_acceleration().value / scenario.acceleration_limit[j];
+      max_velocity = std::max(max_velocity, joint.max_abs_velocity().value);
+      max_acceleration = std::max(max_acceleration, joint.max_abs_acceleration().value);
+      limits = limits && v <= 1.0 && a <= 1.0;
+      near_limit = near_limit || std::abs(v - 1.0) < 1e-9 || std::abs(a - 1.0) < 1e-9;
+    }
+    CHECK(max_velocity == Approx(ref.max_velocity).epsilon(1e-11));
+    CHECK(max_acceleration == Approx(ref.max_acceleration).epsilon(1e-11));
+    // Clearances come from iterative minimizers (FCL's GJK stops at about 1e-6 mm), so inputs that
+    // differ by rounding give values within their tolerance.
+    CHECK(-constraints[0] == Approx(ref.min_clearance).epsilon(1e-8).margin(1e-5));
+    // Verdicts agree unless the point is within rounding of a limit or of contact.
+    if (std::abs(ref.min_clearance) < 1e-6 || near_limit) {
+      ++counts.borderline;
+      continue;
+    }
+    CHECK(limits == ref.within_limits);
+    if (ref.fitness != 0.0) CHECK(fast == Approx(ref.fitness).epsilon(1e-12));
+    else CHECK(fast == 0.0);
+    counts.feasible += fast < 0.0;
+    counts.limits += !limits;
+    counts.collision += ref.collision;
+    // And evaluate(), all metrics, gives the fast fitness to the last bit (the paper scenario:
+    // elsewhere its certification of wild G can take seconds).
+    if (scenario.name == "paper" && trial < 40) {
+      const Evaluation e = problem.evaluate(g);
+      CHECK(e.fitness == fast);
+      CHECK(e.first_collision.has_value() == ref.collision);
+    }
+  }
+  return counts;
+}
+
+}  // namespace
+
+TEST_CASE("fast fitness equals evaluate() and the reference implementation on random G") {
+  std::vector<Scenario> scenarios{paper_scenario(), with_standard_dh(paper_scenario())};
+  for (const char* name : {"gen01", "gen02", "gen05", "gen11", "gen17", "gen24"})
+    scenarios.push_back(load_scenario(std::string(SEXTIC_SOURCE_DIR) + "/configs/generated/" + name + ".yaml"));
+  for (const char* checker : {"fcl", "superquadric_conservative"}) {
+    Scenario s = paper_scenario();
+    s.collision = checker;
+    s.name += std::string("-") + checker;
+    scenarios.push_back(s);
+  }
+  Counts total;
+  std::uint64_t seed = 1;
+  for (const Scenario& s : scenarios) {
+    if (s.collision_time == CollisionTime::continuous) continue;  // the reference samples only
+    const Counts c = compare_on_random_g(s, 100, seed++);
+    total.feasible += c.feasible, total.limits += c.limits, total.collision += c.collision, total.borderline += c.borderline;
+  }
+  // The comparison covered every outcome.
+  INFO("feasible " << total.feasible << ", limits " << total.limits << ", collision " << total.collision << ", borderline " << total.borderline);
+  CHECK(total.feasible > 20);
+  CHECK(total.limits > 50);
+  CHECK(total.collision > 50);
+  CHECK(total.borderline < 5);
+}
+
+TEST_CASE("batched kinematics equal the per-pose kinematics to the last bit") {
+  for (const Scenario& s : {paper_scenario(), with_standard_dh(paper_scenario())}) {
+    std::mt19937_64 rng(4);
+    std::uniform_real_distribution<double> angle(-7.0, 7.0);
+    JointBatch q;
+    q.samples = kBatchSamples;
+    for (std::size_t j = 0; j < s.robot.dof(); ++j)
+      for (std::size_t k = 0; k < kBatchSamples; ++k) q.q[j][k] = k == 3 ? 2e5 * angle(rng) : angle(rng);  // one beyond the fast sincos range
+    ArmBatch batch;
+    s.robot.arm_points(q, batch);
+    std::vector<Vec3> points(s.robot.arm_point_count()), gathered(points.size());
+    std::vector<double> pose(s.robot.dof());
+    for (std::size_t k = 0; k < kBatchSamples; ++k) {
+      for (std::size_t j = 0; j < pose.size(); ++j) pose[j] = q.q[j][k];
+      s.robot.arm_points(pose, points);
+      batch.gather(k, gathered);
+      for (std::size_t p = 0; p < points.size(); ++p) {
+        CHECK(points[p] == gathered[p]);
+        CHECK((batch.bounds[p].lo.array() <= points[p].array()).all());
+        CHECK((batch.bounds[p].hi.array() >= points[p].array()).all());
+      }
+    }
+  }
+}

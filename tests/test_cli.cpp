@@ -36,6 +36,21 @@ TEST_CASE("evaluate --json prints the contract fields") {
   CHECK(j["f_c"].get<double>() == Approx(1151.16).margin(0.5));
 }
 
+TEST_CASE("evaluate --repeat N --json adds the median seconds per evaluation") {
+  const auto r = run_sextic("evaluate " + kPaper + " --params " + kPaperG + " --repeat 200 --json");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["repeat"] == 200);
+  // Microseconds on any machine this runs on; the bounds only catch a wrong unit or no timing.
+  CHECK(j["seconds_per_evaluation"].get<double>() > 1e-8);
+  CHECK(j["seconds_per_evaluation"].get<double>() < 1e-2);
+  CHECK_FALSE(nlohmann::json::parse(run_sextic("evaluate " + kPaper + " --params " + kPaperG + " --json").out)
+                  .contains("seconds_per_evaluation"));
+  const auto bad = run_sextic("evaluate " + kPaper + " --params " + kPaperG + " --repeat 0");
+  CHECK(bad.exit_code != 0);
+  CHECK(bad.err.find("--repeat") != std::string::npos);
+}
+
 TEST_CASE("evaluate prints a readable report") {
   const auto r = run_sextic("evaluate " + kPaper + " --params 0,0,0,0,0,0");
   REQUIRE(r.exit_code == 0);

@@ -1,3 +1,6 @@
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
@@ -15,7 +18,24 @@ struct EvaluateArgs {
   std::string params;
   std::string collision;
   bool json = false;
+  int repeat = 0;
 };
+
+// The median wall time of one fitness() call (the optimizers' hot path, with its early exits)
+// over `repeat` calls, each timed alone.
+double seconds_per_evaluation(const TrajectoryProblem& problem, std::span<const double> g, int repeat) {
+  std::vector<double> seconds(static_cast<std::size_t>(repeat));
+  double sink = 0.0;
+  for (double& s : seconds) {
+    const auto start = std::chrono::steady_clock::now();
+    sink += problem.fitness(g);
+    s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  if (!std::isfinite(sink)) std::cerr << "";  // keeps the calls from being optimized away
+  const auto middle = seconds.begin() + static_cast<long>(seconds.size() / 2);
+  std::nth_element(seconds.begin(), middle, seconds.end());
+  return *middle;
+}
 
 void print_report(const TrajectoryProblem& problem, const Evaluation& e) {
   const Scenario& s = problem.scenario();
@@ -68,18 +88,29 @@ CommandRunner add_evaluate_command(CLI::App& app) {
       ->required();
   sub->add_option("--collision", args->collision, "Collision checker to use instead of the config's");
   sub->add_flag("--json", args->json, "Print one JSON object instead of the report");
+  sub->add_option("--repeat", args->repeat,
+                  "Also time the fitness N times and report the median as seconds_per_evaluation")
+      ->check(CLI::Range(1, 100000000));
   return [args]() {
     const TrajectoryProblem problem(load_with_overrides(args->config, args->collision));
     const std::vector<double> g = parse_vector(args->params, problem.dimension(), "--params");
     const Evaluation e = problem.evaluate(g);
+    const double seconds = args->repeat > 0 ? seconds_per_evaluation(problem, g, args->repeat) : 0.0;
     if (args->json) {
       nlohmann::json j = to_json(e, problem.scenario().robot);
       j["scenario"] = problem.scenario().name;
       j["config"] = args->config;
       j["checker"] = std::string(problem.checker().name());
+      if (args->repeat > 0) {
+        j["seconds_per_evaluation"] = seconds;
+        j["repeat"] = args->repeat;
+      }
       std::cout << j.dump(2) << "\n";
     } else {
       print_report(problem, e);
+      if (args->repeat > 0)
+        std::cout << "time            " << std::setprecision(3) << seconds * 1e6 << " us per fitness evaluation (median of "
+                  << args->repeat << ")\n";
     }
     return 0;
   };

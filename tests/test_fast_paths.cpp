@@ -124,13 +124,25 @@ TEST_CASE("batched kinematics equal the per-pose kinematics to the last bit") {
       for (std::size_t k = 0; k < kBatchSamples; ++k) q.q[j][k] = k == 3 ? 2e5 * angle(rng) : angle(rng);  // one beyond the fast sincos range
     ArmBatch batch;
     s.robot.arm_points(q, batch);
+    ArmBatch with_axes;
+    AxisBatch axes;
+    s.robot.arm_points(q, with_axes, axes);
     std::vector<Vec3> points(s.robot.arm_point_count()), gathered(points.size());
     std::vector<double> pose(s.robot.dof());
     for (std::size_t k = 0; k < kBatchSamples; ++k) {
       for (std::size_t j = 0; j < pose.size(); ++j) pose[j] = q.q[j][k];
       s.robot.arm_points(pose, points);
       batch.gather(k, gathered);
+      std::vector<Rigid> frames(s.robot.dof());
+      std::vector<Vec3> axis_points(s.robot.dof()), axis_dirs(s.robot.dof());
+      s.robot.forward_kinematics(pose, frames);
+      s.robot.joint_axes(frames, axis_points, axis_dirs);
+      for (std::size_t j = 0; j < pose.size(); ++j) {
+        CHECK((axes.axis_point(j, k) - axis_points[j]).norm() < 1e-9);
+        CHECK((axes.axis_direction(j, k) - axis_dirs[j]).norm() < 1e-12);
+      }
       for (std::size_t p = 0; p < points.size(); ++p) {
+        CHECK(with_axes.point(p, k) == gathered[p]);
         CHECK(points[p] == gathered[p]);
         CHECK((batch.bounds[p].lo.array() <= points[p].array()).all());
         CHECK((batch.bounds[p].hi.array() >= points[p].array()).all());

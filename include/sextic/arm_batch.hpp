@@ -36,6 +36,16 @@ struct ArmBatch {
   }
 };
 
+// The joint axes at a block of samples, as Robot::joint_axes() gives them: joint j turns about
+// direction dir[j][.][k] through point[j][.][k] (base frame) at sample k.
+struct AxisBatch {
+  alignas(64) double point[kMaxJoints][3][kBatchSamples];
+  alignas(64) double dir[kMaxJoints][3][kBatchSamples];
+
+  Vec3 axis_point(std::size_t j, std::size_t k) const { return {point[j][0][k], point[j][1][k], point[j][2][k]}; }
+  Vec3 axis_direction(std::size_t j, std::size_t k) const { return {dir[j][0][k], dir[j][1][k], dir[j][2][k]}; }
+};
+
 // The bounds of link [link, link + 1] over the block's samples, grown by `margin`.
 inline Aabb link_bounds(const ArmBatch& batch, std::size_t link, double margin) {
   const Aabb& a = batch.bounds[link];

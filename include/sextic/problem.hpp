@@ -193,6 +193,7 @@ class TrajectoryProblem final : public BoundedProblem {
   std::vector<double> basis_;           // t^3 (t - T)^3 at each sample
   std::vector<double> quintic_samples_; // q of the quintic at each sample, joint-major
   std::vector<double> reach_;           // Robot::joint_reach()
+  std::vector<Aabb> obstacle_bounds_;   // per obstacle
   double basis_peak_ = 0.0;             // max |t^3 (t - T)^3| = (T/2)^6
   mutable std::atomic<std::int64_t> count_{0};
 };

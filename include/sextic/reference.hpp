@@ -5,6 +5,7 @@
 // TrajectoryProblem::fitness (build/bin/sextic-perf) and tested to give the same metrics.
 
 #include <span>
+#include <vector>
 
 #include "sextic/collision.hpp"
 #include "sextic/scenario.hpp"
@@ -21,6 +22,9 @@ struct ReferenceMetrics {
   bool collision = false;
   double min_clearance = 0.0;  // the checker's clearance, smallest over the samples
 };
+
+// The arm polyline by the textbook product of 4x4 link transforms (std::cos, std::sin).
+std::vector<Vec3> reference_arm_points(const Robot& robot, std::span<const double> q);
 
 ReferenceMetrics reference_evaluate(const Scenario& scenario, const CollisionChecker& checker,
                                     std::span<const double> g);

@@ -23,6 +23,7 @@ inline constexpr std::size_t kMaxJoints = 16;
 
 struct JointBatch;  // arm_batch.hpp
 struct ArmBatch;
+struct AxisBatch;
 
 enum class DhConvention { modified, standard };
 
@@ -70,6 +71,8 @@ class Robot {
   // The same for a block of samples at once (vectorized across samples); the points agree with
   // arm_points() to the last bit.
   void arm_points(const JointBatch& q, ArmBatch& out) const;
+  // The same with every joint's axis (for Jacobians; see joint_axes()).
+  void arm_points(const JointBatch& q, ArmBatch& out, AxisBatch& axes) const;
 
   // Which frame (1-based) each polyline point after the base is; useful for naming links.
   const std::vector<std::size_t>& arm_frames() const noexcept { return arm_frames_; }

@@ -33,6 +33,7 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
     checker_ = make_checker(scenario_.collision, World{scenario_.obstacles, scenario_.link_radius},
                             scenario_.collision_options, scenario_.collision_where);
   reach_ = scenario_.robot.joint_reach();
+  for (const Obstacle& o : scenario_.obstacles) obstacle_bounds_.push_back(obstacle_bounds(o));
   basis_peak_ = std::pow(scenario_.duration / 2.0, 6);
   const std::size_t m = scenario_.samples;
   const double T = scenario_.duration;
@@ -357,7 +358,8 @@ namespace {
 // gradient is d(d)/dG per joint.
 template <class OnClearance>
 double smooth_pass(const Scenario& s, std::span<const double> times, std::span<const double> basis,
-                   std::span<const double> quintic, std::span<const double> g, const PenaltySettings& settings,
+                   std::span<const double> quintic, std::span<const Aabb> bounds, std::span<const double> g,
+                   const PenaltySettings& settings,
                    std::span<double> cost_gradient, bool want_clearance_gradient, double prune_beyond,
                    OnClearance&& on_clearance) {
   const std::size_t n = g.size();
@@ -365,7 +367,6 @@ double smooth_pass(const Scenario& s, std::span<const double> times, std::span<c
   const std::size_t points = robot.arm_point_count();
   const auto& arm_frames = robot.arm_frames();
   const bool want_cost_gradient = !cost_gradient.empty();
-  std::array<Rigid, kMaxJoints> frames;
   std::array<Vec3, kMaxJoints> axis_points, axis_dirs;
   std::array<double, kMaxJoints> q{}, previous{}, dclear{};
   std::array<Vec3, kMaxJoints + 1> arm;
@@ -376,16 +377,33 @@ double smooth_pass(const Scenario& s, std::span<const double> times, std::span<c
   std::size_t clearance_index = 0;
   // Joint j moves polyline point i (i >= 1, frame arm_frames[i-1]) when j < that frame.
   auto moves = [&](std::size_t j, std::size_t i) { return i > 0 && j < arm_frames[i - 1]; };
-  for (std::size_t k = 0; k < times.size(); ++k) {
+  // The kinematics in blocks (vectorized), the rest sample by sample.
+  const std::size_t m = times.size();
+  JointBatch joint_block;
+  ArmBatch arm_block;
+  AxisBatch axis_block;
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t lane = k % kBatchSamples;
+    if (lane == 0) {
+      const std::size_t count = std::min(kBatchSamples, m - k);
+      joint_block.samples = count;
+      for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t l = 0; l < kBatchSamples; ++l) {
+          const std::size_t at = k + std::min(l, count - 1);  // lanes past the end repeat the last
+          joint_block.q[j][l] = quintic[j * m + at] + g[j] * basis[at];
+        }
+      if (want_cost_gradient || want_clearance_gradient) robot.arm_points(joint_block, arm_block, axis_block);
+      else robot.arm_points(joint_block, arm_block);
+    }
     const double b = basis[k];
-    for (std::size_t j = 0; j < n; ++j) q[j] = quintic[j * times.size() + k] + g[j] * b;
-    robot.forward_kinematics(std::span<const double>(q.data(), n), std::span<Rigid>(frames.data(), n));
-    arm[0] = Vec3::Zero();
-    for (std::size_t i = 1; i < points; ++i) arm[i] = frames[arm_frames[i - 1] - 1].translation;
+    for (std::size_t j = 0; j < n; ++j) q[j] = joint_block.q[j][lane];
+    arm_block.gather(lane, std::span<Vec3>(arm.data(), points));
     const bool need_axes = want_cost_gradient || want_clearance_gradient;
     if (need_axes)
-      robot.joint_axes(std::span<const Rigid>(frames.data(), n), std::span<Vec3>(axis_points.data(), n),
-                       std::span<Vec3>(axis_dirs.data(), n));
+      for (std::size_t j = 0; j < n; ++j) {
+        axis_points[j] = axis_block.axis_point(j, lane);
+        axis_dirs[j] = axis_block.axis_direction(j, lane);
+      }
     const Vec3& tip = arm[points - 1];
     if (want_cost_gradient)
       for (std::size_t j = 0; j < n; ++j)
@@ -416,8 +434,12 @@ double smooth_pass(const Scenario& s, std::span<const double> times, std::span<c
         const std::size_t index = clearance_index++;
         // Signed distance is 1-Lipschitz: from the midpoint, no point of the link is nearer
         // than this, so far links can be skipped where only near ones matter.
+        // The obstacle's bounding box gives that bound for the price of a clamp.
         const double half = 0.5 * (c - a).norm();
-        if (signed_distance(obstacle, 0.5 * (a + c)) - half - s.link_radius > prune_beyond) continue;
+        const Aabb& box = bounds[&obstacle - s.obstacles.data()];
+        const Vec3 mid = 0.5 * (a + c);
+        const double outside = (mid.cwiseMax(box.lo) - mid).cwiseMax(mid - mid.cwiseMin(box.hi)).norm();
+        if (outside - half - s.link_radius > prune_beyond) continue;
         if (!want_clearance_gradient) {
           on_clearance(index, closest_on_segment(obstacle, a, c, 1e-10).distance - s.link_radius, nullptr);
           continue;
@@ -450,7 +472,7 @@ double TrajectoryProblem::penalty(std::span<const double> g, const PenaltySettin
   const double w = settings.weight;
   double penalty_sum = 0.0;
   const double cost = smooth_pass(
-      s, times_, basis_, quintic_samples_, g, settings, gradient, want, settings.margin,
+      s, times_, basis_, quintic_samples_, obstacle_bounds_, g, settings, gradient, want, settings.margin,
       [&](std::size_t, double d, const double* dd) {
         const double v = relu(settings.margin - d);
         if (v <= 0.0) return;
@@ -487,7 +509,7 @@ double TrajectoryProblem::sample_constraints(std::span<const double> g, const Pe
   const Scenario& s = scenario_;
   const bool want = !jacobian.empty();
   if (!cost_gradient.empty()) std::fill(cost_gradient.begin(), cost_gradient.end(), 0.0);
-  const double cost = smooth_pass(s, times_, basis_, quintic_samples_, g, settings, cost_gradient, want,
+  const double cost = smooth_pass(s, times_, basis_, quintic_samples_, obstacle_bounds_, g, settings, cost_gradient, want,
                                   std::numeric_limits<double>::infinity(),
                                   [&](std::size_t index, double d, const double* dd) {
                                     values[index] = d - settings.margin;

@@ -32,8 +32,9 @@ Mat4 translation(double x, double y, double z) {
   return m;
 }
 
-// The arm polyline by the textbook product of 4x4 link transforms.
-std::vector<Vec3> arm_points(const Robot& robot, const std::vector<double>& q) {
+}  // namespace
+
+std::vector<Vec3> reference_arm_points(const Robot& robot, std::span<const double> q) {
   std::vector<Vec3> points{Vec3::Zero()};
   Mat4 pose = Mat4::Identity();
   for (std::size_t i = 0; i < robot.dof(); ++i) {
@@ -48,8 +49,6 @@ std::vector<Vec3> arm_points(const Robot& robot, const std::vector<double>& q) {
   }
   return points;
 }
-
-}  // namespace
 
 ReferenceMetrics reference_evaluate(const Scenario& s, const CollisionChecker& checker, std::span<const double> g) {
   ReferenceMetrics m;
@@ -69,7 +68,7 @@ ReferenceMetrics reference_evaluate(const Scenario& s, const CollisionChecker& c
   for (std::size_t k = 0; k < s.samples; ++k) {
     const double t = k + 1 == s.samples ? s.duration : s.duration * static_cast<double>(k) / static_cast<double>(s.samples - 1);
     for (std::size_t j = 0; j < n; ++j) q[j] = joints[j].position(t);
-    const std::vector<Vec3> points = arm_points(s.robot, q);
+    const std::vector<Vec3> points = reference_arm_points(s.robot, q);
     if (checker.in_collision(points)) m.collision = true;
     m.min_clearance = std::min(m.min_clearance, checker.clearance(points).clearance);
     if (k > 0) {

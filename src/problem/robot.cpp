@@ -183,7 +183,7 @@ namespace {
 SEXTIC_VECTOR_CLONES
 void batch_arm_points(const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& cos_alpha,
                       const std::vector<double>& sin_alpha, const std::vector<std::size_t>& arm_frames,
-                      const JointBatch& q, ArmBatch& out) {
+                      const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
   static_assert(kBatchSamples % 8 == 0);
   constexpr std::size_t K = kBatchSamples;
   const std::size_t n = rows.size();
@@ -204,6 +204,24 @@ void batch_arm_points(const std::vector<DhRow>& rows, DhConvention convention, c
     // The last frame's orientation moves no polyline point; in the modified convention its angle
     // does not move its origin either.
     const bool last = i + 1 == n;
+    if (axes) {
+      // Joint i's axis from the pose before it (see Robot::joint_axes).
+      const double ca = cos_alpha_[i], sa = sin_alpha_[i], a = rows_[i].a;
+      for (int e = 0; e < 3; ++e)
+        for (std::size_t k = 0; k < K; ++k) {
+          if (i == 0) {
+            const double unit_z = e == 2 ? 1.0 : 0.0;
+            axes->dir[i][e][k] = convention_ == DhConvention::modified ? (e == 1 ? -sa : e == 2 ? ca : 0.0) : unit_z;
+            axes->point[i][e][k] = convention_ == DhConvention::modified && e == 0 ? a : 0.0;
+          } else if (convention_ == DhConvention::modified) {
+            axes->dir[i][e][k] = pose.r[3 * e + 1][k] * -sa + pose.r[3 * e + 2][k] * ca;
+            axes->point[i][e][k] = pose.p[e][k] + pose.r[3 * e][k] * a;
+          } else {
+            axes->dir[i][e][k] = pose.r[3 * e + 2][k];
+            axes->point[i][e][k] = pose.p[e][k];
+          }
+        }
+    }
     if (!(last && convention_ == DhConvention::modified && i > 0)) sincos_block(theta, s, c);
     apply_link(pose, c, s, rows_[i], cos_alpha_[i], sin_alpha_[i], convention_, i == 0, !last);
     if (point < out.points && arm_frames_[point - 1] == i + 1) {
@@ -217,9 +235,9 @@ void batch_arm_points(const std::vector<DhRow>& rows, DhConvention convention, c
   }
   // Per-point bounds over the block, lane-wise first so that the loops vectorize.
   for (std::size_t p = 0; p < out.points; ++p) {
-    const double* axes[3] = {out.x[p], out.y[p], out.z[p]};
+    const double* coordinates[3] = {out.x[p], out.y[p], out.z[p]};
     for (int axis = 0; axis < 3; ++axis) {
-      const double* v = axes[axis];
+      const double* v = coordinates[axis];
       double lo[8], hi[8];
       for (std::size_t l = 0; l < 8; ++l) lo[l] = hi[l] = v[l];
       for (std::size_t k = 8; k < K; k += 8)
@@ -240,7 +258,11 @@ void batch_arm_points(const std::vector<DhRow>& rows, DhConvention convention, c
 }  // namespace
 
 void Robot::arm_points(const JointBatch& q, ArmBatch& out) const {
-  batch_arm_points(rows_, convention_, cos_alpha_, sin_alpha_, arm_frames_, q, out);
+  batch_arm_points(rows_, convention_, cos_alpha_, sin_alpha_, arm_frames_, q, out, nullptr);
+}
+
+void Robot::arm_points(const JointBatch& q, ArmBatch& out, AxisBatch& axes) const {
+  batch_arm_points(rows_, convention_, cos_alpha_, sin_alpha_, arm_frames_, q, out, &axes);
 }
 
 void Robot::arm_points(std::span<const double> q, std::span<Vec3> points) const {
@@ -259,13 +281,20 @@ Vec3 Robot::end_effector(std::span<const double> q) const {
 
 void Robot::joint_axes(std::span<const Rigid> frames, std::span<Vec3> axis_points,
                        std::span<Vec3> axis_directions) const {
-  Rigid parent;
+  // Joint j turns about the z axis of parent * Before_j, through that frame's origin; only that
+  // axis and origin are needed, not the whole product. Before_j is RotX(alpha) TransX(a) in the
+  // modified convention (z axis (0, -sin alpha, cos alpha), origin (a, 0, 0)), the identity in the
+  // standard one.
   for (std::size_t j = 0; j < rows_.size(); ++j) {
-    // Joint j turns about the z axis of parent * Before_j, through that frame's origin.
-    const Rigid axis_frame = parent * before_[j];
-    axis_points[j] = axis_frame.translation;
-    axis_directions[j] = axis_frame.rotation.col(2);
-    parent = frames[j];
+    const Mat3 rotation = j == 0 ? Mat3::Identity() : frames[j - 1].rotation;
+    const Vec3 origin = j == 0 ? Vec3::Zero() : frames[j - 1].translation;
+    if (convention_ == DhConvention::modified) {
+      axis_directions[j] = rotation * Vec3(0.0, -sin_alpha_[j], cos_alpha_[j]);
+      axis_points[j] = origin + rotation.col(0) * rows_[j].a;
+    } else {
+      axis_directions[j] = rotation.col(2);
+      axis_points[j] = origin;
+    }
   }
 }
 

@@ -1,9 +1,13 @@
 #pragma once
 // A fixed set of worker threads for evaluating a batch of independent points. The caller takes
-// part in the work, so a pool of 1 runs everything on the calling thread.
+// part in the work, so a pool of 1 runs everything on the calling thread. Indices are handed out
+// in chunks from an atomic counter, and idle workers spin briefly before sleeping, because the
+// GA's batches are a few hundred microseconds apart and a futex wake-up costs tens of them.
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <exception>
 #include <functional>
 #include <mutex>
@@ -29,7 +33,7 @@ class ThreadPool {
   static std::size_t hardware_threads() noexcept;
 
  private:
-  void work(std::size_t generation);
+  void work();
   void worker_loop();
 
   std::vector<std::thread> workers_;
@@ -38,11 +42,12 @@ class ThreadPool {
   std::condition_variable done_;
   const std::function<void(std::size_t)>* body_ = nullptr;
   std::size_t count_ = 0;
-  std::size_t next_ = 0;
-  std::size_t active_ = 0;
-  std::size_t generation_ = 0;
-  bool stopping_ = false;
-  std::exception_ptr error_;
+  std::size_t chunk_ = 1;
+  std::atomic<std::size_t> next_{0};
+  std::atomic<std::size_t> active_{0};
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<bool> stopping_{false};
+  std::exception_ptr error_;  // guarded by mutex_
 };
 
 }  // namespace sextic

@@ -1,9 +1,26 @@
 #include "sextic/thread_pool.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <utility>
 
 namespace sextic {
+namespace {
+
+// How long an idle thread polls before it sleeps: longer than the gap between two GA batches.
+constexpr auto kSpin = std::chrono::microseconds(200);
+
+template <class Ready>
+bool spin_until(Ready&& ready) {
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  for (int i = 0;; ++i) {
+    if (ready()) return true;
+    if ((i & 63) == 63 && std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::yield();
+  }
+}
+
+}  // namespace
 
 std::size_t ThreadPool::hardware_threads() noexcept {
   return std::max<std::size_t>(1, std::thread::hardware_concurrency());
@@ -23,36 +40,38 @@ ThreadPool::~ThreadPool() {
   for (auto& worker : workers_) worker.join();
 }
 
-void ThreadPool::work(std::size_t) {
+void ThreadPool::work() {
   for (;;) {
-    std::size_t i = 0;
-    {
-      std::lock_guard lock(mutex_);
-      if (next_ >= count_) break;
-      i = next_++;
-    }
-    try {
-      (*body_)(i);
-    } catch (...) {
-      std::lock_guard lock(mutex_);
-      if (!error_) error_ = std::current_exception();
+    const std::size_t first = next_.fetch_add(chunk_, std::memory_order_relaxed);
+    if (first >= count_) break;
+    const std::size_t last = std::min(count_, first + chunk_);
+    for (std::size_t i = first; i < last; ++i) {
+      try {
+        (*body_)(i);
+      } catch (...) {
+        std::lock_guard lock(mutex_);
+        if (!error_) error_ = std::current_exception();
+      }
     }
   }
-  std::lock_guard lock(mutex_);
-  if (--active_ == 0) done_.notify_all();
+  if (active_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+    // Notify under the lock, so a caller between its check and its wait cannot miss it.
+    std::lock_guard lock(mutex_);
+    done_.notify_all();
+  }
 }
 
 void ThreadPool::worker_loop() {
-  std::size_t seen = 0;
+  std::uint64_t seen = 0;
   for (;;) {
-    std::size_t generation = 0;
-    {
+    auto ready = [&] { return stopping_.load(std::memory_order_acquire) || generation_.load(std::memory_order_acquire) != seen; };
+    if (!spin_until(ready)) {
       std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return stopping_ || generation_ != seen; });
-      if (stopping_) return;
-      seen = generation = generation_;
+      wake_.wait(lock, ready);
     }
-    work(generation);
+    if (stopping_.load(std::memory_order_acquire)) return;
+    seen = generation_.load(std::memory_order_acquire);
+    work();
   }
 }
 
@@ -62,20 +81,25 @@ void ThreadPool::parallel_for(std::size_t count, const std::function<void(std::s
     for (std::size_t i = 0; i < count; ++i) body(i);
     return;
   }
-  std::size_t generation = 0;
   {
     std::lock_guard lock(mutex_);
     body_ = &body;
     count_ = count;
-    next_ = 0;
-    active_ = workers_.size() + 1;
+    // A few chunks per thread: few atomic operations, and still balanced when costs differ.
+    chunk_ = std::max<std::size_t>(1, count / (4 * size()));
+    next_.store(0, std::memory_order_relaxed);
+    active_.store(workers_.size() + 1, std::memory_order_relaxed);
     error_ = nullptr;
-    generation = ++generation_;
+    generation_.fetch_add(1, std::memory_order_release);
   }
   wake_.notify_all();
-  work(generation);
-  std::unique_lock lock(mutex_);
-  done_.wait(lock, [&] { return active_ == 0; });
+  work();
+  auto finished = [&] { return active_.load(std::memory_order_acquire) == 0; };
+  if (!spin_until(finished)) {
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, finished);
+  }
+  std::lock_guard lock(mutex_);
   body_ = nullptr;
   if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }

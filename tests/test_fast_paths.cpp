@@ -41,7 +41,7 @@ Counts compare_on_random_g(const Scenario& scenario, int trials, std::uint64_t s
       g[j] = std::uniform_real_distribution<double>(mid - spread * half, mid + spread * half)(rng);
     }
     const double fast = problem.fitness(g);
-    const ReferenceMetrics ref = reference_evaluate(scenario, problem.checker(), g);
+    const ReferenceMetrics ref = reference_evaluate(scenario, problem.checker(), g, true);
     INFO(scenario.name << " trial " << trial);
     // The fast path's metrics: constrained() walks the same samples without early exit.
     std::vector<double> constraints(problem.constraint_count());

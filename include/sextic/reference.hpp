@@ -20,13 +20,14 @@ struct ReferenceMetrics {
   double max_acceleration = 0.0;
   bool within_limits = true;
   bool collision = false;
-  double min_clearance = 0.0;  // the checker's clearance, smallest over the samples
+  double min_clearance = 0.0;  // the checker's clearance, smallest over the samples (if measured)
 };
 
 // The arm polyline by the textbook product of 4x4 link transforms (std::cos, std::sin).
 std::vector<Vec3> reference_arm_points(const Robot& robot, std::span<const double> q);
 
+// measure_clearance: also the checker's clearance at every sample (for tests; not part of the fitness).
 ReferenceMetrics reference_evaluate(const Scenario& scenario, const CollisionChecker& checker,
-                                    std::span<const double> g);
+                                    std::span<const double> g, bool measure_clearance = false);
 
 }  // namespace sextic

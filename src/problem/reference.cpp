@@ -50,7 +50,8 @@ std::vector<Vec3> reference_arm_points(const Robot& robot, std::span<const doubl
   return points;
 }
 
-ReferenceMetrics reference_evaluate(const Scenario& s, const CollisionChecker& checker, std::span<const double> g) {
+ReferenceMetrics reference_evaluate(const Scenario& s, const CollisionChecker& checker, std::span<const double> g,
+                                    bool measure_clearance) {
   ReferenceMetrics m;
   const std::size_t n = s.robot.dof();
   std::vector<SexticJoint> joints;
@@ -70,7 +71,7 @@ ReferenceMetrics reference_evaluate(const Scenario& s, const CollisionChecker& c
     for (std::size_t j = 0; j < n; ++j) q[j] = joints[j].position(t);
     const std::vector<Vec3> points = reference_arm_points(s.robot, q);
     if (checker.in_collision(points)) m.collision = true;
-    m.min_clearance = std::min(m.min_clearance, checker.clearance(points).clearance);
+    if (measure_clearance) m.min_clearance = std::min(m.min_clearance, checker.clearance(points).clearance);
     if (k > 0) {
       for (std::size_t j = 0; j < n; ++j) m.f_theta += std::abs(q[j] - previous[j]);
       m.f_c += (points.back() - previous_points.back()).norm();

@@ -28,7 +28,8 @@ TEST_CASE("every back end returns a feasible trajectory for the paper scenario f
        {"--optimizer ga", "--optimizer crs2 --max-evaluations 2000", "--optimizer isres --max-evaluations 2000",
         "--optimizer ipopt", "--optimizer ipopt -o formulation=constraints",
         "--optimizer nlopt -o algorithm=LN_COBYLA --max-evaluations 2000",
-        "--optimizer nlopt -o algorithm=LD_SLSQP --max-evaluations 2000",
+        // SLSQP's first step fails at the quintic with penalty weight 1 (docs/optimizers.md).
+        "--optimizer nlopt -o algorithm=LD_SLSQP -o penalty=1e-3 --max-evaluations 2000",
         "--optimizer nlopt -o algorithm=G_MLSL_LDS -o local_algorithm=LN_COBYLA --max-evaluations 3000"}) {
     INFO(args);
     const auto j = plan(args);

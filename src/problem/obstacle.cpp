@@ -11,6 +11,16 @@ double box_distance(const Vec3& half, const Vec3& local) {
   return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
 }
 
+// sqrt(x^2 + y^2) without hypot's care for overflow, which costs more than the rest of a distance:
+// arm coordinates are bounded by the arm's reach.
+double planar_norm(double x, double y) { return std::sqrt(x * x + y * y); }
+
+double cylinder_distance(double radius, double half_length, const Vec3& local) {
+  const double radial = planar_norm(local.x(), local.y()) - radius;
+  const double axial = std::abs(local.z()) - half_length;
+  return planar_norm(std::max(radial, 0.0), std::max(axial, 0.0)) + std::min(std::max(radial, axial), 0.0);
+}
+
 }  // namespace
 
 Mat3 rotation_from_rpy(double roll, double pitch, double yaw) {
@@ -52,10 +62,7 @@ double signed_distance(const Obstacle& obstacle, const Vec3& p) {
     return box_distance(box->half_extents(), box->rotation.transpose() * (p - box->center));
   if (const auto* sphere = std::get_if<Sphere>(&obstacle)) return (p - sphere->center).norm() - sphere->radius;
   const Cylinder& c = std::get<Cylinder>(obstacle);
-  const Vec3 local = c.rotation.transpose() * (p - c.center);
-  const double radial = std::hypot(local.x(), local.y()) - c.radius;
-  const double axial = std::abs(local.z()) - 0.5 * c.length;
-  return std::hypot(std::max(radial, 0.0), std::max(axial, 0.0)) + std::min(std::max(radial, axial), 0.0);
+  return cylinder_distance(c.radius, 0.5 * c.length, c.rotation.transpose() * (p - c.center));
 }
 
 Vec3 signed_distance_gradient(const Obstacle& obstacle, const Vec3& p) {
@@ -125,17 +132,16 @@ SegmentDistanceGradient segment_distance_gradient(const Obstacle& obstacle, cons
   return out;
 }
 
-SegmentDistance closest_on_segment(const Obstacle& obstacle, const Vec3& a, const Vec3& b, double tolerance) {
-  const double length = (b - a).norm();
-  auto f = [&](double s) { return signed_distance(obstacle, a + s * (b - a)); };
-  if (length == 0.0) return {f(0.0), 0.0};
-  // Golden-section search on [0, 1]; the bracket ends shorter than tolerance/length in s, so the
-  // point is within `tolerance` mm of the minimizer and, f being 1-Lipschitz, so is the value.
+namespace {
+
+// Golden-section search on [0, 1] for the minimum of the convex f; the bracket ends shorter than
+// `stop` in s.
+template <class F>
+SegmentDistance golden_section(F&& f, double stop) {
   constexpr double kInvPhi = 0.6180339887498949;
   double lo = 0.0, hi = 1.0;
   double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
   double f1 = f(x1), f2 = f(x2);
-  const double stop = std::max(tolerance / length, 1e-16);
   while (hi - lo > stop) {
     if (f1 <= f2) {
       hi = x2;
@@ -155,6 +161,33 @@ SegmentDistance closest_on_segment(const Obstacle& obstacle, const Vec3& a, cons
   for (const SegmentDistance candidate : {SegmentDistance{f(1.0), 1.0}, SegmentDistance{f1, x1}, SegmentDistance{f2, x2}})
     if (candidate.distance < best.distance) best = candidate;
   return best;
+}
+
+}  // namespace
+
+SegmentDistance closest_on_segment(const Obstacle& obstacle, const Vec3& a, const Vec3& b, double tolerance) {
+  const Vec3 d = b - a;
+  const double length = d.norm();
+  if (length == 0.0) return {signed_distance(obstacle, a), 0.0};
+  if (const auto* sphere = std::get_if<Sphere>(&obstacle)) {
+    // Closed form: the segment's point nearest the centre.
+    const double s = std::clamp((sphere->center - a).dot(d) / (length * length), 0.0, 1.0);
+    return {(a + s * d - sphere->center).norm() - sphere->radius, s};
+  }
+  // In the shape's frame once, rather than at every step. The bracket ends shorter than
+  // tolerance/length in s, so the point is within `tolerance` mm of the minimizer and, the
+  // distance being 1-Lipschitz, so is the value.
+  const double stop = std::max(tolerance / length, 1e-16);
+  if (const auto* box = std::get_if<Box>(&obstacle)) {
+    const Mat3 to_local = box->rotation.transpose();
+    const Vec3 la = to_local * (a - box->center), ld = to_local * d, half = box->half_extents();
+    return golden_section([&](double s) { return box_distance(half, la + s * ld); }, stop);
+  }
+  const Cylinder& c = std::get<Cylinder>(obstacle);
+  const Mat3 to_local = c.rotation.transpose();
+  const Vec3 la = to_local * (a - c.center), ld = to_local * d;
+  const double half_length = 0.5 * c.length;
+  return golden_section([&](double s) { return cylinder_distance(c.radius, half_length, la + s * ld); }, stop);
 }
 
 }  // namespace sextic

@@ -192,3 +192,23 @@ TEST_CASE("certification never reports free where dense sampling finds contact d
   CHECK(contacts > 10);
   CHECK(free > 10);
 }
+
+TEST_CASE("segment-box distance in closed form: the true minimum along the segment") {
+  // Against dense sampling of the exact point distance, over rotated boxes and segments that
+  // miss, graze and cross them.
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> coordinate(-600, 600), angle(-3, 3);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Obstacle box = Box{Vec3(-100, -50, 100), Vec3(300, 200, 500), rotation_from_rpy(angle(rng), angle(rng), angle(rng))};
+    const Vec3 a(coordinate(rng), coordinate(rng), coordinate(rng));
+    const Vec3 b = trial % 4 == 0 ? Vec3(a + Vec3(coordinate(rng), 0, 0) * 0.1)
+                                  : Vec3(coordinate(rng), coordinate(rng), coordinate(rng));
+    const SegmentDistance closest = closest_on_segment(box, a, b, 1e-10);
+    double sampled = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 2000; ++k) sampled = std::min(sampled, signed_distance(box, a + (k / 2000.0) * (b - a)));
+    INFO("trial " << trial);
+    CHECK(closest.distance <= sampled + 1e-9);                            // no worse than any sample
+    CHECK(closest.distance >= sampled - (b - a).norm() / 2000.0 - 1e-9);  // samples are 1-Lipschitz close
+    CHECK(signed_distance(box, a + closest.s * (b - a)) == Approx(closest.distance).margin(1e-9));
+  }
+}

@@ -1,7 +1,9 @@
 #include "sextic/obstacle.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 namespace sextic {
 namespace {
@@ -163,6 +165,72 @@ SegmentDistance golden_section(F&& f, double stop) {
   return best;
 }
 
+// The exact distance from segment la + s ld (s in [0, 1], box frame) to the box [-h, h], when they
+// do not touch. The squared distance is sum_k max(0, |p_k(s)| - h_k)^2: convex and quadratic
+// between the (at most 6) parameters where a coordinate crosses a face plane, so its minimum is
+// the least of the pieces' minima. Returns a negative distance when the segment meets the box
+// (the caller then needs the signed depth).
+SegmentDistance box_segment_distance(const Vec3& half, const Vec3& la, const Vec3& ld) {
+  // Touching? Clip the segment to the three slabs (Liang-Barsky); what is left is inside.
+  double enter = 0.0, leave = 1.0;
+  for (int k = 0; k < 3 && enter <= leave; ++k) {
+    if (ld[k] == 0.0) {
+      if (std::abs(la[k]) > half[k]) leave = -1.0;
+      continue;
+    }
+    double t0 = (-half[k] - la[k]) / ld[k], t1 = (half[k] - la[k]) / ld[k];
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+  }
+  if (enter <= leave) return {-1.0, enter};
+  std::array<double, 8> knots{0.0, 1.0};
+  int count = 2;
+  for (int k = 0; k < 3; ++k) {
+    if (ld[k] == 0.0) continue;
+    for (const double plane : {-half[k], half[k]}) {
+      const double s = (plane - la[k]) / ld[k];
+      if (s > 0.0 && s < 1.0) knots[static_cast<std::size_t>(count++)] = s;
+    }
+  }
+  for (int i = 1; i < count; ++i)  // insertion sort of at most 8
+    for (int j = i; j > 0 && knots[static_cast<std::size_t>(j)] < knots[static_cast<std::size_t>(j - 1)]; --j)
+      std::swap(knots[static_cast<std::size_t>(j)], knots[static_cast<std::size_t>(j - 1)]);
+  auto squared = [&](double s) {
+    double sum = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double excess = std::abs(la[k] + s * ld[k]) - half[k];
+      if (excess > 0.0) sum += excess * excess;
+    }
+    return sum;
+  };
+  SegmentDistance best{squared(0.0), 0.0};
+  const double end = squared(1.0);
+  if (end < best.distance) best = {end, 1.0};
+  for (int i = 0; i + 1 < count; ++i) {
+    const double lo = knots[static_cast<std::size_t>(i)], hi = knots[static_cast<std::size_t>(i + 1)];
+    if (!(hi > lo)) continue;
+    // On this piece each coordinate is either inside its slab or beyond one fixed face: the
+    // squared distance is sum over the outside ones of (la_k + s ld_k - face_k)^2.
+    const double mid = 0.5 * (lo + hi);
+    double qa = 0.0, qb = 0.0;  // f(s) = qa s^2 + qb s + const
+    for (int k = 0; k < 3; ++k) {
+      const double p = la[k] + mid * ld[k];
+      if (std::abs(p) <= half[k]) continue;
+      const double face = p > 0.0 ? half[k] : -half[k];
+      qa += ld[k] * ld[k];
+      qb += 2.0 * ld[k] * (la[k] - face);
+    }
+    if (qa <= 0.0) continue;
+    const double s = std::clamp(-qb / (2.0 * qa), lo, hi);
+    const double value = squared(s);
+    if (value < best.distance) best = {value, s};
+  }
+  if (best.distance <= 0.0) return {-1.0, best.s};
+  best.distance = std::sqrt(best.distance);
+  return best;
+}
+
 }  // namespace
 
 SegmentDistance closest_on_segment(const Obstacle& obstacle, const Vec3& a, const Vec3& b, double tolerance) {
@@ -181,6 +249,10 @@ SegmentDistance closest_on_segment(const Obstacle& obstacle, const Vec3& a, cons
   if (const auto* box = std::get_if<Box>(&obstacle)) {
     const Mat3 to_local = box->rotation.transpose();
     const Vec3 la = to_local * (a - box->center), ld = to_local * d, half = box->half_extents();
+    // Apart: exact, in closed form. Touching: the depth by search (the signed distance inside a
+    // box is piecewise linear with kinks where the nearest face changes).
+    const SegmentDistance apart = box_segment_distance(half, la, ld);
+    if (apart.distance > 0.0) return apart;
     return golden_section([&](double s) { return box_distance(half, la + s * ld); }, stop);
   }
   const Cylinder& c = std::get<Cylinder>(obstacle);

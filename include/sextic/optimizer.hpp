@@ -133,6 +133,9 @@ struct OptimizerEntry {
   std::function<std::unique_ptr<Optimizer>(const Options&)> make;
   // Options whose names start with this prefix are passed through unchecked (e.g. "ipopt.").
   std::string passthrough_prefix;
+  // Its runs take a process-wide lock (Ipopt 3.11's MUMPS is not thread-safe), so schedulers
+  // should not start two at once: the second would only wait.
+  bool serialized = false;
 };
 
 class OptimizerRegistry final : public NamedRegistry<OptimizerEntry> {

@@ -27,8 +27,10 @@ class ThreadPool {
   std::size_t size() const noexcept { return workers_.size() + 1; }
 
   // Calls body(i) for every i in [0, count), spread over the threads; returns when all are done.
-  // The first exception thrown by a body is rethrown here.
-  void parallel_for(std::size_t count, const std::function<void(std::size_t)>& body);
+  // The first exception thrown by a body is rethrown here. Threads take `chunk` consecutive
+  // indices at a time; 0 picks a few chunks per thread (for many cheap, similar bodies), 1 suits
+  // few long ones of unequal cost.
+  void parallel_for(std::size_t count, const std::function<void(std::size_t)>& body, std::size_t chunk = 0);
 
   static std::size_t hardware_threads() noexcept;
 

@@ -1,4 +1,7 @@
+#include <algorithm>
 #include <cstdio>
+#include <optional>
+#include <condition_variable>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -212,31 +215,67 @@ RunSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir, c
     if (done.count(spec.id)) ++summary.skipped;
     else pending.push_back(spec);
   }
+  // Seed by seed rather than solver by solver, so that the solvers' runs are spread out.
+  std::stable_sort(pending.begin(), pending.end(),
+                   [](const RunSpec& a, const RunSpec& b) { return a.seed_index < b.seed_index; });
   std::vector<std::unique_ptr<TrajectoryProblem>> problems;
   for (const auto& scenario : suite.scenarios) problems.push_back(std::make_unique<TrajectoryProblem>(scenario));
+  std::vector<bool> serialized(suite.solvers.size(), false);
+  for (std::size_t i = 0; i < suite.solvers.size(); ++i)
+    if (const auto* entry = OptimizerRegistry::instance().find(suite.solvers[i].optimizer)) serialized[i] = entry->serialized;
 
   std::FILE* log = std::fopen(log_path.c_str(), "ab");
   if (!log) throw InputError({log_path.string(), 0, 0}, "--out", "cannot open the run log for appending");
-  std::mutex mutex;
+  std::mutex mutex;  // guards the log, the counters and the schedule below
+  std::condition_variable freed;
+  std::vector<bool> taken(pending.size(), false);
+  std::size_t next_free = 0;  // every run before it is taken
+  bool serialized_running = false;
   std::size_t finished = 0;
   const auto start = std::chrono::steady_clock::now();
+  // Each thread takes the first run not yet taken, except that a run of a serialized solver
+  // (Ipopt) is passed over while another one runs: the thread does other runs meanwhile rather
+  // than wait for the lock. Where and when a run executes does not change its result.
+  auto take = [&](std::unique_lock<std::mutex>& lock) -> std::optional<std::size_t> {
+    for (;;) {
+      while (next_free < pending.size() && taken[next_free]) ++next_free;
+      if (next_free == pending.size() || (options.stop && options.stop->load())) return std::nullopt;
+      for (std::size_t i = next_free; i < pending.size(); ++i) {
+        if (taken[i]) continue;
+        const bool serial = serialized[pending[i].solver];
+        if (serial && serialized_running) continue;
+        taken[i] = true;
+        if (serial) serialized_running = true;
+        return i;
+      }
+      freed.wait(lock);  // only serialized runs are left, and one is running
+    }
+  };
   ThreadPool pool(options.threads);
-  pool.parallel_for(pending.size(), [&](std::size_t i) {
-    if (options.stop && options.stop->load()) return;
-    const RunRecord record = run_one(suite, pending[i], *problems[pending[i].scenario], options.stop);
-    // A run cut short by a signal is not a result: leave it to --resume.
-    if (record.stop_reason == "interrupted") return;
-    const std::string line = to_json(record).dump() + "\n";
-    std::lock_guard lock(mutex);
-    // One whole line per run, flushed at once: a kill loses at most the run in progress.
-    std::fwrite(line.data(), 1, line.size(), log);
-    std::fflush(log);
-    ++finished;
-    if (!record.error.empty()) ++summary.failed;
-    if (options.progress)
-      options.progress(summary.skipped + finished, summary.planned,
-                       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  });
+  pool.parallel_for(pool.size(), [&](std::size_t) {
+    std::unique_lock lock(mutex);
+    while (const auto next = take(lock)) {
+      const RunSpec& spec = pending[*next];
+      lock.unlock();
+      const RunRecord record = run_one(suite, spec, *problems[spec.scenario], options.stop);
+      const std::string line = to_json(record).dump() + "\n";
+      lock.lock();
+      if (serialized[spec.solver]) {
+        serialized_running = false;
+        freed.notify_all();
+      }
+      // A run cut short by a signal is not a result: leave it to --resume.
+      if (record.stop_reason == "interrupted") continue;
+      // One whole line per run, flushed at once: a kill loses at most the runs in progress.
+      std::fwrite(line.data(), 1, line.size(), log);
+      std::fflush(log);
+      ++finished;
+      if (!record.error.empty()) ++summary.failed;
+      if (options.progress)
+        options.progress(summary.skipped + finished, summary.planned,
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+  }, 1);
   std::fclose(log);
   summary.ran = finished;
   summary.interrupted = finished < pending.size();

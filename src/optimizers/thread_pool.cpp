@@ -75,7 +75,7 @@ void ThreadPool::worker_loop() {
   }
 }
 
-void ThreadPool::parallel_for(std::size_t count, const std::function<void(std::size_t)>& body) {
+void ThreadPool::parallel_for(std::size_t count, const std::function<void(std::size_t)>& body, std::size_t chunk) {
   if (count == 0) return;
   if (workers_.empty() || count == 1) {
     for (std::size_t i = 0; i < count; ++i) body(i);
@@ -86,7 +86,7 @@ void ThreadPool::parallel_for(std::size_t count, const std::function<void(std::s
     body_ = &body;
     count_ = count;
     // A few chunks per thread: few atomic operations, and still balanced when costs differ.
-    chunk_ = std::max<std::size_t>(1, count / (4 * size()));
+    chunk_ = chunk > 0 ? chunk : std::max<std::size_t>(1, count / (4 * size()));
     next_.store(0, std::memory_order_relaxed);
     active_.store(workers_.size() + 1, std::memory_order_relaxed);
     error_ = nullptr;

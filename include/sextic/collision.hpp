@@ -50,6 +50,13 @@ class CollisionChecker {
     return clearance(arm);
   }
 
+  // A cheap lower bound on clearance(arm).clearance, for skipping poses that cannot hold the
+  // minimum over many poses; -inf (the default) never skips.
+  virtual double clearance_lower_bound(std::span<const Vec3> arm) const {
+    (void)arm;
+    return -std::numeric_limits<double>::infinity();
+  }
+
   // A lower bound (mm) on the Euclidean distance between the arm's links (with their radius) and
   // the checker's collision geometry; at most 0 when they may touch. Continuous-time
   // certification advances in time by this distance over a bound on the arm's speed.

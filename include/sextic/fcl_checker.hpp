@@ -21,6 +21,7 @@ class FclChecker final : public CollisionChecker {
 
   std::string_view name() const noexcept override { return "fcl"; }
   bool in_collision(std::span<const Vec3> arm) const override;
+  double clearance_lower_bound(std::span<const Vec3> arm) const override;
   std::size_t first_collision(const ArmBatch& batch) const override;
   PoseClearance clearance(std::span<const Vec3> arm) const override;
   PoseClearance clearance_below(std::span<const Vec3> arm, double cutoff) const override;

@@ -30,6 +30,7 @@ class SuperquadricChecker final : public CollisionChecker {
 
   std::string_view name() const noexcept override { return name_; }
   bool in_collision(std::span<const Vec3> arm) const override;
+  double clearance_lower_bound(std::span<const Vec3> arm) const override;
   PoseClearance clearance(std::span<const Vec3> arm) const override;
   PoseClearance clearance_below(std::span<const Vec3> arm, double cutoff) const override;
   double distance_lower_bound(std::span<const Vec3> arm) const override;

@@ -206,6 +206,25 @@ PoseClearance FclChecker::clearance(std::span<const Vec3> arm) const {
   return best;
 }
 
+double FclChecker::clearance_lower_bound(std::span<const Vec3> arm) const {
+  // Apart, the distance between a link's box and an obstacle's box (grown by the link radius) is
+  // no more than that between the shapes they contain.
+  double bound = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
+    const Vec3 lo = arm[i].cwiseMin(arm[i + 1]), hi = arm[i].cwiseMax(arm[i + 1]);
+    for (std::size_t o = 0; o < impl_->bounds.size(); ++o) {
+      const Aabb& box = impl_->bounds[o];
+      const Vec3 gap = (box.lo - hi).cwiseMax(lo - box.hi).cwiseMax(0.0);
+      // Boxes that overlap allow contact, whose clearance is minus a depth: at most the link radius
+      // plus the obstacle's bounding radius.
+      const double b = gap.squaredNorm() > 0.0 ? gap.norm() - kBoundsSlack
+                                               : -(impl_->radius + sextic::bounding_radius(impl_->shapes[o]));
+      bound = std::min(bound, b);
+    }
+  }
+  return bound;
+}
+
 PoseClearance FclChecker::clearance_below(std::span<const Vec3> arm, double cutoff) const {
   PoseClearance best;
   for (std::size_t i = 0; i + 1 < arm.size(); ++i) {

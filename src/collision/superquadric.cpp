@@ -236,6 +236,16 @@ PoseClearance SuperquadricChecker::clearance(std::span<const Vec3> arm) const {
   return best;
 }
 
+double SuperquadricChecker::clearance_lower_bound(std::span<const Vec3> arm) const {
+  // The bound clearance_below() prunes pairs with.
+  double bound = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < arm.size(); ++i)
+    for (const Shape& shape : shapes_)
+      bound = std::min(bound, (0.5 * (arm[i] + arm[i + 1]) - shape.center).norm() - 0.5 * (arm[i + 1] - arm[i]).norm() -
+                                  2.0 * shape.half.norm());
+  return bound;
+}
+
 PoseClearance SuperquadricChecker::clearance_below(std::span<const Vec3> arm, double cutoff) const {
   PoseClearance best;
   for (std::size_t i = 0; i + 1 < arm.size(); ++i)

@@ -326,13 +326,26 @@ double TrajectoryProblem::constrained(std::span<const double> g, std::span<doubl
     constraints[1 + n + j] = joint.max_abs_acceleration().value / s.acceleration_limit[j] - 1.0;
     within_limits = within_limits && constraints[1 + j] <= 0.0 && constraints[1 + n + j] <= 0.0;
   }
-  double min_clearance = std::numeric_limits<double>::infinity();
+  // The smallest clearance over the samples, exactly, without measuring every sample: poses are
+  // visited by increasing lower bound, and once the bound reaches the best clearance found no
+  // later pose can be below it.
+  const std::size_t points = scenario_.robot.arm_point_count();
+  std::vector<Vec3> poses(times_.size() * points);
+  std::vector<std::pair<double, std::size_t>> order(times_.size());
   PathMetrics path;
-  walk_samples(g, path, [&](std::size_t, std::span<const Vec3> arm) {
-    // A checker's clearance is <= 0 exactly when it reports a collision, so one query serves both.
-    min_clearance = std::min(min_clearance, checker_->clearance_below(arm, min_clearance).clearance);
+  walk_samples(g, path, [&](std::size_t k, std::span<const Vec3> arm) {
+    std::copy(arm.begin(), arm.end(), poses.begin() + static_cast<long>(k * points));
+    order[k] = {checker_->clearance_lower_bound(arm), k};
     return true;
   });
+  std::sort(order.begin(), order.end());
+  double min_clearance = std::numeric_limits<double>::infinity();
+  for (const auto& [bound, k] : order) {
+    if (bound >= min_clearance) break;
+    const std::span<const Vec3> arm(poses.data() + k * points, points);
+    // A checker's clearance is <= 0 exactly when it reports a collision, so one query serves both.
+    min_clearance = std::min(min_clearance, checker_->clearance_below(arm, min_clearance).clearance);
+  }
   bool collision = false;
   collision = min_clearance <= 0.0;
   if (s.collision_time == CollisionTime::continuous) {

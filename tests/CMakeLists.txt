@@ -20,7 +20,8 @@ add_executable(sextic_tests
   test_reliability.cpp
   test_fast_paths.cpp
 )
-target_link_libraries(sextic_tests PRIVATE sextic Catch2::Catch2 nlohmann_json::nlohmann_json sextic_warnings)
+# fcl: the collision tests compare against FCL's own distance queries.
+target_link_libraries(sextic_tests PRIVATE sextic Catch2::Catch2 nlohmann_json::nlohmann_json fcl sextic_warnings)
 target_compile_definitions(sextic_tests PRIVATE
   SEXTIC_BINARY="$<TARGET_FILE:sextic_cli>"
   SEXTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

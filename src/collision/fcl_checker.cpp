@@ -116,43 +116,20 @@ void require_finite(const Vec3& a, const Vec3& b) {
 double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle) const {
   if (impl_->obstacles.empty()) return std::numeric_limits<double>::infinity();
   require_finite(a, b);
-  // Apart: for boxes and spheres the exact distance in closed form (closest_on_segment; GJK agrees
-  // to its tolerance, about 1e-6 mm, and costs 30 times more), for cylinders FCL's GJK distance.
+  // The exact signed distance from the shapes' distance functions (closest_on_segment: closed
+  // form for boxes and spheres, a golden-section search for cylinders): apart, FCL's GJK distance
+  // agrees with it to GJK's tolerance, about 1e-6 mm (tests/test_collision.cpp), at several times
+  // the cost; in contact it is minus the depth of the link's deepest point, which FCL 0.7 cannot
+  // give safely (its EPA can fail an assertion and abort the process). FCL still decides contact.
   double best = std::numeric_limits<double>::infinity();
-  int best_obstacle = -1;
-  bool touching = false;
   for (std::size_t i = 0; i < impl_->shapes.size(); ++i) {
-    const Obstacle& shape = impl_->shapes[i];
-    double d = 0.0;
-    if (std::holds_alternative<Cylinder>(shape)) {
-      LinkObject& link = link_object(a, b, impl_->radius);
-      fcl::DistanceRequest<S> request;
-      request.gjk_solver_type = fcl::GST_LIBCCD;
-      fcl::DistanceResult<S> result;
-      fcl::distance(&link.object, impl_->obstacles[i].get(), request, result);
-      d = result.min_distance;
-    } else {
-      d = closest_on_segment(shape, a, b, 1e-9).distance - impl_->radius;
-    }
-    if (d <= 0.0) touching = true;
-    if (d < best) best = d, best_obstacle = static_cast<int>(i);
-  }
-  if (!touching) {
-    if (obstacle) *obstacle = best_obstacle;
-    return best;
-  }
-  // In contact. FCL 0.7's EPA, which would give the penetration depth, can fail an internal
-  // assertion and abort the process, so the depth comes from the exact signed distance instead:
-  // how deep the link's deepest point lies, less the link radius.
-  double depth = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < impl_->shapes.size(); ++i) {
-    const double d = segment_signed_distance(impl_->shapes[i], a, b, 1e-6) - impl_->radius;
-    if (d < depth) {
-      depth = d;
+    const double d = closest_on_segment(impl_->shapes[i], a, b, 1e-9).distance - impl_->radius;
+    if (d < best) {
+      best = d;
       if (obstacle) *obstacle = static_cast<int>(i);
     }
   }
-  return std::min(depth, -1e-9);  // in contact: never positive
+  return best;
 }
 
 bool FclChecker::link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle) const {

@@ -199,13 +199,15 @@ TEST_CASE("certification never reports free where dense sampling finds contact d
   CHECK(free > 10);
 }
 
-TEST_CASE("segment-box distance in closed form: the true minimum along the segment") {
-  // Against dense sampling of the exact point distance, over rotated boxes and segments that
-  // miss, graze and cross them.
+TEST_CASE("segment distances to boxes and cylinders: the true minimum along the segment") {
+  // Against dense sampling of the exact point distance, over rotated boxes (closed form apart,
+  // search in contact) and cylinders (search), and segments that miss, graze and cross them.
   std::mt19937_64 rng(21);
   std::uniform_real_distribution<double> coordinate(-600, 600), angle(-3, 3);
   for (int trial = 0; trial < 3000; ++trial) {
-    const Obstacle box = Box{Vec3(-100, -50, 100), Vec3(300, 200, 500), rotation_from_rpy(angle(rng), angle(rng), angle(rng))};
+    const Mat3 rotation = rotation_from_rpy(angle(rng), angle(rng), angle(rng));
+    const Obstacle box = trial % 2 ? Obstacle{Box{Vec3(-100, -50, 100), Vec3(300, 200, 500), rotation}}
+                                   : Obstacle{Cylinder{Vec3(-100, -50, 100), 120.0, 400.0, rotation}};
     const Vec3 a(coordinate(rng), coordinate(rng), coordinate(rng));
     const Vec3 b = trial % 4 == 0 ? Vec3(a + Vec3(coordinate(rng), 0, 0) * 0.1)
                                   : Vec3(coordinate(rng), coordinate(rng), coordinate(rng));

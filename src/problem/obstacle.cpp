@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace sextic {
@@ -136,40 +137,68 @@ SegmentDistanceGradient segment_distance_gradient(const Obstacle& obstacle, cons
 
 namespace {
 
-// Golden-section search on [0, 1] for the minimum of the convex f; the bracket ends shorter than
-// `stop` in s.
+// The minimum of the convex f on [0, 1], to `stop` in s: Brent's method, golden-section steps
+// with parabolic interpolation where f is smooth (a handful of evaluations instead of ~50), still
+// golden-section where it has kinks. The ends are compared too (the minimum may sit on one).
 template <class F>
-SegmentDistance golden_section(F&& f, double stop) {
-  constexpr double kInvPhi = 0.6180339887498949;
+SegmentDistance minimize_on_unit(F&& f, double stop) {
+  constexpr double kGolden = 0.3819660112501051;  // (3 - sqrt 5) / 2
   double lo = 0.0, hi = 1.0;
-  double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
-  double f1 = f(x1), f2 = f(x2);
-  while (hi - lo > stop) {
-    if (f1 <= f2) {
-      hi = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = hi - kInvPhi * (hi - lo);
-      f1 = f(x1);
+  double x = kGolden, w = x, v = x;
+  double fx = f(x), fw = fx, fv = fx;
+  double step = 0.0, previous_step = 0.0;
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    const double mid = 0.5 * (lo + hi);
+    const double tol = 0.5 * stop + 1e-16, tol2 = 2.0 * tol;
+    if (std::abs(x - mid) <= tol2 - 0.5 * (hi - lo)) break;
+    bool golden = true;
+    if (std::abs(previous_step) > tol) {
+      // The parabola through (x, fx), (w, fw), (v, fv); its vertex if it is a safe step.
+      double r = (x - w) * (fx - fv), q = (x - v) * (fx - fw);
+      double p = (x - v) * q - (x - w) * r;
+      q = 2.0 * (q - r);
+      if (q > 0.0) p = -p;
+      else q = -q;
+      const double older = previous_step;
+      previous_step = step;
+      if (std::abs(p) < std::abs(0.5 * q * older) && p > q * (lo - x) && p < q * (hi - x)) {
+        step = p / q;
+        const double u = x + step;
+        if (u - lo < tol2 || hi - u < tol2) step = x < mid ? tol : -tol;
+        golden = false;
+      }
+    }
+    if (golden) {
+      previous_step = x < mid ? hi - x : lo - x;
+      step = kGolden * previous_step;
+    }
+    const double u = std::abs(step) >= tol ? x + step : x + (step > 0.0 ? tol : -tol);
+    const double fu = f(u);
+    if (fu <= fx) {
+      (u < x ? hi : lo) = x;
+      v = w, fv = fw;
+      w = x, fw = fx;
+      x = u, fx = fu;
     } else {
-      lo = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = lo + kInvPhi * (hi - lo);
-      f2 = f(x2);
+      (u < x ? lo : hi) = u;
+      if (fu <= fw || w == x) {
+        v = w, fv = fw;
+        w = u, fw = fu;
+      } else if (fu <= fv || v == x || v == w) {
+        v = u, fv = fu;
+      }
     }
   }
-  SegmentDistance best{f(0.0), 0.0};
-  for (const SegmentDistance candidate : {SegmentDistance{f(1.0), 1.0}, SegmentDistance{f1, x1}, SegmentDistance{f2, x2}})
-    if (candidate.distance < best.distance) best = candidate;
+  SegmentDistance best{fx, x};
+  for (const double end : {0.0, 1.0})
+    if (const double fe = f(end); fe < best.distance) best = {fe, end};
   return best;
 }
 
-// The exact distance from segment la + s ld (s in [0, 1], box frame) to the box [-h, h], when they
-// do not touch. The squared distance is sum_k max(0, |p_k(s)| - h_k)^2: convex and quadratic
+// The exact signed distance from segment la + s ld (s in [0, 1], box frame) to the box [-h, h],
+// minimized over the segment, and where. Apart, the squared distance is sum_k max(0, |p_k(s)| - h_k)^2: convex and quadratic
 // between the (at most 6) parameters where a coordinate crosses a face plane, so its minimum is
-// the least of the pieces' minima. Returns a negative distance when the segment meets the box
-// (the caller then needs the signed depth).
+// the least of the pieces' minima.
 SegmentDistance box_segment_distance(const Vec3& half, const Vec3& la, const Vec3& ld) {
   // Touching? Clip the segment to the three slabs (Liang-Barsky); what is left is inside.
   double enter = 0.0, leave = 1.0;
@@ -183,7 +212,30 @@ SegmentDistance box_segment_distance(const Vec3& half, const Vec3& la, const Vec
     enter = std::max(enter, t0);
     leave = std::min(leave, t1);
   }
-  if (enter <= leave) return {-1.0, enter};
+  if (enter <= leave) {
+    // Touching: the minimum lies on the part inside, [enter, leave], where the signed distance is
+    // max_k (|p_k(s)| - h_k), a maximum of six linear functions of s. Its minimum is at an end or
+    // where two of them cross: try every crossing.
+    std::array<double, 2 + 15> candidates{enter, leave};
+    int count = 2;
+    for (int i = 0; i < 6; ++i)
+      for (int j = i + 1; j < 6; ++j) {
+        const int ki = i / 2, kj = j / 2;
+        const double si = i % 2 ? -1.0 : 1.0, sj = j % 2 ? -1.0 : 1.0;
+        // si (la_ki + s ld_ki) - h_ki = sj (la_kj + s ld_kj) - h_kj
+        const double slope = si * ld[ki] - sj * ld[kj];
+        if (slope == 0.0) continue;
+        const double s = (half[ki] - half[kj] - si * la[ki] + sj * la[kj]) / slope;
+        if (s > enter && s < leave) candidates[static_cast<std::size_t>(count++)] = s;
+      }
+    SegmentDistance best{std::numeric_limits<double>::infinity(), enter};
+    for (int i = 0; i < count; ++i) {
+      const double s = candidates[static_cast<std::size_t>(i)];
+      const double value = box_distance(half, la + s * ld);
+      if (value < best.distance) best = {value, s};
+    }
+    return best;
+  }
   std::array<double, 8> knots{0.0, 1.0};
   int count = 2;
   for (int k = 0; k < 3; ++k) {
@@ -249,17 +301,15 @@ SegmentDistance closest_on_segment(const Obstacle& obstacle, const Vec3& a, cons
   if (const auto* box = std::get_if<Box>(&obstacle)) {
     const Mat3 to_local = box->rotation.transpose();
     const Vec3 la = to_local * (a - box->center), ld = to_local * d, half = box->half_extents();
-    // Apart: exact, in closed form. Touching: the depth by search (the signed distance inside a
-    // box is piecewise linear with kinks where the nearest face changes).
-    const SegmentDistance apart = box_segment_distance(half, la, ld);
-    if (apart.distance > 0.0) return apart;
-    return golden_section([&](double s) { return box_distance(half, la + s * ld); }, stop);
+    // Exact in closed form, apart and touching.
+    (void)stop;
+    return box_segment_distance(half, la, ld);
   }
   const Cylinder& c = std::get<Cylinder>(obstacle);
   const Mat3 to_local = c.rotation.transpose();
   const Vec3 la = to_local * (a - c.center), ld = to_local * d;
   const double half_length = 0.5 * c.length;
-  return golden_section([&](double s) { return cylinder_distance(c.radius, half_length, la + s * ld); }, stop);
+  return minimize_on_unit([&](double s) { return cylinder_distance(c.radius, half_length, la + s * ld); }, stop);
 }
 
 }  // namespace sextic

@@ -453,6 +453,9 @@ double smooth_pass(const Scenario& s, std::span<const double> times, std::span<c
         const Vec3 mid = 0.5 * (a + c);
         const double outside = (mid.cwiseMax(box.lo) - mid).cwiseMax(mid - mid.cwiseMin(box.hi)).norm();
         if (outside - half - s.link_radius > prune_beyond) continue;
+        // The box of a rotated cylinder is loose: the midpoint's exact distance is a tighter bound.
+        if (std::holds_alternative<Cylinder>(obstacle) && signed_distance(obstacle, mid) - half - s.link_radius > prune_beyond)
+          continue;
         if (!want_clearance_gradient) {
           on_clearance(index, closest_on_segment(obstacle, a, c, 1e-10).distance - s.link_radius, nullptr);
           continue;

@@ -29,7 +29,7 @@ def main():
         mine = [r for r in runs if r["solver"] == solver]
         ratio = np.array([r["fitness"] / f_star[r["scenario"]] if r["feasible"] else 0.0 for r in mine])
         feasible = np.mean([r["feasible"] for r in mine])
-        certified = np.mean([r["feasible"] and r["certified"] for r in mine])
+        certified = np.mean([r["feasible"] and r["certified_collision_free"] for r in mine])
         q1, med, q3 = np.quantile(ratio, [0.25, 0.5, 0.75])
         within = np.mean(ratio >= 0.99)
         seconds = np.median([r["wall_seconds"] for r in mine])

@@ -1,5 +1,7 @@
 #include "sextic/polynomial.hpp"
 
+#include "safeguarded_newton.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,25 +9,10 @@
 namespace sextic {
 namespace {
 
-// Root of p in (a, b) given a sign change, by Newton steps kept inside a shrinking bracket.
-double bracketed_root(const Polynomial& p, const Polynomial& dp, double a, double b, double fa) {
-  double x = 0.5 * (a + b);
-  for (int iteration = 0; iteration < 200; ++iteration) {
-    const double fx = p(x);
-    if (fx == 0.0) return x;
-    if ((fx < 0.0) == (fa < 0.0)) {
-      a = x;
-      fa = fx;
-    } else {
-      b = x;
-    }
-    if (b - a <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(x))) break;
-    const double slope = dp(x);
-    double next = slope != 0.0 ? x - fx / slope : 0.5 * (a + b);
-    if (!(next > a && next < b)) next = 0.5 * (a + b);
-    x = next;
-  }
-  return x;
+// Root of p in (a, b) given a sign change, to a few ulp of the larger end.
+double bracketed_root(const Polynomial& p, const Polynomial& dp, double a, double b) {
+  const double tolerance = 4.0 * std::numeric_limits<double>::epsilon() * std::max({1.0, std::abs(a), std::abs(b)});
+  return detail::safeguarded_newton([&](double x) { return p(x); }, [&](double x) { return dp(x); }, a, b, tolerance);
 }
 
 }  // namespace
@@ -99,7 +86,7 @@ Polynomial::Roots Polynomial::real_roots(double lo, double hi) const noexcept {
     const double b = knots[static_cast<std::size_t>(i + 1)];
     const double fb = (*this)(b);
     if (fa == 0.0) add(a);
-    else if ((fa < 0.0) != (fb < 0.0) && fb != 0.0) add(bracketed_root(*this, dp, a, b, fa));
+    else if ((fa < 0.0) != (fb < 0.0) && fb != 0.0) add(bracketed_root(*this, dp, a, b));
     fa = fb;
   }
   if (fa == 0.0) add(knots[static_cast<std::size_t>(n - 1)]);

@@ -1,5 +1,7 @@
 #include "sextic/trajectory.hpp"
 
+#include "safeguarded_newton.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -55,24 +57,8 @@ struct Factored {
   // zeros of qdd), by Newton steps kept inside the shrinking bracket. qdd is flat at the root, so
   // an error e in v changes the peak by O(e^2): 1e-10 in v is below rounding in the value.
   double cubic_root(double a, double b) const noexcept {
-    double fa = cubic(a);
-    double x = 0.5 * (a + b);
-    for (int iteration = 0; iteration < 100; ++iteration) {
-      const double fx = cubic(x);
-      if (fx == 0.0) return x;
-      if ((fx < 0.0) == (fa < 0.0)) {
-        a = x;
-        fa = fx;
-      } else {
-        b = x;
-      }
-      const double slope = cubic_slope(x);
-      double next = slope != 0.0 ? x - fx / slope : 0.5 * (a + b);
-      if (!(next > a && next < b)) next = 0.5 * (a + b);
-      if (std::abs(next - x) <= 1e-10 || b - a <= 1e-10) return next;
-      x = next;
-    }
-    return x;
+    return detail::safeguarded_newton([this](double v) { return cubic(v); }, [this](double v) { return cubic_slope(v); },
+                                      a, b, 1e-10);
   }
 };
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../src/problem/fast_sincos.hpp"
 #include "sextic/problem.hpp"
 #include "sextic/reference.hpp"
 #include "sextic/trajectory.hpp"
@@ -149,4 +150,27 @@ TEST_CASE("batched kinematics equal the per-pose kinematics to the last bit") {
       }
     }
   }
+}
+
+TEST_CASE("the branch-free sincos is within 2.5 ulp of the correctly rounded values") {
+  // Against long double sinl/cosl (64-bit mantissa on x86-64), over the range where it is used.
+  std::mt19937_64 rng(8);
+  double worst = 0.0;
+  for (const double range : {1.0, 10.0, 1e3, sextic::detail::kFastSincosRange}) {
+    std::uniform_real_distribution<double> angle(-range, range);
+    for (int i = 0; i < 200000; ++i) {
+      const double x = angle(rng);
+      double s = 0.0, c = 0.0;
+      sextic::detail::fast_sincos(x, s, c);
+      const long double ls = sinl(x), lc = cosl(x);
+      auto ulps = [](double value, long double exact) {
+        const double rounded = static_cast<double>(exact);
+        const double ulp = std::nextafter(std::abs(rounded), INFINITY) - std::abs(rounded);
+        return static_cast<double>(std::abs(static_cast<long double>(value) - exact)) / ulp;
+      };
+      worst = std::max({worst, ulps(s, ls), ulps(c, lc)});
+    }
+  }
+  CHECK(worst < 2.5);
+  CHECK(worst > 0.0);  // the comparison is at the last bit, not trivially exact
 }

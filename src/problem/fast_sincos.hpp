@@ -1,7 +1,7 @@
 #pragma once
 // sin and cos together, branch-free, so that a loop over many angles becomes vector code (glibc's
 // sin/cos are scalar calls). Used by every kinematics path, scalar and batched, so they agree to the
-// last bit. Accuracy: within 2 ulp of the correctly rounded value for |x| <= kFastSincosRange (the
+// last bit. Accuracy: within 2.5 ulp of the correctly rounded value for |x| <= kFastSincosRange (the
 // test against std::sin/std::cos); beyond it callers use std::sin/std::cos.
 
 #include <bit>

@@ -1,8 +1,8 @@
 #pragma once
 // sin and cos together, branch-free, so that a loop over many angles becomes vector code (glibc's
 // sin/cos are scalar calls). Used by every kinematics path, scalar and batched, so they agree to the
-// last bit. Accuracy: within 2.5 ulp of the correctly rounded value for |x| <= kFastSincosRange (the
-// test against std::sin/std::cos); beyond it callers use std::sin/std::cos.
+// last bit. Accuracy: within 2.5 ulp of the correctly rounded value for |x| <= kFastSincosRange (tested
+// against sinl/cosl in tests/test_fast_paths.cpp); beyond it callers use std::sin/std::cos.
 
 #include <bit>
 #include <cmath>

@@ -187,11 +187,6 @@ void batch_arm_points(const std::vector<DhRow>& rows, DhConvention convention, c
   static_assert(kBatchSamples % 8 == 0);
   constexpr std::size_t K = kBatchSamples;
   const std::size_t n = rows.size();
-  const auto& rows_ = rows;
-  const auto& cos_alpha_ = cos_alpha;
-  const auto& sin_alpha_ = sin_alpha;
-  const auto& arm_frames_ = arm_frames;
-  const DhConvention convention_ = convention;
   out.samples = q.samples;
   out.points = arm_frames.size() + 1;
   PoseBlock<K> pose;
@@ -199,21 +194,21 @@ void batch_arm_points(const std::vector<DhRow>& rows, DhConvention convention, c
   for (std::size_t k = 0; k < K; ++k) out.x[0][k] = out.y[0][k] = out.z[0][k] = 0.0;
   std::size_t point = 1;
   for (std::size_t i = 0; i < n; ++i) {
-    const double offset = rows_[i].offset;
+    const double offset = rows[i].offset;
     for (std::size_t k = 0; k < K; ++k) theta[k] = q.q[i][k] + offset;
     // The last frame's orientation moves no polyline point; in the modified convention its angle
     // does not move its origin either.
     const bool last = i + 1 == n;
     if (axes) {
       // Joint i's axis from the pose before it (see Robot::joint_axes).
-      const double ca = cos_alpha_[i], sa = sin_alpha_[i], a = rows_[i].a;
+      const double ca = cos_alpha[i], sa = sin_alpha[i], a = rows[i].a;
       for (int e = 0; e < 3; ++e)
         for (std::size_t k = 0; k < K; ++k) {
           if (i == 0) {
             const double unit_z = e == 2 ? 1.0 : 0.0;
-            axes->dir[i][e][k] = convention_ == DhConvention::modified ? (e == 1 ? -sa : e == 2 ? ca : 0.0) : unit_z;
-            axes->point[i][e][k] = convention_ == DhConvention::modified && e == 0 ? a : 0.0;
-          } else if (convention_ == DhConvention::modified) {
+            axes->dir[i][e][k] = convention == DhConvention::modified ? (e == 1 ? -sa : e == 2 ? ca : 0.0) : unit_z;
+            axes->point[i][e][k] = convention == DhConvention::modified && e == 0 ? a : 0.0;
+          } else if (convention == DhConvention::modified) {
             axes->dir[i][e][k] = pose.r[3 * e + 1][k] * -sa + pose.r[3 * e + 2][k] * ca;
             axes->point[i][e][k] = pose.p[e][k] + pose.r[3 * e][k] * a;
           } else {
@@ -222,9 +217,9 @@ void batch_arm_points(const std::vector<DhRow>& rows, DhConvention convention, c
           }
         }
     }
-    if (!(last && convention_ == DhConvention::modified && i > 0)) sincos_block(theta, s, c);
-    apply_link(pose, c, s, rows_[i], cos_alpha_[i], sin_alpha_[i], convention_, i == 0, !last);
-    if (point < out.points && arm_frames_[point - 1] == i + 1) {
+    if (!(last && convention == DhConvention::modified && i > 0)) sincos_block(theta, s, c);
+    apply_link(pose, c, s, rows[i], cos_alpha[i], sin_alpha[i], convention, i == 0, !last);
+    if (point < out.points && arm_frames[point - 1] == i + 1) {
       for (std::size_t k = 0; k < K; ++k) {
         out.x[point][k] = pose.p[0][k];
         out.y[point][k] = pose.p[1][k];

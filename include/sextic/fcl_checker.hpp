@@ -1,10 +1,11 @@
 #pragma once
 // Exact collision checking with FCL: each link is a capsule (the link radius around its segment; a
-// radius of 0 is a plain segment) tested against the obstacles' true shapes. Obstacles sit in an
-// FCL dynamic AABB tree, so a query visits only the obstacles whose boxes are near. Hit tests and
-// distances between separated shapes come from libccd's GJK (accurate to about 1e-4 mm). For a link
-// in contact the clearance is the depth of its deepest point (exact signed distance, less the link
-// radius): FCL 0.7's EPA, which would give the penetration depth, can abort on an assertion.
+// radius of 0 is a plain segment) tested against the obstacles' true shapes. Pairs whose bounding
+// boxes are apart are rejected first (per sample, and per block of samples in first_collision());
+// FCL's narrow phase (libccd GJK) decides the rest. Clearances are the exact signed distance (less
+// the link radius) from the shapes' distance functions: apart it agrees with FCL's GJK distance to
+// GJK's tolerance at a fraction of the cost; in contact it is minus the depth of the link's deepest
+// point, which FCL 0.7 cannot give safely (its EPA can abort on an assertion).
 
 #include <memory>
 

@@ -53,9 +53,9 @@ struct SegmentDistance {
   double s = 0.0;  // where on the segment, a + s (b - a)
 };
 
-// Exact signed distance from the segment [a, b] to the shape, minimized over the segment. The signed
-// distance of a convex set is convex, so along the segment it is a convex function of one variable
-// and a golden-section search finds its minimum to `tolerance` mm.
+// Exact signed distance from the segment [a, b] to the shape, minimized over the segment: in closed
+// form for spheres and boxes (tolerance unused), and for cylinders by Brent's search to `tolerance`
+// mm (the signed distance of a convex set is convex along the segment).
 double segment_signed_distance(const Obstacle& obstacle, const Vec3& a, const Vec3& b, double tolerance = 1e-9);
 
 // The same minimum with its derivatives with respect to the segment's endpoints. Where the minimum

@@ -1,7 +1,5 @@
 #include "sextic/fcl_checker.hpp"
 
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
-#include <fcl/broadphase/default_broadphase_callbacks.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -66,13 +64,6 @@ struct FclChecker::Impl {
   std::vector<Obstacle> shapes;
   std::vector<Aabb> bounds;  // each obstacle's, grown by the link radius and GJK's tolerance
   std::vector<std::unique_ptr<fcl::CollisionObject<S>>> obstacles;
-  fcl::DynamicAABBTreeCollisionManager<S> manager;
-
-  int index_of(const fcl::CollisionGeometry<S>* geometry) const {
-    for (std::size_t i = 0; i < obstacles.size(); ++i)
-      if (obstacles[i]->collisionGeometry().get() == geometry) return static_cast<int>(i);
-    return -1;
-  }
 };
 
 FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
@@ -95,13 +86,9 @@ FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
     const Aabb box = obstacle_bounds(obstacle);
     impl_->bounds.push_back({box.lo.array() - (world.link_radius + kBoundsSlack), box.hi.array() + (world.link_radius + kBoundsSlack)});
     auto object = std::make_unique<fcl::CollisionObject<S>>(geometry, tf);
-    object->computeAABB();  // after placing it, or the broadphase misses it
+    object->computeAABB();  // after placing it: FCL's narrow phase starts from the boxes
     impl_->obstacles.push_back(std::move(object));
   }
-  std::vector<fcl::CollisionObject<S>*> raw;
-  for (auto& o : impl_->obstacles) raw.push_back(o.get());
-  impl_->manager.registerObjects(raw);
-  impl_->manager.setup();
 }
 
 FclChecker::~FclChecker() = default;
@@ -117,7 +104,7 @@ double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle)
   if (impl_->obstacles.empty()) return std::numeric_limits<double>::infinity();
   require_finite(a, b);
   // The exact signed distance from the shapes' distance functions (closest_on_segment: closed
-  // form for boxes and spheres, a golden-section search for cylinders): apart, FCL's GJK distance
+  // form for boxes and spheres, Brent's search for cylinders): apart, FCL's GJK distance
   // agrees with it to GJK's tolerance, about 1e-6 mm (tests/test_collision.cpp), at several times
   // the cost; in contact it is minus the depth of the link's deepest point, which FCL 0.7 cannot
   // give safely (its EPA can fail an assertion and abort the process). FCL still decides contact.
@@ -217,7 +204,8 @@ PoseClearance FclChecker::clearance_below(std::span<const Vec3> arm, double cuto
 }
 
 double FclChecker::distance_lower_bound(std::span<const Vec3> arm) const {
-  // GJK is accurate to about 1e-4 mm; keep a margin so the bound stays a bound.
+  // The clearances are exact up to the cylinders' search tolerance (1e-9 mm); the margin keeps the
+  // bound a bound with room to spare.
   return clearance(arm).clearance - 1e-3;
 }
 

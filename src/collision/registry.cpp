@@ -42,7 +42,7 @@ CheckerRegistry::CheckerRegistry() : NamedRegistry("collision checker") {
        [](const World& world, const Options&) { return std::make_unique<SuperquadricChecker>(world, true); }});
   add({"fcl",
        "exact: each link a capsule of the link radius against the true shapes with FCL/libccd "
-       "(broadphase AABB tree); clearance: distance (mm), or the depth of the deepest point in contact",
+       "(bounding boxes first); clearance: exact distance (mm), or minus the depth of the deepest point in contact",
        {},
        [](const World& world, const Options&) { return std::make_unique<FclChecker>(world); }});
 }

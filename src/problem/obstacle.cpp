@@ -294,17 +294,15 @@ SegmentDistance closest_on_segment(const Obstacle& obstacle, const Vec3& a, cons
     const double s = std::clamp((sphere->center - a).dot(d) / (length * length), 0.0, 1.0);
     return {(a + s * d - sphere->center).norm() - sphere->radius, s};
   }
-  // In the shape's frame once, rather than at every step. The bracket ends shorter than
-  // tolerance/length in s, so the point is within `tolerance` mm of the minimizer and, the
-  // distance being 1-Lipschitz, so is the value.
-  const double stop = std::max(tolerance / length, 1e-16);
+  // In the shape's frame once, rather than at every step.
   if (const auto* box = std::get_if<Box>(&obstacle)) {
     const Mat3 to_local = box->rotation.transpose();
-    const Vec3 la = to_local * (a - box->center), ld = to_local * d, half = box->half_extents();
     // Exact in closed form, apart and touching.
-    (void)stop;
-    return box_segment_distance(half, la, ld);
+    return box_segment_distance(box->half_extents(), to_local * (a - box->center), to_local * d);
   }
+  // The search's bracket ends shorter than tolerance/length in s, so the point is within
+  // `tolerance` mm of the minimizer and, the distance being 1-Lipschitz, so is the value.
+  const double stop = std::max(tolerance / length, 1e-16);
   const Cylinder& c = std::get<Cylinder>(obstacle);
   const Mat3 to_local = c.rotation.transpose();
   const Vec3 la = to_local * (a - c.center), ld = to_local * d;

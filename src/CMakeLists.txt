@@ -59,9 +59,11 @@ sextic_library(sextic_core core
   problem/scenario.cpp
   problem/chain_reader.cpp
   problem/urdf_loader.cpp
+  problem/link_geometry.cpp
   problem/moveit_scene.cpp
   problem/trajectory.cpp
   collision/registry.cpp
+  collision/self_collision.cpp
   collision/superquadric.cpp
   forms/constrained_form.cpp
   forms/penalty_form.cpp

@@ -47,7 +47,7 @@ void register_backends() {
     checkers.add(FclChecker::registry_entry());
 #endif
 #if SEXTIC_WITH_URDF
-    set_urdf_loader(load_urdf);
+    set_urdf_loader(load_urdf_model);
 #endif
   });
 }

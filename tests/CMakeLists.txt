@@ -30,6 +30,7 @@ add_executable(sextic_tests
   test_generate.cpp
   test_bench_workers.cpp
   test_certification_bulk.cpp
+  test_capsules.cpp
 )
 # The NLopt and Ipopt back ends' own tests; tests elsewhere that need a back end are guarded by
 # SEXTIC_WITH_* so that a build with every back end OFF runs the core's tests.

@@ -48,9 +48,13 @@ std::vector<double> parse_vector(const std::string& text, std::size_t expected, 
   return values;
 }
 
-std::string describe_link(const Robot& robot, int link) {
+std::string describe_link(const Scenario& s, int link) {
   if (link < 0) return "none";
-  const auto& frames = robot.arm_frames();
+  if (!s.capsules.empty()) {
+    const std::size_t i = static_cast<std::size_t>(link);
+    return "capsule " + std::to_string(link) + (i < s.capsules.size() ? " (" + s.capsules[i].link + ")" : "");
+  }
+  const auto& frames = s.robot.arm_frames();
   const std::size_t i = static_cast<std::size_t>(link);
   const std::size_t from = i == 0 ? 0 : frames.at(i - 1);
   const std::size_t to = frames.at(i);

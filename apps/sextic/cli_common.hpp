@@ -24,7 +24,7 @@ std::vector<double> parse_vector(const std::string& text, std::size_t expected, 
                                  const std::string& layout = {});
 
 // A short human name for segment `link` of the robot's arm polyline, e.g. "link 3 (frame 3 -> 4)".
-std::string describe_link(const Robot& robot, int link);
+std::string describe_link(const Scenario& scenario, int link);
 
 std::string format_vector(const std::vector<double>& values);
 

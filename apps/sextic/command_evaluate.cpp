@@ -57,14 +57,14 @@ void print_report(const TrajectoryProblem& problem, const Evaluation& e) {
     std::cout << "max |jerk|      " << e.max_jerk << " rad/s^3, " << limit_text(e.within_jerk_limit) << "\n";
   if (e.first_collision) {
     std::cout << "collision       yes, first at t = " << std::setprecision(2) << e.first_collision->time << " s, "
-              << describe_link(s.robot, e.first_collision->link) << ", obstacle " << e.first_collision->obstacle
+              << describe_link(s, e.first_collision->link) << ", obstacle " << e.first_collision->obstacle
               << "\n";
   } else {
     std::cout << "collision       none at the samples\n";
   }
   if (std::isfinite(e.min_clearance))
     std::cout << "min clearance   " << std::setprecision(2) << e.min_clearance << " mm at t = " << e.min_clearance_time
-              << " s, " << describe_link(s.robot, e.min_clearance_link) << "\n";
+              << " s, " << describe_link(s, e.min_clearance_link) << "\n";
   else
     std::cout << "min clearance   no obstacles\n";
   const Certification& c = e.certification;
@@ -110,7 +110,7 @@ CommandRunner add_evaluate_command(CLI::App& app) {
     }
     const double seconds = args->repeat > 0 ? seconds_per_evaluation(problem, g, args->repeat) : 0.0;
     if (args->json) {
-      nlohmann::json j = to_json(e, problem.scenario().robot);
+      nlohmann::json j = to_json(e, problem.scenario());
       j["scenario"] = problem.scenario().name;
       j["config"] = args->config;
       j["checker"] = std::string(problem.checker().name());

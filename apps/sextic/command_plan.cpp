@@ -121,9 +121,10 @@ std::optional<Intrusion> deepest_intrusion(const TrajectoryProblem& problem, std
   for (double t : problem.sample_times(g)) {
     trajectory.positions(t, q);
     s.robot.arm_points(q, points);
-    for (std::size_t i = 0; i + 1 < points.size(); ++i)
+    for (std::size_t i = 0; i < problem.capsules().size(); ++i)
       for (std::size_t o = 0; o < s.obstacles.size(); ++o) {
-        const double depth = s.link_radius - segment_signed_distance(s.obstacles[o], points[i], points[i + 1], 1e-6);
+        const LinkCapsule& c = problem.capsules()[i];
+        const double depth = c.radius - segment_signed_distance(s.obstacles[o], points[c.a], points[c.b], 1e-6);
         if (depth > 0.0 && (!deepest || depth > deepest->depth)) deepest = Intrusion{depth, t, o, static_cast<int>(i)};
       }
   }
@@ -163,7 +164,7 @@ void print_summary(const OptimizerResult& r, const TrajectoryProblem& problem, c
       const Obstacle& o = problem.scenario().obstacles[in->obstacle];
       const char* type = shape_name(o);
       std::cout << std::setprecision(2) << "WARNING         the " << problem.checker().name()
-                << " checker passed this plan, but by the exact geometry " << describe_link(problem.scenario().robot, in->link)
+                << " checker passed this plan, but by the exact geometry " << describe_link(problem.scenario(), in->link)
                 << " is " << in->depth << " mm inside obstacle " << in->obstacle << " (" << type << ") at t = " << in->time
                 << " s; for a plan certified free of contact use collision: fcl with collision_time: continuous "
                    "(configs/paper-certified.yaml)\n";

@@ -12,7 +12,7 @@ nlohmann::json number_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
-nlohmann::json to_json(const Evaluation& e, const Robot& robot) {
+nlohmann::json to_json(const Evaluation& e, const Scenario& scenario) {
   nlohmann::json j;
   j["params"] = e.params;
   if (!e.error.empty()) j["error"] = e.error;
@@ -36,6 +36,7 @@ nlohmann::json to_json(const Evaluation& e, const Robot& robot) {
   j["min_clearance_time"] = number_or_null(e.min_clearance_time);
   j["min_clearance_link"] = e.min_clearance_link;
   j["min_clearance_obstacle"] = e.min_clearance_obstacle;
+  if (e.min_clearance_other_link >= 0) j["min_clearance_other_link"] = e.min_clearance_other_link;
   j["min_distance"] = number_or_null(e.min_distance);
   j["certified_collision_free"] = e.certified_collision_free;
   j["continuous_min_clearance"] = number_or_null(e.certification.min_clearance);
@@ -50,8 +51,12 @@ nlohmann::json to_json(const Evaluation& e, const Robot& robot) {
     j["first_collision"] = {{"time", e.first_collision->time},
                             {"sample", e.first_collision->sample},
                             {"link", e.first_collision->link},
-                            {"link_name", describe_link(robot, e.first_collision->link)},
+                            {"link_name", describe_link(scenario, e.first_collision->link)},
                             {"obstacle", e.first_collision->obstacle}};
+    if (e.first_collision->other_link >= 0) {
+      j["first_collision"]["other_link"] = e.first_collision->other_link;
+      j["first_collision"]["other_link_name"] = describe_link(scenario, e.first_collision->other_link);
+    }
   } else {
     j["first_collision"] = nullptr;
   }
@@ -88,6 +93,17 @@ nlohmann::json to_json(const Scenario& s) {
                   {"tool", {{"xyz", v3(s.robot.tool().translation)}, {"rotation", m3(s.robot.tool().rotation)}}},
                   {"joint_limits", limits},
                   {"link_radius", s.link_radius}};
+  }
+  if (!s.capsules.empty()) {
+    // The capsules over the arm's points (the view draws them; "a" == "b" is a sphere).
+    nlohmann::json capsules = nlohmann::json::array();
+    for (const LinkCapsule& c : s.capsules)
+      capsules.push_back({{"link", c.link}, {"a", c.a}, {"b", c.b}, {"radius", c.radius}});
+    j["robot"]["capsules"] = capsules;
+    j["robot"].erase("link_radius");
+    nlohmann::json pairs = nlohmann::json::array();
+    for (const CapsulePair& p : s.self_pairs) pairs.push_back({p[0], p[1]});
+    j["robot"]["self_collision_pairs"] = pairs;
   }
   j["motion"] = {{"start", s.start}, {"goal", s.goal}, {"duration", s.duration}, {"samples", s.samples}};
   if (s.free_duration()) j["motion"]["duration"] = {{"min", s.duration}, {"max", s.duration_max}};
@@ -160,7 +176,7 @@ nlohmann::json to_json(const OptimizerResult& r, const TrajectoryProblem& proble
   j["f_theta"] = number_or_null(e.f_theta);
   j["f_c"] = number_or_null(e.f_c);
   add_evaluation_summary(j, e);
-  j["evaluation"] = to_json(e, problem.scenario().robot);
+  j["evaluation"] = to_json(e, problem.scenario());
   j["scenario"] = to_json(problem.scenario());
   nlohmann::json history = nlohmann::json::array();
   for (const auto& h : r.history) history.push_back({{"evaluations", h.evaluations}, {"seconds", h.seconds}, {"best_fitness", number_or_null(h.best_fitness)}});

@@ -9,7 +9,7 @@
 namespace sextic::cli {
 
 nlohmann::json number_or_null(double value);
-nlohmann::json to_json(const Evaluation& evaluation, const Robot& robot);
+nlohmann::json to_json(const Evaluation& evaluation, const Scenario& scenario);
 nlohmann::json to_json(const Scenario& scenario);
 nlohmann::json to_json(const OptionValue& value);
 // The evaluation's headline fields at the top of result.json (and of a bench run's replay record).

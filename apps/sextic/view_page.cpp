@@ -1,5 +1,6 @@
 #include "view_page.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -109,8 +110,21 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
   const Trajectory trajectory = problem.trajectory(g);
   const std::vector<double> times = problem.sample_times(g);
   const std::size_t points = robot.arm_point_count();
-  const std::size_t links = points - 1;
+  const std::vector<LinkCapsule>& capsules = problem.capsules();
+  const std::size_t links = capsules.size();
   const CollisionChecker& checker = problem.checker();
+  // The checker's clearance of one link alone: the same checker over a two-point arm of that
+  // link's radius (for the polyline: the problem's own checker on the segment).
+  std::vector<std::unique_ptr<CollisionChecker>> single;
+  std::vector<double> single_radius;
+  std::vector<std::size_t> single_of(links);
+  for (std::size_t i = 0; i < links; ++i) {
+    const auto it = std::find(single_radius.begin(), single_radius.end(), capsules[i].radius);
+    single_of[i] = static_cast<std::size_t>(it - single_radius.begin());
+    if (it != single_radius.end()) continue;
+    single_radius.push_back(capsules[i].radius);
+    single.push_back(make_checker(s.collision, World{s.obstacles, capsules[i].radius}, s.collision_options, s.collision_where));
+  }
 
   nlohmann::json q = nlohmann::json::array(), qd = nlohmann::json::array(), qdd = nlohmann::json::array();
   std::vector<std::vector<double>> qs(n), qds(n), qdds(n);
@@ -141,14 +155,14 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
     const Vec3 t = robot.end_effector(qv);
     for (int c = 0; c < 3; ++c) tip.push_back(round_mm(t[c]));
     for (std::size_t i = 0; i < links; ++i) {
-      // The checker's own clearance of this link alone: a two-point arm is that one segment.
-      const PoseClearance c = checker.clearance(std::span<const Vec3>(arm).subspan(i, 2));
+      const Vec3 link[2] = {arm[capsules[i].a], arm[capsules[i].b]};
+      const PoseClearance c = single[single_of[i]]->clearance(std::span<const Vec3>(link, 2));
       clearance[i].push_back(c.clearance);
       clearance_obstacle[i].push_back(c.obstacle);
       double d = std::numeric_limits<double>::infinity();
       int which = -1;
       for (std::size_t o = 0; o < s.obstacles.size(); ++o) {
-        const double x = segment_signed_distance(s.obstacles[o], arm[i], arm[i + 1], 1e-6) - s.link_radius;
+        const double x = segment_signed_distance(s.obstacles[o], link[0], link[1], 1e-6) - capsules[i].radius;
         if (x < d) {
           d = x;
           which = static_cast<int>(o);
@@ -181,8 +195,9 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
     trajectory.positions(times[k], qv);
     robot.arm_points(qv, arm);
     const Obstacle& o = s.obstacles.at(static_cast<std::size_t>(obstacle));
-    const Vec3& a = arm.at(static_cast<std::size_t>(link));
-    const Vec3& b = arm.at(static_cast<std::size_t>(link) + 1);
+    const LinkCapsule& capsule = capsules.at(static_cast<std::size_t>(link));
+    const Vec3& a = arm.at(capsule.a);
+    const Vec3& b = arm.at(capsule.b);
     const SegmentDistance sd = closest_on_segment(o, a, b, 1e-6);
     const Vec3 p = a + sd.s * (b - a);
     const Vec3 surface = p - signed_distance(o, p) * signed_distance_gradient(o, p);
@@ -210,7 +225,7 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
   j["scenario"] = to_json(s);
   j["superquadrics"] = superquadrics(s, checker.name());
   nlohmann::json link_names = nlohmann::json::array();
-  for (std::size_t i = 0; i < links; ++i) link_names.push_back(describe_link(robot, static_cast<int>(i)));
+  for (std::size_t i = 0; i < links; ++i) link_names.push_back(describe_link(s, static_cast<int>(i)));
   j["links"] = link_names;
   nlohmann::json joint_limits = nlohmann::json::array();
   for (const auto& l : robot.joint_limits()) joint_limits.push_back(l ? nlohmann::json{l->lower, l->upper} : nlohmann::json(nullptr));
@@ -233,7 +248,7 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
     j["closest"] = {{"sample", k},
                     {"time", e.min_clearance_time},
                     {"link", e.min_clearance_link},
-                    {"link_name", describe_link(robot, e.min_clearance_link)},
+                    {"link_name", describe_link(s, e.min_clearance_link)},
                     {"obstacle", e.min_clearance_obstacle},
                     {"clearance", number_or_null(e.min_clearance)},
                     {"points", closest_pair(k, e.min_clearance_link, e.min_clearance_obstacle)}};
@@ -244,15 +259,15 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
     j["closest_exact"] = {{"sample", best_distance_sample},
                           {"time", times[best_distance_sample]},
                           {"link", best_distance_link},
-                          {"link_name", describe_link(robot, best_distance_link)},
+                          {"link_name", describe_link(s, best_distance_link)},
                           {"obstacle", best_distance_obstacle},
                           {"distance", number_or_null(best_distance)},
                           {"points", closest_pair(best_distance_sample, best_distance_link, best_distance_obstacle)}};
   } else {
     j["closest_exact"] = nullptr;
   }
-  j["first_collision"] = to_json(e, robot).at("first_collision");
-  j["certification"] = to_json(e, robot).at("certification");
+  j["first_collision"] = to_json(e, s).at("first_collision");
+  j["certification"] = to_json(e, s).at("certification");
   j["continuous_first_contact_time"] = e.certification.first_contact_time ? nlohmann::json(*e.certification.first_contact_time)
                                                                           : nlohmann::json(nullptr);
   return j;

@@ -176,7 +176,7 @@ while C++ computes.)")
               py::gil_scoped_release release;
               e = get(h).evaluate(x);
             }
-            return to_python(cli::to_json(e, get(h).scenario().robot));
+            return to_python(cli::to_json(e, get(h).scenario()));
           },
           py::arg("g"), "Every metric of g, as a dict with result.json's `evaluation` fields.")
       .def(

@@ -62,20 +62,27 @@ LinkObject& link_object(const Vec3& a, const Vec3& b, double radius) {
 }  // namespace
 
 struct FclChecker::Impl {
-  double radius = 0.0;
+  ArmLinks links;
   std::vector<Obstacle> shapes;
-  std::vector<Aabb> bounds;  // each obstacle's, grown by the link radius and GJK's tolerance
   std::vector<std::unique_ptr<fcl::CollisionObject<S>>> obstacles;
-  ObstacleTree tree;  // over `bounds`
+  // Per radius group of `links`: each obstacle's bounds grown by the radius and GJK's tolerance,
+  // and a tree over them.
+  struct Group {
+    double radius = 0.0;
+    std::vector<Aabb> bounds;
+    ObstacleTree tree;
+  };
+  std::vector<Group> groups;
 };
 
 FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
-  impl_->radius = world.link_radius;
+  impl_->links = ArmLinks(world);
   impl_->shapes = world.obstacles;
+  const double widest = impl_->links.max_radius();
   for (const Obstacle& obstacle : world.obstacles) {
     // A capsule of radius r touches the shape only where its segment comes within r of it.
     const Aabb bounds = obstacle_bounds(obstacle);
-    contact_bounds_.push_back({bounds.lo.array() - world.link_radius, bounds.hi.array() + world.link_radius});
+    contact_bounds_.push_back({bounds.lo.array() - widest, bounds.hi.array() + widest});
     std::shared_ptr<fcl::CollisionGeometry<S>> geometry;
     fcl::Transform3<S> tf;
     std::visit(Overloaded{
@@ -93,13 +100,20 @@ FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
                    },
                },
                obstacle);
-    const Aabb box = obstacle_bounds(obstacle);
-    impl_->bounds.push_back({box.lo.array() - (world.link_radius + kBoundsSlack), box.hi.array() + (world.link_radius + kBoundsSlack)});
     auto object = std::make_unique<fcl::CollisionObject<S>>(geometry, tf);
     object->computeAABB();  // after placing it: FCL's narrow phase starts from the boxes
     impl_->obstacles.push_back(std::move(object));
   }
-  impl_->tree = ObstacleTree(impl_->bounds);
+  for (const double radius : impl_->links.radii()) {
+    Impl::Group group;
+    group.radius = radius;
+    for (const Obstacle& obstacle : world.obstacles) {
+      const Aabb box = obstacle_bounds(obstacle);
+      group.bounds.push_back({box.lo.array() - (radius + kBoundsSlack), box.hi.array() + (radius + kBoundsSlack)});
+    }
+    group.tree = ObstacleTree(group.bounds);
+    impl_->groups.push_back(std::move(group));
+  }
 }
 
 FclChecker::~FclChecker() = default;
@@ -111,8 +125,9 @@ void require_finite(const Vec3& a, const Vec3& b) {
 }
 }  // namespace
 
-double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle) const {
+double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle, std::size_t group_index) const {
   if (impl_->obstacles.empty()) return std::numeric_limits<double>::infinity();
+  const Impl::Group& group = impl_->groups.at(group_index);
   require_finite(a, b);
   // The exact signed distance from the shapes' distance functions (closest_on_segment: closed
   // form for boxes and spheres, Brent's search for cylinders): apart, FCL's GJK distance
@@ -120,12 +135,12 @@ double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle)
   // the cost; in contact it is minus the depth of the link's deepest point, which FCL 0.7 cannot
   // give safely (its EPA can fail an assertion and abort the process). FCL still decides contact.
   double best = std::numeric_limits<double>::infinity();
-  if (impl_->tree.active()) {
+  if (group.tree.active()) {
     // A shape lies in its box: its distance is at least the gap to the link's box. Of equal
     // distances the lowest index is kept, as the loop below keeps it.
     int nearest = -1;
-    impl_->tree.near(segment_box(a, b), impl_->radius, best, [&](std::size_t i) {
-      const double d = closest_on_segment(impl_->shapes[i], a, b, 1e-9).distance - impl_->radius;
+    group.tree.near(segment_box(a, b), group.radius, best, [&](std::size_t i) {
+      const double d = closest_on_segment(impl_->shapes[i], a, b, 1e-9).distance - group.radius;
       if (d < best || (d == best && static_cast<int>(i) < nearest)) {
         best = d;
         nearest = static_cast<int>(i);
@@ -135,7 +150,7 @@ double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle)
     return best;
   }
   for (std::size_t i = 0; i < impl_->shapes.size(); ++i) {
-    const double d = closest_on_segment(impl_->shapes[i], a, b, 1e-9).distance - impl_->radius;
+    const double d = closest_on_segment(impl_->shapes[i], a, b, 1e-9).distance - group.radius;
     if (d < best) {
       best = d;
       if (obstacle) *obstacle = static_cast<int>(i);
@@ -144,10 +159,10 @@ double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle)
   return best;
 }
 
-bool FclChecker::link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle) const {
+bool FclChecker::link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle, double radius) const {
   ++obstacle_tests();
   require_finite(a, b);
-  LinkObject& link = link_object(a, b, impl_->radius);
+  LinkObject& link = link_object(a, b, radius);
   fcl::CollisionRequest<S> request;
   request.gjk_solver_type = fcl::GST_LIBCCD;
   link.result.clear();
@@ -158,53 +173,55 @@ bool FclChecker::link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle) c
 bool FclChecker::in_collision(std::span<const Vec3> arm) const {
   // Bounding boxes, then FCL's narrow phase for the pairs that may touch (the same tests, in the
   // same order, as first_collision()).
-  for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
-    require_finite(arm[i], arm[i + 1]);
-    if (impl_->tree.active()) {
-      bool hit = false;
-      impl_->tree.overlapping(segment_box(arm[i], arm[i + 1]), [&](std::size_t o) {
-        hit = hit || (segment_overlaps(arm[i], arm[i + 1], impl_->bounds[o]) && link_hits(arm[i], arm[i + 1], o));
-      });
-      if (hit) return true;
-      continue;
+  bool hit = false;
+  impl_->links.each(arm.size(), [&](std::size_t, std::size_t i, std::size_t j, std::size_t g) {
+    if (hit) return;
+    require_finite(arm[i], arm[j]);
+    const Impl::Group& group = impl_->groups[g];
+    auto test = [&](std::size_t o) {
+      hit = hit || (segment_overlaps(arm[i], arm[j], group.bounds[o]) && link_hits(arm[i], arm[j], o, group.radius));
+    };
+    if (group.tree.active()) {
+      group.tree.overlapping(segment_box(arm[i], arm[j]), test);
+      return;
     }
-    for (std::size_t o = 0; o < impl_->obstacles.size(); ++o)
-      if (segment_overlaps(arm[i], arm[i + 1], impl_->bounds[o]) && link_hits(arm[i], arm[i + 1], o)) return true;
-  }
-  return false;
+    for (std::size_t o = 0; o < impl_->obstacles.size() && !hit; ++o) test(o);
+  });
+  return hit;
 }
 
 std::size_t FclChecker::first_collision(const ArmBatch& batch) const {
   std::size_t first = batch.samples;
-  for (std::size_t link = 0; link + 1 < batch.points; ++link) {
-    const Aabb swept = link_bounds(batch, link, 0.0);
+  impl_->links.each(batch.points, [&](std::size_t, std::size_t ia, std::size_t ib, std::size_t g) {
+    const Impl::Group& group = impl_->groups[g];
+    const Aabb swept = link_bounds(batch, ia, ib, 0.0);
     if (!swept.lo.allFinite() || !swept.hi.allFinite())
       throw std::invalid_argument("an arm point is not finite; the fcl checker cannot test it");
     // The earliest hit is a minimum over obstacles: the order of the visits does not matter.
     auto earliest = [&](std::size_t o) {
-      if (!swept.overlaps(impl_->bounds[o])) return;  // clear over the whole block
+      if (!swept.overlaps(group.bounds[o])) return;  // clear over the whole block
       for (std::size_t k = 0; k < first; ++k) {
-        const Vec3 a = batch.point(link, k), b = batch.point(link + 1, k);
-        if (segment_overlaps(a, b, impl_->bounds[o]) && link_hits(a, b, o)) {
+        const Vec3 a = batch.point(ia, k), b = batch.point(ib, k);
+        if (segment_overlaps(a, b, group.bounds[o]) && link_hits(a, b, o, group.radius)) {
           first = k;
           break;
         }
       }
     };
-    if (impl_->tree.active()) impl_->tree.overlapping(swept, earliest);
+    if (group.tree.active()) group.tree.overlapping(swept, earliest);
     else
       for (std::size_t o = 0; o < impl_->obstacles.size(); ++o) earliest(o);
-  }
+  });
   return first;
 }
 
 PoseClearance FclChecker::clearance(std::span<const Vec3> arm) const {
   PoseClearance best;
-  for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
+  impl_->links.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t g) {
     int obstacle = -1;
-    const double d = segment_distance(arm[i], arm[i + 1], &obstacle);
-    if (d < best.clearance) best = {d, static_cast<int>(i), obstacle};
-  }
+    const double d = segment_distance(arm[i], arm[j], &obstacle, g);
+    if (d < best.clearance) best = {d, static_cast<int>(link), obstacle};
+  });
   return best;
 }
 
@@ -212,45 +229,47 @@ double FclChecker::clearance_lower_bound(std::span<const Vec3> arm) const {
   // Apart, the distance between a link's box and an obstacle's box (grown by the link radius) is
   // no more than that between the shapes they contain.
   double bound = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
-    const Vec3 lo = arm[i].cwiseMin(arm[i + 1]), hi = arm[i].cwiseMax(arm[i + 1]);
+  impl_->links.each(arm.size(), [&](std::size_t, std::size_t i, std::size_t j, std::size_t g) {
+    const Impl::Group& group = impl_->groups[g];
+    const Vec3 lo = arm[i].cwiseMin(arm[j]), hi = arm[i].cwiseMax(arm[j]);
     auto lower = [&](std::size_t o) {
-      const Aabb& box = impl_->bounds[o];
+      const Aabb& box = group.bounds[o];
       const Vec3 gap = (box.lo - hi).cwiseMax(lo - box.hi).cwiseMax(0.0);
       // Boxes that overlap allow contact, whose clearance is minus a depth: at most the link radius
       // plus the obstacle's bounding radius.
       const double b = gap.squaredNorm() > 0.0 ? gap.norm() - kBoundsSlack
-                                               : -(impl_->radius + sextic::bounding_radius(impl_->shapes[o]));
+                                               : -(group.radius + sextic::bounding_radius(impl_->shapes[o]));
       bound = std::min(bound, b);
     };
     // A node's gap is at most its members' gaps: skipped members cannot lower the minimum.
-    if (impl_->tree.active()) impl_->tree.near(Aabb{lo, hi}, kBoundsSlack, bound, lower);
+    if (group.tree.active()) group.tree.near(Aabb{lo, hi}, kBoundsSlack, bound, lower);
     else
-      for (std::size_t o = 0; o < impl_->bounds.size(); ++o) lower(o);
-  }
+      for (std::size_t o = 0; o < group.bounds.size(); ++o) lower(o);
+  });
   return bound;
 }
 
 PoseClearance FclChecker::clearance_below(std::span<const Vec3> arm, double cutoff) const {
   PoseClearance best;
-  for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
+  impl_->links.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t g) {
+    const Impl::Group& group = impl_->groups[g];
     bool near = false;
     const double limit = std::min(cutoff, best.clearance);
-    if (impl_->tree.active()) {
+    if (group.tree.active()) {
       // Obstacles the tree skips are at least `limit` away; the result is then only known to be
       // >= cutoff, as the interface allows.
-      impl_->tree.near(segment_box(arm[i], arm[i + 1]), impl_->radius, limit, [&](std::size_t o) {
-        near = near || sextic::distance_lower_bound(impl_->shapes[o], arm[i], arm[i + 1], impl_->radius) < limit;
+      group.tree.near(segment_box(arm[i], arm[j]), group.radius, limit, [&](std::size_t o) {
+        near = near || sextic::distance_lower_bound(impl_->shapes[o], arm[i], arm[j], group.radius) < limit;
       });
     } else {
       for (const Obstacle& o : impl_->shapes)
-        near = near || sextic::distance_lower_bound(o, arm[i], arm[i + 1], impl_->radius) < limit;
+        near = near || sextic::distance_lower_bound(o, arm[i], arm[j], group.radius) < limit;
     }
-    if (!near) continue;
+    if (!near) return;
     int obstacle = -1;
-    const double d = segment_distance(arm[i], arm[i + 1], &obstacle);
-    if (d < best.clearance) best = {d, static_cast<int>(i), obstacle};
-  }
+    const double d = segment_distance(arm[i], arm[j], &obstacle, g);
+    if (d < best.clearance) best = {d, static_cast<int>(link), obstacle};
+  });
   return best;
 }
 
@@ -262,7 +281,7 @@ double FclChecker::distance_lower_bound(std::span<const Vec3> arm) const {
 
 CheckerEntry FclChecker::registry_entry() {
   return {"fcl",
-          "exact: each link a capsule of the link radius against the true shapes with FCL/libccd "
+          "exact: each link a capsule (of the link radius, or the robot's capsules) against the true shapes with FCL/libccd "
           "(bounding boxes first); clearance: exact distance (mm), or minus the depth of the deepest point in contact",
           {},
           [](const World& world, const Options&) { return std::make_unique<FclChecker>(world); }};

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sextic/collision/collision.hpp"
+#include "sextic/collision/self_collision.hpp"
 #include "sextic/collision/superquadric.hpp"
 #include "sextic/support/overloaded.hpp"
 
@@ -17,6 +18,21 @@ std::size_t CollisionChecker::first_collision(const ArmBatch& batch) const {
   }
   return batch.samples;
 }
+
+ArmLinks::ArmLinks(const World& world) : capsules_(world.capsules) {
+  if (capsules_.empty()) {
+    radii_.push_back(world.link_radius);
+    return;
+  }
+  for (const LinkCapsule& c : capsules_) {
+    // Groups by exact radius, in order of first appearance.
+    const auto it = std::find(radii_.begin(), radii_.end(), c.radius);
+    group_.push_back(static_cast<std::size_t>(it - radii_.begin()));
+    if (it == radii_.end()) radii_.push_back(c.radius);
+  }
+}
+
+double ArmLinks::max_radius() const noexcept { return *std::max_element(radii_.begin(), radii_.end()); }
 
 double bounding_radius(const Obstacle& obstacle) {
   return std::visit(Overloaded{
@@ -54,7 +70,10 @@ std::unique_ptr<CollisionChecker> make_checker(const std::string& name, const Wo
   const CheckerRegistry& registry = CheckerRegistry::instance();
   const CheckerEntry* entry = registry.find(name);
   if (!entry) throw InputError(where, "collision", registry.unknown(name));
-  return entry->make(world, Options::resolve(entry->options, options, "collision.options"));
+  std::unique_ptr<CollisionChecker> checker =
+      entry->make(world, Options::resolve(entry->options, options, "collision.options"));
+  if (world.self_pairs.empty()) return checker;
+  return std::make_unique<SelfCollisionChecker>(std::move(checker), world);
 }
 
 }  // namespace sextic

@@ -92,73 +92,79 @@ double SuperquadricChecker::conservative_scale(const Obstacle& obstacle) {
 }
 
 SuperquadricChecker::SuperquadricChecker(const World& world, bool conservative)
-    : name_(conservative ? "superquadric_conservative" : "superquadric") {
-  for (const Obstacle& obstacle : world.obstacles) {
-    Shape shape;
-    const double scale = conservative ? conservative_scale(obstacle) : 1.0;
-    const double r = world.link_radius;
-    Mat3 rotation = Mat3::Identity();
-    bool round = false;  // a sphere: its own bound is tighter than a box
-    std::visit(Overloaded{
-                   [&](const Box& box) {
-                     shape.center = box.center;
-                     rotation = box.rotation;
-                     shape.half = box.half_extents();
-                     shape.exponent = {8, 8, 8};
-                   },
-                   [&](const Sphere& sphere) {
-                     shape.center = sphere.center;
-                     shape.half = Vec3::Constant(sphere.radius);
-                     shape.exponent = {2, 2, 2};
-                     round = true;
-                   },
-                   [&](const Cylinder& c) {
-                     shape.center = c.center;
-                     rotation = c.rotation;
-                     shape.half = Vec3(c.radius, c.radius, 0.5 * c.length);
-                     shape.exponent = {2, 2, 8};
-                   },
-               },
-               obstacle);
-    shape.half = (shape.half.array() + r).matrix() * scale;
-    shape.inv_half = shape.half.cwiseInverse();
-    shape.to_local = rotation.transpose();
-    // Every point with sum |u_k|^e_k <= 1 has |u_k| <= 1: the box of half-extents h contains the
-    // superquadric (for a sphere, the sphere itself is tighter).
-    if (round) shape.bound = Sphere{shape.center, shape.half.x()};
-    else shape.bound = Box{shape.center, 2.0 * shape.half, rotation};
-    // The local box [-h, h] rotated into the base frame: its extent on axis i is sum_j |R_ij| h_j.
-    const Vec3 extent = rotation.cwiseAbs() * shape.half;
-    shape.world_bounds = Aabb{shape.center - extent, shape.center + extent};
-    shapes_.push_back(shape);
-    contact_bounds_.push_back(shape.world_bounds);
-  }
-  std::vector<Aabb> cubes;
-  for (const Shape& shape : shapes_) {
-    const double reach = 2.0 * shape.half.norm();
-    cubes.push_back(Aabb{shape.center.array() - reach, shape.center.array() + reach});
-  }
-  tree_ = ObstacleTree(std::move(cubes));
-  std::vector<Aabb> gauge_cubes;
-  for (std::size_t k = 0; k < shapes_.size(); ++k) {
-    const Shape& shape = shapes_[k];
-    if (shape.exponent[0] != shape.exponent[1] || shape.exponent[1] != shape.exponent[2]) {
-      other_shapes_.push_back(k);
-      continue;
+    : name_(conservative ? "superquadric_conservative" : "superquadric"), links_(world) {
+  for (const double r : links_.radii()) {
+    ShapeSet set;
+    for (const Obstacle& obstacle : world.obstacles) {
+      Shape shape;
+      const double scale = conservative ? conservative_scale(obstacle) : 1.0;
+      Mat3 rotation = Mat3::Identity();
+      bool round = false;  // a sphere: its own bound is tighter than a box
+      std::visit(Overloaded{
+                     [&](const Box& box) {
+                       shape.center = box.center;
+                       rotation = box.rotation;
+                       shape.half = box.half_extents();
+                       shape.exponent = {8, 8, 8};
+                     },
+                     [&](const Sphere& sphere) {
+                       shape.center = sphere.center;
+                       shape.half = Vec3::Constant(sphere.radius);
+                       shape.exponent = {2, 2, 2};
+                       round = true;
+                     },
+                     [&](const Cylinder& c) {
+                       shape.center = c.center;
+                       rotation = c.rotation;
+                       shape.half = Vec3(c.radius, c.radius, 0.5 * c.length);
+                       shape.exponent = {2, 2, 8};
+                     },
+                 },
+                 obstacle);
+      shape.half = (shape.half.array() + r).matrix() * scale;
+      shape.inv_half = shape.half.cwiseInverse();
+      shape.to_local = rotation.transpose();
+      // Every point with sum |u_k|^e_k <= 1 has |u_k| <= 1: the box of half-extents h contains the
+      // superquadric (for a sphere, the sphere itself is tighter).
+      if (round) shape.bound = Sphere{shape.center, shape.half.x()};
+      else shape.bound = Box{shape.center, 2.0 * shape.half, rotation};
+      // The local box [-h, h] rotated into the base frame: its extent on axis i is sum_j |R_ij| h_j.
+      const Vec3 extent = rotation.cwiseAbs() * shape.half;
+      shape.world_bounds = Aabb{shape.center - extent, shape.center + extent};
+      set.shapes.push_back(shape);
     }
-    const double reach = shape.half.norm();
-    gauge_shapes_.push_back(k);
-    gauge_cubes.push_back(Aabb{shape.center.array() - reach, shape.center.array() + reach});
-    // 1 % over the exact ratio: rounding in the clearance may not turn a skip into a wrong one.
-    slope_ = std::max(slope_, 1.01 * reach / shape.half.minCoeff());
+    std::vector<Aabb> cubes;
+    for (const Shape& shape : set.shapes) {
+      const double reach = 2.0 * shape.half.norm();
+      cubes.push_back(Aabb{shape.center.array() - reach, shape.center.array() + reach});
+    }
+    set.tree = ObstacleTree(std::move(cubes));
+    std::vector<Aabb> gauge_cubes;
+    for (std::size_t k = 0; k < set.shapes.size(); ++k) {
+      const Shape& shape = set.shapes[k];
+      if (shape.exponent[0] != shape.exponent[1] || shape.exponent[1] != shape.exponent[2]) {
+        set.other_shapes.push_back(k);
+        continue;
+      }
+      const double reach = shape.half.norm();
+      set.gauge_shapes.push_back(k);
+      gauge_cubes.push_back(Aabb{shape.center.array() - reach, shape.center.array() + reach});
+      // 1 % over the exact ratio: rounding in the clearance may not turn a skip into a wrong one.
+      set.slope = std::max(set.slope, 1.01 * reach / shape.half.minCoeff());
+    }
+    set.gauge_tree = ObstacleTree(std::move(gauge_cubes));
+    sets_.push_back(std::move(set));
   }
-  gauge_tree_ = ObstacleTree(std::move(gauge_cubes));
+  // The bounds at the largest radius hold those at every other.
+  const std::size_t widest = static_cast<std::size_t>(
+      std::max_element(links_.radii().begin(), links_.radii().end()) - links_.radii().begin());
+  for (const Shape& shape : sets_[widest].shapes) contact_bounds_.push_back(shape.world_bounds);
 }
 
 SuperquadricChecker::SegmentMinimum SuperquadricChecker::segment_minimum(const Vec3& a, const Vec3& b,
-                                                                         std::size_t obstacle) const {
+                                                                         std::size_t obstacle, std::size_t group) const {
   ++obstacle_tests();
-  const Shape& shape = shapes_.at(obstacle);
+  const Shape& shape = sets_.at(group).shapes.at(obstacle);
   const Vec3 la = shape.to_local * (a - shape.center);
   const Vec3 lb = shape.to_local * (b - shape.center);
   const Phi phi{la.cwiseProduct(shape.inv_half), (lb - la).cwiseProduct(shape.inv_half), shape.exponent};
@@ -188,8 +194,8 @@ bool SuperquadricChecker::segment_meets_surface(const Vec3& la, const Vec3& lb, 
   return minimize(phi, 1.0).value <= 1.0;
 }
 
-void SuperquadricChecker::first_collision_with(const ArmBatch& batch, std::size_t link, const Shape& shape,
-                                               std::size_t& first) const {
+void SuperquadricChecker::first_collision_with(const ArmBatch& batch, std::size_t a, std::size_t b,
+                                               const Shape& shape, std::size_t& first) const {
   constexpr std::size_t K = kBatchSamples;
   alignas(64) double lx[2][K], ly[2][K], lz[2][K];
   alignas(64) int candidate[K];
@@ -201,9 +207,10 @@ void SuperquadricChecker::first_collision_with(const ArmBatch& batch, std::size_
   const double cx = shape.center.x(), cy = shape.center.y(), cz = shape.center.z();
   const double hx = shape.half.x(), hy = shape.half.y(), hz = shape.half.z();
   for (std::size_t end = 0; end < 2; ++end) {
-    const double* px = batch.x[link + end];
-    const double* py = batch.y[link + end];
-    const double* pz = batch.z[link + end];
+    const std::size_t point = end == 0 ? a : b;
+    const double* px = batch.x[point];
+    const double* py = batch.y[point];
+    const double* pz = batch.z[point];
     for (std::size_t k = 0; k < K; ++k) {
       const double dx = px[k] - cx, dy = py[k] - cy, dz = pz[k] - cz;
       lx[end][k] = m00 * dx + m01 * dy + m02 * dz;
@@ -227,26 +234,28 @@ void SuperquadricChecker::first_collision_with(const ArmBatch& batch, std::size_
 
 std::size_t SuperquadricChecker::first_collision(const ArmBatch& batch) const {
   std::size_t first = batch.samples;
-  for (std::size_t link = 0; link + 1 < batch.points; ++link) {
-    const Aabb swept = link_bounds(batch, link, 0.0);
+  links_.each(batch.points, [&](std::size_t, std::size_t a, std::size_t b, std::size_t group) {
+    const ShapeSet& set = sets_[group];
+    const Aabb swept = link_bounds(batch, a, b, 0.0);
     // The earliest hit is a minimum over shapes: the order they are visited in does not matter.
-    if (tree_.active()) {
-      tree_.overlapping(swept, [&](std::size_t k) {
-        if (swept.overlaps(shapes_[k].world_bounds)) first_collision_with(batch, link, shapes_[k], first);
+    if (set.tree.active()) {
+      set.tree.overlapping(swept, [&](std::size_t k) {
+        if (swept.overlaps(set.shapes[k].world_bounds)) first_collision_with(batch, a, b, set.shapes[k], first);
       });
-      continue;
+      return;
     }
-    for (const Shape& shape : shapes_) {
+    for (const Shape& shape : set.shapes) {
       if (!swept.overlaps(shape.world_bounds)) continue;  // the link stays clear over the whole block
-      first_collision_with(batch, link, shape, first);
+      first_collision_with(batch, a, b, shape, first);
     }
-  }
+  });
   return first;
 }
 
-double SuperquadricChecker::segment_clearance(const Vec3& a, const Vec3& b, std::size_t obstacle) const {
-  const Shape& shape = shapes_.at(obstacle);
-  const SegmentMinimum m = segment_minimum(a, b, obstacle);
+double SuperquadricChecker::segment_clearance(const Vec3& a, const Vec3& b, std::size_t obstacle,
+                                              std::size_t group) const {
+  const Shape& shape = sets_.at(group).shapes.at(obstacle);
+  const SegmentMinimum m = segment_minimum(a, b, obstacle, group);
   const Vec3 u = (shape.to_local * (a + m.s * (b - a) - shape.center)).cwiseProduct(shape.inv_half);
   Vec3 grad;  // of phi with respect to the local point
   for (int k = 0; k < 3; ++k) {
@@ -267,20 +276,24 @@ double SuperquadricChecker::segment_clearance(const Vec3& a, const Vec3& b, std:
 }
 
 bool SuperquadricChecker::in_collision(std::span<const Vec3> arm) const {
-  for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
-    if (tree_.active()) {
+  bool hit = false;
+  links_.each(arm.size(), [&](std::size_t, std::size_t i, std::size_t j, std::size_t group) {
+    if (hit) return;
+    const ShapeSet& set = sets_[group];
+    if (set.tree.active()) {
       // A segment whose box misses a shape's cube misses the box segment_hits() tests first.
-      bool hit = false;
-      tree_.overlapping(segment_box(arm[i], arm[i + 1]), [&](std::size_t k) {
-        hit = hit || segment_hits(arm[i], arm[i + 1], shapes_[k]);
+      set.tree.overlapping(segment_box(arm[i], arm[j]), [&](std::size_t k) {
+        hit = hit || segment_hits(arm[i], arm[j], set.shapes[k]);
       });
-      if (hit) return true;
-      continue;
+      return;
     }
-    for (const Shape& shape : shapes_)
-      if (segment_hits(arm[i], arm[i + 1], shape)) return true;
-  }
-  return false;
+    for (const Shape& shape : set.shapes)
+      if (segment_hits(arm[i], arm[j], shape)) {
+        hit = true;
+        return;
+      }
+  });
+  return hit;
 }
 
 namespace {
@@ -311,95 +324,114 @@ double SuperquadricChecker::pair_bound(const Vec3& a, const Vec3& b, const Shape
   return bound - 1e-9 * (1.0 + std::abs(bound));  // room for rounding in either value
 }
 
+void SuperquadricChecker::link_clearance(const Vec3& a, const Vec3& b, std::size_t link, const ShapeSet& set,
+                                         PoseClearance& best) const {
+  const std::size_t group = static_cast<std::size_t>(&set - sets_.data());
+  if (set.tree.active()) {
+    for (const std::size_t k : set.other_shapes) keep_least(best, segment_clearance(a, b, k, group), link, k);
+    // A box or sphere whose cube is at least slope * best away has a clearance above the best
+    // (see ShapeSet); with best <= 0 any gap will do (its clearance is then positive).
+    auto reach = [&] { return best.clearance > 0.0 ? set.slope * best.clearance : 0.0; };
+    double cutoff = reach();
+    set.gauge_tree.near(segment_box(a, b), 0.0, cutoff, [&](std::size_t leaf) {
+      const std::size_t k = set.gauge_shapes[leaf];
+      keep_least(best, segment_clearance(a, b, k, group), link, k);
+      cutoff = reach();
+    });
+    return;
+  }
+  for (std::size_t k = 0; k < set.shapes.size(); ++k) {
+    const double c = segment_clearance(a, b, k, group);
+    if (c < best.clearance) best = {c, static_cast<int>(link), static_cast<int>(k)};
+  }
+}
+
 PoseClearance SuperquadricChecker::clearance(std::span<const Vec3> arm) const {
   PoseClearance best;
-  for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
-    if (tree_.active()) {
-      for (const std::size_t k : other_shapes_) keep_least(best, segment_clearance(arm[i], arm[i + 1], k), i, k);
-      // A box or sphere whose cube is at least slope_ * best away has a clearance above the best
-      // (see gauge_tree_); with best <= 0 any gap will do (its clearance is then positive).
-      auto reach = [&] { return best.clearance > 0.0 ? slope_ * best.clearance : 0.0; };
-      double cutoff = reach();
-      gauge_tree_.near(segment_box(arm[i], arm[i + 1]), 0.0, cutoff, [&](std::size_t leaf) {
-        const std::size_t k = gauge_shapes_[leaf];
-        keep_least(best, segment_clearance(arm[i], arm[i + 1], k), i, k);
-        cutoff = reach();
-      });
-      continue;
-    }
-    for (std::size_t k = 0; k < shapes_.size(); ++k) {
-      const double c = segment_clearance(arm[i], arm[i + 1], k);
-      if (c < best.clearance) best = {c, static_cast<int>(i), static_cast<int>(k)};
-    }
-  }
+  links_.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t group) {
+    link_clearance(arm[i], arm[j], link, sets_[group], best);
+  });
   return best;
+}
+
+double SuperquadricChecker::link_lower_bound(const Vec3& a, const Vec3& b, const ShapeSet& set, double bound) const {
+  if (set.tree.active()) {
+    for (const std::size_t k : set.other_shapes) bound = std::min(bound, pair_bound(a, b, set.shapes[k]));
+    auto reach = [&] { return bound > 0.0 ? set.slope * bound : 0.0; };
+    double cutoff = reach();
+    set.gauge_tree.near(segment_box(a, b), 0.0, cutoff, [&](std::size_t leaf) {
+      bound = std::min(bound, pair_bound(a, b, set.shapes[set.gauge_shapes[leaf]]));
+      cutoff = reach();
+    });
+    return bound;
+  }
+  for (const Shape& shape : set.shapes) bound = std::min(bound, pair_bound(a, b, shape));
+  return bound;
 }
 
 double SuperquadricChecker::clearance_lower_bound(std::span<const Vec3> arm) const {
   // The least pair_bound(); with the tree, boxes and spheres whose cube is too far to go below the
   // bound so far are skipped by the same argument as in clearance().
   double bound = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
-    if (tree_.active()) {
-      for (const std::size_t k : other_shapes_) bound = std::min(bound, pair_bound(arm[i], arm[i + 1], shapes_[k]));
-      auto reach = [&] { return bound > 0.0 ? slope_ * bound : 0.0; };
-      double cutoff = reach();
-      gauge_tree_.near(segment_box(arm[i], arm[i + 1]), 0.0, cutoff, [&](std::size_t leaf) {
-        bound = std::min(bound, pair_bound(arm[i], arm[i + 1], shapes_[gauge_shapes_[leaf]]));
-        cutoff = reach();
-      });
-      continue;
-    }
-    for (const Shape& shape : shapes_) bound = std::min(bound, pair_bound(arm[i], arm[i + 1], shape));
-  }
+  links_.each(arm.size(), [&](std::size_t, std::size_t i, std::size_t j, std::size_t group) {
+    bound = link_lower_bound(arm[i], arm[j], sets_[group], bound);
+  });
   return bound;
+}
+
+void SuperquadricChecker::link_clearance_below(const Vec3& a, const Vec3& b, std::size_t link, std::size_t group,
+                                               double cutoff, PoseClearance& best,
+                                               std::vector<std::size_t>& near) const {
+  const ShapeSet& set = sets_[group];
+  if (set.tree.active()) {
+    // The shapes the loop below would measure have pair_bound() < cutoff: the cylinders, and the
+    // boxes and spheres the gauge tree finds within slope * cutoff (see clearance()). They are
+    // measured in the loop's order, by its rule.
+    near.clear();
+    auto keep = [&](std::size_t k) {
+      if (pair_bound(a, b, set.shapes[k]) < cutoff) near.push_back(k);
+    };
+    for (const std::size_t k : set.other_shapes) keep(k);
+    const double reach = cutoff > 0.0 ? set.slope * cutoff : 0.0;
+    set.gauge_tree.near(segment_box(a, b), 0.0, reach, [&](std::size_t leaf) { keep(set.gauge_shapes[leaf]); });
+    std::sort(near.begin(), near.end());
+    for (const std::size_t k : near) {
+      if (pair_bound(a, b, set.shapes[k]) >= std::min(cutoff, best.clearance)) continue;
+      const double c = segment_clearance(a, b, k, group);
+      if (c < best.clearance) best = {c, static_cast<int>(link), static_cast<int>(k)};
+    }
+    return;
+  }
+  for (std::size_t k = 0; k < set.shapes.size(); ++k) {
+    if (pair_bound(a, b, set.shapes[k]) >= std::min(cutoff, best.clearance)) continue;
+    const double c = segment_clearance(a, b, k, group);
+    if (c < best.clearance) best = {c, static_cast<int>(link), static_cast<int>(k)};
+  }
 }
 
 PoseClearance SuperquadricChecker::clearance_below(std::span<const Vec3> arm, double cutoff) const {
   PoseClearance best;
   std::vector<std::size_t> near;
-  for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
-    if (tree_.active()) {
-      // The shapes the loop below would measure have pair_bound() < cutoff: the cylinders, and the
-      // boxes and spheres the gauge tree finds within slope_ * cutoff (see clearance()). They are
-      // measured in the loop's order, by its rule.
-      near.clear();
-      auto keep = [&](std::size_t k) {
-        if (pair_bound(arm[i], arm[i + 1], shapes_[k]) < cutoff) near.push_back(k);
-      };
-      for (const std::size_t k : other_shapes_) keep(k);
-      const double reach = cutoff > 0.0 ? slope_ * cutoff : 0.0;
-      gauge_tree_.near(segment_box(arm[i], arm[i + 1]), 0.0, reach, [&](std::size_t leaf) { keep(gauge_shapes_[leaf]); });
-      std::sort(near.begin(), near.end());
-      for (const std::size_t k : near) {
-        if (pair_bound(arm[i], arm[i + 1], shapes_[k]) >= std::min(cutoff, best.clearance)) continue;
-        const double c = segment_clearance(arm[i], arm[i + 1], k);
-        if (c < best.clearance) best = {c, static_cast<int>(i), static_cast<int>(k)};
-      }
-      continue;
-    }
-    for (std::size_t k = 0; k < shapes_.size(); ++k) {
-      if (pair_bound(arm[i], arm[i + 1], shapes_[k]) >= std::min(cutoff, best.clearance)) continue;
-      const double c = segment_clearance(arm[i], arm[i + 1], k);
-      if (c < best.clearance) best = {c, static_cast<int>(i), static_cast<int>(k)};
-    }
-  }
+  links_.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t group) {
+    link_clearance_below(arm[i], arm[j], link, group, cutoff, best, near);
+  });
   return best;
 }
 
 double SuperquadricChecker::distance_lower_bound(std::span<const Vec3> arm) const {
   double bound = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
-    if (tree_.active()) {
+  links_.each(arm.size(), [&](std::size_t, std::size_t i, std::size_t j, std::size_t group) {
+    const ShapeSet& set = sets_[group];
+    if (set.tree.active()) {
       // The distance to `bound` is at least the gap between the segment's box and the cube.
-      tree_.near(segment_box(arm[i], arm[i + 1]), 1e-3, bound, [&](std::size_t k) {
-        bound = std::min(bound, segment_signed_distance(shapes_[k].bound, arm[i], arm[i + 1], 1e-3) - 1e-3);
+      set.tree.near(segment_box(arm[i], arm[j]), 1e-3, bound, [&](std::size_t k) {
+        bound = std::min(bound, segment_signed_distance(set.shapes[k].bound, arm[i], arm[j], 1e-3) - 1e-3);
       });
-      continue;
+      return;
     }
-    for (const Shape& shape : shapes_)
-      bound = std::min(bound, segment_signed_distance(shape.bound, arm[i], arm[i + 1], 1e-3) - 1e-3);
-  }
+    for (const Shape& shape : set.shapes)
+      bound = std::min(bound, segment_signed_distance(shape.bound, arm[i], arm[j], 1e-3) - 1e-3);
+  });
   return bound;
 }
 

@@ -78,7 +78,7 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
   }
 
   // In bulk: at every time sample, G_k = the smallest gap between a link segment's bounding box and
-  // a contact box (a lower bound on how far any link is from contact). Between samples k-1 and k no
+  // a contact box (grown by the largest link radius) (a lower bound on how far any link is from contact). Between samples k-1 and k no
   // point moves faster than the speed bound V, so at time t a link is at least
   // max(G_(k-1) - V (t - t_(k-1)), G_k - V (t_k - t)) from contact, which stays positive over the
   // whole interval when G_(k-1) + G_k > V (t_k - t_(k-1)). Only the intervals that fail this are
@@ -97,12 +97,12 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
     s.robot.arm_points(qb, ab);
     // Squared gaps, the smallest over links and boxes, as vector loops across samples.
     for (std::size_t k = 0; k < kBatchSamples; ++k) gap[k] = std::numeric_limits<double>::infinity();
-    for (std::size_t link = 0; link + 1 < ab.points; ++link)
+    for (const LinkCapsule& link : capsules_)
       for (const Aabb& box : boxes) {
         const double lx = box.lo.x(), ly = box.lo.y(), lz = box.lo.z();
         const double hx = box.hi.x(), hy = box.hi.y(), hz = box.hi.z();
-        const double *ax = ab.x[link], *bx = ab.x[link + 1], *ay = ab.y[link], *by = ab.y[link + 1];
-        const double *az = ab.z[link], *bz = ab.z[link + 1];
+        const double *ax = ab.x[link.a], *bx = ab.x[link.b], *ay = ab.y[link.a], *by = ab.y[link.b];
+        const double *az = ab.z[link.a], *bz = ab.z[link.b];
         for (std::size_t k = 0; k < kBatchSamples; ++k) {
           const double dx = std::max(0.0, std::max(lx - std::max(ax[k], bx[k]), std::min(ax[k], bx[k]) - hx));
           const double dy = std::max(0.0, std::max(ly - std::max(ay[k], by[k]), std::min(ay[k], by[k]) - hy));

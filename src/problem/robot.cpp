@@ -314,19 +314,54 @@ namespace {
   }
 }
 
+// The geometry points (Robot::set_geometry_points()) fixed in the base, at slots polyline + i.
+[[gnu::always_inline]] inline void emit_base_points(const std::vector<FramePoint>& extra, std::size_t polyline,
+                                                    ArmBatch& out) {
+  for (std::size_t e = 0; e < extra.size(); ++e) {
+    if (extra[e].frame != 0) continue;
+    const std::size_t slot = polyline + e;
+    for (std::size_t k = 0; k < kBatchSamples; ++k) {
+      out.x[slot][k] = extra[e].local.x();
+      out.y[slot][k] = extra[e].local.y();
+      out.z[slot][k] = extra[e].local.z();
+    }
+  }
+}
+
+// The geometry points fixed in `frame`, from its pose (the tool point's arithmetic).
+template <std::size_t K>
+[[gnu::always_inline]] inline void emit_frame_points(const std::vector<FramePoint>& extra, std::size_t polyline,
+                                                     std::size_t frame, const PoseBlock<K>& pose, ArmBatch& out) {
+  for (std::size_t e = 0; e < extra.size(); ++e) {
+    if (extra[e].frame != frame) continue;
+    const std::size_t slot = polyline + e;
+    const double ux = extra[e].local.x(), uy = extra[e].local.y(), uz = extra[e].local.z();
+    for (std::size_t k = 0; k < K; ++k) {
+      out.x[slot][k] = pose.r[0][k] * ux + pose.r[1][k] * uy + pose.r[2][k] * uz + pose.p[0][k];
+      out.y[slot][k] = pose.r[3][k] * ux + pose.r[4][k] * uy + pose.r[5][k] * uz + pose.p[1][k];
+      out.z[slot][k] = pose.r[6][k] * ux + pose.r[7][k] * uy + pose.r[8][k] * uz + pose.p[2][k];
+    }
+  }
+}
+
 // The same for a general chain: frame origins after each joint's fixed transform, the tool point
 // after the last.
 // Inlined into each version below, like batch_arm_points_body.
 [[gnu::always_inline]] inline void batch_chain_points_body(const std::vector<Rigid>& before, const Vec3& tool,
-                                                         const std::vector<std::size_t>& arm_frames, const JointBatch& q,
+                                                         const std::vector<std::size_t>& arm_frames,
+                                                         const std::vector<FramePoint>& extra, const JointBatch& q,
                                                          ArmBatch& out, AxisBatch* axes) {
   constexpr std::size_t K = kBatchSamples;
   const std::size_t n = before.size();
   out.samples = q.samples;
-  out.points = arm_frames.size() + 1;
+  const std::size_t polyline = arm_frames.size() + 1;
+  out.points = polyline + extra.size();
   PoseBlock<K> pose;
   double c[K], s[K];
   for (std::size_t k = 0; k < K; ++k) out.x[0][k] = out.y[0][k] = out.z[0][k] = 0.0;
+  emit_base_points(extra, polyline, out);
+  bool last_rotation = false;
+  for (const FramePoint& p : extra) last_rotation = last_rotation || p.frame == n;
   std::size_t point = 1;
   auto emit = [&](std::size_t frame, const double* px, const double* py, const double* pz) {
     if (point < out.points && arm_frames[point - 1] == frame) {
@@ -341,7 +376,7 @@ namespace {
   for (std::size_t i = 0; i < n; ++i) {
     sincos_block(q.q[i], s, c);
     // The last frame's orientation matters only for the tool point.
-    apply_chain_joint(pose, c, s, before[i], i == 0, i + 1 < n || arm_frames.back() == n + 1);
+    apply_chain_joint(pose, c, s, before[i], i == 0, i + 1 < n || arm_frames.back() == n + 1 || last_rotation);
     if (axes)  // the joint turns about the z axis of its frame, through its origin
       for (int e = 0; e < 3; ++e)
         for (std::size_t k = 0; k < K; ++k) {
@@ -349,8 +384,9 @@ namespace {
           axes->point[i][e][k] = pose.p[e][k];
         }
     emit(i + 1, pose.p[0], pose.p[1], pose.p[2]);
+    emit_frame_points(extra, polyline, i + 1, pose, out);
   }
-  if (point < out.points) {
+  if (point < polyline) {
     double tx[K], ty[K], tz[K];
     const double ux = tool.x(), uy = tool.y(), uz = tool.z();
     for (std::size_t k = 0; k < K; ++k) {
@@ -367,23 +403,28 @@ namespace {
 [[gnu::always_inline]] inline void batch_arm_points_body(const std::vector<DhRow>& rows, DhConvention convention,
                                                       const std::vector<double>& cos_alpha,
                                                       const std::vector<double>& sin_alpha,
-                                                      const std::vector<std::size_t>& arm_frames, const JointBatch& q,
+                                                      const std::vector<std::size_t>& arm_frames,
+                                                      const std::vector<FramePoint>& extra, const JointBatch& q,
                                                       ArmBatch& out, AxisBatch* axes) {
   static_assert(kBatchSamples % 8 == 0);
   constexpr std::size_t K = kBatchSamples;
   const std::size_t n = rows.size();
   out.samples = q.samples;
-  out.points = arm_frames.size() + 1;
+  const std::size_t polyline = arm_frames.size() + 1;
+  out.points = polyline + extra.size();
   PoseBlock<K> pose;
   double theta[K], c[K], s[K];
   for (std::size_t k = 0; k < K; ++k) out.x[0][k] = out.y[0][k] = out.z[0][k] = 0.0;
+  emit_base_points(extra, polyline, out);
+  bool last_rotation = false;
+  for (const FramePoint& p : extra) last_rotation = last_rotation || p.frame == n;
   std::size_t point = 1;
   for (std::size_t i = 0; i < n; ++i) {
     const double offset = rows[i].offset;
     for (std::size_t k = 0; k < K; ++k) theta[k] = q.q[i][k] + offset;
     // The last frame's orientation moves no polyline point; in the modified convention its angle
     // does not move its origin either.
-    const bool last = i + 1 == n;
+    const bool last = i + 1 == n && !last_rotation;
     if (axes) {
       // Joint i's axis from the pose before it (see Robot::joint_axes).
       const double ca = cos_alpha[i], sa = sin_alpha[i], a = rows[i].a;
@@ -404,7 +445,7 @@ namespace {
     }
     if (!(last && convention == DhConvention::modified && i > 0)) sincos_block(theta, s, c);
     apply_link(pose, c, s, rows[i], cos_alpha[i], sin_alpha[i], convention, i == 0, !last);
-    if (point < out.points && arm_frames[point - 1] == i + 1) {
+    if (point < polyline && arm_frames[point - 1] == i + 1) {
       for (std::size_t k = 0; k < K; ++k) {
         out.x[point][k] = pose.p[0][k];
         out.y[point][k] = pose.p[1][k];
@@ -412,29 +453,30 @@ namespace {
       }
       ++point;
     }
+    emit_frame_points(extra, polyline, i + 1, pose, out);
   }
   point_bounds(out);
 }
 
 using BatchArmPoints = void (*)(const std::vector<DhRow>&, DhConvention, const std::vector<double>&,
-                                const std::vector<double>&, const std::vector<std::size_t>&, const JointBatch&,
+                                const std::vector<double>&, const std::vector<std::size_t>&, const std::vector<FramePoint>&, const JointBatch&,
                                 ArmBatch&, AxisBatch*);
 
 void batch_arm_points_baseline(const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& ca,
-                               const std::vector<double>& sa, const std::vector<std::size_t>& frames, const JointBatch& q,
+                               const std::vector<double>& sa, const std::vector<std::size_t>& frames, const std::vector<FramePoint>& extra, const JointBatch& q,
                                ArmBatch& out, AxisBatch* axes) {
-  batch_arm_points_body(rows, convention, ca, sa, frames, q, out, axes);
+  batch_arm_points_body(rows, convention, ca, sa, frames, extra, q, out, axes);
 }
 #if SEXTIC_VECTOR_VERSIONS
 __attribute__((target("arch=x86-64-v3"))) void batch_arm_points_avx2(
     const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& ca, const std::vector<double>& sa,
-    const std::vector<std::size_t>& frames, const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
-  batch_arm_points_body(rows, convention, ca, sa, frames, q, out, axes);
+    const std::vector<std::size_t>& frames, const std::vector<FramePoint>& extra, const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
+  batch_arm_points_body(rows, convention, ca, sa, frames, extra, q, out, axes);
 }
 __attribute__((target("arch=x86-64-v4"))) void batch_arm_points_avx512(
     const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& ca, const std::vector<double>& sa,
-    const std::vector<std::size_t>& frames, const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
-  batch_arm_points_body(rows, convention, ca, sa, frames, q, out, axes);
+    const std::vector<std::size_t>& frames, const std::vector<FramePoint>& extra, const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
+  batch_arm_points_body(rows, convention, ca, sa, frames, extra, q, out, axes);
 }
 #endif
 
@@ -450,30 +492,30 @@ BatchArmPoints batch_version() {
 }
 
 void batch_arm_points(const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& cos_alpha,
-                      const std::vector<double>& sin_alpha, const std::vector<std::size_t>& arm_frames,
+                      const std::vector<double>& sin_alpha, const std::vector<std::size_t>& arm_frames, const std::vector<FramePoint>& extra,
                       const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
   static const BatchArmPoints version = batch_version();
-  version(rows, convention, cos_alpha, sin_alpha, arm_frames, q, out, axes);
+  version(rows, convention, cos_alpha, sin_alpha, arm_frames, extra, q, out, axes);
 }
 
-using BatchChainPoints = void (*)(const std::vector<Rigid>&, const Vec3&, const std::vector<std::size_t>&,
+using BatchChainPoints = void (*)(const std::vector<Rigid>&, const Vec3&, const std::vector<std::size_t>&, const std::vector<FramePoint>&,
                                   const JointBatch&, ArmBatch&, AxisBatch*);
 
 void batch_chain_points_baseline(const std::vector<Rigid>& before, const Vec3& tool,
-                                 const std::vector<std::size_t>& frames, const JointBatch& q, ArmBatch& out,
+                                 const std::vector<std::size_t>& frames, const std::vector<FramePoint>& extra, const JointBatch& q, ArmBatch& out,
                                  AxisBatch* axes) {
-  batch_chain_points_body(before, tool, frames, q, out, axes);
+  batch_chain_points_body(before, tool, frames, extra, q, out, axes);
 }
 #if SEXTIC_VECTOR_VERSIONS
 __attribute__((target("arch=x86-64-v3"))) void batch_chain_points_avx2(
-    const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& frames, const JointBatch& q,
+    const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& frames, const std::vector<FramePoint>& extra, const JointBatch& q,
     ArmBatch& out, AxisBatch* axes) {
-  batch_chain_points_body(before, tool, frames, q, out, axes);
+  batch_chain_points_body(before, tool, frames, extra, q, out, axes);
 }
 __attribute__((target("arch=x86-64-v4"))) void batch_chain_points_avx512(
-    const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& frames, const JointBatch& q,
+    const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& frames, const std::vector<FramePoint>& extra, const JointBatch& q,
     ArmBatch& out, AxisBatch* axes) {
-  batch_chain_points_body(before, tool, frames, q, out, axes);
+  batch_chain_points_body(before, tool, frames, extra, q, out, axes);
 }
 #endif
 
@@ -488,10 +530,10 @@ BatchChainPoints chain_version() {
   return batch_chain_points_baseline;
 }
 
-void batch_chain_points(const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& arm_frames,
+void batch_chain_points(const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& arm_frames, const std::vector<FramePoint>& extra,
                         const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
   static const BatchChainPoints version = chain_version();
-  version(before, tool, arm_frames, q, out, axes);
+  version(before, tool, arm_frames, extra, q, out, axes);
 }
 }  // namespace
 
@@ -538,13 +580,13 @@ KinematicsPath kinematics_path() {
 }
 
 void Robot::arm_points(const JointBatch& q, ArmBatch& out) const {
-  if (!dh_) return batch_chain_points(before_, tool_point_, arm_frames_, q, out, nullptr);
-  batch_arm_points(rows_, convention_, cos_alpha_, sin_alpha_, arm_frames_, q, out, nullptr);
+  if (!dh_) return batch_chain_points(before_, tool_point_, arm_frames_, geometry_points_, q, out, nullptr);
+  batch_arm_points(rows_, convention_, cos_alpha_, sin_alpha_, arm_frames_, geometry_points_, q, out, nullptr);
 }
 
 void Robot::arm_points(const JointBatch& q, ArmBatch& out, AxisBatch& axes) const {
-  if (!dh_) return batch_chain_points(before_, tool_point_, arm_frames_, q, out, &axes);
-  batch_arm_points(rows_, convention_, cos_alpha_, sin_alpha_, arm_frames_, q, out, &axes);
+  if (!dh_) return batch_chain_points(before_, tool_point_, arm_frames_, geometry_points_, q, out, &axes);
+  batch_arm_points(rows_, convention_, cos_alpha_, sin_alpha_, arm_frames_, geometry_points_, q, out, &axes);
 }
 
 void Robot::arm_points(std::span<const double> q, std::span<Vec3> points) const {
@@ -563,6 +605,35 @@ void Robot::arm_points(std::span<const double> q, std::span<Vec3> points) const 
         points[k + 1][r] = f.rotation(r, 0) * u.x() + f.rotation(r, 1) * u.y() + f.rotation(r, 2) * u.z() + f.translation[r];
     }
   }
+  const std::size_t polyline = polyline_point_count();
+  for (std::size_t e = 0; e < geometry_points_.size(); ++e) {
+    const FramePoint& p = geometry_points_[e];
+    if (p.frame == 0) {
+      points[polyline + e] = p.local;
+      continue;
+    }
+    const Rigid& f = frames[p.frame - 1];  // the batch's arithmetic, as for the tool point
+    const Vec3& u = p.local;
+    for (int r = 0; r < 3; ++r)
+      points[polyline + e][r] = f.rotation(r, 0) * u.x() + f.rotation(r, 1) * u.y() + f.rotation(r, 2) * u.z() + f.translation[r];
+  }
+}
+
+void Robot::set_geometry_points(std::vector<FramePoint> points) {
+  for (const FramePoint& p : points) {
+    if (p.frame > dof()) throw std::invalid_argument("a geometry point's frame is beyond the last joint");
+    if (!p.local.allFinite()) throw std::invalid_argument("a geometry point is not finite");
+  }
+  if (polyline_point_count() + points.size() > kMaxArmPoints)
+    throw std::invalid_argument("at most " + std::to_string(kMaxArmPoints - polyline_point_count()) +
+                                " capsule ends and sphere centres are supported for this robot");
+  geometry_points_ = std::move(points);
+}
+
+std::size_t Robot::moving_joints(std::size_t point) const noexcept {
+  if (point == 0) return 0;
+  if (point < polyline_point_count()) return std::min(arm_frames_[point - 1], dof());
+  return geometry_points_[point - polyline_point_count()].frame;
 }
 
 Vec3 Robot::end_effector(std::span<const double> q) const {
@@ -599,6 +670,18 @@ void Robot::joint_axes(std::span<const Rigid> frames, std::span<Vec3> axis_point
 }
 
 std::vector<double> Robot::joint_reach() const {
+  // A geometry point sits |local| from its frame's origin, which the sums below already reach.
+  std::vector<double> reach = frame_reach();
+  for (std::size_t j = 0; j < dof(); ++j) {
+    double extra = 0.0;
+    for (const FramePoint& p : geometry_points_)
+      if (j < p.frame) extra = std::max(extra, p.local.norm());
+    reach[j] += extra;
+  }
+  return reach;
+}
+
+std::vector<double> Robot::frame_reach() const {
   // Every arm point is a convex combination of frame origins; frame k's origin is reached from
   // joint j's axis through the a and d offsets of rows j..k, in either convention.
   std::vector<double> reach(dof(), 0.0);

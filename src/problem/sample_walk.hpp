@@ -38,7 +38,7 @@ bool TrajectoryProblem::walk_blocks(std::span<const double> g, PathMetrics& path
       theta_sum[j] = sum;
       previous[j] = row[count - 1];
     }
-    const std::size_t tip = arm.points - 1;
+    const std::size_t tip = robot.polyline_point_count() - 1;  // the tool point, before any capsule ends
     for (std::size_t k = 0; k < K; ++k) {
       const double dx = arm.x[tip][k] - (k == 0 ? previous_tip[0] : arm.x[tip][k - 1]);
       const double dy = arm.y[tip][k] - (k == 0 ? previous_tip[1] : arm.y[tip][k - 1]);

@@ -47,9 +47,122 @@ double read_link_radius(const Reader& r, const YAML::Node& node) {
   return radius;
 }
 
-Robot read_robot(const Reader& r, const YAML::Node& node, double& link_radius) {
+// The arm's collision geometry (docs/robots.md): the polyline with link_radius, or capsules from
+// the URDF's collision elements and robot.capsules; then robot.self_collision's pairs.
+void read_link_geometry(const Reader& r, const YAML::Node& node, const UrdfRobot& urdf, Scenario& s) {
+  bool polyline = false;
+  if (const YAML::Node g = node["geometry"]; g.IsDefined()) {
+    const std::string kind = r.text(g, "robot.geometry");
+    if (kind == "polyline") polyline = true;
+    else if (kind != "capsules") r.fail(g, "robot.geometry", "'" + kind + "' is not one of: capsules, polyline");
+  }
+  std::vector<LinkShape> given;
+  const YAML::Node list = node["capsules"];
+  if (list.IsDefined()) {
+    if (polyline) r.fail(list, "robot.capsules", "the geometry is the polyline (robot.geometry: polyline); capsules do not apply");
+    if (!list.IsSequence() || list.size() == 0)
+      r.fail(list, "robot.capsules", "expected a non-empty list of {link, from, to, radius} or {link, center, radius}, got " +
+                                         describe(list));
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string field = indexed("robot.capsules", i);
+      const YAML::Node c = list[i];
+      r.check_keys(c, field, {"link", "from", "to", "center", "radius"});
+      LinkShape shape;
+      shape.link = r.text(r.require(c, "link", field), field + ".link");
+      auto point = [&](const char* key) {
+        const YAML::Node p = r.require(c, key, field);
+        const auto v = r.numbers(p, field + "." + key, 3, "coordinates (mm, in the link's frame)");
+        for (std::size_t k = 0; k < 3; ++k) check_workspace(r, p[k], indexed(field + "." + key, k), v[k]);
+        return Vec3(v[0], v[1], v[2]);
+      };
+      if (c["center"].IsDefined()) {
+        if (c["from"].IsDefined() || c["to"].IsDefined())
+          r.fail(c, field, "a sphere gives `center`, a capsule `from` and `to`: not both");
+        shape.from = shape.to = point("center");
+      } else {
+        shape.from = point("from");
+        shape.to = point("to");
+      }
+      const YAML::Node radius = r.require(c, "radius", field);
+      shape.radius = r.non_negative(radius, field + ".radius");
+      check_workspace(r, radius, field + ".radius", shape.radius);
+      given.push_back(shape);
+    }
+  }
+  std::vector<LinkShape> shapes;
+  if (!polyline) {
+    // robot.capsules replace the URDF's geometry of the links they name; a mesh needs them.
+    auto named = [&](const std::string& link) {
+      return std::any_of(given.begin(), given.end(), [&](const LinkShape& g) { return g.link == link; });
+    };
+    for (const std::string& link : urdf.mesh_links)
+      if (!named(link))
+        r.fail(node["urdf"], "robot.urdf",
+               "link '" + link + "' has mesh collision geometry: give its capsules in robot.capsules (or use robot.geometry: polyline)");
+    for (const LinkShape& shape : urdf.shapes)
+      if (!named(shape.link)) shapes.push_back(shape);
+    shapes.insert(shapes.end(), given.begin(), given.end());
+  }
+  const YAML::Node lr = node["link_radius"];
+  const YAML::Node padding = node["padding"];
+  if (!shapes.empty()) {
+    if (lr.IsDefined())
+      r.fail(lr, "robot.link_radius",
+             "the robot has capsules (robot.capsules or the URDF's collision geometry), so the polyline's radius does not apply; "
+             "use robot.padding to grow every capsule, or robot.geometry: polyline");
+    const double pad = padding.IsDefined() ? r.non_negative(padding, "robot.padding") : 0.0;
+    if (padding.IsDefined()) check_workspace(r, padding, "robot.padding", pad);
+    for (LinkShape& shape : shapes) shape.radius += pad;
+    try {
+      s.capsules = attach_shapes(s.robot, shapes);
+    } catch (const std::invalid_argument& e) {
+      r.fail(list.IsDefined() ? list : node, list.IsDefined() ? "robot.capsules" : "robot.urdf", e.what());
+    }
+  } else if (padding.IsDefined()) {
+    r.fail(padding, "robot.padding", "grows capsules, and this robot has none (its geometry is the polyline with link_radius)");
+  }
+  const YAML::Node self = node["self_collision"];
+  if (!self.IsDefined()) return;
+  std::vector<std::pair<std::string, std::string>> allowed;
+  bool on = true;
+  if (self.IsMap()) {
+    r.check_keys(self, "robot.self_collision", {"allowed"});
+    if (const YAML::Node a = self["allowed"]; a.IsDefined()) {
+      if (!a.IsSequence()) r.fail(a, "robot.self_collision.allowed", "expected a list of [link, link] pairs, got " + describe(a));
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        const std::string field = indexed("robot.self_collision.allowed", i);
+        if (!a[i].IsSequence() || a[i].size() != 2) r.fail(a[i], field, "expected a pair [link, link], got " + describe(a[i]));
+        allowed.emplace_back(r.text(a[i][0], indexed(field, 0)), r.text(a[i][1], indexed(field, 1)));
+      }
+    }
+  } else {
+    const std::string flag = r.text(self, "robot.self_collision");
+    if (flag == "false") on = false;
+    else if (flag != "true")
+      r.fail(self, "robot.self_collision", "expected true, false or {allowed: [[link, link], ...]}, got '" + flag + "'");
+  }
+  if (!on) return;
+  if (s.capsules.empty())
+    r.fail(self, "robot.self_collision",
+           "needs capsules (robot.capsules or a URDF with collision geometry): the polyline's segments belong to no link");
+  try {
+    s.self_pairs = self_collision_pairs(s.robot, s.capsules, allowed);
+  } catch (const std::invalid_argument& e) {
+    r.fail(self, "robot.self_collision", e.what());
+  }
+}
+
+// The keys every way of writing a robot accepts: its collision geometry (read_link_geometry()).
+const std::vector<std::string> kGeometryKeys{"link_radius", "geometry", "capsules", "padding", "self_collision"};
+
+std::vector<std::string> robot_keys(std::vector<std::string> keys) {
+  keys.insert(keys.end(), kGeometryKeys.begin(), kGeometryKeys.end());
+  return keys;
+}
+
+Robot read_robot(const Reader& r, const YAML::Node& node, double& link_radius, UrdfRobot* urdf) {
   if (node.IsMap() && node["urdf"].IsDefined()) {  // a chain from a URDF file
-    r.check_keys(node, "robot", {"name", "urdf", "base_link", "tip_link", "link_radius"});
+    r.check_keys(node, "robot", robot_keys({"name", "urdf", "base_link", "tip_link"}));
     link_radius = read_link_radius(r, node);
     const YAML::Node file = node["urdf"];
     const std::string base = r.text(r.require(node, "base_link", "robot"), "robot.base_link");
@@ -60,17 +173,18 @@ Robot read_robot(const Reader& r, const YAML::Node& node, double& link_radius) {
     std::filesystem::path path = r.text(file, "robot.urdf");
     if (path.is_relative()) path = std::filesystem::path(r.file()).parent_path() / path;
     try {
-      return load(path, base, tip);
+      *urdf = load(path, base, tip);
+      return urdf->robot;
     } catch (const std::invalid_argument& e) {
       r.fail(file, "robot.urdf", e.what());
     }
   }
   if (node.IsMap() && node["joints"].IsDefined()) {  // a general chain
-    r.check_keys(node, "robot", {"name", "joints", "tool", "base", "link_radius"});
+    r.check_keys(node, "robot", robot_keys({"name", "joints", "tool", "base"}));
     link_radius = read_link_radius(r, node);
     return detail::read_chain_robot(r, node);
   }
-  r.check_keys(node, "robot", {"name", "convention", "dh", "joint_limits", "link_radius", "joints"});
+  r.check_keys(node, "robot", robot_keys({"name", "convention", "dh", "joint_limits", "joints"}));
   DhConvention convention = DhConvention::modified;
   if (const YAML::Node c = node["convention"]; c.IsDefined()) {
     const std::string name = r.text(c, "robot.convention");
@@ -260,7 +374,10 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
     if (s.name.empty() || s.name == "." || s.name == ".." || s.name.find_first_of("/\\") != std::string::npos)
       r.fail(n, "name", "names the output folder, so it cannot be empty, '.', '..' or contain '/' or '\\', got '" + s.name + "'");
   }
-  s.robot = read_robot(r, r.require(root, "robot", ""), s.link_radius);
+  const YAML::Node robot_node = r.require(root, "robot", "");
+  UrdfRobot urdf;
+  s.robot = read_robot(r, robot_node, s.link_radius, &urdf);
+  read_link_geometry(r, robot_node, urdf, s);
   const std::size_t n = s.robot.dof();
 
   const YAML::Node motion = r.require(root, "motion", "");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sextic/collision/self_collision.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/support/overloaded.hpp"
 
@@ -32,7 +33,7 @@ bool far_beyond(const Obstacle& obstacle, const Aabb& box, const Vec3& a, const 
 }  // namespace
 
 std::size_t TrajectoryProblem::separation_count() const noexcept {
-  return sample_times().size() * (scenario_.robot.arm_point_count() - 1) * scenario_.obstacles.size();
+  return sample_times().size() * (capsules_.size() * scenario_.obstacles.size() + scenario_.self_pairs.size());
 }
 
 double TrajectoryProblem::smooth_terms(std::span<const double> g, const SmoothTermsRequest& request,
@@ -49,7 +50,6 @@ double TrajectoryProblem::smooth_terms(std::span<const double> g, const SmoothTe
   const std::size_t dim = dimension();
   const Robot& robot = s.robot;
   const std::size_t points = robot.arm_point_count();
-  const auto& arm_frames = robot.arm_frames();
   const std::span<double> cost_gradient = request.cost_gradient;
   const bool want_cost_gradient = !cost_gradient.empty();
   const bool want_term_gradient = request.term_gradients;
@@ -63,8 +63,11 @@ double TrajectoryProblem::smooth_terms(std::span<const double> g, const SmoothTe
   const double ea = request.smoothing[0], el = request.smoothing[1];
   std::size_t index = 0;
   std::vector<std::size_t> near;  // the obstacles the tree finds near a link
-  // Joint j moves polyline point i (i >= 1, frame arm_frames[i-1]) when j < that frame.
-  auto moves = [&](std::size_t j, std::size_t i) { return i > 0 && j < arm_frames[i - 1]; };
+  // Joint j moves arm point i when j < moving[i].
+  std::array<std::size_t, kMaxArmPoints> moving{};
+  for (std::size_t i = 0; i < points; ++i) moving[i] = robot.moving_joints(i);
+  auto moves = [&](std::size_t j, std::size_t i) { return j < moving[i]; };
+  const std::size_t tip_point = robot.polyline_point_count() - 1;
   // The kinematics in blocks (vectorized), the rest sample by sample.
   const std::size_t m = sample_times().size();
   JointBatch joint_block;
@@ -86,10 +89,10 @@ double TrajectoryProblem::smooth_terms(std::span<const double> g, const SmoothTe
         axis_points[j] = axis_block.axis_point(j, lane);
         axis_dirs[j] = axis_block.axis_direction(j, lane);
       }
-    const Vec3& tip = arm[points - 1];
+    const Vec3& tip = arm[tip_point];
     if (want_cost_gradient)
       for (std::size_t j = 0; j < n; ++j)
-        tip_jacobian[j] = moves(j, points - 1) ? Vec3(axis_dirs[j].cross(tip - axis_points[j])) : Vec3(Vec3::Zero());
+        tip_jacobian[j] = moves(j, tip_point) ? Vec3(axis_dirs[j].cross(tip - axis_points[j])) : Vec3(Vec3::Zero());
     if (k > 0) {
       const std::span<const double> b_prev = motion_->position_derivatives(k - 1);
       for (std::size_t j = 0; j < n; ++j) {
@@ -112,25 +115,27 @@ double TrajectoryProblem::smooth_terms(std::span<const double> g, const SmoothTe
     previous_tip = tip;
     previous_tip_jacobian = tip_jacobian;
 
-    for (std::size_t i = 0; i + 1 < points; ++i) {
-      const Vec3& a = arm[i];
-      const Vec3& c = arm[i + 1];
+    for (const LinkCapsule& capsule : capsules_) {
+      const std::size_t ia = capsule.a, ic = capsule.b;
+      const Vec3& a = arm[ia];
+      const Vec3& c = arm[ic];
+      const double radius = capsule.radius;
       const std::size_t row = index;  // the separation of obstacle o is row + o
       index += s.obstacles.size();
       auto separation = [&](std::size_t o) {
         const Obstacle& obstacle = s.obstacles[o];
         const std::size_t at = row + o;
-        if (far_beyond(obstacle, obstacle_bounds_[o], a, c, s.link_radius, request.skip_separations_above)) return;
+        if (far_beyond(obstacle, obstacle_bounds_[o], a, c, radius, request.skip_separations_above)) return;
         if (!want_term_gradient) {
-          sink.separation(at, closest_on_segment(obstacle, a, c, 1e-10).distance - s.link_radius, nullptr);
+          sink.separation(at, closest_on_segment(obstacle, a, c, 1e-10).distance - radius, nullptr);
           return;
         }
         const SegmentDistanceGradient closest = segment_distance_gradient(obstacle, a, c);
-        const double d = closest.distance - s.link_radius;
+        const double d = closest.distance - radius;
         for (std::size_t j = 0; j < n; ++j) {
           double v = 0.0;
-          if (moves(j, i)) v += closest.d_a.dot(axis_dirs[j].cross(a - axis_points[j]));
-          if (moves(j, i + 1)) v += closest.d_b.dot(axis_dirs[j].cross(c - axis_points[j]));
+          if (moves(j, ia)) v += closest.d_a.dot(axis_dirs[j].cross(a - axis_points[j]));
+          if (moves(j, ic)) v += closest.d_b.dot(axis_dirs[j].cross(c - axis_points[j]));
           for (std::size_t c_i = 0; c_i < kc; ++c_i) dclear[j * kc + c_i] = v * b[c_i];
         }
         sink.separation(at, d, dclear.data());
@@ -140,13 +145,41 @@ double TrajectoryProblem::smooth_terms(std::span<const double> g, const SmoothTe
         // link's midpoint is at most the distance far_beyond() measures, less half the link); the
         // rest go to the sink in index order, as the plain loop sends them.
         near.clear();
-        obstacle_tree_.near(midpoint_cube(a, c), s.link_radius, request.skip_separations_above,
+        obstacle_tree_.near(midpoint_cube(a, c), radius, request.skip_separations_above,
                             [&](std::size_t o) { near.push_back(o); });
         std::sort(near.begin(), near.end());
         for (const std::size_t o : near) separation(o);
       } else {
         for (std::size_t o = 0; o < s.obstacles.size(); ++o) separation(o);
       }
+    }
+    // Self-collision: the gap between two capsules, |p - q| - r_u - r_v at their closest points
+    // p = a_u + s (b_u - a_u), q = a_v + t (b_v - a_v); by the envelope theorem its gradient in the
+    // four ends is (1 - s) n, s n, -(1 - t) n, -t n with n = (p - q) / |p - q|.
+    for (const CapsulePair& pair : s.self_pairs) {
+      const std::size_t at = index++;
+      const LinkCapsule &u = capsules_[pair[0]], &v = capsules_[pair[1]];
+      const SegmentPairDistance closest = segment_pair_distance(arm[u.a], arm[u.b], arm[v.a], arm[v.b]);
+      const double d = closest.distance - u.radius - v.radius;
+      if (d > request.skip_separations_above) continue;
+      if (!want_term_gradient) {
+        sink.separation(at, d, nullptr);
+        continue;
+      }
+      const Vec3 p = arm[u.a] + closest.s * (arm[u.b] - arm[u.a]);
+      const Vec3 q_point = arm[v.a] + closest.t * (arm[v.b] - arm[v.a]);
+      const Vec3 normal = closest.distance > 0.0 ? Vec3((p - q_point) / closest.distance) : Vec3(Vec3::Zero());
+      const std::array<std::pair<std::size_t, Vec3>, 4> ends{{{u.a, (1.0 - closest.s) * normal},
+                                                              {u.b, closest.s * normal},
+                                                              {v.a, -(1.0 - closest.t) * normal},
+                                                              {v.b, -closest.t * normal}}};
+      for (std::size_t j = 0; j < n; ++j) {
+        double w = 0.0;
+        for (const auto& [point, weight] : ends)
+          if (moves(j, point)) w += weight.dot(axis_dirs[j].cross(arm[point] - axis_points[j]));
+        for (std::size_t c_i = 0; c_i < kc; ++c_i) dclear[j * kc + c_i] = w * b[c_i];
+      }
+      sink.separation(at, d, dclear.data());
     }
   }
 

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "problem/sample_walk.hpp"
+#include "sextic/collision/self_collision.hpp"
 
 namespace sextic {
 namespace {
@@ -47,8 +48,17 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
   sextic_ = dynamic_cast<const SexticParameterization*>(motion_.get());
   if (scenario_.lower.size() != dimension() || scenario_.upper.size() != dimension())
     throw std::invalid_argument("the bounds must have one entry per decision variable (" + std::to_string(dimension()) + ")");
+  capsules_ = scenario_.capsules.empty()
+                  ? polyline_capsules(scenario_.robot.polyline_point_count(), scenario_.link_radius)
+                  : scenario_.capsules;
+  for (const LinkCapsule& c : capsules_)
+    if (c.a >= scenario_.robot.arm_point_count() || c.b >= scenario_.robot.arm_point_count())
+      throw std::invalid_argument("a capsule names an arm point the robot does not have");
+  max_radius_ = 0.0;
+  for (const LinkCapsule& c : capsules_) max_radius_ = std::max(max_radius_, c.radius);
   if (!checker_)
-    checker_ = make_checker(scenario_.collision, World{scenario_.obstacles, scenario_.link_radius},
+    checker_ = make_checker(scenario_.collision,
+                            World{scenario_.obstacles, scenario_.link_radius, capsules_, scenario_.self_pairs},
                             scenario_.collision_options, scenario_.collision_where);
   reach_ = scenario_.robot.joint_reach();
   for (const Obstacle& o : scenario_.obstacles) obstacle_bounds_.push_back(obstacle_bounds(o));
@@ -188,6 +198,12 @@ double TrajectoryProblem::constraints(std::span<const double> g, std::span<doubl
   return cost;
 }
 
+std::string TrajectoryProblem::link_name(int capsule) const {
+  if (capsule < 0 || static_cast<std::size_t>(capsule) >= capsules_.size()) return "no link";
+  if (scenario_.capsules.empty()) return "arm segment " + std::to_string(capsule);
+  return "capsule " + std::to_string(capsule) + " (" + capsules_[static_cast<std::size_t>(capsule)].link + ")";
+}
+
 std::optional<TrajectoryProblem::Blocked> TrajectoryProblem::endpoint_collision() const {
   const Scenario& s = scenario_;
   std::vector<Vec3> arm(s.robot.arm_point_count());
@@ -196,9 +212,11 @@ std::optional<TrajectoryProblem::Blocked> TrajectoryProblem::endpoint_collision(
     if (!checker_->in_collision(arm)) continue;
     const PoseClearance c = checker_->clearance(arm);
     const bool start = pose == &s.start;
+    const std::string what =
+        c.obstacle >= 0 ? link_name(c.link) + " with obstacle " + std::to_string(c.obstacle)
+                        : link_name(c.link) + " with " + link_name(c.other_link) + " (self-collision)";
     return Blocked{start ? "motion.start" : "motion.goal",
-                   std::string("the ") + (start ? "start" : "goal") + " pose is already in collision (arm segment " +
-                       std::to_string(c.link) + " with obstacle " + std::to_string(c.obstacle) + ", " +
+                   std::string("the ") + (start ? "start" : "goal") + " pose is already in collision (" + what + ", " +
                        checker_->name().data() + " checker): no trajectory can be collision-free"};
   }
   return std::nullopt;
@@ -238,21 +256,29 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
       e.min_clearance_time = time_of(k);
       e.min_clearance_link = c.link;
       e.min_clearance_obstacle = c.obstacle;
+      e.min_clearance_other_link = c.other_link;
     }
-    for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
+    for (const LinkCapsule& capsule : capsules_) {
+      const Vec3 &a = arm[capsule.a], &b = arm[capsule.b];
       auto measure = [&](const Obstacle& obstacle) {
-        e.min_distance = std::min(e.min_distance,
-                                  segment_signed_distance(obstacle, arm[i], arm[i + 1], 1e-6) - s.link_radius);
+        e.min_distance = std::min(e.min_distance, segment_signed_distance(obstacle, a, b, 1e-6) - capsule.radius);
       };
       // An obstacle lies in its box: its distance is at least the gap to the link's box (a minimum,
       // so the order of the visits does not matter).
       if (obstacle_tree_.active())
-        obstacle_tree_.near(segment_box(arm[i], arm[i + 1]), s.link_radius, e.min_distance,
+        obstacle_tree_.near(segment_box(a, b), capsule.radius, e.min_distance,
                             [&](std::size_t o) { measure(s.obstacles[o]); });
       else
         for (const Obstacle& obstacle : s.obstacles) measure(obstacle);
     }
-    if (!e.first_collision && checker_->in_collision(arm)) e.first_collision = CollisionEvent{time_of(k), k, c.link, c.obstacle};
+    // Self-collision: the capsules' exact gaps (the same measure for every checker).
+    for (const CapsulePair& p : s.self_pairs) {
+      const LinkCapsule &u = capsules_[p[0]], &v = capsules_[p[1]];
+      e.min_distance = std::min(
+          e.min_distance, segment_pair_distance(arm[u.a], arm[u.b], arm[v.a], arm[v.b]).distance - u.radius - v.radius);
+    }
+    if (!e.first_collision && checker_->in_collision(arm))
+      e.first_collision = CollisionEvent{time_of(k), k, c.link, c.obstacle, c.other_link};
     return true;
   });
   e.f_theta = path.f_theta;

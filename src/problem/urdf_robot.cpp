@@ -27,7 +27,7 @@ Rigid to_rigid(const urdf::Pose& pose) {
 
 }  // namespace
 
-Robot load_urdf(const std::filesystem::path& file, const std::string& base_link, const std::string& tip_link) {
+UrdfRobot load_urdf_model(const std::filesystem::path& file, const std::string& base_link, const std::string& tip_link) {
   // Checked like a config file (regular, at most 16 MB, UTF-8): /dev/zero is an error, not a hang.
   std::string text;
   try {
@@ -84,7 +84,54 @@ Robot load_urdf(const std::filesystem::path& file, const std::string& base_link,
   if (static_cast<std::size_t>(moving) > kMaxJoints)
     throw std::invalid_argument("URDF '" + file.string() + "': at most " + std::to_string(kMaxJoints) +
                                 " moving joints are supported");
-  return Robot(std::move(joints), Rigid{}, base_link);
+  UrdfRobot out{Robot(std::move(joints), Rigid{}, base_link), {}, {}};
+  // The collision geometry of every link on the chain, in the links' order.
+  for (const Robot::LinkPlacement& placement : out.robot.links()) {
+    const urdf::LinkConstSharedPtr l = model->getLink(placement.name);
+    if (!l) continue;
+    for (const urdf::CollisionSharedPtr& c : l->collision_array) {
+      if (!c || !c->geometry) continue;
+      const Rigid pose = to_rigid(c->origin);
+      const std::string where = "URDF '" + file.string() + "': link '" + placement.name + "'";
+      auto length = [&](double metres, const char* what) {
+        const double mm = metres * kMetre;
+        if (!(mm >= 0.0 && mm <= kWorkspaceMm))
+          throw std::invalid_argument(where + " has a collision " + what + " outside [0, 1e6] mm");
+        return mm;
+      };
+      if (!(pose.translation.cwiseAbs().maxCoeff() <= kWorkspaceMm))
+        throw std::invalid_argument(where + " has a collision origin outside the workspace (|x| <= 1e6 mm)");
+      switch (c->geometry->type) {
+        case urdf::Geometry::CYLINDER: {
+          const auto& g = static_cast<const urdf::Cylinder&>(*c->geometry);
+          const double half = 0.5 * length(g.length, "cylinder length");
+          out.shapes.push_back({placement.name, pose * Vec3(0, 0, -half), pose * Vec3(0, 0, half),
+                                length(g.radius, "cylinder radius")});
+          break;
+        }
+        case urdf::Geometry::SPHERE: {
+          const auto& g = static_cast<const urdf::Sphere&>(*c->geometry);
+          out.shapes.push_back({placement.name, pose.translation, pose.translation, length(g.radius, "sphere radius")});
+          break;
+        }
+        case urdf::Geometry::BOX: {
+          const auto& g = static_cast<const urdf::Box&>(*c->geometry);
+          out.shapes.push_back(box_capsule(placement.name, pose,
+                                           Vec3(length(g.dim.x, "box size"), length(g.dim.y, "box size"),
+                                                length(g.dim.z, "box size"))));
+          break;
+        }
+        default:
+          if (std::find(out.mesh_links.begin(), out.mesh_links.end(), placement.name) == out.mesh_links.end())
+            out.mesh_links.push_back(placement.name);
+      }
+    }
+  }
+  return out;
+}
+
+Robot load_urdf(const std::filesystem::path& file, const std::string& base_link, const std::string& tip_link) {
+  return load_urdf_model(file, base_link, tip_link).robot;
 }
 
 }  // namespace sextic

@@ -239,8 +239,12 @@ D.superquadrics.forEach((sq, i) => {
   sqGroup.add(mesh);
 });
 
-// The arm: one capsule (cylinder and two end spheres) per link, in the link's clearance colour.
-const drawnRadius = D.scenario.robot.link_radius > 0 ? D.scenario.robot.link_radius : 12;
+// The arm: one capsule (cylinder and two end spheres) per link, in the link's clearance colour. A
+// robot with capsules lists them over the pose's points (a == b: a sphere); else link i is the
+// polyline's segment [i, i + 1] with the link radius.
+const capsules = D.scenario.robot.capsules ||
+  Array.from({ length: links }, (_, i) => ({ a: i, b: i + 1, radius: D.scenario.robot.link_radius }));
+const drawnRadius = D.scenario.robot.capsules || D.scenario.robot.link_radius > 0 ? 0 : 12;
 // The links are a few dozen pixels wide: 16 sides look round, with under half the triangles of 24
 // (the cylinders' ends are inside the spheres, so they have none).
 const unitCylinder = new THREE.CylinderGeometry(1, 1, 1, 16, 1, true);
@@ -250,7 +254,7 @@ for (let i = 0; i < links; ++i) {
   const material = new THREE.MeshLambertMaterial({ color: colors.clear });
   const body = new THREE.Mesh(unitCylinder, material);
   const capA = new THREE.Mesh(unitSphere, material), capB = new THREE.Mesh(unitSphere, material);
-  for (const m of [capA, capB]) m.scale.setScalar(drawnRadius);
+  for (const m of [capA, capB]) m.scale.setScalar(drawnRadius || capsules[i].radius);
   scene.add(body, capA, capB);
   linkMeshes.push({ body, capA, capB, material });
 }
@@ -298,7 +302,7 @@ legend.innerHTML = `<b>links by clearance:</b><span class="swatch" style="backgr
   `<span class="swatch" style="background:${colors.warn}"></span>${clearScale / 2} mm<span class="swatch" style="background:${colors.clear}"></span>≥ ${clearScale} mm` +
   `<br><span class="swatch" style="background:${colors.obstacle}"></span>obstacle<span class="swatch" style="background:${colors.path}"></span>end-effector path` +
   `<span class="swatch" style="background:#7b2cbf"></span>inside / closest (exact)` +
-  (D.scenario.robot.link_radius > 0 ? '' : `<br><span class="muted">link radius 0: links drawn ${drawnRadius} mm thick</span>`);
+  (drawnRadius === 0 ? '' : `<br><span class="muted">link radius 0: links drawn ${drawnRadius} mm thick</span>`);
 
 // Camera: looking at the middle of everything from the front-right, above.
 const center = bounds.getCenter(new THREE.Vector3());
@@ -318,14 +322,15 @@ function poseScene(k) {
   const p = D.poses[k];
   const measure = colourBy.value === 'distance' ? D.distance : D.clearance;
   for (let i = 0; i < links; ++i) {
-    a.set(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
-    b.set(p[3 * i + 3], p[3 * i + 4], p[3 * i + 5]);
+    const ia = capsules[i].a, ib = capsules[i].b, r = drawnRadius || capsules[i].radius;
+    a.set(p[3 * ia], p[3 * ia + 1], p[3 * ia + 2]);
+    b.set(p[3 * ib], p[3 * ib + 1], p[3 * ib + 2]);
     const m = linkMeshes[i];
     dir.subVectors(b, a);
     const length = dir.length();
     m.body.position.addVectors(a, b).multiplyScalar(0.5);
     if (length > 0) m.body.quaternion.setFromUnitVectors(up, dir.divideScalar(length));
-    m.body.scale.set(drawnRadius, Math.max(length, 1e-6), drawnRadius);
+    m.body.scale.set(r, Math.max(length, 1e-6), r);
     m.capA.position.copy(a);
     m.capB.position.copy(b);
     m.material.color.copy(clearanceColor(measure[i][k], tmp));

@@ -1,6 +1,7 @@
 #pragma once
-// Collision checkers test the arm (a polyline of links, each inflated by the link radius) against
-// the obstacles. They are chosen by name from a registry; see docs/collision.md.
+// Collision checkers test the arm's capsules (by default the polyline's segments, each inflated by the
+// link radius) against the obstacles, and, when the world lists pairs of capsules, the capsules
+// against each other. They are chosen by name from a registry; see docs/collision.md.
 
 #include <functional>
 #include <limits>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "sextic/problem/arm_batch.hpp"
+#include "sextic/problem/link_geometry.hpp"
 #include "sextic/problem/obstacle.hpp"
 #include "sextic/support/options.hpp"
 #include "sextic/support/registry.hpp"
@@ -19,15 +21,48 @@ namespace sextic {
 
 struct World {
   std::vector<Obstacle> obstacles;
-  double link_radius = 0.0;  // mm
+  double link_radius = 0.0;  // mm; of the polyline's segments when `capsules` is empty
+  // The arm's capsules over the points the checkers are given; empty: the polyline's segments
+  // [i, i + 1], each with link_radius.
+  std::vector<LinkCapsule> capsules = {};
+  // Pairs of capsules tested against each other (self-collision); empty: none.
+  std::vector<CapsulePair> self_pairs = {};
 };
 
 // The closest approach of one arm pose, in the checker's own clearance measure (mm, negative when
-// penetrating). link is the 0-based segment index of the polyline, obstacle the obstacle index.
+// penetrating). link is the capsule's index (the polyline's segment by default), obstacle the
+// obstacle's; for two capsules of the arm (self-collision) obstacle is -1 and other_link the
+// second capsule.
 struct PoseClearance {
   double clearance = std::numeric_limits<double>::infinity();
   int link = -1;
   int obstacle = -1;
+  int other_link = -1;
+};
+
+// The links a checker tests: World::capsules, or the polyline's segments. Capsules of equal radius
+// form a group (checkers that inflate the obstacles by the radius keep one copy per group).
+class ArmLinks {
+ public:
+  ArmLinks() = default;
+  explicit ArmLinks(const World& world);
+  // f(link, a, b, group) for every link of an arm of `points` points, in index order.
+  template <class F>
+  void each(std::size_t points, F&& f) const {
+    if (capsules_.empty()) {
+      for (std::size_t i = 0; i + 1 < points; ++i) f(i, i, i + 1, std::size_t{0});
+      return;
+    }
+    for (std::size_t k = 0; k < capsules_.size(); ++k) f(k, capsules_[k].a, capsules_[k].b, group_[k]);
+  }
+  // The radius of each group (one group, link_radius, for the polyline).
+  const std::vector<double>& radii() const noexcept { return radii_; }
+  double max_radius() const noexcept;
+
+ private:
+  std::vector<LinkCapsule> capsules_;
+  std::vector<std::size_t> group_;
+  std::vector<double> radii_;
 };
 
 class CollisionChecker {

@@ -1,6 +1,6 @@
 #pragma once
-// Exact collision checking with FCL: each link is a capsule (the link radius around its segment; a
-// radius of 0 is a plain segment) tested against the obstacles' true shapes. Pairs whose bounding
+// Exact collision checking with FCL: each link is a capsule (the link radius around its segment, or
+// the robot's own capsules; a radius of 0 is a plain segment) tested against the obstacles' true shapes. Pairs whose bounding
 // boxes are apart are rejected first (per sample, and per block of samples in first_collision());
 // FCL's narrow phase (libccd GJK) decides the rest. Clearances are the exact signed distance (less
 // the link radius) from the shapes' distance functions: apart it agrees with FCL's GJK distance to
@@ -29,18 +29,19 @@ class FclChecker final : public CollisionChecker {
   double distance_lower_bound(std::span<const Vec3> arm) const override;
   std::span<const Aabb> contact_bounds() const override { return contact_bounds_; }
 
-  // Signed distance (mm) between one link segment (with the link radius) and all obstacles.
-  double segment_distance(const Vec3& a, const Vec3& b, int* obstacle = nullptr) const;
+  // Signed distance (mm) between one link segment (with the radius of radius group `group`, see
+  // ArmLinks; the link radius for the polyline) and all obstacles.
+  double segment_distance(const Vec3& a, const Vec3& b, int* obstacle = nullptr, std::size_t group = 0) const;
 
   // Its entry for the checker registry (added by register_backends()).
   static CheckerEntry registry_entry();
 
  private:
   // FCL's narrow phase for one link capsule and one obstacle.
-  bool link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle) const;
+  bool link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle, double radius) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  std::vector<Aabb> contact_bounds_;  // each obstacle's bounds grown by the link radius
+  std::vector<Aabb> contact_bounds_;  // each obstacle's bounds grown by the largest link radius
 };
 
 }  // namespace sextic

@@ -4,7 +4,8 @@
 // with exponents per shape: a box (8, 8, 8) with h = half side lengths (the paper's eq. 4), a sphere
 // (2, 2, 2), a cylinder (2, 2, 8) with h = (r, r, length/2) (the paper's eq. 2 with m = 1, p = 4).
 // A link is in collision when its segment meets that surface or lies inside it. The link radius r
-// inflates every h_k by r, as the paper describes.
+// inflates every h_k by r, as the paper describes; capsules of several radii see one inflated copy
+// of the shapes per radius.
 //
 // Substituting the segment p(s) = A + s (B - A) gives a sum of even powers of affine functions of s,
 // hence a convex function: it has a value at most 1 on [0, 1] exactly when the segment meets the
@@ -44,13 +45,14 @@ class SuperquadricChecker final : public CollisionChecker {
     double value = 0.0;
     double s = 0.0;
   };
-  SegmentMinimum segment_minimum(const Vec3& a, const Vec3& b, std::size_t obstacle) const;
+  // `group` is the radius group of the link (ArmLinks; 0 for the polyline).
+  SegmentMinimum segment_minimum(const Vec3& a, const Vec3& b, std::size_t obstacle, std::size_t group = 0) const;
 
   // The checker's clearance for one segment (mm, negative inside): at the segment's point deepest
   // in the level sets, one Newton step towards the surface, (F - 1) / |grad F|, with F = phi^(1/e)
   // for equal exponents e (exact along a face normal and for spheres) and F = phi otherwise (then
   // bounded below by minus the largest half-extent).
-  double segment_clearance(const Vec3& a, const Vec3& b, std::size_t obstacle) const;
+  double segment_clearance(const Vec3& a, const Vec3& b, std::size_t obstacle, std::size_t group = 0) const;
 
   // The factor by which the conservative variant scales a shape's half-extents.
   static double conservative_scale(const Obstacle& obstacle);
@@ -70,24 +72,35 @@ class SuperquadricChecker final : public CollisionChecker {
   static bool segment_meets_surface(const Vec3& local_a, const Vec3& local_b, const Shape& shape);
 
   // The first collision of one link over a block with one shape (first_collision()'s body).
-  void first_collision_with(const ArmBatch& batch, std::size_t link, const Shape& shape, std::size_t& first) const;
+  void first_collision_with(const ArmBatch& batch, std::size_t a, std::size_t b, const Shape& shape, std::size_t& first) const;
   // A lower bound on segment_clearance(a, b, shape): the bound clearance_below() prunes pairs with.
   static double pair_bound(const Vec3& a, const Vec3& b, const Shape& shape);
 
+  // The shapes inflated by one radius, with their trees.
+  struct ShapeSet {
+    std::vector<Shape> shapes;
+    // Over the cubes centre +- 2 |half|, which hold each shape's `bound` (the hit test and the
+    // distance bound prune by them).
+    ObstacleTree tree;
+    // For clearance() and its bounds: the shapes of equal exponents (boxes, spheres) in cubes centre +- |half|, and
+    // slope >= max |half| / min half over them. Their clearance is at least (r/R) d - r at distance
+    // d from the centre (r, R: in- and circumradius), so a shape whose cube is `slope * c` away
+    // cannot have a clearance below c > 0. Cylinders have no such bound and are always measured.
+    ObstacleTree gauge_tree;
+    std::vector<std::size_t> gauge_shapes;  // tree leaf -> shape index
+    std::vector<std::size_t> other_shapes;
+    double slope = 1.0;
+  };
+  // The clearance loops of clearance(), clearance_lower_bound() and clearance_below() for one link.
+  void link_clearance(const Vec3& a, const Vec3& b, std::size_t link, const ShapeSet& set, PoseClearance& best) const;
+  double link_lower_bound(const Vec3& a, const Vec3& b, const ShapeSet& set, double bound) const;
+  void link_clearance_below(const Vec3& a, const Vec3& b, std::size_t link, std::size_t group, double cutoff,
+                            PoseClearance& best, std::vector<std::size_t>& near) const;
+
   std::string name_;
-  std::vector<Shape> shapes_;
-  // Over the cubes centre +- 2 |half|, which hold each shape's `bound` (the hit test and the
-  // distance bound prune by them).
-  ObstacleTree tree_;
-  // For clearance() and its bounds: the shapes of equal exponents (boxes, spheres) in cubes centre +- |half|, and
-  // slope_ >= max |half| / min half over them. Their clearance is at least (r/R) d - r at distance
-  // d from the centre (r, R: in- and circumradius), so a shape whose cube is `slope_ * c` away
-  // cannot have a clearance below c > 0. Cylinders have no such bound and are always measured.
-  ObstacleTree gauge_tree_;
-  std::vector<std::size_t> gauge_shapes_;  // tree leaf -> shape index
-  std::vector<std::size_t> other_shapes_;
-  double slope_ = 1.0;
-  std::vector<Aabb> contact_bounds_;  // each shape's world_bounds
+  ArmLinks links_;
+  std::vector<ShapeSet> sets_;  // one per radius group of links_
+  std::vector<Aabb> contact_bounds_;  // each shape's world_bounds at the largest radius
 };
 
 }  // namespace sextic

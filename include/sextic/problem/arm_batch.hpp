@@ -22,7 +22,7 @@ struct JointBatch {
 
 struct ArmBatch {
   std::size_t samples = 0;  // valid samples (<= kBatchSamples)
-  std::size_t points = 0;   // polyline points, Robot::arm_point_count()
+  std::size_t points = 0;   // arm points, Robot::arm_point_count()
   alignas(64) double x[kMaxArmPoints][kBatchSamples];
   alignas(64) double y[kMaxArmPoints][kBatchSamples];
   alignas(64) double z[kMaxArmPoints][kBatchSamples];
@@ -46,10 +46,10 @@ struct AxisBatch {
   Vec3 axis_direction(std::size_t j, std::size_t k) const { return {dir[j][0][k], dir[j][1][k], dir[j][2][k]}; }
 };
 
-// The bounds of link [link, link + 1] over the block's samples, grown by `margin`.
-inline Aabb link_bounds(const ArmBatch& batch, std::size_t link, double margin) {
-  const Aabb& a = batch.bounds[link];
-  const Aabb& b = batch.bounds[link + 1];
+// The bounds of the link between points a and b over the block's samples, grown by `margin`.
+inline Aabb link_bounds(const ArmBatch& batch, std::size_t a_point, std::size_t b_point, double margin) {
+  const Aabb& a = batch.bounds[a_point];
+  const Aabb& b = batch.bounds[b_point];
   return {a.lo.cwiseMin(b.lo).array() - margin, a.hi.cwiseMax(b.hi).array() + margin};
 }
 

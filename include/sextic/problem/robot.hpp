@@ -22,8 +22,9 @@ using Mat3 = Eigen::Matrix3d;
 
 // Joint vectors live in fixed-size stack buffers on the hot path; this is their capacity.
 inline constexpr std::size_t kMaxJoints = 16;
-// Points of the arm's polyline: the base, one per moving frame, and a tool point.
-inline constexpr std::size_t kMaxArmPoints = kMaxJoints + 2;
+// Points of the arm: the polyline's (the base, one per moving frame, and a tool point), then the
+// ends of the links' capsules and the centres of their spheres (Robot::set_geometry_points()).
+inline constexpr std::size_t kMaxArmPoints = 64;
 
 struct JointBatch;  // arm_batch.hpp
 struct ArmBatch;
@@ -55,6 +56,13 @@ struct Rigid {
 };
 
 enum class JointType { revolute, continuous, fixed };
+
+// A point fixed in a moving frame of the robot: `frame` 0 is the base, i the frame of
+// forward_kinematics()'s frames[i - 1]; `local` is the point in that frame (mm).
+struct FramePoint {
+  std::size_t frame = 0;
+  Vec3 local = Vec3::Zero();
+};
 
 // One joint of a general chain: the child frame is parent * origin * Rot(axis, q).
 struct ChainJoint {
@@ -106,9 +114,18 @@ class Robot {
   // links are in it).
   void forward_kinematics(std::span<const double> q, std::span<Rigid> frames) const;
 
-  // The arm as a polyline: the base origin, then the origin of every frame whose link has
-  // non-zero length (a link of zero length adds no segment). Its size is arm_point_count().
-  std::size_t arm_point_count() const noexcept { return arm_frames_.size() + 1; }
+  // The arm's points: first the polyline (the base origin, then the origin of every frame whose
+  // link has non-zero length: a link of zero length adds no segment), polyline_point_count() of
+  // them, then the geometry points (capsule ends, sphere centres) in the order given to
+  // set_geometry_points(). Their number is arm_point_count().
+  std::size_t polyline_point_count() const noexcept { return arm_frames_.size() + 1; }
+  std::size_t arm_point_count() const noexcept { return arm_frames_.size() + 1 + geometry_points_.size(); }
+  // Points fixed in the robot's frames that follow the polyline's in arm_points(); throws
+  // std::invalid_argument when a frame is out of range or there are more than kMaxArmPoints in all.
+  void set_geometry_points(std::vector<FramePoint> points);
+  const std::vector<FramePoint>& geometry_points() const noexcept { return geometry_points_; }
+  // How many of the leading joints move arm point i (joint j moves it when j < this).
+  std::size_t moving_joints(std::size_t point) const noexcept;
   void arm_points(std::span<const double> q, std::span<Vec3> points) const;
   // The same for a block of samples at once (vectorized across samples); the points agree with
   // arm_points() to the last bit.
@@ -151,6 +168,8 @@ class Robot {
   std::vector<Rigid> after_;
   std::vector<double> cos_alpha_, sin_alpha_;
   std::vector<std::size_t> arm_frames_;
+  std::vector<FramePoint> geometry_points_;
+  std::vector<double> frame_reach() const;  // joint_reach() over the polyline's points
 };
 
 }  // namespace sextic

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sextic/problem/budget.hpp"
+#include "sextic/problem/link_geometry.hpp"
 #include "sextic/problem/obstacle.hpp"
 #include "sextic/support/options.hpp"
 #include "sextic/problem/robot.hpp"
@@ -44,7 +45,12 @@ struct Scenario {
   std::string name;
   std::string source;  // file it came from, for messages
   Robot robot;
-  double link_radius = 0.0;  // mm
+  double link_radius = 0.0;  // mm, of the polyline's segments when `capsules` is empty
+  // The arm's capsules over Robot::arm_points() (robot.capsules, or a URDF's collision geometry);
+  // empty: the polyline's segments, each inflated by link_radius (the paper's model).
+  std::vector<LinkCapsule> capsules;
+  // Pairs of capsules tested for self-collision (robot.self_collision); empty: off (the paper).
+  std::vector<CapsulePair> self_pairs;
   std::vector<double> start;
   std::vector<double> goal;
   SourceLocation start_where, goal_where;  // of motion.start and motion.goal, for messages

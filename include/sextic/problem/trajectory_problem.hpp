@@ -25,8 +25,9 @@ namespace sextic {
 struct CollisionEvent {
   double time = 0.0;  // s, the first sample at which the arm is in collision
   std::size_t sample = 0;
-  int link = -1;      // 0-based segment of the arm polyline
-  int obstacle = -1;
+  int link = -1;        // the capsule (0-based; the polyline's segment by default)
+  int obstacle = -1;    // -1 for self-collision
+  int other_link = -1;  // the second capsule of a self-collision, else -1
 };
 
 // Continuous-time certification over [0, T]: from each checked time the arm advances by
@@ -66,9 +67,11 @@ struct Evaluation {
   double min_clearance = 0.0;  // mm, in the checker's measure, over the samples
   double min_clearance_time = 0.0;
   int min_clearance_link = -1;
-  int min_clearance_obstacle = -1;
-  // mm: exact signed distance between the links (segments inflated by the link radius) and the
-  // obstacles' true shapes over the samples, whatever the checker; +inf without obstacles.
+  int min_clearance_obstacle = -1;    // -1 when the closest pair is two links (self-collision)
+  int min_clearance_other_link = -1;  // that second link, else -1
+  // mm: exact signed distance between the links (capsules: segments inflated by their radius) and
+  // the obstacles' true shapes, and between the self-collision pairs, over the samples, whatever the
+  // checker; +inf without obstacles or pairs.
   double min_distance = 0.0;
   std::optional<CollisionEvent> first_collision;
   // Over continuous time (see Certification): free of contact deeper than the tolerance?
@@ -131,7 +134,8 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
   // ---- Smooth terms ----
   //   cost:        n1 sum sqrt(dq^2 + e_angle^2) - e_angle  +  n2 sum sqrt(|dp|^2 + e_length^2) - e_length
   //   separations: per (sample, link, obstacle), the exact signed distance (mm) from the link
-  //                segment, less the link radius, to the true obstacle shape;
+  //                segment, less its radius, to the true obstacle shape; then per (sample,
+  //                self-collision pair), the distance between the two segments less both radii;
   //   limits:      per joint, a block {max |qd_j| <= limit, max |qdd_j| <= limit (, max |qddd_j| <= limit)}.
   // Gradients: dq_j/dx from the parameterization (t^3 (t - T)^3 for the sextic), the arm's
   // Jacobians, and the envelope theorem for the maxima and the closest points; in T (free duration)
@@ -161,6 +165,11 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
   // Certifies the motion over [0, T]; with measure_clearance it also tracks the smallest clearance
   // at the checked times (and does not stop at the first contact). Thread-safe.
   Certification certify(std::span<const double> g, bool measure_clearance = false) const;
+
+  // The arm's capsules (the polyline's segments with link_radius unless the scenario gives
+  // capsules), over the points of Robot::arm_points(), and how reports name one.
+  const std::vector<LinkCapsule>& capsules() const noexcept { return capsules_; }
+  std::string link_name(int capsule) const;
 
   // Number of evaluations of any kind so far.
   std::int64_t evaluation_count() const noexcept { return count_.load(std::memory_order_relaxed); }
@@ -197,6 +206,8 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
   std::unique_ptr<Parameterization> motion_;
   const SexticParameterization* sextic_ = nullptr;  // motion_ when it is the paper's family
   std::vector<double> reach_;           // Robot::joint_reach()
+  std::vector<LinkCapsule> capsules_;   // capsules()
+  double max_radius_ = 0.0;             // of capsules_
   std::vector<Aabb> obstacle_bounds_;   // per obstacle
   ObstacleTree obstacle_tree_;          // over obstacle_bounds_
   mutable std::atomic<std::int64_t> count_{0};

@@ -1,0 +1,49 @@
+#pragma once
+// Self-collision: the arm's capsules tested against each other, pair by pair (World::self_pairs),
+// added to any checker's obstacle test. The capsule–capsule test is exact (the distance between two
+// segments, less both radii) whatever the checker, so the measure is the same for every checker.
+
+#include <memory>
+
+#include "sextic/collision/collision.hpp"
+
+namespace sextic {
+
+// The closest points of segments [a0, a1] and [b0, b1]: a0 + s (a1 - a0) and b0 + t (b1 - b0).
+struct SegmentPairDistance {
+  double distance = 0.0;
+  double s = 0.0;
+  double t = 0.0;
+};
+SegmentPairDistance segment_pair_distance(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1);
+
+class SelfCollisionChecker final : public CollisionChecker {
+ public:
+  // `inner` tests the obstacles; world.capsules and world.self_pairs give the pairs. Throws
+  // std::invalid_argument for a pair that names no capsule.
+  SelfCollisionChecker(std::unique_ptr<CollisionChecker> inner, const World& world);
+
+  std::string_view name() const noexcept override { return inner_->name(); }
+  bool in_collision(std::span<const Vec3> arm) const override;
+  PoseClearance clearance(std::span<const Vec3> arm) const override;
+  PoseClearance clearance_below(std::span<const Vec3> arm, double cutoff) const override;
+  double clearance_lower_bound(std::span<const Vec3> arm) const override;
+  // Two links close at up to twice the speed of one arm point, so the gap between them counts
+  // half: certification's step (distance over the arm's speed bound) stays safe.
+  double distance_lower_bound(std::span<const Vec3> arm) const override;
+  // None: two links may touch anywhere.
+  std::span<const Aabb> contact_bounds() const override { return {}; }
+  std::size_t first_collision(const ArmBatch& batch) const override;
+
+  // The least gap between the listed pairs (mm, less both radii; negative when they overlap),
+  // with the pair as link and other_link.
+  PoseClearance self_clearance(std::span<const Vec3> arm) const;
+  const CollisionChecker& inner() const noexcept { return *inner_; }
+
+ private:
+  std::unique_ptr<CollisionChecker> inner_;
+  std::vector<LinkCapsule> capsules_;
+  std::vector<CapsulePair> pairs_;
+};
+
+}  // namespace sextic

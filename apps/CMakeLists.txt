@@ -22,6 +22,7 @@ add_executable(sextic_cli
   sextic/command_bench.cpp
   sextic/command_scenarios.cpp
   sextic/command_view.cpp
+  sextic/command_robot.cpp
   sextic/output_files.cpp
   sextic/manifest.cpp
   sextic/statistics_report.cpp

@@ -62,9 +62,9 @@ const TrajectoryProblem& paper(const char* checker = "superquadric") {
 }
 
 // The Franka Panda from its URDF in the 10-box shelf (configs/panda_shelf.yaml).
-const TrajectoryProblem& panda_shelf(const char* checker) {
-  return problem_for(std::string("panda_shelf/") + checker, [&] {
-    Scenario s = sextic::load_scenario(std::string(SEXTIC_SOURCE_DIR) + "/configs/panda_shelf.yaml");
+const TrajectoryProblem& panda_shelf(const char* checker, const char* config = "panda_shelf") {
+  return problem_for(std::string(config) + "/" + checker, [&] {
+    Scenario s = sextic::load_scenario(std::string(SEXTIC_SOURCE_DIR) + "/configs/" + config + ".yaml");
     s.collision = checker;
     return s;
   });
@@ -132,6 +132,21 @@ void BM_Fitness_PandaShelf(benchmark::State& state) {
   state.SetLabel(std::string(checker) + (problem.evaluate(g).collision ? ", colliding" : ", free"));
 }
 BENCHMARK(BM_Fitness_PandaShelf)->DenseRange(0, 2);
+
+// The same with the Panda's 10 collision capsules and self-collision (configs/panda_shelf_capsules.yaml),
+// at a feasible G of that scenario (sextic plan configs/panda_shelf_capsules.yaml --seed 1).
+const std::vector<double> kPandaCapsulesG{-2.431499758762211e-05, 4.904788785325663e-06, 1.5049491205477522e-05,
+                                          5.337831609422988e-05,  2.333580769688813e-05, -1.0385878843857161e-08,
+                                          1.5711216181921098e-05};
+void BM_Fitness_PandaShelfCapsules(benchmark::State& state) {
+  const char* checker = kCheckers[state.range(0)];
+  const auto& problem = panda_shelf(checker, "panda_shelf_capsules");
+  for (auto _ : state) benchmark::DoNotOptimize(problem.fitness(kPandaCapsulesG));
+  state.SetLabel(std::string(checker) + (problem.evaluate(kPandaCapsulesG).collision ? ", colliding" : ", free") + ", " +
+                 std::to_string(problem.capsules().size()) + " capsules, " +
+                 std::to_string(problem.scenario().self_pairs.size()) + " self pairs");
+}
+BENCHMARK(BM_Fitness_PandaShelfCapsules)->DenseRange(0, 2);
 #endif
 
 void BM_Fitness_Reference(benchmark::State& state) {

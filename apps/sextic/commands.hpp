@@ -16,5 +16,6 @@ CommandRunner add_plan_command(CLI::App& app);
 CommandRunner add_bench_command(CLI::App& app);
 CommandRunner add_scenarios_command(CLI::App& app);
 CommandRunner add_view_command(CLI::App& app);
+CommandRunner add_robot_command(CLI::App& app);
 
 }  // namespace sextic::cli

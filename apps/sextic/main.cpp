@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   add(add_bench_command(app));
   add(add_scenarios_command(app));
   add(add_view_command(app));
+  add(add_robot_command(app));
   add(add_list_command(app));
 
   try {

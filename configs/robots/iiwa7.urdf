@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- KUKA LBR iiwa 7 R800: kinematics and joint limits only (no collision geometry).
+<!-- KUKA LBR iiwa 7 R800: kinematics, joint limits and collision capsules.
      Sources (every number):
      - Kinematics: KUKA, "LBR iiwa 7 R800, LBR iiwa 14 R820 Specifications"
        (https://www.kuka.com/-/media/kuka-downloads/imported/48ec812b1b2947898ac2598aff70abc0/spez_lbr_iiwa_en.pdf),
@@ -12,11 +12,37 @@
        A3 +-170, A4 +-120, A5 +-170, A6 +-120, A7 +-175 deg; speed A1 98, A2 98, A3 100, A4 130,
        A5 140, A6 180, A7 180 deg/s (converted to rad and rad/s below). The efforts (176, 176, 110,
        110, 110, 40, 40 Nm) are the axes' maximum torques; Sextic does not read them. No joint
-       accelerations are given: a scenario gives them under limits.acceleration. -->
+       accelerations are given: a scenario gives them under limits.acceleration.
+     - Collision geometry: the manufacturer publishes none. Each link's <collision> cylinders (read
+       by Sextic as capsules: the segment along the axis, inflated by the radius) and spheres are
+       Sextic's own estimates enclosing the link's housing, sized from the published dimensions
+       above and the data sheet's drawings; they are not the manufacturer's numbers (docs/robots.md). -->
 <robot name="iiwa7">
-  <link name="iiwa_link_0"/>
-  <link name="iiwa_link_1"/><link name="iiwa_link_2"/><link name="iiwa_link_3"/><link name="iiwa_link_4"/>
-  <link name="iiwa_link_5"/><link name="iiwa_link_6"/><link name="iiwa_link_7"/><link name="iiwa_link_ee"/>
+  <link name="iiwa_link_0">
+    <collision><origin xyz="0 0 0.05" rpy="0 0 0"/><geometry><cylinder radius="0.09" length="0.1"/></geometry></collision>
+  </link>
+  <link name="iiwa_link_1">
+    <collision><origin xyz="0 0 0.16" rpy="0 0 0"/><geometry><cylinder radius="0.08" length="0.12"/></geometry></collision>
+  </link>
+  <link name="iiwa_link_2">
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.085"/></geometry></collision>
+  </link>
+  <link name="iiwa_link_3">
+    <collision><origin xyz="0 0 0.2" rpy="0 0 0"/><geometry><cylinder radius="0.07" length="0.16"/></geometry></collision>
+  </link>
+  <link name="iiwa_link_4">
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.075"/></geometry></collision>
+  </link>
+  <link name="iiwa_link_5">
+    <collision><origin xyz="0 0 0.2" rpy="0 0 0"/><geometry><cylinder radius="0.065" length="0.16"/></geometry></collision>
+  </link>
+  <link name="iiwa_link_6">
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.07"/></geometry></collision>
+  </link>
+  <link name="iiwa_link_7">
+    <collision><origin xyz="0 0 0.075" rpy="0 0 0"/><geometry><cylinder radius="0.05" length="0.07"/></geometry></collision>
+  </link>
+  <link name="iiwa_link_ee"/>
   <joint name="iiwa_joint_1" type="revolute">
     <parent link="iiwa_link_0"/><child link="iiwa_link_1"/>
     <origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="0 0 1"/>

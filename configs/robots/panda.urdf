@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Franka Emika Panda: kinematics and joint limits only (no collision geometry).
+<!-- Franka Emika Panda: kinematics, joint limits and collision capsules.
      Sources (every number):
      - Kinematics: Franka Control Interface documentation, "Robot and interface specifications"
        (https://frankaemika.github.io/docs/control_parameters.html), section "Denavit-Hartenberg
@@ -17,11 +17,40 @@
                      gives it under limits.acceleration, as configs/panda_shelf.yaml does)
        The efforts (87 Nm joints 1-4, 12 Nm joints 5-7) are that section's tau_j_max; Sextic does
        not read them.
-     Written for Sextic from those tables. -->
+     Written for Sextic from those tables.
+     - Collision geometry: the manufacturer publishes none. Each link's <collision> cylinders (read
+       by Sextic as capsules: the segment along the axis, inflated by the radius) and spheres are
+       Sextic's own estimates enclosing the link's housing, sized from the published dimensions
+       above and the data sheet's drawings; they are not the manufacturer's numbers (docs/robots.md). -->
 <robot name="panda">
-  <link name="panda_link0"/>
-  <link name="panda_link1"/><link name="panda_link2"/><link name="panda_link3"/><link name="panda_link4"/>
-  <link name="panda_link5"/><link name="panda_link6"/><link name="panda_link7"/><link name="panda_link8"/>
+  <link name="panda_link0">
+    <collision><origin xyz="0 0 0.095" rpy="0 0 0"/><geometry><cylinder radius="0.09" length="0.09"/></geometry></collision>
+  </link>
+  <link name="panda_link1">
+    <collision><origin xyz="0 0 -0.095" rpy="0 0 0"/><geometry><cylinder radius="0.07" length="0.19"/></geometry></collision>
+  </link>
+  <link name="panda_link2">
+    <collision><origin xyz="0 -0.08 0" rpy="0 1.570796327 -1.570796327"/><geometry><cylinder radius="0.07" length="0.16"/></geometry></collision>
+  </link>
+  <link name="panda_link3">
+    <collision><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><cylinder radius="0.065" length="0.1"/></geometry></collision>
+  </link>
+  <link name="panda_link4">
+    <collision><origin xyz="-0.04125 0 0" rpy="0 1.570796327 3.141592654"/><geometry><cylinder radius="0.065" length="0.0825"/></geometry></collision>
+  </link>
+  <link name="panda_link5">
+    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.2"/></geometry></collision>
+    <collision><origin xyz="0 0.08 -0.145" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.17"/></geometry></collision>
+  </link>
+  <link name="panda_link6">
+    <collision><origin xyz="0.044 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.055" length="0.088"/></geometry></collision>
+  </link>
+  <link name="panda_link7">
+    <collision><origin xyz="0 0 0.025" rpy="0 0 0"/><geometry><cylinder radius="0.05" length="0.11"/></geometry></collision>
+  </link>
+  <link name="panda_link8">
+    <collision><origin xyz="0 0 0.06" rpy="0 1.570796327 -0.7853981634"/><geometry><cylinder radius="0.045" length="0.160089"/></geometry></collision>
+  </link>
   <joint name="panda_joint1" type="revolute">
     <parent link="panda_link0"/><child link="panda_link1"/>
     <origin xyz="0 0 0.333" rpy="0 0 0"/><axis xyz="0 0 1"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Universal Robots UR5e: kinematics and joint limits only (no collision geometry).
+<!-- Universal Robots UR5e: kinematics, joint limits and collision capsules.
      Sources (every number):
      - Kinematics: Universal Robots support article "Parameters for calculations of kinematics and
        dynamics" (https://www.universal-robots.com/how-tos-and-faqs/faq/ur-faq/parameters-for-calculations-of-kinematics-and-dynamics-45257/),
@@ -14,11 +14,34 @@
        (+-2 pi rad), maximum speed 180 deg/s on every joint (pi rad/s). The efforts (150 Nm base,
        shoulder, elbow; 28 Nm wrists) are the values of Universal Robots' ROS description, not
        checked against the data sheet; Sextic does not read them.
-       The data sheet gives no joint accelerations: a scenario gives them under limits.acceleration. -->
+       The data sheet gives no joint accelerations: a scenario gives them under limits.acceleration.
+     - Collision geometry: the manufacturer publishes none. Each link's <collision> cylinders (read
+       by Sextic as capsules: the segment along the axis, inflated by the radius) and spheres are
+       Sextic's own estimates enclosing the link's housing, sized from the published dimensions
+       above and the data sheet's drawings; they are not the manufacturer's numbers (docs/robots.md). -->
 <robot name="ur5e">
-  <link name="base_link"/>
-  <link name="shoulder_link"/><link name="upper_arm_link"/><link name="forearm_link"/>
-  <link name="wrist_1_link"/><link name="wrist_2_link"/><link name="wrist_3_link"/><link name="flange"/>
+  <link name="base_link">
+    <collision><origin xyz="0 0 0.045" rpy="0 0 0"/><geometry><cylinder radius="0.075" length="0.09"/></geometry></collision>
+  </link>
+  <link name="shoulder_link">
+    <collision><origin xyz="0 0 0.155" rpy="0 0 0"/><geometry><cylinder radius="0.075" length="0.13"/></geometry></collision>
+  </link>
+  <link name="upper_arm_link">
+    <collision><origin xyz="-0.2125 0 0.138" rpy="0 1.570796327 3.141592654"/><geometry><cylinder radius="0.06" length="0.325"/></geometry></collision>
+  </link>
+  <link name="forearm_link">
+    <collision><origin xyz="-0.2 0 0.01" rpy="0 1.570796327 3.141592654"/><geometry><cylinder radius="0.05" length="0.32"/></geometry></collision>
+  </link>
+  <link name="wrist_1_link">
+    <collision><origin xyz="0 0 0.065" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.09"/></geometry></collision>
+  </link>
+  <link name="wrist_2_link">
+    <collision><origin xyz="0 0 0.045" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.09"/></geometry></collision>
+  </link>
+  <link name="wrist_3_link">
+    <collision><origin xyz="0 0 0.04" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.08"/></geometry></collision>
+  </link>
+  <link name="flange"/>
   <joint name="shoulder_pan_joint" type="revolute">
     <parent link="base_link"/><child link="shoulder_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="0 0 1"/>

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -290,26 +291,38 @@ void Robot::forward_kinematics(std::span<const double> q, std::span<Rigid> frame
 
 namespace {
 // Per-point bounds over the block, lane-wise first so that the loops vectorize.
+// Four lanes as a GCC vector: the min/max stay in registers (with arrays the compiler spilled them
+// and reloaded them at another width, and those store-to-load stalls were most of the kinematics'
+// time once capsule ends made the points many).
+using Lanes4 = double __attribute__((vector_size(32)));
+[[gnu::always_inline]] inline double lane_min(double a, double b) { return b < a ? b : a; }
+[[gnu::always_inline]] inline double lane_max(double a, double b) { return b > a ? b : a; }
+
 [[gnu::always_inline]] inline void point_bounds(ArmBatch& out) {
   constexpr std::size_t K = kBatchSamples;
+  static_assert(K % 8 == 0);
   for (std::size_t p = 0; p < out.points; ++p) {
     const double* coordinates[3] = {out.x[p], out.y[p], out.z[p]};
     for (int axis = 0; axis < 3; ++axis) {
       const double* v = coordinates[axis];
-      double lo[8], hi[8];
-      for (std::size_t l = 0; l < 8; ++l) lo[l] = hi[l] = v[l];
-      for (std::size_t k = 8; k < K; k += 8)
-        for (std::size_t l = 0; l < 8; ++l) {
-          lo[l] = v[k + l] < lo[l] ? v[k + l] : lo[l];
-          hi[l] = v[k + l] > hi[l] ? v[k + l] : hi[l];
-        }
-      double low = lo[0], high = hi[0];
-      for (std::size_t l = 1; l < 8; ++l) {
-        low = std::min(low, lo[l]);
-        high = std::max(high, hi[l]);
+      Lanes4 lo0, lo1;
+      std::memcpy(&lo0, v, sizeof lo0);
+      std::memcpy(&lo1, v + 4, sizeof lo1);
+      Lanes4 hi0 = lo0, hi1 = lo1;
+      for (std::size_t k = 8; k < K; k += 8) {
+        Lanes4 a, b;
+        std::memcpy(&a, v + k, sizeof a);
+        std::memcpy(&b, v + k + 4, sizeof b);
+        lo0 = a < lo0 ? a : lo0;
+        lo1 = b < lo1 ? b : lo1;
+        hi0 = a > hi0 ? a : hi0;
+        hi1 = b > hi1 ? b : hi1;
       }
-      out.bounds[p].lo[axis] = low;
-      out.bounds[p].hi[axis] = high;
+      // min and max are exact: the order of the reduction changes no bound.
+      lo0 = lo1 < lo0 ? lo1 : lo0;
+      hi0 = hi1 > hi0 ? hi1 : hi0;
+      out.bounds[p].lo[axis] = lane_min(lane_min(lo0[0], lo0[1]), lane_min(lo0[2], lo0[3]));
+      out.bounds[p].hi[axis] = lane_max(lane_max(hi0[0], hi0[1]), lane_max(hi0[2], hi0[3]));
     }
   }
 }

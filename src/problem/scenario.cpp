@@ -50,11 +50,15 @@ double read_link_radius(const Reader& r, const YAML::Node& node) {
 // The arm's collision geometry (docs/robots.md): the polyline with link_radius, or capsules from
 // the URDF's collision elements and robot.capsules; then robot.self_collision's pairs.
 void read_link_geometry(const Reader& r, const YAML::Node& node, const UrdfRobot& urdf, Scenario& s) {
-  bool polyline = false;
+  // link_radius asks for the polyline (a URDF's collision geometry is then not used); robot.geometry
+  // says so explicitly.
+  const YAML::Node lr = node["link_radius"];
+  bool polyline = lr.IsDefined() && !node["capsules"].IsDefined();
   if (const YAML::Node g = node["geometry"]; g.IsDefined()) {
     const std::string kind = r.text(g, "robot.geometry");
     if (kind == "polyline") polyline = true;
-    else if (kind != "capsules") r.fail(g, "robot.geometry", "'" + kind + "' is not one of: capsules, polyline");
+    else if (kind == "capsules") polyline = false;
+    else r.fail(g, "robot.geometry", "'" + kind + "' is not one of: capsules, polyline");
   }
   std::vector<LinkShape> given;
   const YAML::Node list = node["capsules"];
@@ -103,13 +107,12 @@ void read_link_geometry(const Reader& r, const YAML::Node& node, const UrdfRobot
       if (!named(shape.link)) shapes.push_back(shape);
     shapes.insert(shapes.end(), given.begin(), given.end());
   }
-  const YAML::Node lr = node["link_radius"];
   const YAML::Node padding = node["padding"];
   if (!shapes.empty()) {
     if (lr.IsDefined())
       r.fail(lr, "robot.link_radius",
-             "the robot has capsules (robot.capsules or the URDF's collision geometry), so the polyline's radius does not apply; "
-             "use robot.padding to grow every capsule, or robot.geometry: polyline");
+             "is the polyline's radius, and the geometry here is capsules (robot.capsules, or robot.geometry: capsules); "
+             "use robot.padding to grow every capsule");
     const double pad = padding.IsDefined() ? r.non_negative(padding, "robot.padding") : 0.0;
     if (padding.IsDefined()) check_workspace(r, padding, "robot.padding", pad);
     for (LinkShape& shape : shapes) shape.radius += pad;

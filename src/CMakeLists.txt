@@ -111,6 +111,7 @@ target_compile_definitions(sextic_backends PRIVATE ${SEXTIC_BACKEND_DEFINITIONS}
 
 sextic_library(sextic_bench bench
   bench/generator.cpp
+  bench/robot_scene_generator.cpp
   bench/runner.cpp
   bench/worker.cpp
   bench/statistics.cpp

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "output_files.hpp"
 #include "sextic/bench/bench.hpp"
+#include "sextic/bench/robot_scene_generator.hpp"
 #include "sextic/support/error.hpp"
 
 namespace sextic::cli {
@@ -14,7 +15,8 @@ namespace {
 
 struct GenerateArgs {
   std::string count, seed, search_evaluations, threads;
-  std::string out = "configs/generated";
+  std::string out;  // default configs/generated, or configs/robot-scenes with --robot and --scene
+  std::string robot, scene, library = "configs";
 };
 
 // The search takes minutes; an output folder that cannot be made is found out before it starts.
@@ -30,6 +32,38 @@ void check_output_folder(const std::filesystem::path& out) {
     throw InputError({existing.string(), 0, 0}, "--out", "the folder is not writable");
 }
 
+// --robot R --scene S: problems for a shipped robot in a shipped scene (docs/robots.md).
+int run_robot_scene(const GenerateArgs& args) {
+  bench::RobotSceneSettings settings;
+  if (args.robot.empty()) throw InputError({}, "--robot", "--scene needs --robot (one of: ur5e, panda, iiwa7)");
+  if (args.scene.empty())
+    throw InputError({}, "--scene", "--robot needs --scene (one of: table, shelf, bookshelf, bin, cage)");
+  settings.robot = args.robot;
+  settings.scene = args.scene;
+  if (!args.count.empty()) settings.count = static_cast<std::size_t>(parse_whole(args.count, "--count", 1, 99));
+  if (!args.seed.empty()) settings.seed = parse_seed(args.seed, "--seed");
+  if (!args.search_evaluations.empty())
+    settings.search_evaluations = parse_whole(args.search_evaluations, "--search-evaluations", 100, 100'000'000);
+  if (!args.threads.empty()) settings.threads = parse_threads(args.threads, "--threads");
+  settings.library = args.library;
+  settings.out = args.out.empty() ? "configs/robot-scenes" : args.out;
+  // The names and the shipped files are checked (by a run of zero problems) before the output
+  // folder and the search.
+  {
+    bench::RobotSceneSettings check = settings;
+    check.count = 0;
+    (void)bench::generate_robot_scene_scenarios(check);
+  }
+  check_output_folder(settings.out);
+  const auto scenarios =
+      bench::generate_robot_scene_scenarios(settings, [](const std::string& line) { std::cerr << line << "\n"; });
+  OutputSet files(settings.out);
+  for (const auto& s : scenarios) files.add(s.name + ".yaml", s.yaml);
+  files.commit();
+  std::cout << "wrote " << scenarios.size() << " scenarios to " << settings.out.string() << "\n";
+  return 0;
+}
+
 }  // namespace
 
 CommandRunner add_scenarios_command(CLI::App& app) {
@@ -41,9 +75,15 @@ CommandRunner add_scenarios_command(CLI::App& app) {
   generate->add_option("--search-evaluations", args->search_evaluations,
                        "Evaluations per best-known search, at least 100 (default 4000)");
   generate->add_option("--threads", args->threads, "Threads for the searches (default 1; the files are the same for any count)");
-  generate->add_option("--out", args->out, "Folder for the YAML files (default configs/generated)");
+  generate->add_option("--out", args->out,
+                       "Folder for the YAML files (default configs/generated; configs/robot-scenes with --robot)");
+  generate->add_option("--robot", args->robot, "A shipped robot (ur5e, panda, iiwa7): problems for it in --scene");
+  generate->add_option("--scene", args->scene, "A shipped scene (table, shelf, bookshelf, bin, cage), with --robot");
+  generate->add_option("--library", args->library,
+                       "The folder with robots/<robot>.urdf and scenes/<scene>.scene (default configs)");
   sub->require_subcommand(1);
   return [args]() {
+    if (!args->robot.empty() || !args->scene.empty()) return run_robot_scene(*args);
     // Every argument is checked before the search starts (it takes minutes).
     bench::GeneratorSettings settings;
     if (!args->count.empty()) settings.count = static_cast<std::size_t>(parse_whole(args->count, "--count", 1, 999));
@@ -53,12 +93,13 @@ CommandRunner add_scenarios_command(CLI::App& app) {
     if (!args->search_evaluations.empty())
       settings.search_evaluations = parse_whole(args->search_evaluations, "--search-evaluations", 100, 100'000'000);
     if (!args->threads.empty()) settings.threads = parse_threads(args->threads, "--threads");
-    check_output_folder(args->out);
+    const std::string out = args->out.empty() ? "configs/generated" : args->out;
+    check_output_folder(out);
     const auto scenarios = bench::generate_scenarios(settings, [](const std::string& line) { std::cerr << line << "\n"; });
-    OutputSet files(args->out);
+    OutputSet files(out);
     for (const auto& s : scenarios) files.add(s.name + ".yaml", s.yaml);
     files.commit();
-    std::cout << "wrote " << scenarios.size() << " scenarios to " << args->out << "\n";
+    std::cout << "wrote " << scenarios.size() << " scenarios to " << out << "\n";
     return 0;
   };
 }

@@ -347,11 +347,23 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
       s.obstacles.push_back(read_obstacle(r, obstacles[i], indexed("obstacles", i)));
   }
   // A MoveIt .scene file (relative to the scenario): its objects follow the listed obstacles.
+  // Either the file's name, or {file, offset}: the offset (mm) moves every object of the scene, to
+  // place one scene for robots of different sizes.
   if (const YAML::Node scene = root["scene"]; scene.IsDefined()) {
-    std::filesystem::path path = r.text(scene, "scene");
+    const bool placed = scene.IsMap();
+    if (placed) r.check_keys(scene, "scene", {"file", "offset"});
+    const YAML::Node file = placed ? r.require(scene, "file", "scene") : scene;
+    const char* field = placed ? "scene.file" : "scene";
+    std::filesystem::path path = r.text(file, field);
     if (path.is_relative()) path = std::filesystem::path(r.file()).parent_path() / path;
-    if (!std::filesystem::is_regular_file(path)) r.fail(scene, "scene", "cannot read '" + path.string() + "'");
-    for (Obstacle& o : load_moveit_scene(path)) s.obstacles.push_back(std::move(o));
+    if (!std::filesystem::is_regular_file(path)) r.fail(file, field, "cannot read '" + path.string() + "'");
+    const Vec3 offset = placed && scene["offset"].IsDefined() ? read_point(r, scene, "offset", "scene") : Vec3::Zero();
+    for (Obstacle& o : load_moveit_scene(path)) {
+      std::visit([&](auto& shape) { shape.center += offset; }, o);
+      if (obstacle_center(o).cwiseAbs().maxCoeff() > kWorkspaceMm)
+        r.fail(scene["offset"], "scene.offset", "moves an object of the scene out of the workspace, |x| <= 1e6 mm");
+      s.obstacles.push_back(std::move(o));
+    }
   }
 
   read_trajectory(r, root, s);

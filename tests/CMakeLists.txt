@@ -28,6 +28,7 @@ add_executable(sextic_tests
   test_broadphase.cpp
   test_outputs_doc.cpp
   test_generate.cpp
+  test_robot_scenes.cpp
   test_bench_workers.cpp
   test_certification_bulk.cpp
 )

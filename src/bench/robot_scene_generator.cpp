@@ -76,8 +76,11 @@ const std::vector<SceneSpec>& scenes() {
                                              box("second row", {550, -370, 130}, {820, 370, 370}),
                                              box("top row", {550, -370, 430}, {820, 370, 970})};
   static const std::vector<Region> table_top{box("above the table", {350, -450, -170}, {850, 450, 50})};
-  static const std::vector<Region> cage_walls{box("along the x = -350 wall", {-300, 0, 0}, {-100, 600, 900}),
-                                              box("along the y = -350 wall", {0, -300, 0}, {600, -100, 900})};
+  // Along the two sides nearest the robot once the cage is moved (below): the back (x = -750 in
+  // the cage's frame, -350 in the robot's) and the right (y = -750; -350), 50 to 250 mm inside
+  // them, up to 100 mm below the roof (z = 1300; 1000).
+  static const std::vector<Region> cage_walls{box("along the back side", {-700, -400, 300}, {-500, 200, 1200}),
+                                              box("along the right side", {-400, -700, 300}, {200, -500, 1200})};
   static const std::vector<SceneSpec> specs{
       // 30 to 250 mm above the top (z = -200), inside its edges by 50 mm.
       {"table", Vec3::Zero(), table_top, table_top, false, 300},

@@ -246,7 +246,8 @@ std::vector<GeneratedScenario> generate_robot_scene_scenarios(const RobotSceneSe
   const auto scene_file = settings.library / "scenes" / (scene.name + ".scene");
   for (const auto& file : {urdf_file, scene_file})
     if (!std::filesystem::is_regular_file(file))
-      throw InputError({file.string(), 0, 0}, "--library", "cannot read the shipped file " + file.string());
+      throw InputError({}, "--library",
+                       "cannot read the shipped file " + file.string() + " (run from the repository's root, or give --library)");
   // The written files name the URDF and the scene relative to their folder; the generator itself
   // reads them by absolute paths (the folder need not exist yet).
   const Paths written{relative_path(urdf_file, settings.out), relative_path(scene_file, settings.out)};

@@ -34,6 +34,7 @@ Scenario scenario_with_scene(const fs::path& dir, const std::string& scene_line)
   return load_scenario(file);
 }
 
+#if SEXTIC_WITH_URDF
 // The smallest exact distance (mm) from the arm's polyline at q to the scenario's obstacles, less
 // the link radius.
 double clearance(const Scenario& s, const std::vector<double>& q) {
@@ -53,6 +54,7 @@ bool within_limits(const Scenario& s, const std::vector<double>& q) {
   }
   return true;
 }
+#endif  // SEXTIC_WITH_URDF
 
 }  // namespace
 

@@ -21,6 +21,9 @@
 #include <pagmo/algorithms/de.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
+
+#include "../src/optimizers/pagmo_support.hpp"
+#include "sextic/optimizers/random.hpp"
 #endif
 #include "sextic/forms/penalty_form.hpp"
 #include "sextic/problem/arm_batch.hpp"
@@ -263,10 +266,12 @@ void BM_Population(benchmark::State& state) {
 BENCHMARK(BM_Population)->ArgNames({"threads", "size"})->ArgsProduct({{1, 2}, {50, 1000}})->UseRealTime();
 
 #if SEXTIC_WITH_PAGMO
-// The pagmo wrapper's cost per evaluation: a whole pagmo `de` run (population 20, 1000 evaluations,
-// one thread) against a plain loop over the very points that run evaluated, in the same order.
-// The ratio of the two, less 1, is the overhead of pagmo and of the wrapper (the Objective's
-// accounting included).
+// The pagmo wrapper's cost per evaluation, three ways over the same 1000 points of the paper
+// scenario (population 20, one thread): a whole pagmo `de` run through Sextic's wrapper; the same
+// `de` on a bare pagmo problem that calls the fitness directly (no Objective, no unit box, no
+// budget, one evolve of 49 generations), from the wrapper's initial population and seed; and a plain
+// loop over the points the wrapper run evaluated, in its order. The bodies are functions of their
+// own so that scripts/pagmo_overhead.sh can count their instructions under callgrind.
 namespace {
 
 class RecordingProblem final : public sextic::Problem {
@@ -285,6 +290,8 @@ class RecordingProblem final : public sextic::Problem {
   const sextic::Problem& inner_;
 };
 
+constexpr std::uint64_t kDeSeed = 1;
+
 std::unique_ptr<sextic::Optimizer> pagmo_de() {
   sextic::register_backends();
   const sextic::OptimizerEntry* entry = sextic::OptimizerRegistry::instance().find("de");
@@ -298,63 +305,94 @@ const std::vector<std::vector<double>>& de_points() {
     sextic::Budget budget;
     budget.max_evaluations = 1000;
     sextic::Objective objective(recording, budget, pool);
-    pagmo_de()->minimize(objective, 1);
+    pagmo_de()->minimize(objective, kDeSeed);
     return recording.points;
   }();
   return points;
 }
 
-}  // namespace
-
-void BM_PagmoDeRun(benchmark::State& state) {
-  sextic::ThreadPool pool(1);
-  sextic::Budget budget;
-  budget.max_evaluations = 1000;
-  const auto solver = pagmo_de();
-  for (auto _ : state) {
-    sextic::Objective objective(paper(), budget, pool);
-    solver->minimize(objective, 1);
-    benchmark::DoNotOptimize(objective.best_fitness());
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 1000);
-}
-BENCHMARK(BM_PagmoDeRun)->Unit(benchmark::kMillisecond);
-
-void BM_PagmoDePlainLoop(benchmark::State& state) {
-  const auto& points = de_points();
-  const auto& problem = paper();
-  for (auto _ : state) {
-    double best = 0.0;
-    for (const auto& x : points) best = std::min(best, problem.fitness(x));
-    benchmark::DoNotOptimize(best);
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * points.size()));
-}
-BENCHMARK(BM_PagmoDePlainLoop)->Unit(benchmark::kMillisecond);
-
-// pagmo's own share: the same `de` (population 20, 50 generations in one evolve) on a bare pagmo
-// problem that calls the fitness directly, without the Objective, the unit box or the budget.
-namespace {
 struct BareUdp {
   const sextic::Problem* problem = nullptr;
-  pagmo::vector_double fitness(const pagmo::vector_double& x) const { return {problem->fitness(x)}; }
+  std::vector<std::vector<double>>* points = nullptr;  // when set, records what it evaluates
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    if (points) points->push_back(x);
+    return {problem->fitness(x)};
+  }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
     if (!problem) return {{0.0}, {1.0}};
     const auto lo = problem->lower(), hi = problem->upper();
     return {pagmo::vector_double(lo.begin(), lo.end()), pagmo::vector_double(hi.begin(), hi.end())};
   }
 };
+
+// The seed the wrapper gives pagmo's `de` for run seed kDeSeed (PagmoOptimizer::minimize).
+unsigned wrapper_algorithm_seed() {
+  sextic::Random random(kDeSeed);
+  std::uint64_t state = random.next();
+  return sextic::detail::derive_seed(state);
+}
+
 }  // namespace
 
-void BM_PagmoDeBare(benchmark::State& state) {
-  const pagmo::problem problem{BareUdp{&paper()}};
-  for (auto _ : state) {
-    pagmo::population pop(problem, 20u, 1u);
-    pagmo::algorithm algo(pagmo::de(49u, 0.8, 0.9, 2u, 0.0, 0.0, 1u));
-    pop = algo.evolve(pop);
-    benchmark::DoNotOptimize(pop.champion_f());
-  }
+[[gnu::noinline]] double pagmo_wrapper_run(sextic::Optimizer& solver, sextic::ThreadPool& pool) {
+  sextic::Budget budget;
+  budget.max_evaluations = 1000;
+  sextic::Objective objective(paper(), budget, pool);
+  solver.minimize(objective, kDeSeed);
+  return objective.best_fitness();
+}
+
+[[gnu::noinline]] double bare_de(std::vector<std::vector<double>>* record) {
+  const pagmo::problem problem{BareUdp{&paper(), record}};
+  pagmo::population pop(problem, 0u, 1u);
+  const auto& start = de_points();
+  for (std::size_t i = 0; i < 20; ++i) pop.push_back(start[i]);
+  pagmo::algorithm algo(pagmo::de(49u, 0.8, 0.9, 2u, 0.0, 0.0, wrapper_algorithm_seed()));
+  pop = algo.evolve(pop);
+  return pop.champion_f()[0];
+}
+
+[[gnu::noinline]] double pagmo_bare_run() { return bare_de(nullptr); }
+
+[[gnu::noinline]] double pagmo_plain_loop(const std::vector<std::vector<double>>& points) {
+  const auto& problem = paper();
+  double best = 0.0;
+  for (const auto& x : points) best = std::min(best, problem.fitness(x));
+  return best;
+}
+
+void BM_PagmoDeRun(benchmark::State& state) {
+  sextic::ThreadPool pool(1);
+  const auto solver = pagmo_de();
+  for (auto _ : state) benchmark::DoNotOptimize(pagmo_wrapper_run(*solver, pool));
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 1000);
+}
+BENCHMARK(BM_PagmoDeRun)->Unit(benchmark::kMillisecond);
+
+void BM_PagmoDePlainLoop(benchmark::State& state) {
+  const auto& points = de_points();
+  for (auto _ : state) benchmark::DoNotOptimize(pagmo_plain_loop(points));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * points.size()));
+}
+BENCHMARK(BM_PagmoDePlainLoop)->Unit(benchmark::kMillisecond);
+
+void BM_PagmoDeBare(benchmark::State& state) {
+  // The bare run evaluates the wrapper's points (in G rather than in the unit box, so equal to
+  // rounding): the comparison is of the same work.
+  const auto& points = de_points();
+  std::vector<std::vector<double>> seen;
+  bare_de(&seen);
+  double worst = seen.size() == points.size() ? 0.0 : 1.0;
+  for (std::size_t i = 0; i < std::min(seen.size(), points.size()); ++i)
+    for (std::size_t j = 0; j < points[i].size(); ++j)
+      worst = std::max(worst, std::abs(seen[i][j] - points[i][j]) / (paper().upper()[j] - paper().lower()[j]));
+  if (worst > 1e-9) {
+    state.SkipWithError("the bare run does not evaluate the wrapper's points");
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(pagmo_bare_run());
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 1000);
+  state.counters["max_point_difference"] = worst;
 }
 BENCHMARK(BM_PagmoDeBare)->Unit(benchmark::kMillisecond);
 #endif

@@ -146,6 +146,14 @@ struct Algorithm {
 
 unsigned u32(std::int64_t v) { return static_cast<unsigned>(v); }
 
+// One evolve of any algorithm above, the population moved in and out (pagmo_support.hpp).
+pagmo::population evolve(const pagmo::algorithm& algo, pagmo::population& pop) {
+  return detail::evolve_moving<pagmo::de, pagmo::sade, pagmo::de1220, pagmo::pso, pagmo::pso_gen, pagmo::cmaes,
+                               pagmo::xnes, pagmo::sea, pagmo::sga, pagmo::gaco, pagmo::cstrs_self_adaptive,
+                               pagmo::bee_colony, pagmo::simulated_annealing, pagmo::compass_search, pagmo::ihs,
+                               pagmo::gwo, pagmo::mbh>(algo, pop);
+}
+
 
 template <class S>
 Algorithm algorithm(std::string name, std::string description, const SettingsTable<S>& table, Run run,
@@ -700,7 +708,7 @@ StopReason PagmoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
                         : static_cast<std::int64_t>(std::ceil(static_cast<double>(remaining) / a.per_generation(np))) + 1;
       pagmo::algorithm algo = a.make(own_, Build{u32(std::min<std::int64_t>(gen, 4'000'000'000)),
                                                  unlimited ? 100'000 : remaining, algorithm_seed, batch});
-      pop = algo.evolve(pop);
+      pop = evolve(algo, pop);
       if (a.name == "simulated_annealing") return {StopCause::iteration_limit, "annealing_schedule"};
       if (a.name == "compass_search") return {StopCause::converged, "stop_range"};
       if (a.name == "mbh") return {StopCause::converged, "mbh_stop"};
@@ -712,7 +720,7 @@ StopReason PagmoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
     const double ftol = options_.real("ftol"), xtol = options_.real("xtol");
     for (std::int64_t generation = 1; generation <= limit; ++generation) {
       if (objective.done()) return {};
-      pop = algo.evolve(pop);
+      pop = evolve(algo, pop);
       record_generation(generation);
       if (a.has_tolerances && (ftol > 0 || xtol > 0)) {
         // pagmo's own test for DE, between generations (pagmo's is inside a run of many).

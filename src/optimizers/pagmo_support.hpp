@@ -4,6 +4,10 @@
 #include <cstdint>
 #include <exception>
 #include <string>
+#include <utility>
+
+#include <pagmo/algorithm.hpp>
+#include <pagmo/population.hpp>
 
 namespace sextic::detail {
 
@@ -17,6 +21,17 @@ inline std::uint32_t derive_seed(std::uint64_t& state) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return static_cast<std::uint32_t>((z ^ (z >> 31)) >> 32);
+}
+
+// pagmo::algorithm::evolve takes the population by const reference and every pagmo algorithm takes
+// it by value, so each call copies the population with its problem (once per generation when a run
+// goes generation by generation). Handing the population straight to the algorithm, when it is one
+// of `Uda...`, moves it in instead: the same evolve, without the copy. `pop` is left moved from.
+template <class Uda, class... Rest>
+pagmo::population evolve_moving(const pagmo::algorithm& algorithm, pagmo::population& pop) {
+  if (const Uda* uda = algorithm.extract<Uda>()) return uda->evolve(std::move(pop));
+  if constexpr (sizeof...(Rest) > 0) return evolve_moving<Rest...>(algorithm, pop);
+  else return algorithm.evolve(pop);
 }
 
 // pagmo's messages carry its source location on the lines before "what: ".

@@ -268,10 +268,11 @@ BENCHMARK(BM_Population)->ArgNames({"threads", "size"})->ArgsProduct({{1, 2}, {5
 #if SEXTIC_WITH_PAGMO
 // The pagmo wrapper's cost per evaluation, three ways over the same 1000 points of the paper
 // scenario (population 20, one thread): a whole pagmo `de` run through Sextic's wrapper; the same
-// `de` on a bare pagmo problem that calls the fitness directly (no Objective, no unit box, no
-// budget, one evolve of 49 generations), from the wrapper's initial population and seed; and a plain
-// loop over the points the wrapper run evaluated, in its order. The bodies are functions of their
-// own so that scripts/pagmo_overhead.sh can count their instructions under callgrind.
+// `de` on a bare pagmo problem that scales u to G and calls the fitness directly (no Objective, no
+// budget, one evolve of 49 generations), from the wrapper's initial population and seed, so that
+// it evaluates the wrapper's very points; and a plain loop over those points, in their order. The
+// bodies are functions of their own so that scripts/pagmo_overhead.sh can count their instructions
+// under callgrind.
 namespace {
 
 class RecordingProblem final : public sextic::Problem {
@@ -311,26 +312,24 @@ const std::vector<std::vector<double>>& de_points() {
   return points;
 }
 
+// In the unit box, scaled to G as the wrapper scales it (G = lower + u (upper - lower)), so that it
+// evaluates the wrapper's very points.
 struct BareUdp {
   const sextic::Problem* problem = nullptr;
   std::vector<std::vector<double>>* points = nullptr;  // when set, records what it evaluates
-  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    if (points) points->push_back(x);
-    return {problem->fitness(x)};
+  mutable std::vector<double> g;
+  pagmo::vector_double fitness(const pagmo::vector_double& u) const {
+    const auto lo = problem->lower(), hi = problem->upper();
+    g.resize(u.size());
+    for (std::size_t j = 0; j < u.size(); ++j) g[j] = lo[j] + std::clamp(u[j], 0.0, 1.0) * (hi[j] - lo[j]);
+    if (points) points->push_back(g);
+    return {problem->fitness(g)};
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
-    if (!problem) return {{0.0}, {1.0}};
-    const auto lo = problem->lower(), hi = problem->upper();
-    return {pagmo::vector_double(lo.begin(), lo.end()), pagmo::vector_double(hi.begin(), hi.end())};
+    const std::size_t n = problem ? problem->dimension() : 1;
+    return {pagmo::vector_double(n, 0.0), pagmo::vector_double(n, 1.0)};
   }
 };
-
-// The seed the wrapper gives pagmo's `de` for run seed kDeSeed (PagmoOptimizer::minimize).
-unsigned wrapper_algorithm_seed() {
-  sextic::Random random(kDeSeed);
-  std::uint64_t state = random.next();
-  return sextic::detail::derive_seed(state);
-}
 
 }  // namespace
 
@@ -343,11 +342,18 @@ unsigned wrapper_algorithm_seed() {
 }
 
 [[gnu::noinline]] double bare_de(std::vector<std::vector<double>>* record) {
-  const pagmo::problem problem{BareUdp{&paper(), record}};
+  const pagmo::problem problem{BareUdp{&paper(), record, {}}};
+  // The wrapper's initial population and algorithm seed for run seed kDeSeed (PagmoOptimizer::minimize).
+  sextic::Random random(kDeSeed);
+  std::uint64_t state = random.next();
+  const unsigned seed = sextic::detail::derive_seed(state);
   pagmo::population pop(problem, 0u, 1u);
-  const auto& start = de_points();
-  for (std::size_t i = 0; i < 20; ++i) pop.push_back(start[i]);
-  pagmo::algorithm algo(pagmo::de(49u, 0.8, 0.9, 2u, 0.0, 0.0, wrapper_algorithm_seed()));
+  for (std::size_t i = 0; i < 20; ++i) {
+    pagmo::vector_double u(problem.get_nx());
+    for (double& v : u) v = random.uniform();
+    pop.push_back(u);
+  }
+  pagmo::algorithm algo(pagmo::de(49u, 0.8, 0.9, 2u, 0.0, 0.0, seed));
   pop = algo.evolve(pop);
   return pop.champion_f()[0];
 }
@@ -377,22 +383,16 @@ void BM_PagmoDePlainLoop(benchmark::State& state) {
 BENCHMARK(BM_PagmoDePlainLoop)->Unit(benchmark::kMillisecond);
 
 void BM_PagmoDeBare(benchmark::State& state) {
-  // The bare run evaluates the wrapper's points (in G rather than in the unit box, so equal to
-  // rounding): the comparison is of the same work.
+  // The bare run evaluates the wrapper's very points, in its order: the comparison is of the same work.
   const auto& points = de_points();
   std::vector<std::vector<double>> seen;
   bare_de(&seen);
-  double worst = seen.size() == points.size() ? 0.0 : 1.0;
-  for (std::size_t i = 0; i < std::min(seen.size(), points.size()); ++i)
-    for (std::size_t j = 0; j < points[i].size(); ++j)
-      worst = std::max(worst, std::abs(seen[i][j] - points[i][j]) / (paper().upper()[j] - paper().lower()[j]));
-  if (worst > 1e-9) {
+  if (seen != points) {
     state.SkipWithError("the bare run does not evaluate the wrapper's points");
     return;
   }
   for (auto _ : state) benchmark::DoNotOptimize(pagmo_bare_run());
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 1000);
-  state.counters["max_point_difference"] = worst;
 }
 BENCHMARK(BM_PagmoDeBare)->Unit(benchmark::kMillisecond);
 #endif

@@ -7,6 +7,12 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/algorithms/de.hpp>
+#include <pagmo/algorithms/pso.hpp>
+#include <pagmo/algorithms/sade.hpp>
+#include <pagmo/algorithms/xnes.hpp>
+#include <pagmo/problems/rosenbrock.hpp>
 #include <pagmo/utils/hypervolume.hpp>
 #include <sstream>
 #include <string>
@@ -14,6 +20,7 @@
 #include <vector>
 
 #include "cli_helpers.hpp"
+#include "optimizers/pagmo_support.hpp"
 #include "sextic/backends.hpp"
 #include "sextic/optimizers/chain.hpp"
 #include "sextic/optimizers/optimizer.hpp"
@@ -514,4 +521,32 @@ TEST_CASE("bench: a front whose points were not checked reports no certified F (
   std::ifstream md(dir / "out" / "summary.md");
   const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
   CHECK(text.find("| not checked |") != std::string::npos);
+}
+
+TEST_CASE("pagmo: an evolve with the population moved in is pagmo's own evolve, generation after generation") {
+  // The wrapper hands the population to the algorithm itself (no copy per generation); pagmo's
+  // algorithm::evolve copies it. Two identical algorithms, one driven each way, must keep identical
+  // populations, including those whose state carries over between calls (sade, cmaes, pso).
+  const pagmo::problem problem{pagmo::rosenbrock(4u)};
+  const auto both = [&](pagmo::algorithm copying, pagmo::algorithm moving) {
+    pagmo::population a(problem, 20u, 3u), b = a;
+    for (int generation = 1; generation <= 6; ++generation) {
+      INFO(copying.get_name() << ", generation " << generation);
+      a = copying.evolve(a);
+      b = detail::evolve_moving<pagmo::de, pagmo::sade, pagmo::pso, pagmo::cmaes>(moving, b);
+      CHECK(b.get_x() == a.get_x());
+      CHECK(b.get_f() == a.get_f());
+      CHECK(b.get_problem().get_fevals() == a.get_problem().get_fevals());
+    }
+    CHECK(a.get_problem().get_fevals() > 20u);  // they did evolve
+  };
+  both(pagmo::algorithm(pagmo::de(1u, 0.8, 0.9, 2u, 0, 0, 5u)), pagmo::algorithm(pagmo::de(1u, 0.8, 0.9, 2u, 0, 0, 5u)));
+  both(pagmo::algorithm(pagmo::sade(1u, 2u, 1u, 0, 0, true, 5u)), pagmo::algorithm(pagmo::sade(1u, 2u, 1u, 0, 0, true, 5u)));
+  both(pagmo::algorithm(pagmo::pso(1u, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, true, 5u)),
+       pagmo::algorithm(pagmo::pso(1u, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, true, 5u)));
+  both(pagmo::algorithm(pagmo::cmaes(1u, -1, -1, -1, -1, 0.5, 0, 0, true, true, 5u)),
+       pagmo::algorithm(pagmo::cmaes(1u, -1, -1, -1, -1, 0.5, 0, 0, true, true, 5u)));
+  // Not in the list: pagmo's own evolve, the same again.
+  both(pagmo::algorithm(pagmo::xnes(1u, -1, -1, -1, -1, 0, 0, true, true, 5u)),
+       pagmo::algorithm(pagmo::xnes(1u, -1, -1, -1, -1, 0, 0, true, true, 5u)));
 }

@@ -331,11 +331,11 @@ StopReason ParetoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
       const std::int64_t gen =
           own > 0 ? own : (unlimited ? 100 : remaining / static_cast<std::int64_t>(np) + 2);
       pagmo::algorithm algo = a.make(options_, u32(std::min<std::int64_t>(gen, 4'000'000'000)), algorithm_seed);
-      pop = algo.evolve(pop);
+      pop = detail::evolve_moving<pagmo::nsga2, pagmo::moead, pagmo::nspso, pagmo::maco>(algo, pop);
     } else {
       pagmo::algorithm algo = a.make(options_, 1u, algorithm_seed);
       const std::int64_t limit = own > 0 ? own : (unlimited ? 100 : std::numeric_limits<std::int64_t>::max());
-      for (std::int64_t generation = 1; generation <= limit && !objective.done(); ++generation) pop = algo.evolve(pop);
+      for (std::int64_t generation = 1; generation <= limit && !objective.done(); ++generation) pop = detail::evolve_moving<pagmo::nsga2, pagmo::moead, pagmo::nspso, pagmo::maco>(algo, pop);
     }
   } catch (const detail::BudgetSpent&) {
     reason = {};

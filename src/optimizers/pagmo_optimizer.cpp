@@ -49,6 +49,17 @@ struct Evaluator {
   bool constrained = false;
   mutable std::vector<double> scratch;  // G of the one point pagmo evaluates at a time (one thread)
 
+  // A run of many DE generations in one evolve (PagmoOptimizer::minimize) records its generations
+  // here as they end: DE judges its population's members in index order, one trial each per
+  // generation, and a trial replaces its target when its fitness is no worse, so the population's
+  // fitness follows from the evaluations alone.
+  struct Generations {
+    std::vector<double> fitness;  // of the population, member by member
+    std::size_t next = 0;         // the member the next trial is judged against
+    std::int64_t generation = 0;  // the last one recorded
+  };
+  mutable Generations* generations = nullptr;
+
   std::size_t constraint_count() const { return constrained ? objective->problem().constraint_count() : 0; }
   std::size_t width() const { return 1 + constraint_count(); }
 
@@ -63,6 +74,14 @@ struct Evaluator {
       // pagmo's per-individual path (de, sade, pso, ...): no allocation, no pool round trip.
       box->to_problem(u, scratch);
       out[0] = o(scratch);
+      if (generations) {
+        Generations& g = *generations;
+        if (out[0] <= g.fitness[g.next]) g.fitness[g.next] = out[0];
+        if (++g.next == g.fitness.size()) {
+          g.next = 0;
+          o.record_generation(++g.generation, g.fitness);
+        }
+      }
       return;
     }
     std::vector<std::vector<double>> points(count);
@@ -644,7 +663,7 @@ StopReason PagmoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
   detail::UnitBox box(objective);
   const std::size_t n = box.size();
   const std::size_t np = static_cast<std::size_t>(options_.integer("population"));
-  Evaluator evaluator{&objective, &box, form_ != PagmoForm::fitness, {}};
+  Evaluator evaluator{&objective, &box, form_ != PagmoForm::fitness, {}, nullptr};
   TrajectoryUdp udp{&evaluator};
   pagmo::problem inner(udp);
   if (evaluator.constrained) inner.set_c_tol(options_.real("constraint_tolerance"));
@@ -714,10 +733,28 @@ StopReason PagmoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
       if (a.name == "mbh") return {StopCause::converged, "mbh_stop"};
       return {StopCause::iteration_limit, "generations"};
     }
-    pagmo::algorithm algo = a.make(own_, Build{1u, remaining, algorithm_seed, batch});
-    if (options_.boolean("cstrs")) algo = pagmo::algorithm(pagmo::cstrs_self_adaptive(1u, algo, wrapper_seed));
     const std::int64_t limit = own_limit > 0 ? own_limit : (unlimited ? 100 : std::numeric_limits<std::int64_t>::max());
     const double ftol = options_.real("ftol"), xtol = options_.real("xtol");
+    // DE whose donors are all drawn at random (variants 2, 5, 7 and 10; the others mutate around
+    // the best point, whose ties a restart breaks differently) carries nothing from one generation
+    // to the next but its population and its random engine: one evolve of many generations is then
+    // the same run as an evolve per generation, without pagmo's preamble to each call (it copies
+    // the population's vectors three times over). The evaluator records the generations; the
+    // budget still ends the run at its exact count.
+    const std::int64_t variant = a.name == "de" ? own_.integer("variant") : 0;
+    if (record && ftol == 0.0 && xtol == 0.0 && (variant == 2 || variant == 5 || variant == 7 || variant == 10)) {
+      if (objective.done()) return {};
+      const std::int64_t gen =
+          unlimited ? limit
+                    : std::min(limit, (remaining + static_cast<std::int64_t>(np) - 1) / static_cast<std::int64_t>(np) + 1);
+      pagmo::algorithm algo = a.make(own_, Build{u32(std::min<std::int64_t>(gen, 4'000'000'000)), remaining, algorithm_seed, batch});
+      Evaluator::Generations generations{f, 0, 0};
+      evaluator.generations = &generations;
+      pop = evolve(algo, pop);
+      return {StopCause::iteration_limit, "generations"};
+    }
+    pagmo::algorithm algo = a.make(own_, Build{1u, remaining, algorithm_seed, batch});
+    if (options_.boolean("cstrs")) algo = pagmo::algorithm(pagmo::cstrs_self_adaptive(1u, algo, wrapper_seed));
     for (std::int64_t generation = 1; generation <= limit; ++generation) {
       if (objective.done()) return {};
       pop = evolve(algo, pop);

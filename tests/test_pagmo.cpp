@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <pagmo/algorithms/cmaes.hpp>
@@ -26,6 +27,7 @@
 #include "sextic/optimizers/optimizer.hpp"
 #include "sextic/optimizers/pagmo_optimizer.hpp"
 #include "sextic/optimizers/pareto_optimizer.hpp"
+#include "sextic/optimizers/random.hpp"
 #include "shifted_sphere.hpp"
 
 using namespace sextic;
@@ -549,4 +551,70 @@ TEST_CASE("pagmo: an evolve with the population moved in is pagmo's own evolve, 
   // Not in the list: pagmo's own evolve, the same again.
   both(pagmo::algorithm(pagmo::xnes(1u, -1, -1, -1, -1, 0, 0, true, true, 5u)),
        pagmo::algorithm(pagmo::xnes(1u, -1, -1, -1, -1, 0, 0, true, true, 5u)));
+}
+
+TEST_CASE("pagmo: de's generation records are those of pagmo's own population, generation by generation") {
+  // DE with random donors runs as one evolve of many generations and records its generations from
+  // the evaluations; the reference drives pagmo's de one generation per evolve on the same problem
+  // (G scaled from the unit box as the wrapper does), from the wrapper's initial population and
+  // seed, and reads the population. A plateau (f = 1 within distance 1 of the minimum) makes
+  // equal fitnesses, where a trial replaces its target.
+  class Plateau final : public Bowl {
+   public:
+    double fitness(std::span<const double> x) const override { return std::max(1.0, Bowl::fitness(x)); }
+  };
+  const Plateau problem;
+  struct Udp {
+    const Problem* problem = nullptr;
+    pagmo::vector_double fitness(const pagmo::vector_double& u) const {
+      std::vector<double> g(u.size());
+      for (std::size_t j = 0; j < u.size(); ++j) {
+        const double lo = problem->lower()[j], hi = problem->upper()[j];
+        g[j] = lo + std::clamp(u[j], 0.0, 1.0) * (hi - lo);
+      }
+      return {problem->fitness(g)};
+    }
+    std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const { return {{0, 0, 0}, {1, 1, 1}}; }
+  };
+  const std::uint64_t seed = 11;
+  for (const unsigned variant : {2u, 7u, 1u}) {
+    INFO("variant " << variant);
+    register_backends();
+    const OptimizerEntry* entry = OptimizerRegistry::instance().find("de");
+    const auto solver = entry->make(Options::resolve(
+        entry->options, {{"variant", RawOption{std::to_string(variant), {}}}, {"population", RawOption{"8", {}}}},
+        "optimizer.options"));
+    ThreadPool pool(1);
+    Budget budget;
+    budget.max_evaluations = 8 + 8 * 30 + 5;  // 30 generations and part of one more
+    Objective objective(problem, budget, pool);
+    solver->minimize(objective, seed);
+    CHECK(objective.evaluations() == budget.max_evaluations);
+
+    Random rng(seed);
+    std::uint64_t state = rng.next();
+    const unsigned algorithm_seed = detail::derive_seed(state);
+    const pagmo::problem reference_problem{Udp{&problem}};
+    pagmo::population pop(reference_problem, 0u, 1u);
+    for (int i = 0; i < 8; ++i) pop.push_back(pagmo::vector_double{rng.uniform(), rng.uniform(), rng.uniform()});
+    const pagmo::algorithm de(pagmo::de(1u, 0.8, 0.9, variant, 0, 0, algorithm_seed));
+    const auto& records = objective.generations();
+    REQUIRE(records.size() == 31);
+    std::size_t ties = 0;
+    for (std::size_t generation = 0; generation <= 30; ++generation) {
+      if (generation > 0) pop = de.evolve(pop);
+      double best = std::numeric_limits<double>::infinity(), sum = 0.0;
+      for (const auto& f : pop.get_f()) {
+        best = std::min(best, f[0]);
+        sum += f[0];
+        ties += f[0] == 1.0;
+      }
+      INFO("generation " << generation);
+      CHECK(records[generation].generation == static_cast<std::int64_t>(generation));
+      CHECK(records[generation].evaluations == static_cast<std::int64_t>(8 + 8 * generation));
+      CHECK(records[generation].best_fitness == best);
+      CHECK(records[generation].mean_fitness == sum / 8.0);
+    }
+    CHECK(ties > 8);  // the plateau was reached, so equal fitnesses were judged
+  }
 }

@@ -4,11 +4,13 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "cli_helpers.hpp"
 #include "sextic/collision/self_collision.hpp"
 #include "sextic/collision/superquadric.hpp"
 #include "sextic/problem/arm_batch.hpp"
@@ -346,4 +348,42 @@ TEST_CASE("robot geometry fields: errors name the field") {
   const Scenario p = parse_scenario(padded, "capsules.yaml");
   CHECK(p.capsules[0].radius == 55.0);
   CHECK(p.capsules[3].radius == 65.0);
+}
+
+TEST_CASE("sextic robot pairs: contact counts over random poses, and the pairs never in contact") {
+  using namespace sextic_test;
+  const auto dir = temp_dir("robot_pairs");
+  // The test arm with joint 2 held near 0: link1 against link3's capsule and sphere are its only
+  // pairs. By hand, the sphere (60 mm) is at (400 + 300 cos q3, 0, 300 - 300 sin q3) and touches
+  // link1's capsule (the z axis from 0 to 300 mm, 50 mm) when its distance to that segment is at
+  // most 110 mm; link3's own capsule (30 mm) only touches where the sphere does. The expected
+  // share of q3 uniform on [-3.1, 3.1], by a fine grid:
+  std::string yaml = arm_yaml("[0, 0, 0]");
+  const std::string limit = "limit: [-3.1, 3.1]";
+  yaml.replace(yaml.find(limit, yaml.find(limit) + 1), limit.size(), "limit: [-1e-9, 1e-9]");
+  std::ofstream(dir / "arm.yaml") << yaml;
+  int inside = 0;
+  constexpr int kGrid = 620000;
+  for (int i = 0; i < kGrid; ++i) {
+    const double q3 = -3.1 + 6.2 * (i + 0.5) / kGrid;
+    const double x = 400.0 + 300.0 * std::cos(q3), z = 300.0 - 300.0 * std::sin(q3);
+    const double dz = z > 300.0 ? z - 300.0 : z < 0.0 ? -z : 0.0;
+    inside += std::hypot(x, dz) <= 110.0;
+  }
+  const double expected = 4000.0 * inside / kGrid, sd = std::sqrt(expected * (1.0 - expected / 4000.0));
+  const RunResult r = run_sextic("robot pairs " + (dir / "arm.yaml").string() + " --samples 4000 --seed 3");
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("4000 random poses") && Catch::Contains("2 capsule pairs on 1 link pairs"));
+  const auto at = r.out.find("link1 - link3: ");
+  REQUIRE(at != std::string::npos);
+  const double contacts = std::stod(r.out.substr(at + 15));
+  INFO("expected " << expected << " +- " << sd);
+  CHECK(expected > 100.0);  // the case is not empty
+  CHECK(std::abs(contacts - expected) < 5.0 * sd);
+  CHECK_THAT(r.out, !Catch::Contains("- [link1, link3]"));
+  // A robot without capsules is an error naming it.
+  std::ofstream(dir / "paper.yaml") << paper_yaml();
+  const RunResult bad = run_sextic("robot pairs " + (dir / "paper.yaml").string());
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("robot: has no capsules"));
 }

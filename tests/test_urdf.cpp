@@ -3,6 +3,7 @@
 
 #if SEXTIC_WITH_URDF
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "sextic/problem/scenario.hpp"
+#include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/problem/urdf.hpp"
 #include "sextic/support/error.hpp"
 
@@ -145,5 +147,95 @@ TEST_CASE("urdf: the shipped robots' files match their manufacturers' DH tables"
   // By hand at q = 0: the Panda's flange is 88 mm forward, 333 + 316 + 384 - 107 = 926 mm up.
   const Vec3 flange = load_urdf(dir + "panda.urdf", "panda_link0", "panda_link8").end_effector(std::vector<double>(7, 0.0));
   CHECK((flange - Vec3(88, 0, 926)).norm() < 1e-9);
+}
+#endif
+
+#if SEXTIC_WITH_URDF
+namespace {
+// The arm of kArm with collision geometry: a cylinder on l1 (0.2 m long, r 0.05, centred 0.1 m up
+// its z), a sphere on l2, a box on the tool (0.02 x 0.3 x 0.04: longest along y) and a mesh on the
+// slider (off the chain: not read).
+std::string arm_with_geometry(const std::string& l2_geometry = "<sphere radius=\"0.03\"/>") {
+  std::string text = kArm;
+  auto replace = [&](const std::string& from, const std::string& to) { text.replace(text.find(from), from.size(), to); };
+  replace("<link name=\"l1\"/>",
+          "<link name=\"l1\"><collision><origin xyz=\"0 0 0.1\"/><geometry><cylinder radius=\"0.05\" length=\"0.2\"/></geometry></collision></link>");
+  replace("<link name=\"l2\"/>", "<link name=\"l2\"><collision><origin xyz=\"0 0 0.2\"/><geometry>" + l2_geometry +
+                                     "</geometry></collision></link>");
+  replace("<link name=\"tool\"/>",
+          "<link name=\"tool\"><collision><origin xyz=\"0 0 0\" rpy=\"0 0 0\"/><geometry><box size=\"0.02 0.3 0.04\"/></geometry></collision></link>");
+  replace("<link name=\"slider\"/>",
+          "<link name=\"slider\"><collision><geometry><mesh filename=\"slider.stl\"/></geometry></collision></link>");
+  return text;
+}
+std::string scenario_on(const std::filesystem::path& urdf, const std::string& extra) {
+  return "name: u\nrobot:\n  urdf: " + urdf.string() + "\n  base_link: base\n  tip_link: tool\n" + extra +
+         "motion: {start: [0, 0], goal: [0.5, 0.5], duration: 10, samples: 11}\n"
+         "limits: {velocity: 1, acceleration: 1}\nobstacles: []\nbounds: {lower: -1e-4, upper: 1e-4}\n";
+}
+}  // namespace
+
+TEST_CASE("urdf: collision cylinders become capsules, spheres stay, boxes get their bounding capsule") {
+  const auto file = write("arm_geometry.urdf", arm_with_geometry());
+  const UrdfRobot model = load_urdf_model(file, "base", "tool");
+  REQUIRE(model.shapes.size() == 3);
+  CHECK(model.mesh_links.empty());  // the slider is not on the chain
+  // The cylinder: its axis segment from 0 to 200 mm up l1's z, radius 50 mm.
+  CHECK(model.shapes[0].link == "l1");
+  CHECK((model.shapes[0].from - Vec3(0, 0, 0)).norm() < 1e-9);
+  CHECK((model.shapes[0].to - Vec3(0, 0, 200)).norm() < 1e-9);
+  CHECK(model.shapes[0].radius == Approx(50));
+  CHECK(model.shapes[1].from == model.shapes[1].to);
+  CHECK(model.shapes[1].radius == Approx(30));
+  // The box: along y (its longest side, 300 mm), radius half the x-z diagonal, sqrt(20^2 + 40^2) / 2.
+  CHECK((model.shapes[2].from - Vec3(0, -150, 0)).norm() < 1e-9);
+  CHECK((model.shapes[2].to - Vec3(0, 150, 0)).norm() < 1e-9);
+  CHECK(model.shapes[2].radius == Approx(std::sqrt(20.0 * 20.0 + 40.0 * 40.0) / 2));
+  // As a scenario: three capsules at the poses by hand (q = 0: l1 from the 300 mm joint, l2's
+  // sphere 400 + 200 mm up, the tool's box 100 mm above l2).
+  const Scenario s = parse_scenario(scenario_on(file, ""), "u.yaml");
+  REQUIRE(s.capsules.size() == 3);
+  std::vector<Vec3> points(s.robot.arm_point_count());
+  s.robot.arm_points(std::vector<double>{0.0, 0.0}, points);
+  CHECK((points[s.capsules[0].a] - Vec3(0, 0, 300)).norm() < 1e-9);
+  CHECK((points[s.capsules[0].b] - Vec3(0, 0, 500)).norm() < 1e-9);
+  CHECK((points[s.capsules[1].a] - Vec3(0, 0, 900)).norm() < 1e-9);
+  // l2 is yawed by 90 deg: the box's y is the base's -x.
+  CHECK((points[s.capsules[2].a] - Vec3(150, 0, 800)).norm() < 1e-9);
+  CHECK((points[s.capsules[2].b] - Vec3(-150, 0, 800)).norm() < 1e-9);
+  // link_radius selects the polyline: no capsules.
+  CHECK(parse_scenario(scenario_on(file, "  link_radius: 20\n"), "u.yaml").capsules.empty());
+  // Padding grows them all.
+  CHECK(parse_scenario(scenario_on(file, "  padding: 10\n"), "u.yaml").capsules[0].radius == Approx(60));
+}
+
+TEST_CASE("urdf: a mesh on the chain needs robot.capsules for its link") {
+  const auto file = write("arm_mesh.urdf", arm_with_geometry("<mesh filename=\"l2.stl\"/>"));
+  const UrdfRobot model = load_urdf_model(file, "base", "tool");
+  REQUIRE(model.mesh_links == std::vector<std::string>{"l2"});
+  try {
+    parse_scenario(scenario_on(file, ""), "u.yaml");
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("robot.urdf") && Catch::Contains("link 'l2' has mesh collision geometry"));
+  }
+  // Capsules given for l2 replace its mesh; the other links keep the URDF's.
+  const Scenario s =
+      parse_scenario(scenario_on(file, "  capsules:\n    - {link: l2, from: [0, 0, 0], to: [0, 0, 100], radius: 25}\n"), "u.yaml");
+  REQUIRE(s.capsules.size() == 3);
+  CHECK(s.capsules[0].link == "l1");
+  CHECK(s.capsules[1].link == "tool");
+  CHECK(s.capsules[2].link == "l2");
+  CHECK(s.capsules[2].radius == 25);
+  // Or the polyline, which reads no collision geometry.
+  CHECK(parse_scenario(scenario_on(file, "  geometry: polyline\n"), "u.yaml").capsules.empty());
+}
+
+TEST_CASE("urdf: the shipped robots' capsules load, and no self-collision pair touches at the shelf motion's ends") {
+  const Scenario s = load_scenario(std::string(SEXTIC_SOURCE_DIR) + "/configs/panda_shelf_capsules.yaml");
+  CHECK(s.capsules.size() == 10);
+  CHECK(s.self_pairs.size() == 19);
+  const TrajectoryProblem problem(s);
+  CHECK_FALSE(problem.endpoint_collision().has_value());
 }
 #endif

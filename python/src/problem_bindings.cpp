@@ -232,7 +232,7 @@ while C++ computes.)")
               for (int k = 0; k < 3; ++k) out.mutable_data()[3 * i + static_cast<std::size_t>(k)] = points[i][k];
             return out;
           },
-          py::arg("q"), "The arm's polyline (base to end effector, mm) at joint angles q, as the checkers see it.")
+          py::arg("q"), "The arm's points (mm) at joint angles q: the polyline (base to end effector), then, for a robot with capsules, their ends and the spheres' centres.")
 
       // The forms, each through an Objective of its own (uncounted by any run); inside a solver use
       // the objective's methods, which count.

@@ -40,7 +40,8 @@ struct Phi {
 };
 
 // Minimum of the convex phi on [0, 1]. It returns as soon as a value at or below `stop_below` is
-// seen (the hit test needs no more; pass a negative value for the true minimum).
+// seen, or the minimum is known to stay above it (the hit test needs no more; pass a negative value
+// for the true minimum).
 SuperquadricChecker::SegmentMinimum minimize(const Phi& phi, double stop_below) {
   const double f0 = phi.value(0.0);
   if (f0 <= stop_below) return {f0, 0.0};
@@ -56,6 +57,17 @@ SuperquadricChecker::SegmentMinimum minimize(const Phi& phi, double stop_below) 
   // below stop_below ends the search.
   double best = std::min(f0, f1), best_s = f0 <= f1 ? 0.0 : 1.0;
   double curvature = 0.0;
+  // The hit test (stop_below >= 0) needs only whether the minimum reaches stop_below. phi is convex,
+  // so over the bracket [ta, tb] around its minimum it lies above both end tangents, and where they
+  // cross is a lower bound on the minimum: once that clears stop_below (by a margin far above the
+  // rounding of these few operations) it is a miss, decided without converging.
+  const bool decide = stop_below >= 0.0;
+  double ta = 0.0, fa = f0, ga = g0, tb = 1.0, fb = f1, gb = g1;
+  auto clears = [&] {
+    const double s = (fb - fa + ga * ta - gb * tb) / (ga - gb);
+    return fa + ga * (s - ta) > stop_below + 1e-9 * (1.0 + std::abs(fa) + std::abs(fb));
+  };
+  if (decide && clears()) return {best, best_s};
   auto slope_of_phi = [&](double s) -> std::optional<double> {
     const double f = phi.value(s);
     if (f < best) {
@@ -65,6 +77,12 @@ SuperquadricChecker::SegmentMinimum minimize(const Phi& phi, double stop_below) 
     if (f <= stop_below) return std::nullopt;
     double g = 0.0;
     phi.derivatives(s, g, curvature);
+    if (decide) {
+      (g < 0.0 ? ta : tb) = s;
+      (g < 0.0 ? fa : fb) = f;
+      (g < 0.0 ? ga : gb) = g;
+      if (clears()) return std::nullopt;
+    }
     return g;
   };
   detail::safeguarded_newton(slope_of_phi, [&](double) { return curvature; }, 0.0, 1.0, g0, -g0 / (g1 - g0),

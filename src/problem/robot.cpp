@@ -327,6 +327,15 @@ using Lanes4 = double __attribute__((vector_size(32)));
   }
 }
 
+// Capsule ends mostly lie on an axis of their frame: the one axis (0, 1, 2) whose coordinate alone
+// may be non-zero, or -1. Such a point takes one column of the rotation, a third of the work; the
+// batch and the scalar kinematics both take this path, so they agree to the bit.
+inline int single_axis(const Vec3& u) noexcept {
+  const int nonzero = (u.x() != 0.0) + (u.y() != 0.0) + (u.z() != 0.0);
+  if (nonzero > 1) return -1;
+  return u.y() != 0.0 ? 1 : u.z() != 0.0 ? 2 : 0;
+}
+
 // The geometry points (Robot::set_geometry_points()) fixed in the base, at slots polyline + i.
 [[gnu::always_inline]] inline void emit_base_points(const std::vector<FramePoint>& extra, std::size_t polyline,
                                                     ArmBatch& out) {
@@ -348,7 +357,16 @@ template <std::size_t K>
   for (std::size_t e = 0; e < extra.size(); ++e) {
     if (extra[e].frame != frame) continue;
     const std::size_t slot = polyline + e;
-    const double ux = extra[e].local.x(), uy = extra[e].local.y(), uz = extra[e].local.z();
+    const Vec3& u = extra[e].local;
+    double* coordinates[3] = {out.x[slot], out.y[slot], out.z[slot]};
+    const int axis = single_axis(u);
+    if (axis >= 0) {  // on one axis of the frame (or its origin): one column (see single_axis)
+      const double w = u[axis];
+      for (int i = 0; i < 3; ++i)
+        for (std::size_t k = 0; k < K; ++k) coordinates[i][k] = pose.r[3 * i + axis][k] * w + pose.p[i][k];
+      continue;
+    }
+    const double ux = u.x(), uy = u.y(), uz = u.z();
     for (std::size_t k = 0; k < K; ++k) {
       out.x[slot][k] = pose.r[0][k] * ux + pose.r[1][k] * uy + pose.r[2][k] * uz + pose.p[0][k];
       out.y[slot][k] = pose.r[3][k] * ux + pose.r[4][k] * uy + pose.r[5][k] * uz + pose.p[1][k];
@@ -627,8 +645,10 @@ void Robot::arm_points(std::span<const double> q, std::span<Vec3> points) const 
     }
     const Rigid& f = frames[p.frame - 1];  // the batch's arithmetic, as for the tool point
     const Vec3& u = p.local;
+    const int axis = single_axis(u);
     for (int r = 0; r < 3; ++r)
-      points[polyline + e][r] = f.rotation(r, 0) * u.x() + f.rotation(r, 1) * u.y() + f.rotation(r, 2) * u.z() + f.translation[r];
+      points[polyline + e][r] = axis >= 0 ? f.rotation(r, axis) * u[axis] + f.translation[r]
+                                          : f.rotation(r, 0) * u.x() + f.rotation(r, 1) * u.y() + f.rotation(r, 2) * u.z() + f.translation[r];
   }
 }
 

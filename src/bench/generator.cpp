@@ -53,6 +53,41 @@ std::string yaml_of(const std::string& name, const Draft& d, const std::string& 
 
 }  // namespace
 
+BestKnownSearch search_best_known(const TrajectoryProblem& problem, std::int64_t evaluations, std::int64_t ipopt_starts,
+                                  std::uint64_t seed, std::size_t threads) {
+  struct Search {
+    std::string optimizer;
+    RawOptions options;
+    std::string description;
+  };
+  const std::vector<Search> searches{
+      {"ga", {{"population", {"100", {}}}, {"generations", {std::to_string(evaluations / 97), {}}}}, "ga population 100"},
+      {"crs2", {}, "crs2"},
+      {"ipopt", {{"start", {"random", {}}}, {"starts", {std::to_string(ipopt_starts), {}}}},
+       "ipopt " + std::to_string(ipopt_starts) + " random starts"}};
+  BestKnownSearch best;
+  for (const auto& search : searches) {
+    RunSettings run;
+    run.optimizer = search.optimizer;
+    run.options = search.options;
+    run.budget.max_evaluations = evaluations;
+    run.seed = seed;
+    run.threads = threads;
+    const OptimizerResult r = run_optimizer(problem, run);
+    if (r.evaluation.feasible && r.evaluation.fitness < best.fitness) {
+      best.fitness = r.evaluation.fitness;
+      best.params = r.params;
+      best.method = search.description + ", " + std::to_string(evaluations) + " evaluations, seed " + std::to_string(seed);
+    }
+  }
+  return best;
+}
+
+std::string best_known_yaml(const BestKnownSearch& best) {
+  return "best_known:\n  fitness: " + num(best.fitness) + "\n  method: \"" + best.method +
+         " (sextic scenarios generate)\"\n  params: " + list(best.params) + "\n";
+}
+
 std::vector<GeneratedScenario> generate_scenarios(const GeneratorSettings& settings,
                                                   const std::function<void(const std::string&)>& log) {
   std::vector<GeneratedScenario> out;
@@ -128,44 +163,15 @@ std::vector<GeneratedScenario> generate_scenarios(const GeneratorSettings& setti
       Scenario scenario = parse_scenario(yaml_of(name, d, ""), name + ".yaml");
       const TrajectoryProblem problem(scenario);
       if (problem.evaluate(zero).feasible) continue;  // the quintic must be blocked
-      // Best known: the best of a GA, CRS2 and multi-start Ipopt, each with a fixed seed.
-      struct Search {
-        std::string optimizer;
-        RawOptions options;
-        std::string description;
-      };
-      const std::string evals = std::to_string(settings.search_evaluations);
-      const std::vector<Search> searches{
-          {"ga", {{"population", {"100", {}}}, {"generations", {std::to_string(settings.search_evaluations / 97), {}}}},
-           "ga population 100"},
-          {"crs2", {}, "crs2"},
-          {"ipopt", {{"start", {"random", {}}}, {"starts", {std::to_string(settings.ipopt_starts), {}}}},
-           "ipopt " + std::to_string(settings.ipopt_starts) + " random starts"}};
-      double best = 0.0;
-      std::vector<double> best_params;
-      std::string best_method;
-      for (const auto& search : searches) {
-        RunSettings run;
-        run.optimizer = search.optimizer;
-        run.options = search.options;
-        run.budget.max_evaluations = settings.search_evaluations;
-        run.seed = Random::derive(settings.seed, 1000 + i);
-        run.threads = settings.threads;
-        const OptimizerResult r = run_optimizer(problem, run);
-        if (r.evaluation.feasible && r.evaluation.fitness < best) {
-          best = r.evaluation.fitness;
-          best_params = r.params;
-          best_method = search.description + ", " + evals + " evaluations, seed " + std::to_string(run.seed);
-        }
-      }
-      if (best_params.empty()) continue;  // no feasible G found: draw again
-      const std::string record = "best_known:\n  fitness: " + num(best) + "\n  method: \"" + best_method +
-                                 " (sextic scenarios generate)\"\n  params: " + list(best_params) + "\n";
+      const BestKnownSearch best = search_best_known(problem, settings.search_evaluations, settings.ipopt_starts,
+                                                     Random::derive(settings.seed, 1000 + i), settings.threads);
+      if (best.params.empty()) continue;  // no feasible G found: draw again
+      const std::string record = best_known_yaml(best);
       GeneratedScenario g{name, yaml_of(name, d, record), {}};
       g.scenario = parse_scenario(g.yaml, name + ".yaml");
       if (log)
         log(name + ": " + std::to_string(obstacles.size()) + " obstacle(s), link radius " + num(d.link_radius) + ", " +
-            d.checker + ", best known " + num(best) + " (attempt " + std::to_string(attempt + 1) + ")");
+            d.checker + ", best known " + num(best.fitness) + " (attempt " + std::to_string(attempt + 1) + ")");
       out.push_back(std::move(g));
       kept = true;
     }

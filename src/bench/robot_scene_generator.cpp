@@ -282,44 +282,15 @@ std::vector<GeneratedScenario> generate_robot_scene_scenarios(const RobotSceneSe
       const std::vector<double> zero(problem.dimension(), 0.0);
       if (!problem.evaluate(zero).collision) continue;  // the quintic must be blocked by the scene
 
-      // Best known: the best of a GA, CRS2 and multi-start Ipopt, each with a fixed seed.
-      struct Search {
-        std::string optimizer;
-        RawOptions options;
-        std::string description;
-      };
-      const std::string evals = std::to_string(settings.search_evaluations);
-      const std::vector<Search> searches{
-          {"ga", {{"population", {"100", {}}}, {"generations", {std::to_string(settings.search_evaluations / 97), {}}}},
-           "ga population 100"},
-          {"crs2", {}, "crs2"},
-          {"ipopt", {{"start", {"random", {}}}, {"starts", {std::to_string(settings.ipopt_starts), {}}}},
-           "ipopt " + std::to_string(settings.ipopt_starts) + " random starts"}};
-      double best = 0.0;
-      std::vector<double> best_params;
-      std::string best_method;
-      for (const auto& search : searches) {
-        RunSettings run;
-        run.optimizer = search.optimizer;
-        run.options = search.options;
-        run.budget.max_evaluations = settings.search_evaluations;
-        run.seed = Random::derive(pair_seed, 1000 + i);
-        run.threads = settings.threads;
-        const OptimizerResult r = run_optimizer(problem, run);
-        if (r.evaluation.feasible && r.evaluation.fitness < best) {
-          best = r.evaluation.fitness;
-          best_params = r.params;
-          best_method = search.description + ", " + evals + " evaluations, seed " + std::to_string(run.seed);
-        }
-      }
-      if (best_params.empty()) continue;  // no feasible G found: draw again
-      const std::string record = "best_known:\n  fitness: " + num(best) + "\n  method: \"" + best_method +
-                                 " (sextic scenarios generate)\"\n  params: " + list(best_params) + "\n";
+      const BestKnownSearch best = search_best_known(problem, settings.search_evaluations, settings.ipopt_starts,
+                                                     Random::derive(pair_seed, 1000 + i), settings.threads);
+      if (best.params.empty()) continue;  // no feasible G found: draw again
+      const std::string record = best_known_yaml(best);
       GeneratedScenario g{name, yaml_of(name, comment, robot, scene, written, start->q, goal->q, record), {}};
       g.scenario = parse_scenario(yaml_of(name, comment, robot, scene, absolute, start->q, goal->q, record), source);
       if (log)
         log(name + ": " + scene.start_regions[start->region].name + " -> " + scene.goal_regions[goal->region].name +
-            ", best known " + num(best) + " (" + best_method + "; attempt " + std::to_string(attempt + 1) + ")");
+            ", best known " + num(best.fitness) + " (" + best.method + "; attempt " + std::to_string(attempt + 1) + ")");
       out.push_back(std::move(g));
       kept = true;
     }

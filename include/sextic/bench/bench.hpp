@@ -186,6 +186,19 @@ struct GeneratedScenario {
 // link radii 0, 10 and 20 mm, and both the superquadric and the fcl checker. Each is kept only if
 // the quintic collides, the start and goal poses are clear, and a search finds a feasible G; the
 // best fitness found is recorded with how. Reproducible from the seed.
+// A generated problem's best-known value: the best feasible result of a GA (population 100), CRS2
+// and multi-start Ipopt, each given `evaluations` evaluations and the same seed; `method` says
+// which, with its budget and seed. No params when none was feasible.
+struct BestKnownSearch {
+  double fitness = 0.0;
+  std::vector<double> params;
+  std::string method;
+};
+BestKnownSearch search_best_known(const TrajectoryProblem& problem, std::int64_t evaluations, std::int64_t ipopt_starts,
+                                  std::uint64_t seed, std::size_t threads);
+// Its record, as the generated files end: the best_known section.
+std::string best_known_yaml(const BestKnownSearch& best);
+
 std::vector<GeneratedScenario> generate_scenarios(const GeneratorSettings& settings,
                                                   const std::function<void(const std::string&)>& log = {});
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sextic/problem/kinematics_path.hpp"
+
 
 namespace sextic {
 namespace {
@@ -38,14 +40,17 @@ struct Node {
 
 }  // namespace
 
-void to_bernstein(const WidePolynomial& p, int n, double* out) noexcept {
-  // p(v) with v = -1 + 2w, w in [0, 1], as a power series in w (Horner with polynomials), then
-  // b_k = sum_{i <= k} C(k, i) / C(n, i) w_i.
+void to_bernstein(const WidePolynomial& p, int n, double* out) noexcept { to_bernstein(p, n, -1.0, 1.0, out); }
+
+void to_bernstein(const WidePolynomial& p, int n, double a, double b, double* out) noexcept {
+  // p(v) with v = a + (b - a) w, w in [0, 1], as a power series in w (Horner with polynomials),
+  // then b_k = sum_{i <= k} C(k, i) / C(n, i) w_i.
   Coefficients w{};
+  const double h = b - a;
   for (int i = p.degree(); i >= 0; --i) {
     for (int e = kTerms - 1; e >= 0; --e) {
       const double lower = e > 0 ? w[static_cast<std::size_t>(e - 1)] : 0.0;
-      w[static_cast<std::size_t>(e)] = -w[static_cast<std::size_t>(e)] + 2.0 * lower;
+      w[static_cast<std::size_t>(e)] = a * w[static_cast<std::size_t>(e)] + h * lower;
     }
     w[0] += p.coefficient(i);
   }
@@ -58,84 +63,96 @@ void to_bernstein(const WidePolynomial& p, int n, double* out) noexcept {
   }
 }
 
-std::optional<PolynomialExtremum> bernstein_max_abs(const double* b, int n, const WidePolynomial& f,
-                                                    const WidePolynomial& df, double floor) noexcept {
-  // Candidates compare by the Bernstein value (free at every interval end); the winner's value is
-  // recomputed from the power form at the end, so that |f(at)| is exactly what is reported.
-  PolynomialExtremum best{floor, 0.0};
-  bool found = false;
-  auto consider = [&](double v, double value) {
+namespace {
+
+// The branch and bound over one or more root intervals, sharing the best value found so far.
+class Search {
+ public:
+  Search(int n, const WidePolynomial& f, const WidePolynomial& df, double floor) noexcept
+      : n_(n), f_(f), df_(df), best_{floor, 0.0} {}
+
+  // Candidates compare by the Bernstein value (free at every interval end).
+  void consider(double v, double value) noexcept {
     value = std::abs(value);
-    if (value > best.value) {
-      best = {value, v};
-      found = true;
+    if (value > best_.value) {
+      best_ = {value, v};
+      found_ = true;
     }
-  };
-  consider(-1.0, b[0]);
-  consider(1.0, b[n]);
-  auto result = [&]() -> std::optional<PolynomialExtremum> {
-    if (!found) return std::nullopt;
-    return PolynomialExtremum{std::abs(f(best.at)), best.at};
-  };
-  if (n <= 1) return result();
+  }
+  double best() const noexcept { return best_.value; }
+
+  // The winner's value is recomputed from the power form, so that |f(at)| is exactly what is reported.
+  std::optional<PolynomialExtremum> result() const noexcept {
+    if (!found_) return std::nullopt;
+    return PolynomialExtremum{std::abs(f_(best_.at)), best_.at};
+  }
+
+  // Everything in [a, b] (f's coefficients there in c) that can beat the best; the ends' values
+  // must have been considered by the caller.
+  void run(double a, double b, const double* c) noexcept;
+
+ private:
   // f' and f'' at once for Newton on f' (one Horner pass).
-  const int dd = df.degree();
-  auto slope = [&](double v, double& second) {
-    double value = df.coefficient(dd), derivative = 0.0;
+  double slope(double v, double& second) const noexcept {
+    const int dd = df_.degree();
+    double value = df_.coefficient(dd), derivative = 0.0;
     for (int e = dd - 1; e >= 0; --e) {
       derivative = derivative * v + value;
-      value = value * v + df.coefficient(e);
+      value = value * v + df_.coefficient(e);
     }
     second = derivative;
     return value;
-  };
-
-  // Newton on f' in [lo, hi] (f' of sign `sign_lo` at lo, the other at hi), kept in the bracket.
-  // Quadratic convergence: once a step is below 1e-7 one more step is within rounding.
-  auto newton = [&](double lo, double hi, double sign_lo, double v) {
-    double second = 0.0;
-    for (int iteration = 0; iteration < 100; ++iteration) {
-      const double value = slope(v, second);
-      if (value == 0.0) break;
-      if ((value < 0.0) == (sign_lo < 0.0)) lo = v;
-      else hi = v;
-      double next = second != 0.0 ? v - value / second : 0.5 * (lo + hi);
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      const double step = std::abs(next - v);
-      v = next;
-      if (step <= 1e-7 && iteration > 0) {
-        const double last_value = slope(v, second);
-        if (second != 0.0) {
-          const double polished = v - last_value / second;
-          if (polished > lo && polished < hi) v = polished;
-        }
-        break;
-      }
-      if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon()) break;
-    }
-    return v;
-  };
-  // A good first value makes the bound prune early: f where the control polygon peaks.
-  int peak = 0;
-  for (int i = 1; i <= n; ++i)
-    if (std::abs(b[i]) > std::abs(b[peak])) peak = i;
-  if (peak != 0 && peak != n) {
-    const double v = -1.0 + 2.0 * peak / n;
-    consider(v, f(v));
   }
+  double newton(double lo, double hi, double sign_lo, double v) const noexcept;
 
+  int n_;
+  const WidePolynomial& f_;
+  const WidePolynomial& df_;
+  PolynomialExtremum best_;
+  bool found_ = false;
+};
+
+// Newton on f' in [lo, hi] (f' of sign `sign_lo` at lo, the other at hi), kept in the bracket.
+// Quadratic convergence: once a step is below 1e-7 one more step is within rounding.
+double Search::newton(double lo, double hi, double sign_lo, double v) const noexcept {
+  double second = 0.0;
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    const double value = slope(v, second);
+    if (value == 0.0) break;
+    if ((value < 0.0) == (sign_lo < 0.0)) lo = v;
+    else hi = v;
+    double next = second != 0.0 ? v - value / second : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    const double step = std::abs(next - v);
+    v = next;
+    if (step <= 1e-7 && iteration > 0) {
+      const double last_value = slope(v, second);
+      if (second != 0.0) {
+        const double polished = v - last_value / second;
+        if (polished > lo && polished < hi) v = polished;
+      }
+      break;
+    }
+    if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon()) break;
+  }
+  return v;
+}
+
+void Search::run(double a0, double b0, const double* c0) noexcept {
+  const int n = n_;
+  if (n <= 1) return;  // a line is monotone
   std::array<Node, kMaxDepth + 2> stack;
-  stack[0].a = -1.0;
-  stack[0].b = 1.0;
+  stack[0].a = a0;
+  stack[0].b = b0;
   stack[0].depth = 0;
-  std::copy(b, b + n + 1, stack[0].c.begin());
+  std::copy(c0, c0 + n + 1, stack[0].c.begin());
   int top = 1;
   while (top > 0) {
     const Node& node = stack[static_cast<std::size_t>(--top)];
     const double* c = node.c.data();
     double bound = 0.0;
     for (int i = 0; i <= n; ++i) bound = std::max(bound, std::abs(c[i]));
-    if (bound <= best.value) continue;  // nothing here can beat what we have
+    if (bound <= best_.value) continue;  // nothing here can beat what we have
     // The derivative's coefficients are n (c_{i+1} - c_i) / (b - a): their sign changes bound its
     // roots (Descartes). A zero counts as positive, which can only add changes: never too few.
     std::array<double, kTerms> d{};
@@ -154,12 +171,12 @@ std::optional<PolynomialExtremum> bernstein_max_abs(const double* b, int n, cons
     if (changes == 1 && std::abs(d0) > noise && std::abs(d1) > noise && (d0 < 0.0) != (d1 < 0.0)) {
       // Exactly one critical point inside: Newton from where the derivative's chord crosses zero.
       const double v = newton(node.a, node.b, d0, node.a + (node.b - node.a) * d0 / (d0 - d1));
-      consider(v, f(v));
+      consider(v, f_(v));
       continue;
     }
     const double mid = 0.5 * (node.a + node.b);
     if (node.depth >= kMaxDepth) {
-      consider(mid, f(mid));
+      consider(mid, f_(mid));
       continue;
     }
     // de Casteljau at the midpoint, into the two children's slots: the left half's coefficients
@@ -186,7 +203,171 @@ std::optional<PolynomialExtremum> bernstein_max_abs(const double* b, int n, cons
     left.depth = right.depth = depth;
     top += 2;
   }
-  return result();
+}
+
+}  // namespace
+
+std::optional<PolynomialExtremum> bernstein_max_abs(const double* b, int n, const WidePolynomial& f,
+                                                    const WidePolynomial& df, double floor) noexcept {
+  Search search(n, f, df, floor);
+  search.consider(-1.0, b[0]);
+  search.consider(1.0, b[n]);
+  if (n <= 1) return search.result();
+  // A good first value makes the bound prune early: f where the control polygon peaks.
+  int peak = 0;
+  for (int i = 1; i <= n; ++i)
+    if (std::abs(b[i]) > std::abs(b[peak])) peak = i;
+  if (peak != 0 && peak != n) {
+    const double v = -1.0 + 2.0 * peak / n;
+    search.consider(v, f(v));
+  }
+  search.run(-1.0, 1.0, b);
+  return search.result();
+}
+
+namespace {
+
+template <int Parts>
+void search_parts(Search& search, const double* c, int n) noexcept {
+  auto left_end = [](int s) { return s == 0 ? -1.0 : s == Parts ? 1.0 : -1.0 + 2.0 * s / Parts; };
+  // Every part's ends are values of f: the first lower bound, for free.
+  for (int s = 0; s < Parts; ++s) search.consider(left_end(s), c[s]);
+  search.consider(1.0, c[n * Parts + Parts - 1]);
+  if (n <= 1) return;
+  // Each part's bound (max |coefficient|), lane-wise across the parts so that the loop vectorizes.
+  double bound[Parts];
+  for (int s = 0; s < Parts; ++s) bound[s] = std::abs(c[s]);
+  for (int e = 1; e <= n; ++e)
+    for (int s = 0; s < Parts; ++s) bound[s] = std::max(bound[s], std::abs(c[e * Parts + s]));
+  // The most promising part first: its maximum then prunes the others.
+  for (;;) {
+    int s = 0;
+    for (int t = 1; t < Parts; ++t)
+      if (bound[t] > bound[s]) s = t;
+    if (!(bound[s] > search.best())) break;
+    bound[s] = 0.0;
+    Coefficients local;
+    for (int e = 0; e <= n; ++e) local[static_cast<std::size_t>(e)] = c[e * Parts + s];
+    search.run(left_end(s), left_end(s + 1), local.data());
+  }
+}
+
+}  // namespace
+
+std::optional<PolynomialExtremum> bernstein_max_abs_split(const double* c, int n, int parts, const WidePolynomial& f,
+                                                          const WidePolynomial& df, double floor) noexcept {
+  Search search(n, f, df, floor);
+  switch (parts) {
+    case 1: search_parts<1>(search, c, n); break;
+    case 2: search_parts<2>(search, c, n); break;
+    case 4: search_parts<4>(search, c, n); break;
+    case 8: search_parts<8>(search, c, n); break;
+    default: {
+      // Any other count: as many single-part searches, sharing the best.
+      for (int s = 0; s < parts; ++s) {
+        Coefficients local{};
+        for (int e = 0; e <= n; ++e) local[static_cast<std::size_t>(e)] = c[e * parts + s];
+        const double a = s == 0 ? -1.0 : -1.0 + 2.0 * s / parts, b = s + 1 == parts ? 1.0 : -1.0 + 2.0 * (s + 1) / parts;
+        search.consider(a, local[0]);
+        search.consider(b, local[static_cast<std::size_t>(n)]);
+      }
+      for (int s = 0; s < parts; ++s) {
+        Coefficients local{};
+        for (int e = 0; e <= n; ++e) local[static_cast<std::size_t>(e)] = c[e * parts + s];
+        const double a = s == 0 ? -1.0 : -1.0 + 2.0 * s / parts, b = s + 1 == parts ? 1.0 : -1.0 + 2.0 * (s + 1) / parts;
+        search.run(a, b, local.data());
+      }
+    }
+  }
+  return search.result();
+}
+
+// The tables' linear combination, compiled for several instruction sets like the batched
+// kinematics (src/problem/robot.cpp); kinematics_path() picks the version. Contraction to FMA is
+// off, so every version computes the same bits.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#define SEXTIC_VECTOR_VERSIONS 1
+#else
+#define SEXTIC_VECTOR_VERSIONS 0
+#endif
+
+namespace {
+
+// out[e][s] = sum_r weight[r] table[e][r][s], the rows summed in order. The parts are held in
+// vectors of Width lanes (GCC's vector extension; Width what the target has), so each
+// coefficient's sums stay in registers.
+template <int Parts, int Width>
+[[gnu::always_inline]] inline void combine_parts(const double* table, int entries, int rows, const double* weight,
+                                                 double* out) noexcept {
+  using Lanes [[gnu::vector_size(Width * sizeof(double))]] = double;
+  constexpr int kVectors = Parts / Width;
+  for (int e = 0; e < entries; ++e) {
+    const double* t = table + static_cast<std::ptrdiff_t>(e) * rows * Parts;
+    Lanes sum[kVectors];
+    for (int v = 0; v < kVectors; ++v) {
+      Lanes row;
+      __builtin_memcpy(&row, t + v * Width, sizeof row);
+      sum[v] = weight[0] * row;
+    }
+    for (int r = 1; r < rows; ++r) {
+      const double w = weight[r];
+      for (int v = 0; v < kVectors; ++v) {
+        Lanes row;
+        __builtin_memcpy(&row, t + r * Parts + v * Width, sizeof row);
+        sum[v] += w * row;
+      }
+    }
+    for (int v = 0; v < kVectors; ++v) __builtin_memcpy(out + e * Parts + v * Width, &sum[v], sizeof sum[v]);
+  }
+}
+
+template <int Width>
+[[gnu::always_inline]] inline void combine_body(const double* table, int entries, int rows, int parts,
+                                                const double* weight, double* out) noexcept {
+  static_assert(kMaxBernsteinParts % Width == 0);
+  if (parts == kMaxBernsteinParts) return combine_parts<kMaxBernsteinParts, Width>(table, entries, rows, weight, out);
+  if (parts == 2) return combine_parts<2, 2>(table, entries, rows, weight, out);
+  for (int e = 0; e < entries; ++e)
+    for (int s = 0; s < parts; ++s) {
+      const double* t = table + static_cast<std::ptrdiff_t>(e) * rows * parts + s;
+      double sum = weight[0] * t[0];
+      for (int r = 1; r < rows; ++r) sum += weight[r] * t[r * parts];
+      out[e * parts + s] = sum;
+    }
+}
+
+using Combine = void (*)(const double*, int, int, int, const double*, double*) noexcept;
+
+void combine_baseline(const double* table, int entries, int rows, int parts, const double* weight, double* out) noexcept {
+  combine_body<2>(table, entries, rows, parts, weight, out);
+}
+#if SEXTIC_VECTOR_VERSIONS
+__attribute__((target("arch=x86-64-v3"))) void combine_avx2(const double* table, int entries, int rows, int parts,
+                                                            const double* weight, double* out) noexcept {
+  combine_body<4>(table, entries, rows, parts, weight, out);
+}
+__attribute__((target("arch=x86-64-v4"))) void combine_avx512(const double* table, int entries, int rows, int parts,
+                                                              const double* weight, double* out) noexcept {
+  combine_body<8>(table, entries, rows, parts, weight, out);
+}
+#endif
+
+Combine combine_version() {
+#if SEXTIC_VECTOR_VERSIONS
+  switch (kinematics_path()) {
+    case KinematicsPath::avx512: return combine_avx512;
+    case KinematicsPath::avx2: return combine_avx2;
+    case KinematicsPath::baseline: break;
+  }
+#endif
+  return combine_baseline;
+}
+
+}  // namespace
+
+void bernstein_combine(const double* table, int entries, int rows, int parts, const double* weight, double* out) {
+  static const Combine version = combine_version();
+  version(table, entries, rows, parts, weight, out);
 }
 
 }  // namespace sextic

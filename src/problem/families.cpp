@@ -66,37 +66,32 @@ std::vector<double> bspline_basis(const std::vector<double>& knots, int p, doubl
 
 JointMaxima PiecewiseParameterization::joint_maxima(std::span<const double> x, std::size_t j, bool jerk) const {
   const double T = duration(x);
-  const double dq = goal_[j] - start_[j];
-  const int n = bernstein_degree_;
+  const int parts = bernstein_parts_;
+  // The table rows' weights: D for s, then joint j's coefficients (the start angle drops out of
+  // every derivative).
+  std::array<double, kWideTerms + 1> weight{};
+  weight[0] = goal_[j] - start_[j];
+  for (std::size_t i = 0; i < k_; ++i) weight[i + 1] = x[j * k_ + i];
+  const std::size_t rows = k_ + 1;
   JointMaxima best;
   for (std::size_t p = 0; p + 1 < breaks_.size(); ++p) {
-    // The piece's Bernstein coefficients in v (the start angle drops out of every derivative),
-    // then the derivatives' by differences: d/dv of a degree-e Bernstein form on [-1, 1] has
-    // coefficients e (c_{i+1} - c_i) / 2.
-    std::array<double, kWideTerms> c{};
-    const auto& fixed = bernstein_fixed_[p];
-    for (int e = 0; e <= n; ++e) c[static_cast<std::size_t>(e)] = dq * fixed[static_cast<std::size_t>(e)];
-    for (std::size_t i = 0; i < k_; ++i) {
-      const double xi = x[j * k_ + i];
-      if (xi == 0.0) continue;
-      const auto& b = bernstein_basis_[p * k_ + i];
-      for (int e = 0; e <= n; ++e) c[static_cast<std::size_t>(e)] += xi * b[static_cast<std::size_t>(e)];
-    }
     std::array<WidePolynomial, 5> d;  // the power form and its derivatives, for Newton and values
     d[0] = piece(x, j, p);
     for (std::size_t o = 1; o < d.size(); ++o) d[o] = d[o - 1].derivative();
     const double half = 0.5 * (breaks_[p + 1] - breaks_[p]), center = 0.5 * (breaks_[p] + breaks_[p + 1]);
     const double rate = 1.0 / (half * T);  // dv/dt
     double scale = 1.0;
-    int degree = n;
     for (int order = 1; order <= (jerk ? 3 : 2); ++order) {
-      for (int e = 0; e < degree; ++e)
-        c[static_cast<std::size_t>(e)] = 0.5 * degree * (c[static_cast<std::size_t>(e + 1)] - c[static_cast<std::size_t>(e)]);
-      --degree;
       scale *= rate;
+      // The derivative's Bernstein coefficients on every part: one multiply-add per table entry
+      // and row, a loop over contiguous entries that vectorizes.
+      const int degree = bernstein_degree_ - order;
+      std::array<double, kWideTerms * kMaxBernsteinParts> c;
+      bernstein_combine(bernstein_tables_[p * 3 + static_cast<std::size_t>(order - 1)].data(), degree + 1,
+                        static_cast<int>(rows), parts, weight.data(), c.data());
       PolynomialExtremum& out = order == 1 ? best.velocity : order == 2 ? best.acceleration : best.jerk;
-      const auto m = bernstein_max_abs(c.data(), degree, d[static_cast<std::size_t>(order)],
-                                       d[static_cast<std::size_t>(order + 1)], out.value / scale);
+      const auto m = bernstein_max_abs_split(c.data(), degree, parts, d[static_cast<std::size_t>(order)],
+                                             d[static_cast<std::size_t>(order + 1)], out.value / scale);
       if (m) out = {m->value * scale, (center + half * m->at) * T};
     }
   }
@@ -214,9 +209,30 @@ PiecewiseParameterization::PiecewiseParameterization(const TrajectoryFamilySpec&
   for (const auto& piece : basis_pieces_)
     for (const WidePolynomial& b : piece) bernstein_degree_ = std::max(bernstein_degree_, b.degree());
   for (const WidePolynomial& f : fixed_) bernstein_degree_ = std::max(bernstein_degree_, f.degree());
+  // High degrees have several critical points per piece: cut them into parts up front (a quintic
+  // B-spline piece has few, and one part is enough).
+  bernstein_parts_ = bernstein_degree_ >= 8 ? kMaxBernsteinParts : 2;
+  const int parts = bernstein_parts_;
   for (std::size_t p = 0; p < fixed_.size(); ++p) {
-    to_bernstein(fixed_[p], bernstein_degree_, bernstein_fixed_.emplace_back().data());
-    for (const WidePolynomial& b : basis_pieces_[p]) to_bernstein(b, bernstein_degree_, bernstein_basis_.emplace_back().data());
+    std::vector<WidePolynomial> rows{fixed_[p]};
+    rows.insert(rows.end(), basis_pieces_[p].begin(), basis_pieces_[p].end());
+    for (int order = 1; order <= 3; ++order) {
+      const int degree = bernstein_degree_ - order;
+      const std::size_t size = static_cast<std::size_t>((degree + 1) * parts);
+      std::vector<double>& table = bernstein_tables_.emplace_back(rows.size() * size, 0.0);
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        WidePolynomial q = rows[r];
+        for (int o = 0; o < order; ++o) q = q.derivative();
+        for (int s = 0; s < parts; ++s) {
+          const double a = s == 0 ? -1.0 : -1.0 + 2.0 * s / parts, b = s + 1 == parts ? 1.0 : -1.0 + 2.0 * (s + 1) / parts;
+          std::array<double, kWideTerms> coefficients{};
+          to_bernstein(q, std::max(degree, 0), a, b, coefficients.data());
+          for (int e = 0; e <= degree; ++e)
+            table[(static_cast<std::size_t>(e) * rows.size() + r) * static_cast<std::size_t>(parts) +
+                  static_cast<std::size_t>(s)] = coefficients[static_cast<std::size_t>(e)];
+        }
+      }
+    }
   }
   basis_peak_ = 0.0;
   for (const auto& piece : basis_pieces_)

@@ -15,11 +15,27 @@ namespace sextic {
 
 // The Bernstein coefficients on v in [-1, 1], degree n >= p.degree() (n <= 16), into out[0..n].
 void to_bernstein(const WidePolynomial& p, int n, double* out) noexcept;
+// The same on a part [a, b] of [-1, 1].
+void to_bernstein(const WidePolynomial& p, int n, double a, double b, double* out) noexcept;
 
 // max |f(v)| over [-1, 1] and where, if it exceeds `floor` (else nullopt: a caller combining
 // several pieces passes the best so far). `b` holds f's Bernstein coefficients on [-1, 1] (degree
 // n <= 16); f and df are its power form and derivative, for the Newton steps and the final value.
 std::optional<PolynomialExtremum> bernstein_max_abs(const double* b, int n, const WidePolynomial& f,
                                                     const WidePolynomial& df, double floor = 0.0) noexcept;
+
+// The same with [-1, 1] cut into `parts` equal parts (1 <= parts <= kMaxBernsteinParts) and f's
+// coefficients given on each: c[e * parts + s] is coefficient e on part s. A family computes these
+// straight from tables (one multiply-add per coefficient and free variable), so the first split
+// levels cost no de Casteljau, every part's end values seed the bound, and the parts' bounds come
+// out of one vector loop; the most promising part is searched first.
+constexpr int kMaxBernsteinParts = 8;
+std::optional<PolynomialExtremum> bernstein_max_abs_split(const double* c, int n, int parts, const WidePolynomial& f,
+                                                          const WidePolynomial& df, double floor = 0.0) noexcept;
+
+// The coefficients from a family's table: out[e * parts + s] = sum_r weight[r] table[(e * rows + r)
+// * parts + s] for e < entries, r < rows (summed in order of r, the same bits on every machine).
+// Vectorized for the widest instruction set the machine has (sextic/problem/kinematics_path.hpp).
+void bernstein_combine(const double* table, int entries, int rows, int parts, const double* weight, double* out);
 
 }  // namespace sextic

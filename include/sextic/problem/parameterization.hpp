@@ -186,8 +186,11 @@ class PiecewiseParameterization final : public Parameterization {
   std::vector<double> basis_;                  // b_i(u_k), sample-major: [k * k_ + i]
   double basis_peak_ = 1.0;                    // max |b_i| over i and u (for the overflow check)
   int bernstein_degree_ = 0;                   // every piece's s and b_i in one degree's Bernstein basis
-  std::vector<std::array<double, WidePolynomial::kMaxDegree + 1>> bernstein_fixed_;  // [piece]
-  std::vector<std::array<double, WidePolynomial::kMaxDegree + 1>> bernstein_basis_;  // [piece * k + i]
+  // d^o/dv^o of s and of every b_i in the Bernstein basis on each of bernstein_parts_ equal parts of
+  // a piece, for o = 1, 2, 3: table [piece * 3 + o - 1]; coefficient e of row r (s, then b_0 ..
+  // b_{k-1}) on part s at (e * (k + 1) + r) * parts + s (bernstein_combine's layout).
+  int bernstein_parts_ = 1;
+  std::vector<std::vector<double>> bernstein_tables_;
 };
 
 // The parameterization a scenario asks for (sextic/problem/scenario.hpp).

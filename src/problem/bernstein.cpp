@@ -113,7 +113,9 @@ class Search {
 };
 
 // Newton on f' in [lo, hi] (f' of sign `sign_lo` at lo, the other at hi), kept in the bracket.
-// Quadratic convergence: once a step is below 1e-7 one more step is within rounding.
+// Quadratic convergence: after a step below 1e-6 the point is within about 1e-12 (times the ratio
+// of f's third and second derivatives) of the critical point, where |f| differs from its maximum
+// by far below rounding (the difference is quadratic in the distance).
 double Search::newton(double lo, double hi, double sign_lo, double v) const noexcept {
   double second = 0.0;
   for (int iteration = 0; iteration < 100; ++iteration) {
@@ -125,14 +127,7 @@ double Search::newton(double lo, double hi, double sign_lo, double v) const noex
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     const double step = std::abs(next - v);
     v = next;
-    if (step <= 1e-7 && iteration > 0) {
-      const double last_value = slope(v, second);
-      if (second != 0.0) {
-        const double polished = v - last_value / second;
-        if (polished > lo && polished < hi) v = polished;
-      }
-      break;
-    }
+    if (step <= 1e-6) break;
     if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon()) break;
   }
   return v;
@@ -169,8 +164,13 @@ void Search::run(double a0, double b0, const double* c0) noexcept {
     const double noise = 1e-12 * scale;
     const double d0 = d[0], d1 = d[static_cast<std::size_t>(n - 1)];
     if (changes == 1 && std::abs(d0) > noise && std::abs(d1) > noise && (d0 < 0.0) != (d1 < 0.0)) {
-      // Exactly one critical point inside: Newton from where the derivative's chord crosses zero.
-      const double v = newton(node.a, node.b, d0, node.a + (node.b - node.a) * d0 / (d0 - d1));
+      // Exactly one critical point inside: Newton from where the derivative's control polygon
+      // crosses zero (its coefficient i sits at a + (b - a) i / (n - 1)), close to the root.
+      int i = 0;
+      while (std::signbit(d[static_cast<std::size_t>(i)]) == std::signbit(d[static_cast<std::size_t>(i + 1)])) ++i;
+      const double di = d[static_cast<std::size_t>(i)], dj = d[static_cast<std::size_t>(i + 1)];
+      const double w = (i + (di != dj ? di / (di - dj) : 0.5)) / (n - 1);
+      const double v = newton(node.a, node.b, d0, node.a + (node.b - node.a) * std::clamp(w, 0.0, 1.0));
       consider(v, f_(v));
       continue;
     }
@@ -228,17 +228,19 @@ std::optional<PolynomialExtremum> bernstein_max_abs(const double* b, int n, cons
 namespace {
 
 template <int Parts>
-void search_parts(Search& search, const double* c, int n) noexcept {
-  auto left_end = [](int s) { return s == 0 ? -1.0 : s == Parts ? 1.0 : -1.0 + 2.0 * s / Parts; };
+void search_parts(Search& search, const double* c, const double* bounds, int n) noexcept {
+  static constexpr auto kEnds = [] {
+    std::array<double, Parts + 1> ends{};
+    for (int s = 0; s <= Parts; ++s) ends[static_cast<std::size_t>(s)] = s == Parts ? 1.0 : -1.0 + 2.0 * s / Parts;
+    return ends;
+  }();
+  auto left_end = [](int s) { return kEnds[static_cast<std::size_t>(s)]; };
   // Every part's ends are values of f: the first lower bound, for free.
   for (int s = 0; s < Parts; ++s) search.consider(left_end(s), c[s]);
   search.consider(1.0, c[n * Parts + Parts - 1]);
   if (n <= 1) return;
-  // Each part's bound (max |coefficient|), lane-wise across the parts so that the loop vectorizes.
   double bound[Parts];
-  for (int s = 0; s < Parts; ++s) bound[s] = std::abs(c[s]);
-  for (int e = 1; e <= n; ++e)
-    for (int s = 0; s < Parts; ++s) bound[s] = std::max(bound[s], std::abs(c[e * Parts + s]));
+  for (int t = 0; t < Parts; ++t) bound[t] = bounds[t];
   // The most promising part first: its maximum then prunes the others.
   for (;;) {
     int s = 0;
@@ -254,14 +256,15 @@ void search_parts(Search& search, const double* c, int n) noexcept {
 
 }  // namespace
 
-std::optional<PolynomialExtremum> bernstein_max_abs_split(const double* c, int n, int parts, const WidePolynomial& f,
-                                                          const WidePolynomial& df, double floor) noexcept {
+std::optional<PolynomialExtremum> bernstein_max_abs_split(const double* c, const double* bound, int n, int parts,
+                                                          const WidePolynomial& f, const WidePolynomial& df,
+                                                          double floor) noexcept {
   Search search(n, f, df, floor);
   switch (parts) {
-    case 1: search_parts<1>(search, c, n); break;
-    case 2: search_parts<2>(search, c, n); break;
-    case 4: search_parts<4>(search, c, n); break;
-    case 8: search_parts<8>(search, c, n); break;
+    case 1: search_parts<1>(search, c, bound, n); break;
+    case 2: search_parts<2>(search, c, bound, n); break;
+    case 4: search_parts<4>(search, c, bound, n); break;
+    case 8: search_parts<8>(search, c, bound, n); break;
     default: {
       // Any other count: as many single-part searches, sharing the best.
       for (int s = 0; s < parts; ++s) {
@@ -298,9 +301,11 @@ namespace {
 // coefficient's sums stay in registers.
 template <int Parts, int Width>
 [[gnu::always_inline]] inline void combine_parts(const double* table, int entries, int rows, const double* weight,
-                                                 double* out) noexcept {
+                                                 double* out, double* bound) noexcept {
   using Lanes [[gnu::vector_size(Width * sizeof(double))]] = double;
+  using Bits [[gnu::vector_size(Width * sizeof(double))]] = long long;
   constexpr int kVectors = Parts / Width;
+  Lanes largest[kVectors] = {};
   for (int e = 0; e < entries; ++e) {
     const double* t = table + static_cast<std::ptrdiff_t>(e) * rows * Parts;
     Lanes sum[kVectors];
@@ -309,6 +314,7 @@ template <int Parts, int Width>
       __builtin_memcpy(&row, t + v * Width, sizeof row);
       sum[v] = weight[0] * row;
     }
+#pragma GCC unroll 4
     for (int r = 1; r < rows; ++r) {
       const double w = weight[r];
       for (int v = 0; v < kVectors; ++v) {
@@ -317,38 +323,47 @@ template <int Parts, int Width>
         sum[v] += w * row;
       }
     }
-    for (int v = 0; v < kVectors; ++v) __builtin_memcpy(out + e * Parts + v * Width, &sum[v], sizeof sum[v]);
+    for (int v = 0; v < kVectors; ++v) {
+      __builtin_memcpy(out + e * Parts + v * Width, &sum[v], sizeof sum[v]);
+      // The parts' bounds on the way: |sum| (the sign bit cleared), then the lane-wise maximum.
+      const Lanes magnitude = reinterpret_cast<Lanes>(reinterpret_cast<Bits>(sum[v]) & (Bits{} + 0x7fffffffffffffffLL));
+      const Bits larger = magnitude > largest[v];
+      largest[v] = larger ? magnitude : largest[v];
+    }
   }
+  for (int v = 0; v < kVectors; ++v) __builtin_memcpy(bound + v * Width, &largest[v], sizeof largest[v]);
 }
 
 template <int Width>
 [[gnu::always_inline]] inline void combine_body(const double* table, int entries, int rows, int parts,
-                                                const double* weight, double* out) noexcept {
+                                                const double* weight, double* out, double* bound) noexcept {
   static_assert(kMaxBernsteinParts % Width == 0);
-  if (parts == kMaxBernsteinParts) return combine_parts<kMaxBernsteinParts, Width>(table, entries, rows, weight, out);
-  if (parts == 2) return combine_parts<2, 2>(table, entries, rows, weight, out);
+  if (parts == kMaxBernsteinParts) return combine_parts<kMaxBernsteinParts, Width>(table, entries, rows, weight, out, bound);
+  if (parts == 2) return combine_parts<2, 2>(table, entries, rows, weight, out, bound);
+  for (int s = 0; s < parts; ++s) bound[s] = 0.0;
   for (int e = 0; e < entries; ++e)
     for (int s = 0; s < parts; ++s) {
       const double* t = table + static_cast<std::ptrdiff_t>(e) * rows * parts + s;
       double sum = weight[0] * t[0];
       for (int r = 1; r < rows; ++r) sum += weight[r] * t[r * parts];
       out[e * parts + s] = sum;
+      bound[s] = std::max(bound[s], std::abs(sum));
     }
 }
 
-using Combine = void (*)(const double*, int, int, int, const double*, double*) noexcept;
+using Combine = void (*)(const double*, int, int, int, const double*, double*, double*) noexcept;
 
-void combine_baseline(const double* table, int entries, int rows, int parts, const double* weight, double* out) noexcept {
-  combine_body<2>(table, entries, rows, parts, weight, out);
+void combine_baseline(const double* table, int entries, int rows, int parts, const double* weight, double* out, double* bound) noexcept {
+  combine_body<2>(table, entries, rows, parts, weight, out, bound);
 }
 #if SEXTIC_VECTOR_VERSIONS
 __attribute__((target("arch=x86-64-v3"))) void combine_avx2(const double* table, int entries, int rows, int parts,
-                                                            const double* weight, double* out) noexcept {
-  combine_body<4>(table, entries, rows, parts, weight, out);
+                                                            const double* weight, double* out, double* bound) noexcept {
+  combine_body<4>(table, entries, rows, parts, weight, out, bound);
 }
 __attribute__((target("arch=x86-64-v4"))) void combine_avx512(const double* table, int entries, int rows, int parts,
-                                                              const double* weight, double* out) noexcept {
-  combine_body<8>(table, entries, rows, parts, weight, out);
+                                                              const double* weight, double* out, double* bound) noexcept {
+  combine_body<8>(table, entries, rows, parts, weight, out, bound);
 }
 #endif
 
@@ -365,9 +380,10 @@ Combine combine_version() {
 
 }  // namespace
 
-void bernstein_combine(const double* table, int entries, int rows, int parts, const double* weight, double* out) {
+void bernstein_combine(const double* table, int entries, int rows, int parts, const double* weight, double* out,
+                       double* bound) {
   static const Combine version = combine_version();
-  version(table, entries, rows, parts, weight, out);
+  version(table, entries, rows, parts, weight, out, bound);
 }
 
 }  // namespace sextic

@@ -87,10 +87,11 @@ JointMaxima PiecewiseParameterization::joint_maxima(std::span<const double> x, s
       // and row, a loop over contiguous entries that vectorizes.
       const int degree = bernstein_degree_ - order;
       std::array<double, kWideTerms * kMaxBernsteinParts> c;
+      std::array<double, kMaxBernsteinParts> bound;
       bernstein_combine(bernstein_tables_[p * 3 + static_cast<std::size_t>(order - 1)].data(), degree + 1,
-                        static_cast<int>(rows), parts, weight.data(), c.data());
+                        static_cast<int>(rows), parts, weight.data(), c.data(), bound.data());
       PolynomialExtremum& out = order == 1 ? best.velocity : order == 2 ? best.acceleration : best.jerk;
-      const auto m = bernstein_max_abs_split(c.data(), degree, parts, d[static_cast<std::size_t>(order)],
+      const auto m = bernstein_max_abs_split(c.data(), bound.data(), degree, parts, d[static_cast<std::size_t>(order)],
                                              d[static_cast<std::size_t>(order + 1)], out.value / scale);
       if (m) out = {m->value * scale, (center + half * m->at) * T};
     }

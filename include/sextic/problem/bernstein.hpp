@@ -25,17 +25,20 @@ std::optional<PolynomialExtremum> bernstein_max_abs(const double* b, int n, cons
                                                     const WidePolynomial& df, double floor = 0.0) noexcept;
 
 // The same with [-1, 1] cut into `parts` equal parts (1 <= parts <= kMaxBernsteinParts) and f's
-// coefficients given on each: c[e * parts + s] is coefficient e on part s. A family computes these
-// straight from tables (one multiply-add per coefficient and free variable), so the first split
-// levels cost no de Casteljau, every part's end values seed the bound, and the parts' bounds come
-// out of one vector loop; the most promising part is searched first.
+// coefficients given on each: c[e * parts + s] is coefficient e on part s, bound[s] the largest
+// |c[e * parts + s]| over e. A family computes these straight from tables (bernstein_combine), so
+// the first split levels cost no de Casteljau and every part's end values seed the search; the
+// most promising part is searched first.
 constexpr int kMaxBernsteinParts = 8;
-std::optional<PolynomialExtremum> bernstein_max_abs_split(const double* c, int n, int parts, const WidePolynomial& f,
-                                                          const WidePolynomial& df, double floor = 0.0) noexcept;
+std::optional<PolynomialExtremum> bernstein_max_abs_split(const double* c, const double* bound, int n, int parts,
+                                                          const WidePolynomial& f, const WidePolynomial& df,
+                                                          double floor = 0.0) noexcept;
 
 // The coefficients from a family's table: out[e * parts + s] = sum_r weight[r] table[(e * rows + r)
-// * parts + s] for e < entries, r < rows (summed in order of r, the same bits on every machine).
-// Vectorized for the widest instruction set the machine has (sextic/problem/kinematics_path.hpp).
-void bernstein_combine(const double* table, int entries, int rows, int parts, const double* weight, double* out);
+// * parts + s] for e < entries, r < rows (summed in order of r, the same bits on every machine),
+// and bound[s] = max over e of |out[e * parts + s]|. Vectorized for the widest instruction set the
+// machine has (sextic/problem/kinematics_path.hpp).
+void bernstein_combine(const double* table, int entries, int rows, int parts, const double* weight, double* out,
+                       double* bound);
 
 }  // namespace sextic

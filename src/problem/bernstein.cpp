@@ -68,8 +68,10 @@ namespace {
 // The branch and bound over one or more root intervals, sharing the best value found so far.
 class Search {
  public:
-  Search(int n, const WidePolynomial& f, const WidePolynomial& df, double floor) noexcept
-      : n_(n), f_(f), df_(df), best_{floor, 0.0} {}
+  // f and df: power forms (coefficients in increasing power, any zeros at the top) of degree
+  // f_degree and f_degree - 1.
+  Search(int n, const double* f, const double* df, int f_degree, double floor) noexcept
+      : n_(n), f_(f), df_(df), f_degree_(f_degree), best_{floor, 0.0} {}
 
   // Candidates compare by the Bernstein value (free at every interval end).
   void consider(double v, double value) noexcept {
@@ -84,21 +86,27 @@ class Search {
   // The winner's value is recomputed from the power form, so that |f(at)| is exactly what is reported.
   std::optional<PolynomialExtremum> result() const noexcept {
     if (!found_) return std::nullopt;
-    return PolynomialExtremum{std::abs(f_(best_.at)), best_.at};
+    return PolynomialExtremum{std::abs(value(best_.at)), best_.at};
   }
 
   // Everything in [a, b] (f's coefficients there in c) that can beat the best; the ends' values
   // must have been considered by the caller.
-  void run(double a, double b, const double* c) noexcept;
+  // root_checked: the caller knows the coefficients' bound beats the best.
+  void run(double a, double b, const double* c, bool root_checked = false) noexcept;
 
  private:
+  double value(double v) const noexcept {
+    double sum = f_[f_degree_];
+    for (int e = f_degree_ - 1; e >= 0; --e) sum = sum * v + f_[e];
+    return sum;
+  }
   // f' and f'' at once for Newton on f' (one Horner pass).
   double slope(double v, double& second) const noexcept {
-    const int dd = df_.degree();
-    double value = df_.coefficient(dd), derivative = 0.0;
+    const int dd = std::max(f_degree_ - 1, 0);
+    double value = df_[dd], derivative = 0.0;
     for (int e = dd - 1; e >= 0; --e) {
       derivative = derivative * v + value;
-      value = value * v + df_.coefficient(e);
+      value = value * v + df_[e];
     }
     second = derivative;
     return value;
@@ -106,8 +114,9 @@ class Search {
   double newton(double lo, double hi, double sign_lo, double v) const noexcept;
 
   int n_;
-  const WidePolynomial& f_;
-  const WidePolynomial& df_;
+  const double* f_;
+  const double* df_;
+  int f_degree_;
   PolynomialExtremum best_;
   bool found_ = false;
 };
@@ -133,7 +142,7 @@ double Search::newton(double lo, double hi, double sign_lo, double v) const noex
   return v;
 }
 
-void Search::run(double a0, double b0, const double* c0) noexcept {
+void Search::run(double a0, double b0, const double* c0, bool root_checked) noexcept {
   const int n = n_;
   if (n <= 1) return;  // a line is monotone
   std::array<Node, kMaxDepth + 2> stack;
@@ -145,12 +154,14 @@ void Search::run(double a0, double b0, const double* c0) noexcept {
   while (top > 0) {
     const Node& node = stack[static_cast<std::size_t>(--top)];
     const double* c = node.c.data();
-    double bound = 0.0;
-    for (int i = 0; i <= n; ++i) bound = std::max(bound, std::abs(c[i]));
-    if (bound <= best_.value) continue;  // nothing here can beat what we have
+    if (node.depth > 0 || !root_checked) {  // the caller may have bounded the root already
+      double bound = 0.0;
+      for (int i = 0; i <= n; ++i) bound = std::max(bound, std::abs(c[i]));
+      if (bound <= best_.value) continue;  // nothing here can beat what we have
+    }
     // The derivative's coefficients are n (c_{i+1} - c_i) / (b - a): their sign changes bound its
     // roots (Descartes). A zero counts as positive, which can only add changes: never too few.
-    std::array<double, kTerms> d{};
+    std::array<double, kTerms> d;  // d[0 .. n - 1] written below
     double scale = 0.0;
     for (int i = 0; i < n; ++i) {
       d[static_cast<std::size_t>(i)] = c[i + 1] - c[i];
@@ -171,12 +182,12 @@ void Search::run(double a0, double b0, const double* c0) noexcept {
       const double di = d[static_cast<std::size_t>(i)], dj = d[static_cast<std::size_t>(i + 1)];
       const double w = (i + (di != dj ? di / (di - dj) : 0.5)) / (n - 1);
       const double v = newton(node.a, node.b, d0, node.a + (node.b - node.a) * std::clamp(w, 0.0, 1.0));
-      consider(v, f_(v));
+      consider(v, value(v));
       continue;
     }
     const double mid = 0.5 * (node.a + node.b);
     if (node.depth >= kMaxDepth) {
-      consider(mid, f_(mid));
+      consider(mid, value(mid));
       continue;
     }
     // de Casteljau at the midpoint, into the two children's slots: the left half's coefficients
@@ -209,7 +220,10 @@ void Search::run(double a0, double b0, const double* c0) noexcept {
 
 std::optional<PolynomialExtremum> bernstein_max_abs(const double* b, int n, const WidePolynomial& f,
                                                     const WidePolynomial& df, double floor) noexcept {
-  Search search(n, f, df, floor);
+  Coefficients power{}, slope{};
+  for (int e = 0; e <= f.degree(); ++e) power[static_cast<std::size_t>(e)] = f.coefficient(e);
+  for (int e = 0; e <= df.degree(); ++e) slope[static_cast<std::size_t>(e)] = df.coefficient(e);
+  Search search(n, power.data(), slope.data(), std::max(f.degree(), df.degree() + 1), floor);
   search.consider(-1.0, b[0]);
   search.consider(1.0, b[n]);
   if (n <= 1) return search.result();
@@ -250,16 +264,15 @@ void search_parts(Search& search, const double* c, const double* bounds, int n) 
     bound[s] = 0.0;
     Coefficients local;
     for (int e = 0; e <= n; ++e) local[static_cast<std::size_t>(e)] = c[e * Parts + s];
-    search.run(left_end(s), left_end(s + 1), local.data());
+    search.run(left_end(s), left_end(s + 1), local.data(), true);
   }
 }
 
 }  // namespace
 
 std::optional<PolynomialExtremum> bernstein_max_abs_split(const double* c, const double* bound, int n, int parts,
-                                                          const WidePolynomial& f, const WidePolynomial& df,
-                                                          double floor) noexcept {
-  Search search(n, f, df, floor);
+                                                          const double* f, const double* df, double floor) noexcept {
+  Search search(n, f, df, n, floor);
   switch (parts) {
     case 1: search_parts<1>(search, c, bound, n); break;
     case 2: search_parts<2>(search, c, bound, n); break;
@@ -334,12 +347,51 @@ template <int Parts, int Width>
   for (int v = 0; v < kVectors; ++v) __builtin_memcpy(bound + v * Width, &largest[v], sizeof largest[v]);
 }
 
+// The derivative's coefficients on the parts, n (c_{e+1} - c_e) / h with h = 2 / parts, and their
+// bounds, in the same vectors.
+template <int Parts, int Width>
+[[gnu::always_inline]] inline void derivative_parts(const double* c, int n, double* out, double* bound) noexcept {
+  using Lanes [[gnu::vector_size(Width * sizeof(double))]] = double;
+  using Bits [[gnu::vector_size(Width * sizeof(double))]] = long long;
+  constexpr int kVectors = Parts / Width;
+  const double factor = n * (0.5 * Parts);
+  Lanes largest[kVectors] = {};
+  for (int e = 0; e < n; ++e)
+    for (int v = 0; v < kVectors; ++v) {
+      Lanes lo, hi;
+      __builtin_memcpy(&lo, c + e * Parts + v * Width, sizeof lo);
+      __builtin_memcpy(&hi, c + (e + 1) * Parts + v * Width, sizeof hi);
+      const Lanes d = factor * (hi - lo);
+      __builtin_memcpy(out + e * Parts + v * Width, &d, sizeof d);
+      const Lanes magnitude = reinterpret_cast<Lanes>(reinterpret_cast<Bits>(d) & (Bits{} + 0x7fffffffffffffffLL));
+      const Bits larger = magnitude > largest[v];
+      largest[v] = larger ? magnitude : largest[v];
+    }
+  for (int v = 0; v < kVectors; ++v) __builtin_memcpy(bound + v * Width, &largest[v], sizeof largest[v]);
+}
+
+template <int Width>
+[[gnu::always_inline]] inline void derivative_body(const double* c, int n, int parts, double* out, double* bound) noexcept {
+  if (parts == kMaxBernsteinParts) return derivative_parts<kMaxBernsteinParts, Width>(c, n, out, bound);
+  if (parts == 2) return derivative_parts<2, 2>(c, n, out, bound);
+  const double factor = n * (0.5 * parts);
+  for (int s = 0; s < parts; ++s) bound[s] = 0.0;
+  for (int e = 0; e < n; ++e)
+    for (int s = 0; s < parts; ++s) {
+      out[e * parts + s] = factor * (c[(e + 1) * parts + s] - c[e * parts + s]);
+      bound[s] = std::max(bound[s], std::abs(out[e * parts + s]));
+    }
+}
+
 template <int Width>
 [[gnu::always_inline]] inline void combine_body(const double* table, int entries, int rows, int parts,
                                                 const double* weight, double* out, double* bound) noexcept {
   static_assert(kMaxBernsteinParts % Width == 0);
   if (parts == kMaxBernsteinParts) return combine_parts<kMaxBernsteinParts, Width>(table, entries, rows, weight, out, bound);
   if (parts == 2) return combine_parts<2, 2>(table, entries, rows, weight, out, bound);
+  if (parts == 4) return combine_parts<4, (Width < 4 ? Width : 4)>(table, entries, rows, weight, out, bound);
+  if (parts == 2 * kMaxBernsteinParts)
+    return combine_parts<2 * kMaxBernsteinParts, Width>(table, entries, rows, weight, out, bound);
   for (int s = 0; s < parts; ++s) bound[s] = 0.0;
   for (int e = 0; e < entries; ++e)
     for (int s = 0; s < parts; ++s) {
@@ -352,6 +404,32 @@ template <int Width>
 }
 
 using Combine = void (*)(const double*, int, int, int, const double*, double*, double*) noexcept;
+using Derivative = void (*)(const double*, int, int, double*, double*) noexcept;
+
+void derivative_baseline(const double* c, int n, int parts, double* out, double* bound) noexcept {
+  derivative_body<2>(c, n, parts, out, bound);
+}
+#if SEXTIC_VECTOR_VERSIONS
+__attribute__((target("arch=x86-64-v3"))) void derivative_avx2(const double* c, int n, int parts, double* out,
+                                                               double* bound) noexcept {
+  derivative_body<4>(c, n, parts, out, bound);
+}
+__attribute__((target("arch=x86-64-v4"))) void derivative_avx512(const double* c, int n, int parts, double* out,
+                                                                 double* bound) noexcept {
+  derivative_body<8>(c, n, parts, out, bound);
+}
+#endif
+
+Derivative derivative_version() {
+#if SEXTIC_VECTOR_VERSIONS
+  switch (kinematics_path()) {
+    case KinematicsPath::avx512: return derivative_avx512;
+    case KinematicsPath::avx2: return derivative_avx2;
+    case KinematicsPath::baseline: break;
+  }
+#endif
+  return derivative_baseline;
+}
 
 void combine_baseline(const double* table, int entries, int rows, int parts, const double* weight, double* out, double* bound) noexcept {
   combine_body<2>(table, entries, rows, parts, weight, out, bound);
@@ -379,6 +457,11 @@ Combine combine_version() {
 }
 
 }  // namespace
+
+void bernstein_derivative_parts(const double* c, int n, int parts, double* out, double* bound) {
+  static const Derivative version = derivative_version();
+  version(c, n, parts, out, bound);
+}
 
 void bernstein_combine(const double* table, int entries, int rows, int parts, const double* weight, double* out,
                        double* bound) {

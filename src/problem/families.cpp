@@ -75,24 +75,35 @@ JointMaxima PiecewiseParameterization::joint_maxima(std::span<const double> x, s
   const std::size_t rows = k_ + 1;
   JointMaxima best;
   for (std::size_t p = 0; p + 1 < breaks_.size(); ++p) {
-    std::array<WidePolynomial, 5> d;  // the power form and its derivatives, for Newton and values
-    d[0] = piece(x, j, p);
-    for (std::size_t o = 1; o < d.size(); ++o) d[o] = d[o - 1].derivative();
+    // The first four derivatives' power forms (for Newton and the values), from their table: the
+    // coefficients are the lanes.
+    constexpr int kLanes = 2 * kMaxBernsteinParts;
+    static_assert(kLanes >= kWideTerms - 1);
+    std::array<double, 4 * kLanes> power;
+    std::array<double, kLanes> unused;
+    bernstein_combine(power_tables_[p].data(), 4, static_cast<int>(rows), kLanes, weight.data(), power.data(),
+                      unused.data());
+
     const double half = 0.5 * (breaks_[p + 1] - breaks_[p]), center = 0.5 * (breaks_[p] + breaks_[p + 1]);
     const double rate = 1.0 / (half * T);  // dv/dt
     double scale = 1.0;
+    std::array<std::array<double, kWideTerms * kMaxBernsteinParts>, 3> coefficients;
     for (int order = 1; order <= (jerk ? 3 : 2); ++order) {
       scale *= rate;
       // The derivative's Bernstein coefficients on every part: one multiply-add per table entry
       // and row, a loop over contiguous entries that vectorizes.
+      // (the jerk's by differences from the acceleration's, one level: see bernstein.hpp)
       const int degree = bernstein_degree_ - order;
-      std::array<double, kWideTerms * kMaxBernsteinParts> c;
       std::array<double, kMaxBernsteinParts> bound;
-      bernstein_combine(bernstein_tables_[p * 3 + static_cast<std::size_t>(order - 1)].data(), degree + 1,
-                        static_cast<int>(rows), parts, weight.data(), c.data(), bound.data());
+      if (order < 3)
+        bernstein_combine(bernstein_tables_[p * 2 + static_cast<std::size_t>(order - 1)].data(), degree + 1,
+                          static_cast<int>(rows), parts, weight.data(), coefficients[order - 1].data(), bound.data());
+      else
+        bernstein_derivative_parts(coefficients[1].data(), degree + 1, parts, coefficients[2].data(), bound.data());
+      const double* c = coefficients[static_cast<std::size_t>(order - 1)].data();
       PolynomialExtremum& out = order == 1 ? best.velocity : order == 2 ? best.acceleration : best.jerk;
-      const auto m = bernstein_max_abs_split(c.data(), bound.data(), degree, parts, d[static_cast<std::size_t>(order)],
-                                             d[static_cast<std::size_t>(order + 1)], out.value / scale);
+      const double* f = &power[static_cast<std::size_t>(order - 1) * kLanes];
+      const auto m = bernstein_max_abs_split(c, bound.data(), degree, parts, f, f + kLanes, out.value / scale);
       if (m) out = {m->value * scale, (center + half * m->at) * T};
     }
   }
@@ -217,7 +228,17 @@ PiecewiseParameterization::PiecewiseParameterization(const TrajectoryFamilySpec&
   for (std::size_t p = 0; p < fixed_.size(); ++p) {
     std::vector<WidePolynomial> rows{fixed_[p]};
     rows.insert(rows.end(), basis_pieces_[p].begin(), basis_pieces_[p].end());
-    for (int order = 1; order <= 3; ++order) {
+    constexpr std::size_t kLanes = 2 * kMaxBernsteinParts;
+    std::vector<double>& power = power_tables_.emplace_back(4 * rows.size() * kLanes, 0.0);
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      WidePolynomial q = rows[r];
+      for (std::size_t o = 0; o < 4; ++o) {
+        q = q.derivative();
+        for (int e = 0; e <= q.degree(); ++e)
+          power[(o * rows.size() + r) * kLanes + static_cast<std::size_t>(e)] = q.coefficient(e);
+      }
+    }
+    for (int order = 1; order <= 2; ++order) {
       const int degree = bernstein_degree_ - order;
       const std::size_t size = static_cast<std::size_t>((degree + 1) * parts);
       std::vector<double>& table = bernstein_tables_.emplace_back(rows.size() * size, 0.0);

@@ -30,14 +30,23 @@ std::optional<PolynomialExtremum> bernstein_max_abs(const double* b, int n, cons
 // the first split levels cost no de Casteljau and every part's end values seed the search; the
 // most promising part is searched first.
 constexpr int kMaxBernsteinParts = 8;
+// f and df are f's power form and its derivative as coefficient arrays (increasing power) of degree
+// n and n - 1 (zeros at the top allowed).
 std::optional<PolynomialExtremum> bernstein_max_abs_split(const double* c, const double* bound, int n, int parts,
-                                                          const WidePolynomial& f, const WidePolynomial& df,
+                                                          const double* f, const double* df,
                                                           double floor = 0.0) noexcept;
+
+// The derivative's coefficients on the same parts from f's (degree n, layout as above; out has
+// degree n - 1) and their bounds. Each difference loses at most a few ulps of f's coefficients, so
+// one level keeps the bounds to ~1e-14 of f's size (two or three levels would not: the factor n
+// parts / 2 grows the error at each).
+void bernstein_derivative_parts(const double* c, int n, int parts, double* out, double* bound);
 
 // The coefficients from a family's table: out[e * parts + s] = sum_r weight[r] table[(e * rows + r)
 // * parts + s] for e < entries, r < rows (summed in order of r, the same bits on every machine),
 // and bound[s] = max over e of |out[e * parts + s]|. Vectorized for the widest instruction set the
-// machine has (sextic/problem/kinematics_path.hpp).
+// machine has (sextic/problem/kinematics_path.hpp) when parts is 2, kMaxBernsteinParts or twice
+// that (the last for power forms: a polynomial's coefficients as the lanes).
 void bernstein_combine(const double* table, int entries, int rows, int parts, const double* weight, double* out,
                        double* bound);
 

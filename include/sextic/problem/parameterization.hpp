@@ -187,10 +187,13 @@ class PiecewiseParameterization final : public Parameterization {
   double basis_peak_ = 1.0;                    // max |b_i| over i and u (for the overflow check)
   int bernstein_degree_ = 0;                   // every piece's s and b_i in one degree's Bernstein basis
   // d^o/dv^o of s and of every b_i in the Bernstein basis on each of bernstein_parts_ equal parts of
-  // a piece, for o = 1, 2, 3: table [piece * 3 + o - 1]; coefficient e of row r (s, then b_0 ..
-  // b_{k-1}) on part s at (e * (k + 1) + r) * parts + s (bernstein_combine's layout).
+  // a piece, for o = 1, 2 (the jerk's follow by differences): table [piece * 2 + o - 1]; coefficient
+  // e of row r (s, then b_0 .. b_{k-1}) on part s at (e * (k + 1) + r) * parts + s.
   int bernstein_parts_ = 1;
   std::vector<std::vector<double>> bernstein_tables_;
+  // The same rows' first four derivatives in the power form: table [piece], coefficient e of
+  // d^(o+1)/dv^(o+1) of row r at (o * (k + 1) + r) * 16 + e.
+  std::vector<std::vector<double>> power_tables_;
 };
 
 // The parameterization a scenario asks for (sextic/problem/scenario.hpp).

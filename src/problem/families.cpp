@@ -75,14 +75,17 @@ JointMaxima PiecewiseParameterization::joint_maxima(std::span<const double> x, s
   const std::size_t rows = k_ + 1;
   JointMaxima best;
   for (std::size_t p = 0; p + 1 < breaks_.size(); ++p) {
-    // The first four derivatives' power forms (for Newton and the values), from their table: the
-    // coefficients are the lanes.
+    // The first four derivatives' power forms (for Newton and the values): the velocity's from its
+    // table (the coefficients are the lanes), the others by differentiation.
     constexpr int kLanes = 2 * kMaxBernsteinParts;
     static_assert(kLanes >= kWideTerms - 1);
-    std::array<double, 4 * kLanes> power;
+    std::array<double, 4 * kLanes> power{};
     std::array<double, kLanes> unused;
-    bernstein_combine(power_tables_[p].data(), 4, static_cast<int>(rows), kLanes, weight.data(), power.data(),
+    bernstein_combine(power_tables_[p].data(), 1, static_cast<int>(rows), kLanes, weight.data(), power.data(),
                       unused.data());
+    for (int o = 1; o < 4; ++o)
+      for (int e = 1; e < kLanes; ++e)
+        power[static_cast<std::size_t>(o * kLanes + e - 1)] = e * power[static_cast<std::size_t>((o - 1) * kLanes + e)];
 
     const double half = 0.5 * (breaks_[p + 1] - breaks_[p]), center = 0.5 * (breaks_[p] + breaks_[p + 1]);
     const double rate = 1.0 / (half * T);  // dv/dt
@@ -229,14 +232,10 @@ PiecewiseParameterization::PiecewiseParameterization(const TrajectoryFamilySpec&
     std::vector<WidePolynomial> rows{fixed_[p]};
     rows.insert(rows.end(), basis_pieces_[p].begin(), basis_pieces_[p].end());
     constexpr std::size_t kLanes = 2 * kMaxBernsteinParts;
-    std::vector<double>& power = power_tables_.emplace_back(4 * rows.size() * kLanes, 0.0);
+    std::vector<double>& power = power_tables_.emplace_back(rows.size() * kLanes, 0.0);
     for (std::size_t r = 0; r < rows.size(); ++r) {
-      WidePolynomial q = rows[r];
-      for (std::size_t o = 0; o < 4; ++o) {
-        q = q.derivative();
-        for (int e = 0; e <= q.degree(); ++e)
-          power[(o * rows.size() + r) * kLanes + static_cast<std::size_t>(e)] = q.coefficient(e);
-      }
+      const WidePolynomial q = rows[r].derivative();
+      for (int e = 0; e <= q.degree(); ++e) power[r * kLanes + static_cast<std::size_t>(e)] = q.coefficient(e);
     }
     for (int order = 1; order <= 2; ++order) {
       const int degree = bernstein_degree_ - order;

@@ -191,8 +191,8 @@ class PiecewiseParameterization final : public Parameterization {
   // e of row r (s, then b_0 .. b_{k-1}) on part s at (e * (k + 1) + r) * parts + s.
   int bernstein_parts_ = 1;
   std::vector<std::vector<double>> bernstein_tables_;
-  // The same rows' first four derivatives in the power form: table [piece], coefficient e of
-  // d^(o+1)/dv^(o+1) of row r at (o * (k + 1) + r) * 16 + e.
+  // The same rows' derivatives in the power form: table [piece], coefficient e of row r at
+  // r * 16 + e.
   std::vector<std::vector<double>> power_tables_;
 };
 

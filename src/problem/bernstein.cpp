@@ -71,7 +71,9 @@ class Search {
   // f and df: power forms (coefficients in increasing power, any zeros at the top) of degree
   // f_degree and f_degree - 1.
   Search(int n, const double* f, const double* df, int f_degree, double floor) noexcept
-      : n_(n), f_(f), df_(df), f_degree_(f_degree), best_{floor, 0.0} {}
+      : n_(n), f_(f), df_(df), f_degree_(f_degree), best_{floor, 0.0} {
+    for (int e = 0; e + 1 < kTerms; ++e) ddf_[static_cast<std::size_t>(e)] = e + 2 <= f_degree ? (e + 1) * df[e + 1] : 0.0;
+  }
 
   // Candidates compare by the Bernstein value (free at every interval end).
   void consider(double v, double value) noexcept {
@@ -83,10 +85,11 @@ class Search {
   }
   double best() const noexcept { return best_.value; }
 
-  // The winner's value is recomputed from the power form, so that |f(at)| is exactly what is reported.
-  std::optional<PolynomialExtremum> result() const noexcept {
+  // The winner's value is recomputed from the power form, so that |f(at)| is what is reported:
+  // by Horner as BasicPolynomial evaluates it (`exact`: the same bits), or by the shorter chains.
+  std::optional<PolynomialExtremum> result(bool exact = true) const noexcept {
     if (!found_) return std::nullopt;
-    return PolynomialExtremum{std::abs(value(best_.at)), best_.at};
+    return PolynomialExtremum{std::abs(exact ? value(best_.at) : candidate(best_.at)), best_.at};
   }
 
   // Everything in [a, b] (f's coefficients there in c) that can beat the best; the ends' values
@@ -95,21 +98,27 @@ class Search {
   void run(double a, double b, const double* c, bool root_checked = false) noexcept;
 
  private:
+  // f(v) by Horner, as BasicPolynomial evaluates it (the reported value).
   double value(double v) const noexcept {
     double sum = f_[f_degree_];
     for (int e = f_degree_ - 1; e >= 0; --e) sum = sum * v + f_[e];
     return sum;
   }
-  // f' and f'' at once for Newton on f' (one Horner pass).
+  // p(v) of degree `degree` as E(v^2) + v O(v^2): two independent Horner chains of half the
+  // length, so that the multiply-add latency (no FMA) is paid half as often.
+  static double split_horner(const double* p, int degree, double v) noexcept {
+    const double w = v * v;
+    double even = 0.0, odd = 0.0;
+    for (int e = degree - degree % 2; e >= 0; e -= 2) even = even * w + p[e];
+    for (int e = degree - 1 + degree % 2; e >= 1; e -= 2) odd = odd * w + p[e];
+    return even + v * odd;
+  }
+  double candidate(double v) const noexcept { return split_horner(f_, f_degree_, v); }
+  // f' and f'' at once for Newton on f' (four independent chains).
   double slope(double v, double& second) const noexcept {
     const int dd = std::max(f_degree_ - 1, 0);
-    double value = df_[dd], derivative = 0.0;
-    for (int e = dd - 1; e >= 0; --e) {
-      derivative = derivative * v + value;
-      value = value * v + df_[e];
-    }
-    second = derivative;
-    return value;
+    second = split_horner(ddf_.data(), std::max(dd - 1, 0), v);
+    return split_horner(df_, dd, v);
   }
   double newton(double lo, double hi, double sign_lo, double v) const noexcept;
 
@@ -117,14 +126,16 @@ class Search {
   const double* f_;
   const double* df_;
   int f_degree_;
+  Coefficients ddf_;  // the second derivative's power form
   PolynomialExtremum best_;
   bool found_ = false;
 };
 
 // Newton on f' in [lo, hi] (f' of sign `sign_lo` at lo, the other at hi), kept in the bracket.
-// Quadratic convergence: after a step below 1e-6 the point is within about 1e-12 (times the ratio
-// of f's third and second derivatives) of the critical point, where |f| differs from its maximum
-// by far below rounding (the difference is quadratic in the distance).
+// Quadratic convergence: after a step s below 1e-5 the point is within about K s^2 of the critical
+// point (K = |f3 / (2 f2)|, f2 and f3 the second and third derivatives, about the degree on
+// [-1, 1]), where |f| is below its maximum by |f2| K^2 s^4 / 2: for degree 16 and |f2| = 16^2 |f|,
+// 2e-16 of |f|, i.e. within rounding.
 double Search::newton(double lo, double hi, double sign_lo, double v) const noexcept {
   double second = 0.0;
   for (int iteration = 0; iteration < 100; ++iteration) {
@@ -136,7 +147,7 @@ double Search::newton(double lo, double hi, double sign_lo, double v) const noex
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     const double step = std::abs(next - v);
     v = next;
-    if (step <= 1e-6) break;
+    if (step <= 1e-5) break;
     if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon()) break;
   }
   return v;
@@ -182,12 +193,12 @@ void Search::run(double a0, double b0, const double* c0, bool root_checked) noex
       const double di = d[static_cast<std::size_t>(i)], dj = d[static_cast<std::size_t>(i + 1)];
       const double w = (i + (di != dj ? di / (di - dj) : 0.5)) / (n - 1);
       const double v = newton(node.a, node.b, d0, node.a + (node.b - node.a) * std::clamp(w, 0.0, 1.0));
-      consider(v, value(v));
+      consider(v, candidate(v));
       continue;
     }
     const double mid = 0.5 * (node.a + node.b);
     if (node.depth >= kMaxDepth) {
-      consider(mid, value(mid));
+      consider(mid, candidate(mid));
       continue;
     }
     // de Casteljau at the midpoint, into the two children's slots: the left half's coefficients
@@ -268,6 +279,7 @@ void search_parts(Search& search, const double* c, const double* bounds, int n) 
   }
 }
 
+
 }  // namespace
 
 std::optional<PolynomialExtremum> bernstein_max_abs_split(const double* c, const double* bound, int n, int parts,
@@ -295,7 +307,7 @@ std::optional<PolynomialExtremum> bernstein_max_abs_split(const double* c, const
       }
     }
   }
-  return search.result();
+  return search.result(false);
 }
 
 // The tables' linear combination, compiled for several instruction sets like the batched

@@ -75,12 +75,14 @@ class Search {
     for (int e = 0; e + 1 < kTerms; ++e) ddf_[static_cast<std::size_t>(e)] = e + 2 <= f_degree ? (e + 1) * df[e + 1] : 0.0;
   }
 
-  // Candidates compare by the Bernstein value (free at every interval end).
-  void consider(double v, double value) noexcept {
+  // Candidates compare by the Bernstein value (free at every interval end) or, where the power
+  // form was evaluated (`power`), by that value.
+  void consider(double v, double value, bool power = false) noexcept {
     value = std::abs(value);
     if (value > best_.value) {
       best_ = {value, v};
       found_ = true;
+      power_ = power;
     }
   }
   double best() const noexcept { return best_.value; }
@@ -89,7 +91,8 @@ class Search {
   // by Horner as BasicPolynomial evaluates it (`exact`: the same bits), or by the shorter chains.
   std::optional<PolynomialExtremum> result(bool exact = true) const noexcept {
     if (!found_) return std::nullopt;
-    return PolynomialExtremum{std::abs(exact ? value(best_.at) : candidate(best_.at)), best_.at};
+    if (exact) return PolynomialExtremum{std::abs(value(best_.at)), best_.at};
+    return PolynomialExtremum{power_ ? best_.value : std::abs(candidate(best_.at)), best_.at};
   }
 
   // Everything in [a, b] (f's coefficients there in c) that can beat the best; the ends' values
@@ -129,6 +132,7 @@ class Search {
   Coefficients ddf_;  // the second derivative's power form
   PolynomialExtremum best_;
   bool found_ = false;
+  bool power_ = false;  // best_.value is candidate(best_.at)
 };
 
 // Newton on f' in [lo, hi] (f' of sign `sign_lo` at lo, the other at hi), kept in the bracket.
@@ -193,12 +197,12 @@ void Search::run(double a0, double b0, const double* c0, bool root_checked) noex
       const double di = d[static_cast<std::size_t>(i)], dj = d[static_cast<std::size_t>(i + 1)];
       const double w = (i + (di != dj ? di / (di - dj) : 0.5)) / (n - 1);
       const double v = newton(node.a, node.b, d0, node.a + (node.b - node.a) * std::clamp(w, 0.0, 1.0));
-      consider(v, candidate(v));
+      consider(v, candidate(v), true);
       continue;
     }
     const double mid = 0.5 * (node.a + node.b);
     if (node.depth >= kMaxDepth) {
-      consider(mid, candidate(mid));
+      consider(mid, candidate(mid), true);
       continue;
     }
     // de Casteljau at the midpoint, into the two children's slots: the left half's coefficients

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -144,4 +145,99 @@ TEST_CASE("bernstein_max_abs agrees with the generic root finder and a dense sam
     ++cases;
   }
   CHECK(cases == 400);
+}
+
+namespace {
+
+// An oracle independent of the library's root finders: max |f| over [-1, 1] from f's critical
+// points, found where f' changes sign on a grid and bisected, all in long double.
+struct Oracle {
+  long double value = 0.0L, at = 0.0L;
+};
+
+Oracle oracle_max_abs(const std::vector<long double>& c, int grid = 4000) {
+  auto eval = [](const std::vector<long double>& p, long double v) {
+    long double s = 0.0L;
+    for (std::size_t e = p.size(); e-- > 0;) s = s * v + p[e];
+    return s;
+  };
+  std::vector<long double> d;
+  for (std::size_t e = 1; e < c.size(); ++e) d.push_back(static_cast<long double>(e) * c[e]);
+  Oracle best;
+  auto consider = [&](long double v) {
+    const long double value = std::fabs(eval(c, v));
+    if (value > best.value) best = {value, v};
+  };
+  consider(-1.0L);
+  consider(1.0L);
+  if (d.empty()) return best;
+  long double lo = -1.0L, dlo = eval(d, lo);
+  for (int s = 1; s <= grid; ++s) {
+    const long double hi = -1.0L + 2.0L * s / grid, dhi = eval(d, hi);
+    consider(hi);
+    if ((dlo < 0.0L) != (dhi < 0.0L)) {
+      long double a = lo, b = hi;
+      for (int i = 0; i < 80; ++i) {
+        const long double m = 0.5L * (a + b);
+        if ((eval(d, m) < 0.0L) == (dlo < 0.0L)) a = m;
+        else b = m;
+      }
+      consider(0.5L * (a + b));
+    }
+    lo = hi;
+    dlo = dhi;
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("bernstein_max_abs_split agrees with a long-double oracle on random polynomials up to degree 14") {
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int cases = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const int degree = 2 + trial % 13;  // 2 .. 14
+    const int parts = std::array<int, 4>{8, 2, 4, 3}[static_cast<std::size_t>(trial / 13 % 4)];
+    std::vector<double> c(static_cast<std::size_t>(degree) + 1);
+    if (trial % 3 == 0) {
+      for (double& x : c) x = u(rng);
+    } else {
+      // roots in [-1.2, 1.2], a third of them pairs 1e-6 apart: near-equal peaks next to each other
+      std::vector<double> roots;
+      while (static_cast<int>(roots.size()) < degree) {
+        const double r = 1.2 * u(rng);
+        roots.push_back(r);
+        if (trial % 3 == 2 && static_cast<int>(roots.size()) < degree) roots.push_back(r + 1e-6);
+      }
+      const WidePolynomial p = from_roots(roots, 1.0 + u(rng));
+      for (int e = 0; e <= degree; ++e) c[static_cast<std::size_t>(e)] = p.coefficient(e);
+    }
+    const WidePolynomial f = WidePolynomial::from_coefficients(c.data(), degree + 1);
+    const WidePolynomial df = f.derivative();
+    // The parts' coefficients and bounds, laid out as the families' tables give them.
+    std::vector<double> b(static_cast<std::size_t>((degree + 1) * parts)), bound(static_cast<std::size_t>(parts), 0.0);
+    for (int s = 0; s < parts; ++s) {
+      std::vector<double> local(static_cast<std::size_t>(degree) + 1);
+      to_bernstein(f, degree, -1.0 + 2.0 * s / parts, s + 1 == parts ? 1.0 : -1.0 + 2.0 * (s + 1) / parts, local.data());
+      for (int e = 0; e <= degree; ++e) {
+        b[static_cast<std::size_t>(e * parts + s)] = local[static_cast<std::size_t>(e)];
+        bound[static_cast<std::size_t>(s)] = std::max(bound[static_cast<std::size_t>(s)], std::abs(local[static_cast<std::size_t>(e)]));
+      }
+    }
+    std::array<double, 17> power{}, slope{};
+    for (int e = 0; e <= degree; ++e) power[static_cast<std::size_t>(e)] = c[static_cast<std::size_t>(e)];
+    for (int e = 0; e <= df.degree(); ++e) slope[static_cast<std::size_t>(e)] = df.coefficient(e);
+    const auto m = bernstein_max_abs_split(b.data(), bound.data(), degree, parts, power.data(), slope.data());
+    std::vector<long double> exact(c.begin(), c.end());
+    const Oracle reference = oracle_max_abs(exact);
+    INFO("trial " << trial << " degree " << degree << " parts " << parts);
+    REQUIRE(m);
+    CHECK(m->value == Approx(static_cast<double>(reference.value)).epsilon(1e-12));
+    CHECK(std::abs(f(m->at)) == Approx(m->value).epsilon(1e-12));  // attained where reported
+    // A floor at the maximum: nothing beats it.
+    CHECK_FALSE(bernstein_max_abs_split(b.data(), bound.data(), degree, parts, power.data(), slope.data(), m->value * (1 + 1e-9)));
+    ++cases;
+  }
+  CHECK(cases == 600);
 }

@@ -335,3 +335,74 @@ TEST_CASE("the trajectory section: defaults, bounds and errors") {
   CHECK_THAT(error_of([] { scenario_with("bounds: {lower: -1, upper: 1}\n", "10", "  jerk: -1\n"); }),
              Catch::Contains("limits.jerk: must be positive"));
 }
+
+namespace {
+
+// max |g| over [-1, 1] of a polynomial (increasing powers) in long double: the ends and the
+// critical points, found where g' changes sign on a grid and bisected. Independent of the
+// library's root finders and of the Bernstein search.
+long double oracle_max_abs(const std::vector<long double>& g) {
+  auto eval = [](const std::vector<long double>& p, long double v) {
+    long double s = 0.0L;
+    for (std::size_t e = p.size(); e-- > 0;) s = s * v + p[e];
+    return s;
+  };
+  std::vector<long double> d;
+  for (std::size_t e = 1; e < g.size(); ++e) d.push_back(static_cast<long double>(e) * g[e]);
+  long double best = std::max(std::fabs(eval(g, -1.0L)), std::fabs(eval(g, 1.0L)));
+  if (d.empty()) return best;
+  constexpr int grid = 3000;
+  long double lo = -1.0L, dlo = eval(d, lo);
+  for (int s = 1; s <= grid; ++s) {
+    const long double hi = -1.0L + 2.0L * s / grid, dhi = eval(d, hi);
+    if ((dlo < 0.0L) != (dhi < 0.0L)) {
+      long double a = lo, b = hi;
+      for (int i = 0; i < 70; ++i) {
+        const long double m = 0.5L * (a + b);
+        if ((eval(d, m) < 0.0L) == (dlo < 0.0L)) a = m;
+        else b = m;
+      }
+      best = std::max(best, std::fabs(eval(g, 0.5L * (a + b))));
+    }
+    lo = hi;
+    dlo = dhi;
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("joint_maxima of the polynomial family up to degree 14 agree with a long-double oracle") {
+  // k = 9 gives position pieces of degree 14. The oracle differentiates the trajectory's position
+  // polynomial itself (in long double), so the family's tables and power forms are checked too.
+  std::mt19937_64 rng(41);
+  int checked = 0;
+  for (std::size_t k : {2u, 4u, 6u, 8u, 9u}) {
+    const auto p = family(TrajectoryFamilySpec::Kind::polynomial, k, 4.0, 12.0);
+    for (int trial = 0; trial < 30; ++trial) {
+      const std::vector<double> x = random_point(p, rng, trial % 2 ? 0.8 : 0.05, 4.0 + trial % 9);
+      const Trajectory t = p.trajectory(x);
+      for (std::size_t j = 0; j < 6; ++j) {
+        const JointMaxima m = p.joint_maxima(x, j);
+        const MotionPiece& piece = t.pieces(j).front();
+        std::vector<long double> g;
+        for (int e = 0; e <= piece.position.degree(); ++e) g.push_back(piece.position.coefficient(e));
+        long double scale = 1.0L;
+        for (int order = 1; order <= 3; ++order) {
+          std::vector<long double> next;
+          for (std::size_t e = 1; e < g.size(); ++e) next.push_back(static_cast<long double>(e) * g[e]);
+          g = next;
+          scale *= piece.scale;
+          const double reference = static_cast<double>(oracle_max_abs(g) * scale);
+          const PolynomialExtremum& got = order == 1 ? m.velocity : order == 2 ? m.acceleration : m.jerk;
+          INFO("k " << k << " trial " << trial << " joint " << j << " order " << order);
+          CHECK(got.value == Approx(reference).epsilon(1e-12));
+          const double attained = order == 1 ? t.velocity(j, got.at) : order == 2 ? t.acceleration(j, got.at) : t.jerk(j, got.at);
+          CHECK(std::abs(attained) == Approx(got.value).epsilon(1e-12));
+          ++checked;
+        }
+      }
+    }
+  }
+  CHECK(checked == 5 * 30 * 6 * 3);
+}

@@ -264,8 +264,17 @@ void search_parts(Search& search, const double* c, const double* bounds, int n) 
     return ends;
   }();
   auto left_end = [](int s) { return kEnds[static_cast<std::size_t>(s)]; };
-  // Every part's ends are values of f: the first lower bound, for free.
-  for (int s = 0; s < Parts; ++s) search.consider(left_end(s), c[s]);
+  // Every part's ends are values of f: the first lower bound, for free (the largest, found without
+  // branches, is the only one that counts).
+  int at = 0;
+  double top = std::abs(c[0]);
+  for (int s = 1; s < Parts; ++s) {
+    const double m = std::abs(c[s]);
+    const bool larger = m > top;
+    top = larger ? m : top;
+    at = larger ? s : at;
+  }
+  search.consider(left_end(at), top);
   search.consider(1.0, c[n * Parts + Parts - 1]);
   if (n <= 1) return;
   double bound[Parts];
@@ -282,7 +291,6 @@ void search_parts(Search& search, const double* c, const double* bounds, int n) 
     search.run(left_end(s), left_end(s + 1), local.data(), true);
   }
 }
-
 
 }  // namespace
 

@@ -224,9 +224,10 @@ PiecewiseParameterization::PiecewiseParameterization(const TrajectoryFamilySpec&
   for (const auto& piece : basis_pieces_)
     for (const WidePolynomial& b : piece) bernstein_degree_ = std::max(bernstein_degree_, b.degree());
   for (const WidePolynomial& f : fixed_) bernstein_degree_ = std::max(bernstein_degree_, f.degree());
-  // High degrees have several critical points per piece: cut them into parts up front (a quintic
-  // B-spline piece has few, and one part is enough).
-  bernstein_parts_ = bernstein_degree_ >= 8 ? kMaxBernsteinParts : 2;
+  // The polynomial family (degree 6 and up) has several critical points per piece: cut it into 8
+  // parts up front. A quintic B-spline piece has few: 2 parts (callgrind on BM_ExactMaxima_Family:
+  // 8 would cost m = 8 a fifth more, 2 would cost k = 1 a third more).
+  bernstein_parts_ = bernstein_degree_ >= 6 ? kMaxBernsteinParts : 2;
   const int parts = bernstein_parts_;
   for (std::size_t p = 0; p < fixed_.size(); ++p) {
     std::vector<WidePolynomial> rows{fixed_[p]};

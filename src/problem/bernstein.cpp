@@ -97,8 +97,9 @@ class Search {
 
   // Everything in [a, b] (f's coefficients there in c) that can beat the best; the ends' values
   // must have been considered by the caller.
-  // root_checked: the caller knows the coefficients' bound beats the best.
-  void run(double a, double b, const double* c, bool root_checked = false) noexcept;
+  // root_checked: the caller knows the coefficients' bound beats the best; coefficient e at
+  // c[e * stride].
+  void run(double a, double b, const double* c, bool root_checked = false, int stride = 1) noexcept;
 
  private:
   // f(v) by Horner, as BasicPolynomial evaluates it (the reported value).
@@ -157,14 +158,14 @@ double Search::newton(double lo, double hi, double sign_lo, double v) const noex
   return v;
 }
 
-void Search::run(double a0, double b0, const double* c0, bool root_checked) noexcept {
+void Search::run(double a0, double b0, const double* c0, bool root_checked, int stride) noexcept {
   const int n = n_;
   if (n <= 1) return;  // a line is monotone
   std::array<Node, kMaxDepth + 2> stack;
   stack[0].a = a0;
   stack[0].b = b0;
   stack[0].depth = 0;
-  std::copy(c0, c0 + n + 1, stack[0].c.begin());
+  for (int e = 0; e <= n; ++e) stack[0].c[static_cast<std::size_t>(e)] = c0[e * stride];
   int top = 1;
   while (top > 0) {
     const Node& node = stack[static_cast<std::size_t>(--top)];
@@ -286,9 +287,7 @@ void search_parts(Search& search, const double* c, const double* bounds, int n) 
       if (bound[t] > bound[s]) s = t;
     if (!(bound[s] > search.best())) break;
     bound[s] = 0.0;
-    Coefficients local;
-    for (int e = 0; e <= n; ++e) local[static_cast<std::size_t>(e)] = c[e * Parts + s];
-    search.run(left_end(s), left_end(s + 1), local.data(), true);
+    search.run(left_end(s), left_end(s + 1), c + s, true, Parts);
   }
 }
 

@@ -79,13 +79,15 @@ JointMaxima PiecewiseParameterization::joint_maxima(std::span<const double> x, s
     // table (the coefficients are the lanes), the others by differentiation.
     constexpr int kLanes = 2 * kMaxBernsteinParts;
     static_assert(kLanes >= kWideTerms - 1);
-    std::array<double, 4 * kLanes> power{};
+    std::array<double, 4 * kLanes> power;
     std::array<double, kLanes> unused;
     bernstein_combine(power_tables_[p].data(), 1, static_cast<int>(rows), kLanes, weight.data(), power.data(),
                       unused.data());
-    for (int o = 1; o < 4; ++o)
+    for (int o = 1; o < 4; ++o) {
       for (int e = 1; e < kLanes; ++e)
         power[static_cast<std::size_t>(o * kLanes + e - 1)] = e * power[static_cast<std::size_t>((o - 1) * kLanes + e)];
+      power[static_cast<std::size_t>(o * kLanes + kLanes - 1)] = 0.0;
+    }
 
     const double half = 0.5 * (breaks_[p + 1] - breaks_[p]), center = 0.5 * (breaks_[p] + breaks_[p + 1]);
     const double rate = 1.0 / (half * T);  // dv/dt

@@ -387,3 +387,57 @@ TEST_CASE("sextic robot pairs: contact counts over random poses, and the pairs n
   CHECK(bad.exit_code == 2);
   CHECK_THAT(bad.err, Catch::Contains("robot: has no capsules"));
 }
+
+TEST_CASE("capsules on a chain whose last joint sits at the previous frame's origin: batch = scalar") {
+  // Joint 3 has no offset and there is no tool: the polyline ends at frame 2's origin, before the
+  // last frame, and the capsule ends still follow frame 3.
+  const std::string yaml =
+      "name: c\nrobot:\n  joints:\n"
+      "    - {axis: [0, 0, 1]}\n    - {xyz: [0, 0, 300], axis: [0, 1, 0]}\n    - {axis: [1, 0, 0]}\n"
+      "  capsules:\n    - {link: link3, from: [0, 0, 0], to: [200, 50, 0], radius: 20}\n"
+      "    - {link: link2, from: [0, 0, -300], to: [0, 0, 0], radius: 30}\n"
+      "motion: {start: [0, 0, 0], goal: [1, 1, 1], duration: 10, samples: 11}\n"
+      "limits: {velocity: 1, acceleration: 1}\nobstacles: []\nbounds: {lower: -1e-4, upper: 1e-4}\n";
+  const Scenario s = parse_scenario(yaml, "c.yaml");
+  REQUIRE(s.robot.polyline_point_count() == 2);
+  REQUIRE(s.robot.arm_point_count() == 6);
+  JointBatch q;
+  q.samples = kBatchSamples;
+  std::mt19937 random(9);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  for (std::size_t k = 0; k < kBatchSamples; ++k)
+    for (std::size_t j = 0; j < 3; ++j) q.q[j][k] = angle(random);
+  ArmBatch batch;
+  s.robot.arm_points(q, batch);
+  for (std::size_t k = 0; k < kBatchSamples; ++k) {
+    const std::vector<double> qk{q.q[0][k], q.q[1][k], q.q[2][k]};
+    std::vector<Vec3> points(s.robot.arm_point_count());
+    s.robot.arm_points(qk, points);
+    std::vector<Rigid> frames(3);
+    s.robot.forward_kinematics(qk, frames);
+    for (std::size_t p = 0; p < points.size(); ++p) CHECK(batch.point(p, k) == points[p]);
+    // The first capsule's far end is link3's pose applied to (200, 50, 0) (the moving frame is turned
+    // so that the joint's x axis is its z: the link's pose undoes that).
+    REQUIRE(s.robot.links()[3].name == "link3");
+    CHECK((points[s.capsules[0].b] - s.robot.link_pose(frames, 3) * Vec3(200, 50, 0)).norm() < 1e-9);
+  }
+}
+
+TEST_CASE("robot.geometry: capsules with no capsules is an error; evaluate names a self-collision's two links") {
+  const std::string chain = arm_yaml("[0, 0, 0]");
+  std::string no_capsules = chain.substr(0, chain.find("  capsules:")) + "  geometry: capsules\n" +
+                            chain.substr(chain.find("motion:"));
+  try {
+    parse_scenario(no_capsules, "capsules.yaml");
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("robot.geometry: the robot has no capsules"));
+  }
+  using namespace sextic_test;
+  const auto dir = temp_dir("self_collision_report");
+  std::ofstream(dir / "folded.yaml") << arm_yaml("[0, 0, 3.0]");
+  const RunResult r = run_sextic("evaluate " + (dir / "folded.yaml").string() + " --params 0,0,0");
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("capsule 0 (link1) with capsule 3 (link3) (self-collision)"));
+  CHECK_THAT(r.out, Catch::Contains("to each other"));
+}

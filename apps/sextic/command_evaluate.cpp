@@ -57,14 +57,20 @@ void print_report(const TrajectoryProblem& problem, const Evaluation& e) {
     std::cout << "max |jerk|      " << e.max_jerk << " rad/s^3, " << limit_text(e.within_jerk_limit) << "\n";
   if (e.first_collision) {
     std::cout << "collision       yes, first at t = " << std::setprecision(2) << e.first_collision->time << " s, "
-              << describe_link(s, e.first_collision->link) << ", obstacle " << e.first_collision->obstacle
+              << describe_link(s, e.first_collision->link)
+              << (e.first_collision->obstacle >= 0
+                      ? ", obstacle " + std::to_string(e.first_collision->obstacle)
+                      : " with " + describe_link(s, e.first_collision->other_link) + " (self-collision)")
               << "\n";
   } else {
     std::cout << "collision       none at the samples\n";
   }
   if (std::isfinite(e.min_clearance))
     std::cout << "min clearance   " << std::setprecision(2) << e.min_clearance << " mm at t = " << e.min_clearance_time
-              << " s, " << describe_link(s, e.min_clearance_link) << "\n";
+              << " s, " << describe_link(s, e.min_clearance_link)
+              << (e.min_clearance_other_link >= 0 ? " with " + describe_link(s, e.min_clearance_other_link) + " (self-collision)"
+                                                  : std::string())
+              << "\n";
   else
     std::cout << "min clearance   no obstacles\n";
   const Certification& c = e.certification;
@@ -82,7 +88,8 @@ void print_report(const TrajectoryProblem& problem, const Evaluation& e) {
   }
   if (std::isfinite(e.min_distance))
     std::cout << "exact distance  " << std::setprecision(2) << e.min_distance
-              << " mm (links to the obstacles' true shapes, at the samples)\n";
+              << (s.self_pairs.empty() ? " mm (links to the obstacles' true shapes, at the samples)\n"
+                                       : " mm (links to the obstacles' true shapes and to each other, at the samples)\n");
 }
 
 }  // namespace

@@ -23,6 +23,8 @@ nlohmann::json vec(const Vec3& v) { return nlohmann::json{v.x(), v.y(), v.z()}; 
 
 // The checker's superquadric of each obstacle (the same half-extents and exponents as
 // SuperquadricChecker), for drawing it; the conservative variant's scaled one when that checker is used.
+// For a robot with capsules the checker keeps one copy per capsule radius: the one drawn is not
+// inflated (link_radius is 0 there), as docs/view.md says.
 nlohmann::json superquadrics(const Scenario& s, std::string_view checker) {
   nlohmann::json out = nlohmann::json::array();
   const bool conservative = checker == "superquadric_conservative";
@@ -250,6 +252,8 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
                     {"link", e.min_clearance_link},
                     {"link_name", describe_link(s, e.min_clearance_link)},
                     {"obstacle", e.min_clearance_obstacle},
+                    {"other_link", e.min_clearance_other_link},
+                    {"other_link_name", describe_link(s, e.min_clearance_other_link)},
                     {"clearance", number_or_null(e.min_clearance)},
                     {"points", closest_pair(k, e.min_clearance_link, e.min_clearance_obstacle)}};
   } else {

@@ -90,7 +90,7 @@ std::size_t SelfCollisionChecker::first_collision(const ArmBatch& batch) const {
       const double d = segment_pair_distance(batch.point(a.a, k), batch.point(a.b, k), batch.point(b.a, k),
                                              batch.point(b.b, k))
                            .distance;
-      if (d <= reach) {
+      if (d - a.radius - b.radius <= 0.0) {  // self_clearance()'s expression: the same verdict
         first = k;
         break;
       }

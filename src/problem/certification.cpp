@@ -46,7 +46,10 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
     ++c.steps;
   };
   // Conservative advancement over [from, to]: from each checked time the arm may move by its
-  // distance lower bound (at least the tolerance) before the next. False at a contact.
+  // distance lower bound (at least the tolerance) before the next. False at a contact. Two links
+  // close at up to twice the speed of one point, so with self-collision the least step is half the
+  // tolerance: no contact deeper than the tolerance falls between two checks either way.
+  const double floor = s.self_pairs.empty() ? c.tolerance : 0.5 * c.tolerance;
   auto advance = [&](double from, double to) {
     for (double t = from;;) {
       pose_at(t);
@@ -68,7 +71,7 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
         continue;
       }
       const double clearance = checker_->distance_lower_bound(arm_view);
-      t = std::min(to, t + std::max(clearance, c.tolerance) / c.speed_bound);
+      t = std::min(to, t + std::max(clearance, floor) / c.speed_bound);
     }
   };
   const std::span<const Aabb> boxes = checker_->contact_bounds();

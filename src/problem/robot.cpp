@@ -395,7 +395,7 @@ template <std::size_t K>
   for (const FramePoint& p : extra) last_rotation = last_rotation || p.frame == n;
   std::size_t point = 1;
   auto emit = [&](std::size_t frame, const double* px, const double* py, const double* pz) {
-    if (point < out.points && arm_frames[point - 1] == frame) {
+    if (point < polyline && arm_frames[point - 1] == frame) {
       for (std::size_t k = 0; k < K; ++k) {
         out.x[point][k] = px[k];
         out.y[point][k] = py[k];

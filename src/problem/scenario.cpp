@@ -54,11 +54,15 @@ void read_link_geometry(const Reader& r, const YAML::Node& node, const UrdfRobot
   // says so explicitly.
   const YAML::Node lr = node["link_radius"];
   bool polyline = lr.IsDefined() && !node["capsules"].IsDefined();
-  if (const YAML::Node g = node["geometry"]; g.IsDefined()) {
+  bool capsules_asked = false;
+  const YAML::Node g = node["geometry"];
+  if (g.IsDefined()) {
     const std::string kind = r.text(g, "robot.geometry");
     if (kind == "polyline") polyline = true;
-    else if (kind == "capsules") polyline = false;
-    else r.fail(g, "robot.geometry", "'" + kind + "' is not one of: capsules, polyline");
+    else if (kind == "capsules") {
+      polyline = false;
+      capsules_asked = true;
+    } else r.fail(g, "robot.geometry", "'" + kind + "' is not one of: capsules, polyline");
   }
   std::vector<LinkShape> given;
   const YAML::Node list = node["capsules"];
@@ -97,7 +101,7 @@ void read_link_geometry(const Reader& r, const YAML::Node& node, const UrdfRobot
   if (!polyline) {
     // robot.capsules replace the URDF's geometry of the links they name; a mesh needs them.
     auto named = [&](const std::string& link) {
-      return std::any_of(given.begin(), given.end(), [&](const LinkShape& g) { return g.link == link; });
+      return std::any_of(given.begin(), given.end(), [&](const LinkShape& shape) { return shape.link == link; });
     };
     for (const std::string& link : urdf.mesh_links)
       if (!named(link))
@@ -121,6 +125,8 @@ void read_link_geometry(const Reader& r, const YAML::Node& node, const UrdfRobot
     } catch (const std::invalid_argument& e) {
       r.fail(list.IsDefined() ? list : node, list.IsDefined() ? "robot.capsules" : "robot.urdf", e.what());
     }
+  } else if (capsules_asked) {
+    r.fail(g, "robot.geometry", "the robot has no capsules: give robot.capsules, or a URDF with collision geometry");
   } else if (padding.IsDefined()) {
     r.fail(padding, "robot.padding", "grows capsules, and this robot has none (its geometry is the polyline with link_radius)");
   }

@@ -68,7 +68,7 @@ function closestCard() {
   if (D.closest) {
     rows.push(['checker ' + S.checker, { value: D.closest.clearance, field: 'closest.clearance', cls: 'num' },
       { value: D.closest.time, field: 'closest.time', cls: 'num' }, { text: D.closest.link_name, field: 'closest.link' },
-      { text: obstacleName(D.closest.obstacle), field: 'closest.obstacle' }]);
+      { text: D.closest.other_link >= 0 ? `${D.closest.other_link_name} (self-collision)` : obstacleName(D.closest.obstacle), field: 'closest.obstacle' }]);
   }
   if (D.closest_exact) {
     rows.push(['exact, true shapes', { value: D.closest_exact.distance, field: 'closest_exact.distance', cls: 'num' },
@@ -254,7 +254,7 @@ for (let i = 0; i < links; ++i) {
   const material = new THREE.MeshLambertMaterial({ color: colors.clear });
   const body = new THREE.Mesh(unitCylinder, material);
   const capA = new THREE.Mesh(unitSphere, material), capB = new THREE.Mesh(unitSphere, material);
-  for (const m of [capA, capB]) m.scale.setScalar(drawnRadius || capsules[i].radius);
+  for (const m of [capA, capB]) m.scale.setScalar(drawnRadius || capsules[i].radius || 12);
   scene.add(body, capA, capB);
   linkMeshes.push({ body, capA, capB, material });
 }
@@ -322,7 +322,7 @@ function poseScene(k) {
   const p = D.poses[k];
   const measure = colourBy.value === 'distance' ? D.distance : D.clearance;
   for (let i = 0; i < links; ++i) {
-    const ia = capsules[i].a, ib = capsules[i].b, r = drawnRadius || capsules[i].radius;
+    const ia = capsules[i].a, ib = capsules[i].b, r = drawnRadius || capsules[i].radius || 12;
     a.set(p[3 * ia], p[3 * ia + 1], p[3 * ia + 2]);
     b.set(p[3 * ib], p[3 * ib + 1], p[3 * ib + 2]);
     const m = linkMeshes[i];

@@ -143,7 +143,8 @@ class Robot {
 
   // reach[j] bounds the distance from joint j's axis to any point of the arm it moves:
   // the sum of |a| + |d| over rows j.. n (for a chain, of the frame offsets after joint j and the
-  // tool point's). So no arm point moves faster than sum_j |qd_j| reach[j].
+  // tool point's), plus the farthest geometry point's offset from its frame. So no arm point moves
+  // faster than sum_j |qd_j| reach[j].
   std::vector<double> joint_reach() const;
 
   // Joint j turns about axis_directions[j] through axis_points[j] (base frame), and moves every

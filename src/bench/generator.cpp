@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "sextic/bench/bench.hpp"
+#include "bench/yaml_numbers.hpp"
 #include "sextic/optimizers/random.hpp"
 
 namespace sextic::bench {
@@ -11,17 +12,8 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-std::string num(double v) {
-  char buffer[64];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, r.ptr);
-}
-
-std::string list(const std::vector<double>& v) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + num(v[i]);
-  return out + "]";
-}
+using detail::list;
+using detail::num;
 
 struct Draft {
   std::vector<double> start, goal;

@@ -10,23 +10,15 @@
 
 #include <Eigen/Cholesky>
 
+#include "bench/yaml_numbers.hpp"
 #include "sextic/optimizers/random.hpp"
 #include "sextic/support/error.hpp"
 
 namespace sextic::bench {
 namespace {
 
-std::string num(double v) {
-  char buffer[64];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, r.ptr);
-}
-
-std::string list(const std::vector<double>& v) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + num(v[i]);
-  return out + "]";
-}
+using detail::list;
+using detail::num;
 
 struct RobotSpec {
   std::string name, base_link, tip_link;

@@ -342,9 +342,9 @@ double SuperquadricChecker::pair_bound(const Vec3& a, const Vec3& b, const Shape
   return bound - 1e-9 * (1.0 + std::abs(bound));  // room for rounding in either value
 }
 
-void SuperquadricChecker::link_clearance(const Vec3& a, const Vec3& b, std::size_t link, const ShapeSet& set,
+void SuperquadricChecker::link_clearance(const Vec3& a, const Vec3& b, std::size_t link, std::size_t group,
                                          PoseClearance& best) const {
-  const std::size_t group = static_cast<std::size_t>(&set - sets_.data());
+  const ShapeSet& set = sets_[group];
   if (set.tree.active()) {
     for (const std::size_t k : set.other_shapes) keep_least(best, segment_clearance(a, b, k, group), link, k);
     // A box or sphere whose cube is at least slope * best away has a clearance above the best
@@ -367,7 +367,7 @@ void SuperquadricChecker::link_clearance(const Vec3& a, const Vec3& b, std::size
 PoseClearance SuperquadricChecker::clearance(std::span<const Vec3> arm) const {
   PoseClearance best;
   links_.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t group) {
-    link_clearance(arm[i], arm[j], link, sets_[group], best);
+    link_clearance(arm[i], arm[j], link, group, best);
   });
   return best;
 }

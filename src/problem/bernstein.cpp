@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "problem/vector_versions.hpp"
 #include "sextic/problem/kinematics_path.hpp"
 
 
@@ -322,13 +323,7 @@ std::optional<PolynomialExtremum> bernstein_max_abs_split(const double* c, const
 }
 
 // The tables' linear combination, compiled for several instruction sets like the batched
-// kinematics (src/problem/robot.cpp); kinematics_path() picks the version. Contraction to FMA is
-// off, so every version computes the same bits.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
-#define SEXTIC_VECTOR_VERSIONS 1
-#else
-#define SEXTIC_VECTOR_VERSIONS 0
-#endif
+// kinematics (problem/vector_versions.hpp); kinematics_path() picks the version.
 
 namespace {
 

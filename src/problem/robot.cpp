@@ -1,6 +1,7 @@
 #include "sextic/problem/robot.hpp"
 
 #include "problem/fast_sincos.hpp"
+#include "problem/vector_versions.hpp"
 #include "sextic/problem/arm_batch.hpp"
 #include "sextic/problem/kinematics_path.hpp"
 #include "sextic/support/error.hpp"
@@ -279,15 +280,9 @@ void Robot::forward_kinematics(std::span<const double> q, std::span<Rigid> frame
   }
 }
 
-// The batched kinematics, compiled for several instruction sets; kinematics_path() picks one at
-// the first use (the widest the machine has, or SEXTIC_KINEMATICS). With contraction to FMA off
-// (see src/CMakeLists.txt) every version computes the same bits. An explicit choice rather than
-// target_clones, so that a test can force each version.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
-#define SEXTIC_VECTOR_VERSIONS 1
-#else
-#define SEXTIC_VECTOR_VERSIONS 0
-#endif
+// The batched kinematics, compiled for several instruction sets (problem/vector_versions.hpp);
+// kinematics_path() picks one at the first use (the widest the machine has, or SEXTIC_KINEMATICS).
+// An explicit choice rather than target_clones, so that a test can force each version.
 
 namespace {
 // Per-point bounds over the block, lane-wise first so that the loops vectorize.

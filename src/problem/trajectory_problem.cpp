@@ -54,8 +54,6 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
   for (const LinkCapsule& c : capsules_)
     if (c.a >= scenario_.robot.arm_point_count() || c.b >= scenario_.robot.arm_point_count())
       throw std::invalid_argument("a capsule names an arm point the robot does not have");
-  max_radius_ = 0.0;
-  for (const LinkCapsule& c : capsules_) max_radius_ = std::max(max_radius_, c.radius);
   if (!checker_)
     checker_ = make_checker(scenario_.collision,
                             World{scenario_.obstacles, scenario_.link_radius, capsules_, scenario_.self_pairs},

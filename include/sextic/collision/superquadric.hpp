@@ -92,7 +92,7 @@ class SuperquadricChecker final : public CollisionChecker {
     double slope = 1.0;
   };
   // The clearance loops of clearance(), clearance_lower_bound() and clearance_below() for one link.
-  void link_clearance(const Vec3& a, const Vec3& b, std::size_t link, const ShapeSet& set, PoseClearance& best) const;
+  void link_clearance(const Vec3& a, const Vec3& b, std::size_t link, std::size_t group, PoseClearance& best) const;
   double link_lower_bound(const Vec3& a, const Vec3& b, const ShapeSet& set, double bound) const;
   void link_clearance_below(const Vec3& a, const Vec3& b, std::size_t link, std::size_t group, double cutoff,
                             PoseClearance& best, std::vector<std::size_t>& near) const;

@@ -207,7 +207,6 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
   const SexticParameterization* sextic_ = nullptr;  // motion_ when it is the paper's family
   std::vector<double> reach_;           // Robot::joint_reach()
   std::vector<LinkCapsule> capsules_;   // capsules()
-  double max_radius_ = 0.0;             // of capsules_
   std::vector<Aabb> obstacle_bounds_;   // per obstacle
   ObstacleTree obstacle_tree_;          // over obstacle_bounds_
   mutable std::atomic<std::int64_t> count_{0};

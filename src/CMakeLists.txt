@@ -33,7 +33,9 @@ function(sextic_library name alias)
   target_link_libraries(${name} PRIVATE $<BUILD_INTERFACE:sextic_warnings>)
   # No contraction of a*b+c into FMA: the batched and scalar kinematics, and the versions compiled
   # for different instruction sets, then give the same bits (results do not depend on the machine).
-  target_compile_options(${name} PRIVATE -ffp-contract=off)
+  # No errno from math functions: nothing reads it, and with it a loop with a square root stays
+  # scalar (sqrt is correctly rounded either way, so no value changes).
+  target_compile_options(${name} PRIVATE -ffp-contract=off -fno-math-errno)
   if(SEXTIC_SANITIZER_FLAGS)
     target_compile_options(${name} PUBLIC ${SEXTIC_SANITIZER_FLAGS})
     target_link_options(${name} PUBLIC ${SEXTIC_SANITIZER_FLAGS})

@@ -1,5 +1,8 @@
 #include "sextic/collision/self_collision.hpp"
 
+#include "problem/vector_versions.hpp"
+#include "sextic/problem/kinematics_path.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -33,8 +36,64 @@ SegmentPairDistance segment_pair_distance(const Vec3& a0, const Vec3& a1, const 
   return {(w + s * u - t * v).norm(), s, t};
 }
 
+namespace {
+
+// Which lanes [0, lanes) of a block may hold a contact of two capsules: every point of a segment is
+// within half its length of its midpoint, so segments whose midpoints are more than half their
+// lengths plus `reach` apart stay more than `reach` apart. In vector loops without division, so
+// that only the lanes left get the exact distance (the verdict stays the exact test's). With
+// sums instead of midpoints: |(a0 + a1) - (b0 + b1)| > |a1 - a0| + |b1 - b0| + 2 reach. The
+// factor 1 + 1e-9 on the squared limit covers the rounding of these few operations.
+[[gnu::always_inline]] inline void may_touch_body(const ArmBatch& batch, const LinkCapsule& a, const LinkCapsule& b,
+                                                  double reach, std::size_t lanes, double* near) {
+  const double *ax0 = batch.x[a.a], *ay0 = batch.y[a.a], *az0 = batch.z[a.a];
+  const double *ax1 = batch.x[a.b], *ay1 = batch.y[a.b], *az1 = batch.z[a.b];
+  const double *bx0 = batch.x[b.a], *by0 = batch.y[b.a], *bz0 = batch.z[b.a];
+  const double *bx1 = batch.x[b.b], *by1 = batch.y[b.b], *bz1 = batch.z[b.b];
+  for (std::size_t k = 0; k < lanes; ++k) {
+    const double ux = ax1[k] - ax0[k], uy = ay1[k] - ay0[k], uz = az1[k] - az0[k];
+    const double vx = bx1[k] - bx0[k], vy = by1[k] - by0[k], vz = bz1[k] - bz0[k];
+    const double dx = (ax0[k] + ax1[k]) - (bx0[k] + bx1[k]), dy = (ay0[k] + ay1[k]) - (by0[k] + by1[k]),
+                 dz = (az0[k] + az1[k]) - (bz0[k] + bz1[k]);
+    const double limit = std::sqrt(ux * ux + uy * uy + uz * uz) + std::sqrt(vx * vx + vy * vy + vz * vz) + 2.0 * reach;
+    near[k] = dx * dx + dy * dy + dz * dz <= limit * limit * (1.0 + 1e-9) ? 1.0 : 0.0;
+  }
+}
+
+using MayTouch = void (*)(const ArmBatch&, const LinkCapsule&, const LinkCapsule&, double, std::size_t, double*);
+
+void may_touch_baseline(const ArmBatch& batch, const LinkCapsule& a, const LinkCapsule& b, double reach,
+                        std::size_t lanes, double* near) {
+  may_touch_body(batch, a, b, reach, lanes, near);
+}
+#if SEXTIC_VECTOR_VERSIONS
+__attribute__((target("arch=x86-64-v3"))) void may_touch_avx2(const ArmBatch& batch, const LinkCapsule& a,
+                                                              const LinkCapsule& b, double reach, std::size_t lanes,
+                                                              double* near) {
+  may_touch_body(batch, a, b, reach, lanes, near);
+}
+__attribute__((target("arch=x86-64-v4"))) void may_touch_avx512(const ArmBatch& batch, const LinkCapsule& a,
+                                                                const LinkCapsule& b, double reach, std::size_t lanes,
+                                                                double* near) {
+  may_touch_body(batch, a, b, reach, lanes, near);
+}
+#endif
+
+MayTouch may_touch_version() {
+#if SEXTIC_VECTOR_VERSIONS
+  switch (kinematics_path()) {
+    case KinematicsPath::avx512: return may_touch_avx512;
+    case KinematicsPath::avx2: return may_touch_avx2;
+    case KinematicsPath::baseline: break;
+  }
+#endif
+  return may_touch_baseline;
+}
+
+}  // namespace
+
 SelfCollisionChecker::SelfCollisionChecker(std::unique_ptr<CollisionChecker> inner, const World& world)
-    : inner_(std::move(inner)), capsules_(world.capsules), pairs_(world.self_pairs) {
+    : inner_(std::move(inner)), capsules_(world.capsules), pairs_(world.self_pairs), may_touch_(may_touch_version()) {
   for (const CapsulePair& p : pairs_)
     if (p[0] >= capsules_.size() || p[1] >= capsules_.size() || p[0] == p[1])
       throw std::invalid_argument("a self-collision pair names no capsule of the arm");
@@ -86,7 +145,11 @@ std::size_t SelfCollisionChecker::first_collision(const ArmBatch& batch) const {
     const double reach = a.radius + b.radius;
     // Links whose boxes over the block stay apart by more than both radii never touch in it.
     if (!link_bounds(batch, a.a, a.b, reach).overlaps(link_bounds(batch, b.a, b.b, 0.0))) continue;
+    // Lanes up to the earliest hit so far, in whole vectors (filler lanes are finite poses).
+    alignas(64) double near[kBatchSamples];
+    may_touch_(batch, a, b, reach, vector_lanes(first), near);
     for (std::size_t k = 0; k < first; ++k) {
+      if (near[k] == 0.0) continue;
       const double d = segment_pair_distance(batch.point(a.a, k), batch.point(a.b, k), batch.point(b.a, k),
                                              batch.point(b.b, k))
                            .distance;

@@ -1,4 +1,6 @@
 #include "sextic/collision/superquadric.hpp"
+#include "problem/vector_versions.hpp"
+#include "sextic/problem/kinematics_path.hpp"
 #include "sextic/problem/obstacle_tree.hpp"
 #include "sextic/support/overloaded.hpp"
 #include "support/safeguarded_newton.hpp"
@@ -39,10 +41,45 @@ struct Phi {
   }
 };
 
+// The same with the exponents known at compile time (those of boxes, spheres and cylinders): the
+// same operations in the same order, unrolled, so the same bits.
+template <int E0, int E1, int E2>
+struct FixedPhi {
+  Vec3 alpha;
+  Vec3 beta;
+  template <int N>
+  static double power(double x) {
+    double r = 1.0;
+    for (int i = 0; i < N; ++i) r *= x;
+    return r;
+  }
+  template <int N>
+  static void add_derivatives(double u, double b, double& d1, double& d2) {
+    const double u_n2 = power<N - 2>(u);
+    d1 += N * b * u_n2 * u;
+    d2 += N * (N - 1) * b * b * u_n2;
+  }
+  double value(double s) const {
+    double v = 0.0;
+    v += power<E0>(alpha[0] + s * beta[0]);
+    v += power<E1>(alpha[1] + s * beta[1]);
+    v += power<E2>(alpha[2] + s * beta[2]);
+    return v;
+  }
+  void derivatives(double s, double& d1, double& d2) const {
+    d1 = 0.0;
+    d2 = 0.0;
+    add_derivatives<E0>(alpha[0] + s * beta[0], beta[0], d1, d2);
+    add_derivatives<E1>(alpha[1] + s * beta[1], beta[1], d1, d2);
+    add_derivatives<E2>(alpha[2] + s * beta[2], beta[2], d1, d2);
+  }
+};
+
 // Minimum of the convex phi on [0, 1]. It returns as soon as a value at or below `stop_below` is
 // seen, or the minimum is known to stay above it (the hit test needs no more; pass a negative value
 // for the true minimum).
-SuperquadricChecker::SegmentMinimum minimize(const Phi& phi, double stop_below) {
+template <class PhiT>
+SuperquadricChecker::SegmentMinimum minimize(const PhiT& phi, double stop_below) {
   const double f0 = phi.value(0.0);
   if (f0 <= stop_below) return {f0, 0.0};
   const double f1 = phi.value(1.0);
@@ -88,6 +125,16 @@ SuperquadricChecker::SegmentMinimum minimize(const Phi& phi, double stop_below) 
   detail::safeguarded_newton(slope_of_phi, [&](double) { return curvature; }, 0.0, 1.0, g0, -g0 / (g1 - g0),
                              detail::NewtonSettings{1e-13, 1e-14, 100});
   return {best, best_s};
+}
+
+// minimize() over phi with its exponents fixed at compile time where they are a shape's.
+SuperquadricChecker::SegmentMinimum minimize(const Vec3& alpha, const Vec3& beta, const std::array<int, 3>& e,
+                                             double stop_below) {
+  auto is = [&](int e0, int e1, int e2) { return e[0] == e0 && e[1] == e1 && e[2] == e2; };
+  if (is(8, 8, 8)) return minimize(FixedPhi<8, 8, 8>{alpha, beta}, stop_below);
+  if (is(2, 2, 2)) return minimize(FixedPhi<2, 2, 2>{alpha, beta}, stop_below);
+  if (is(2, 2, 8)) return minimize(FixedPhi<2, 2, 8>{alpha, beta}, stop_below);
+  return minimize(Phi{alpha, beta, e}, stop_below);
 }
 
 }  // namespace
@@ -185,8 +232,7 @@ SuperquadricChecker::SegmentMinimum SuperquadricChecker::segment_minimum(const V
   const Shape& shape = sets_.at(group).shapes.at(obstacle);
   const Vec3 la = shape.to_local * (a - shape.center);
   const Vec3 lb = shape.to_local * (b - shape.center);
-  const Phi phi{la.cwiseProduct(shape.inv_half), (lb - la).cwiseProduct(shape.inv_half), shape.exponent};
-  return minimize(phi, -1.0);
+  return minimize(la.cwiseProduct(shape.inv_half), (lb - la).cwiseProduct(shape.inv_half), shape.exponent, -1.0);
 }
 
 bool SuperquadricChecker::segment_hits(const Vec3& a, const Vec3& b, const Shape& shape) const {
@@ -208,40 +254,95 @@ bool SuperquadricChecker::segment_hits(const Vec3& a, const Vec3& b, const Shape
 
 bool SuperquadricChecker::segment_meets_surface(const Vec3& la, const Vec3& lb, const Shape& shape) {
   ++obstacle_tests();
-  const Phi phi{la.cwiseProduct(shape.inv_half), (lb - la).cwiseProduct(shape.inv_half), shape.exponent};
-  return minimize(phi, 1.0).value <= 1.0;
+  return minimize(la.cwiseProduct(shape.inv_half), (lb - la).cwiseProduct(shape.inv_half), shape.exponent, 1.0).value <= 1.0;
 }
 
-void SuperquadricChecker::first_collision_with(const ArmBatch& batch, std::size_t a, std::size_t b,
-                                               const Shape& shape, std::size_t& first) const {
-  constexpr std::size_t K = kBatchSamples;
-  alignas(64) double lx[2][K], ly[2][K], lz[2][K];
-  alignas(64) int candidate[K];
-  // Per sample, in vector loops: both endpoints in the shape's frame, and the test of the
-  // segment's bounding box against the box that holds the surface (segment_hits' first step).
-  const Mat3& m = shape.to_local;
-  const double m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2), m10 = m(1, 0), m11 = m(1, 1), m12 = m(1, 2),
-               m20 = m(2, 0), m21 = m(2, 1), m22 = m(2, 2);
-  const double cx = shape.center.x(), cy = shape.center.y(), cz = shape.center.z();
-  const double hx = shape.half.x(), hy = shape.half.y(), hz = shape.half.z();
+namespace {
+
+// A shape's frame for the candidate test: base -> local rotation (row-major), centre, and the
+// half-extents of the box that holds its surface.
+struct LocalFrame {
+  double m[9];
+  double c[3];
+  double h[3];
+};
+
+// Per lane k < lanes, in vector loops: both ends of the link in the shape's frame, and whether the
+// segment's bounding box meets the box that holds the surface (segment_hits' first step).
+[[gnu::always_inline]] inline void local_candidates_body(const ArmBatch& batch, std::size_t a, std::size_t b,
+                                                         const LocalFrame& f, std::size_t lanes,
+                                                         double (&lx)[2][kBatchSamples], double (&ly)[2][kBatchSamples],
+                                                         double (&lz)[2][kBatchSamples], int* candidate) {
+  const double m00 = f.m[0], m01 = f.m[1], m02 = f.m[2], m10 = f.m[3], m11 = f.m[4], m12 = f.m[5], m20 = f.m[6],
+               m21 = f.m[7], m22 = f.m[8];
+  const double cx = f.c[0], cy = f.c[1], cz = f.c[2], hx = f.h[0], hy = f.h[1], hz = f.h[2];
   for (std::size_t end = 0; end < 2; ++end) {
     const std::size_t point = end == 0 ? a : b;
     const double* px = batch.x[point];
     const double* py = batch.y[point];
     const double* pz = batch.z[point];
-    for (std::size_t k = 0; k < K; ++k) {
+    for (std::size_t k = 0; k < lanes; ++k) {
       const double dx = px[k] - cx, dy = py[k] - cy, dz = pz[k] - cz;
       lx[end][k] = m00 * dx + m01 * dy + m02 * dz;
       ly[end][k] = m10 * dx + m11 * dy + m12 * dz;
       lz[end][k] = m20 * dx + m21 * dy + m22 * dz;
     }
   }
-  for (std::size_t k = 0; k < K; ++k) {
+  for (std::size_t k = 0; k < lanes; ++k) {
     const bool clear_x = std::min(lx[0][k], lx[1][k]) > hx || std::max(lx[0][k], lx[1][k]) < -hx;
     const bool clear_y = std::min(ly[0][k], ly[1][k]) > hy || std::max(ly[0][k], ly[1][k]) < -hy;
     const bool clear_z = std::min(lz[0][k], lz[1][k]) > hz || std::max(lz[0][k], lz[1][k]) < -hz;
     candidate[k] = !(clear_x || clear_y || clear_z);
   }
+}
+
+using LocalCandidates = void (*)(const ArmBatch&, std::size_t, std::size_t, const LocalFrame&, std::size_t,
+                                 double (&)[2][kBatchSamples], double (&)[2][kBatchSamples], double (&)[2][kBatchSamples],
+                                 int*);
+
+void local_candidates_baseline(const ArmBatch& batch, std::size_t a, std::size_t b, const LocalFrame& f, std::size_t lanes,
+                               double (&lx)[2][kBatchSamples], double (&ly)[2][kBatchSamples],
+                               double (&lz)[2][kBatchSamples], int* candidate) {
+  local_candidates_body(batch, a, b, f, lanes, lx, ly, lz, candidate);
+}
+#if SEXTIC_VECTOR_VERSIONS
+__attribute__((target("arch=x86-64-v3"))) void local_candidates_avx2(
+    const ArmBatch& batch, std::size_t a, std::size_t b, const LocalFrame& f, std::size_t lanes,
+    double (&lx)[2][kBatchSamples], double (&ly)[2][kBatchSamples], double (&lz)[2][kBatchSamples], int* candidate) {
+  local_candidates_body(batch, a, b, f, lanes, lx, ly, lz, candidate);
+}
+__attribute__((target("arch=x86-64-v4"))) void local_candidates_avx512(
+    const ArmBatch& batch, std::size_t a, std::size_t b, const LocalFrame& f, std::size_t lanes,
+    double (&lx)[2][kBatchSamples], double (&ly)[2][kBatchSamples], double (&lz)[2][kBatchSamples], int* candidate) {
+  local_candidates_body(batch, a, b, f, lanes, lx, ly, lz, candidate);
+}
+#endif
+
+LocalCandidates local_candidates_version() {
+#if SEXTIC_VECTOR_VERSIONS
+  switch (kinematics_path()) {
+    case KinematicsPath::avx512: return local_candidates_avx512;
+    case KinematicsPath::avx2: return local_candidates_avx2;
+    case KinematicsPath::baseline: break;
+  }
+#endif
+  return local_candidates_baseline;
+}
+
+}  // namespace
+
+void SuperquadricChecker::first_collision_with(const ArmBatch& batch, std::size_t a, std::size_t b,
+                                               const Shape& shape, std::size_t& first) const {
+  static const LocalCandidates local_candidates = local_candidates_version();
+  alignas(64) double lx[2][kBatchSamples], ly[2][kBatchSamples], lz[2][kBatchSamples];
+  alignas(64) int candidate[kBatchSamples];
+  LocalFrame frame;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) frame.m[3 * r + c] = shape.to_local(r, c);
+    frame.c[r] = shape.center[r];
+    frame.h[r] = shape.half[r];
+  }
+  local_candidates(batch, a, b, frame, vector_lanes(first), lx, ly, lz, candidate);
   // Only samples before the earliest hit found so far can change the answer.
   for (std::size_t k = 0; k < first; ++k)
     if (candidate[k] && segment_meets_surface(Vec3(lx[0][k], ly[0][k], lz[0][k]), Vec3(lx[1][k], ly[1][k], lz[1][k]), shape)) {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -129,14 +130,14 @@ struct PoseBlock {
 // closed-form link transforms:
 //   modified: RotX(alpha) TransX(a) RotZ(t) TransZ(d) = [RotX(alpha) RotZ(t) | (a, -d sin alpha, d cos alpha)]
 //   standard: RotZ(t) TransZ(d) TransX(a) RotX(alpha) = [RotZ(t) RotX(alpha) | (a cos t, a sin t, d)]
-template <std::size_t K>
+template <std::size_t K, std::size_t L = K>
 [[gnu::always_inline]] inline void apply_link(PoseBlock<K>& pose, const double (&c)[K], const double (&s)[K], const DhRow& row, double ca,
                 double sa, DhConvention convention, bool first, bool need_rotation) {
   const double a = row.a, d = row.d;
   if (convention == DhConvention::modified) {
     const double ty = -d * sa, tz = d * ca;
     if (first) {
-      for (std::size_t k = 0; k < K; ++k) {
+      for (std::size_t k = 0; k < L; ++k) {
         pose.r[0][k] = c[k], pose.r[1][k] = -s[k], pose.r[2][k] = 0.0;
         pose.r[3][k] = ca * s[k], pose.r[4][k] = ca * c[k], pose.r[5][k] = -sa;
         pose.r[6][k] = sa * s[k], pose.r[7][k] = sa * c[k], pose.r[8][k] = ca;
@@ -146,14 +147,14 @@ template <std::size_t K>
     }
     // Rows unrolled and the two cases in separate loops: no control flow inside, so they vectorize.
     if (!need_rotation) {
-      for (std::size_t k = 0; k < K; ++k) {
+      for (std::size_t k = 0; k < L; ++k) {
         pose.p[0][k] = pose.r[0][k] * a + pose.r[1][k] * ty + pose.r[2][k] * tz + pose.p[0][k];
         pose.p[1][k] = pose.r[3][k] * a + pose.r[4][k] * ty + pose.r[5][k] * tz + pose.p[1][k];
         pose.p[2][k] = pose.r[6][k] * a + pose.r[7][k] * ty + pose.r[8][k] * tz + pose.p[2][k];
       }
       return;
     }
-    for (std::size_t k = 0; k < K; ++k) {
+    for (std::size_t k = 0; k < L; ++k) {
       const double cs = ca * s[k], ss = sa * s[k], cc = ca * c[k], sc = sa * c[k];
 #define SEXTIC_MODIFIED_ROW(i)                                                                  \
   {                                                                                             \
@@ -171,7 +172,7 @@ template <std::size_t K>
     return;
   }
   if (first) {
-    for (std::size_t k = 0; k < K; ++k) {
+    for (std::size_t k = 0; k < L; ++k) {
       pose.r[0][k] = c[k], pose.r[1][k] = -s[k] * ca, pose.r[2][k] = s[k] * sa;
       pose.r[3][k] = s[k], pose.r[4][k] = c[k] * ca, pose.r[5][k] = -c[k] * sa;
       pose.r[6][k] = 0.0, pose.r[7][k] = sa, pose.r[8][k] = ca;
@@ -180,7 +181,7 @@ template <std::size_t K>
     return;
   }
   if (!need_rotation) {
-    for (std::size_t k = 0; k < K; ++k) {
+    for (std::size_t k = 0; k < L; ++k) {
       const double ac = a * c[k], as = a * s[k];
       pose.p[0][k] = pose.r[0][k] * ac + pose.r[1][k] * as + pose.r[2][k] * d + pose.p[0][k];
       pose.p[1][k] = pose.r[3][k] * ac + pose.r[4][k] * as + pose.r[5][k] * d + pose.p[1][k];
@@ -188,7 +189,7 @@ template <std::size_t K>
     }
     return;
   }
-  for (std::size_t k = 0; k < K; ++k) {
+  for (std::size_t k = 0; k < L; ++k) {
     const double ac = a * c[k], as = a * s[k], cca = c[k] * ca, sca = s[k] * ca, ssa = s[k] * sa, csa = c[k] * sa;
 #define SEXTIC_STANDARD_ROW(i)                                                                  \
   {                                                                                             \
@@ -207,13 +208,13 @@ template <std::size_t K>
 
 // pose <- pose * before * RotZ(t) for a general chain (pose <- before * RotZ(t) for the first
 // joint), from the cos/sin of the angles. Plain loops over the block, as apply_link.
-template <std::size_t K>
+template <std::size_t K, std::size_t L = K>
 [[gnu::always_inline]] inline void apply_chain_joint(PoseBlock<K>& pose, const double (&c)[K], const double (&s)[K],
                                                      const Rigid& before, bool first, bool need_rotation) {
   const Mat3& b = before.rotation;
   const Vec3& t = before.translation;
   if (first) {
-    for (std::size_t k = 0; k < K; ++k)
+    for (std::size_t k = 0; k < L; ++k)
       for (int i = 0; i < 3; ++i) {
         pose.r[3 * i][k] = b(i, 0) * c[k] + b(i, 1) * s[k];
         pose.r[3 * i + 1][k] = b(i, 1) * c[k] - b(i, 0) * s[k];
@@ -225,14 +226,14 @@ template <std::size_t K>
   const double b00 = b(0, 0), b01 = b(0, 1), b02 = b(0, 2), b10 = b(1, 0), b11 = b(1, 1), b12 = b(1, 2),
                b20 = b(2, 0), b21 = b(2, 1), b22 = b(2, 2), tx = t.x(), ty = t.y(), tz = t.z();
   if (!need_rotation) {
-    for (std::size_t k = 0; k < K; ++k) {
+    for (std::size_t k = 0; k < L; ++k) {
       pose.p[0][k] = pose.r[0][k] * tx + pose.r[1][k] * ty + pose.r[2][k] * tz + pose.p[0][k];
       pose.p[1][k] = pose.r[3][k] * tx + pose.r[4][k] * ty + pose.r[5][k] * tz + pose.p[1][k];
       pose.p[2][k] = pose.r[6][k] * tx + pose.r[7][k] * ty + pose.r[8][k] * tz + pose.p[2][k];
     }
     return;
   }
-  for (std::size_t k = 0; k < K; ++k) {
+  for (std::size_t k = 0; k < L; ++k) {
 #define SEXTIC_CHAIN_ROW(i)                                                                       \
   {                                                                                               \
     const double r0 = pose.r[3 * (i)][k], r1 = pose.r[3 * (i) + 1][k], r2 = pose.r[3 * (i) + 2][k]; \
@@ -251,14 +252,14 @@ template <std::size_t K>
 }
 
 // cos and sin of K angles; the fast branch-free form unless an angle is beyond its range.
-template <std::size_t K>
+template <std::size_t K, std::size_t L = K>
 [[gnu::always_inline]] inline void sincos_block(const double (&x)[K], double (&s)[K], double (&c)[K]) {
   int out_of_range = 0;
-  for (std::size_t k = 0; k < K; ++k) out_of_range |= std::abs(x[k]) > detail::kFastSincosRange;
+  for (std::size_t k = 0; k < L; ++k) out_of_range |= std::abs(x[k]) > detail::kFastSincosRange;
   if (!out_of_range) {
-    for (std::size_t k = 0; k < K; ++k) detail::fast_sincos(x[k], s[k], c[k]);
+    for (std::size_t k = 0; k < L; ++k) detail::fast_sincos(x[k], s[k], c[k]);
   } else {
-    for (std::size_t k = 0; k < K; ++k) detail::sincos(x[k], s[k], c[k]);
+    for (std::size_t k = 0; k < L; ++k) detail::sincos(x[k], s[k], c[k]);
   }
 }
 
@@ -293,10 +294,14 @@ using Lanes4 = double __attribute__((vector_size(32)));
 [[gnu::always_inline]] inline double lane_min(double a, double b) { return b < a ? b : a; }
 [[gnu::always_inline]] inline double lane_max(double a, double b) { return b > a ? b : a; }
 
-[[gnu::always_inline]] inline void point_bounds(ArmBatch& out) {
-  constexpr std::size_t K = kBatchSamples;
-  static_assert(K % 8 == 0);
-  for (std::size_t p = 0; p < out.points; ++p) {
+// Points before `first` get the whole space: with capsules no link uses the polyline's points, and
+// their bounds were a fifth of the kinematics' time.
+template <std::size_t L>
+[[gnu::always_inline]] inline void point_bounds(ArmBatch& out, std::size_t first) {
+  static_assert(L % 8 == 0);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  for (std::size_t p = 0; p < first; ++p) out.bounds[p] = Aabb{Vec3::Constant(-kInf), Vec3::Constant(kInf)};
+  for (std::size_t p = first; p < out.points; ++p) {
     const double* coordinates[3] = {out.x[p], out.y[p], out.z[p]};
     for (int axis = 0; axis < 3; ++axis) {
       const double* v = coordinates[axis];
@@ -304,7 +309,7 @@ using Lanes4 = double __attribute__((vector_size(32)));
       std::memcpy(&lo0, v, sizeof lo0);
       std::memcpy(&lo1, v + 4, sizeof lo1);
       Lanes4 hi0 = lo0, hi1 = lo1;
-      for (std::size_t k = 8; k < K; k += 8) {
+      for (std::size_t k = 8; k < L; k += 8) {
         Lanes4 a, b;
         std::memcpy(&a, v + k, sizeof a);
         std::memcpy(&b, v + k + 4, sizeof b);
@@ -322,6 +327,33 @@ using Lanes4 = double __attribute__((vector_size(32)));
   }
 }
 
+// Lanes past a block's samples repeat its last sample (JointBatch's filler), so only the
+// vector_lanes() that hold samples are computed and the rest is copied from the last of them: the
+// same bits, at a quarter of the work for a last block of up to 8 samples.
+[[gnu::always_inline]] inline void fill_lanes(std::size_t lanes, std::size_t joints, ArmBatch& out, AxisBatch* axes) {
+  if (lanes == kBatchSamples) return;
+  for (std::size_t p = 0; p < out.points; ++p)
+    for (double* v : {out.x[p], out.y[p], out.z[p]}) std::fill(v + lanes, v + kBatchSamples, v[lanes - 1]);
+  if (!axes) return;
+  for (std::size_t j = 0; j < joints; ++j)
+    for (int e = 0; e < 3; ++e)
+      for (double* v : {axes->point[j][e], axes->dir[j][e]}) std::fill(v + lanes, v + kBatchSamples, v[lanes - 1]);
+}
+
+// body<L>(args...) for L = the block's computed lanes, then the rest filled.
+#define SEXTIC_DISPATCH_LANES(body, joints, ...)                       \
+  do {                                                                 \
+    const std::size_t lanes = vector_lanes(q.samples);               \
+    static_assert(kBatchSamples == 32);                                \
+    switch (lanes) {                                                   \
+      case 8: body<8>(__VA_ARGS__); break;                             \
+      case 16: body<16>(__VA_ARGS__); break;                           \
+      case 24: body<24>(__VA_ARGS__); break;                           \
+      default: body<32>(__VA_ARGS__); break;                           \
+    }                                                                  \
+    fill_lanes(lanes, joints, out, axes);                              \
+  } while (false)
+
 // Capsule ends mostly lie on an axis of their frame: the one axis (0, 1, 2) whose coordinate alone
 // may be non-zero, or -1. Such a point takes one column of the rotation, a third of the work; the
 // batch and the scalar kinematics both take this path, so they agree to the bit.
@@ -331,38 +363,38 @@ inline int single_axis(const Vec3& u) noexcept {
   return u.y() != 0.0 ? 1 : u.z() != 0.0 ? 2 : 0;
 }
 
-// The geometry points (Robot::set_geometry_points()) fixed in the base, at slots polyline + i.
-[[gnu::always_inline]] inline void emit_base_points(const std::vector<FramePoint>& extra, std::size_t polyline,
-                                                    ArmBatch& out) {
-  for (std::size_t e = 0; e < extra.size(); ++e) {
-    if (extra[e].frame != 0) continue;
-    const std::size_t slot = polyline + e;
-    for (std::size_t k = 0; k < kBatchSamples; ++k) {
-      out.x[slot][k] = extra[e].local.x();
-      out.y[slot][k] = extra[e].local.y();
-      out.z[slot][k] = extra[e].local.z();
+// The geometry points (Robot::set_geometry_points()) fixed in the base.
+template <std::size_t L>
+[[gnu::always_inline]] inline void emit_base_points(const PlacedPoints& placed, ArmBatch& out) {
+  for (std::size_t e = 0; e < placed.count(0); ++e) {
+    const PlacedPoints::Entry& point = placed.entries[e];
+    for (std::size_t k = 0; k < L; ++k) {
+      out.x[point.slot][k] = point.local.x();
+      out.y[point.slot][k] = point.local.y();
+      out.z[point.slot][k] = point.local.z();
     }
   }
 }
 
 // The geometry points fixed in `frame`, from its pose (the tool point's arithmetic).
-template <std::size_t K>
-[[gnu::always_inline]] inline void emit_frame_points(const std::vector<FramePoint>& extra, std::size_t polyline,
-                                                     std::size_t frame, const PoseBlock<K>& pose, ArmBatch& out) {
-  for (std::size_t e = 0; e < extra.size(); ++e) {
-    if (extra[e].frame != frame) continue;
-    const std::size_t slot = polyline + e;
-    const Vec3& u = extra[e].local;
-    double* coordinates[3] = {out.x[slot], out.y[slot], out.z[slot]};
-    const int axis = single_axis(u);
-    if (axis >= 0) {  // on one axis of the frame (or its origin): one column (see single_axis)
+template <std::size_t K, std::size_t L>
+[[gnu::always_inline]] inline void emit_frame_points(const PlacedPoints& placed, std::size_t frame,
+                                                     const PoseBlock<K>& pose, ArmBatch& out) {
+  if (frame + 1 >= placed.begin.size()) return;
+  for (std::size_t e = placed.begin[frame]; e < placed.begin[frame + 1]; ++e) {
+    const PlacedPoints::Entry& point = placed.entries[e];
+    const std::size_t slot = point.slot;
+    const Vec3& u = point.local;
+    if (point.axis >= 0) {  // on one axis of the frame (or its origin): one column (see single_axis)
+      const int axis = point.axis;
       const double w = u[axis];
+      double* coordinates[3] = {out.x[slot], out.y[slot], out.z[slot]};
       for (int i = 0; i < 3; ++i)
-        for (std::size_t k = 0; k < K; ++k) coordinates[i][k] = pose.r[3 * i + axis][k] * w + pose.p[i][k];
+        for (std::size_t k = 0; k < L; ++k) coordinates[i][k] = pose.r[3 * i + axis][k] * w + pose.p[i][k];
       continue;
     }
     const double ux = u.x(), uy = u.y(), uz = u.z();
-    for (std::size_t k = 0; k < K; ++k) {
+    for (std::size_t k = 0; k < L; ++k) {
       out.x[slot][k] = pose.r[0][k] * ux + pose.r[1][k] * uy + pose.r[2][k] * uz + pose.p[0][k];
       out.y[slot][k] = pose.r[3][k] * ux + pose.r[4][k] * uy + pose.r[5][k] * uz + pose.p[1][k];
       out.z[slot][k] = pose.r[6][k] * ux + pose.r[7][k] * uy + pose.r[8][k] * uz + pose.p[2][k];
@@ -373,25 +405,25 @@ template <std::size_t K>
 // The same for a general chain: frame origins after each joint's fixed transform, the tool point
 // after the last.
 // Inlined into each version below, like batch_arm_points_body.
+template <std::size_t L>
 [[gnu::always_inline]] inline void batch_chain_points_body(const std::vector<Rigid>& before, const Vec3& tool,
                                                          const std::vector<std::size_t>& arm_frames,
-                                                         const std::vector<FramePoint>& extra, const JointBatch& q,
+                                                         const PlacedPoints& placed, const JointBatch& q,
                                                          ArmBatch& out, AxisBatch* axes) {
   constexpr std::size_t K = kBatchSamples;
   const std::size_t n = before.size();
   out.samples = q.samples;
   const std::size_t polyline = arm_frames.size() + 1;
-  out.points = polyline + extra.size();
+  out.points = polyline + placed.entries.size();
   PoseBlock<K> pose;
   double c[K], s[K];
-  for (std::size_t k = 0; k < K; ++k) out.x[0][k] = out.y[0][k] = out.z[0][k] = 0.0;
-  emit_base_points(extra, polyline, out);
-  bool last_rotation = false;
-  for (const FramePoint& p : extra) last_rotation = last_rotation || p.frame == n;
+  for (std::size_t k = 0; k < L; ++k) out.x[0][k] = out.y[0][k] = out.z[0][k] = 0.0;
+  emit_base_points<L>(placed, out);
+  const bool last_rotation = placed.count(n) > 0;
   std::size_t point = 1;
   auto emit = [&](std::size_t frame, const double* px, const double* py, const double* pz) {
     if (point < polyline && arm_frames[point - 1] == frame) {
-      for (std::size_t k = 0; k < K; ++k) {
+      for (std::size_t k = 0; k < L; ++k) {
         out.x[point][k] = px[k];
         out.y[point][k] = py[k];
         out.z[point][k] = pz[k];
@@ -400,54 +432,54 @@ template <std::size_t K>
     }
   };
   for (std::size_t i = 0; i < n; ++i) {
-    sincos_block(q.q[i], s, c);
+    sincos_block<K, L>(q.q[i], s, c);
     // The last frame's orientation matters only for the tool point.
-    apply_chain_joint(pose, c, s, before[i], i == 0, i + 1 < n || arm_frames.back() == n + 1 || last_rotation);
+    apply_chain_joint<K, L>(pose, c, s, before[i], i == 0, i + 1 < n || arm_frames.back() == n + 1 || last_rotation);
     if (axes)  // the joint turns about the z axis of its frame, through its origin
       for (int e = 0; e < 3; ++e)
-        for (std::size_t k = 0; k < K; ++k) {
+        for (std::size_t k = 0; k < L; ++k) {
           axes->dir[i][e][k] = pose.r[3 * e + 2][k];
           axes->point[i][e][k] = pose.p[e][k];
         }
     emit(i + 1, pose.p[0], pose.p[1], pose.p[2]);
-    emit_frame_points(extra, polyline, i + 1, pose, out);
+    emit_frame_points<K, L>(placed, i + 1, pose, out);
   }
   if (point < polyline) {
     double tx[K], ty[K], tz[K];
     const double ux = tool.x(), uy = tool.y(), uz = tool.z();
-    for (std::size_t k = 0; k < K; ++k) {
+    for (std::size_t k = 0; k < L; ++k) {
       tx[k] = pose.r[0][k] * ux + pose.r[1][k] * uy + pose.r[2][k] * uz + pose.p[0][k];
       ty[k] = pose.r[3][k] * ux + pose.r[4][k] * uy + pose.r[5][k] * uz + pose.p[1][k];
       tz[k] = pose.r[6][k] * ux + pose.r[7][k] * uy + pose.r[8][k] * uz + pose.p[2][k];
     }
     emit(n + 1, tx, ty, tz);
   }
-  point_bounds(out);
+  point_bounds<L>(out, !placed.entries.empty() ? polyline : 0);
 }
 
 // Inlined into each version below, so that its loops are vectorized for that version's target.
+template <std::size_t L>
 [[gnu::always_inline]] inline void batch_arm_points_body(const std::vector<DhRow>& rows, DhConvention convention,
                                                       const std::vector<double>& cos_alpha,
                                                       const std::vector<double>& sin_alpha,
                                                       const std::vector<std::size_t>& arm_frames,
-                                                      const std::vector<FramePoint>& extra, const JointBatch& q,
+                                                      const PlacedPoints& placed, const JointBatch& q,
                                                       ArmBatch& out, AxisBatch* axes) {
   static_assert(kBatchSamples % 8 == 0);
   constexpr std::size_t K = kBatchSamples;
   const std::size_t n = rows.size();
   out.samples = q.samples;
   const std::size_t polyline = arm_frames.size() + 1;
-  out.points = polyline + extra.size();
+  out.points = polyline + placed.entries.size();
   PoseBlock<K> pose;
   double theta[K], c[K], s[K];
-  for (std::size_t k = 0; k < K; ++k) out.x[0][k] = out.y[0][k] = out.z[0][k] = 0.0;
-  emit_base_points(extra, polyline, out);
-  bool last_rotation = false;
-  for (const FramePoint& p : extra) last_rotation = last_rotation || p.frame == n;
+  for (std::size_t k = 0; k < L; ++k) out.x[0][k] = out.y[0][k] = out.z[0][k] = 0.0;
+  emit_base_points<L>(placed, out);
+  const bool last_rotation = placed.count(n) > 0;
   std::size_t point = 1;
   for (std::size_t i = 0; i < n; ++i) {
     const double offset = rows[i].offset;
-    for (std::size_t k = 0; k < K; ++k) theta[k] = q.q[i][k] + offset;
+    for (std::size_t k = 0; k < L; ++k) theta[k] = q.q[i][k] + offset;
     // The last frame's orientation moves no polyline point; in the modified convention its angle
     // does not move its origin either.
     const bool last = i + 1 == n && !last_rotation;
@@ -455,7 +487,7 @@ template <std::size_t K>
       // Joint i's axis from the pose before it (see Robot::joint_axes).
       const double ca = cos_alpha[i], sa = sin_alpha[i], a = rows[i].a;
       for (int e = 0; e < 3; ++e)
-        for (std::size_t k = 0; k < K; ++k) {
+        for (std::size_t k = 0; k < L; ++k) {
           if (i == 0) {
             const double unit_z = e == 2 ? 1.0 : 0.0;
             axes->dir[i][e][k] = convention == DhConvention::modified ? (e == 1 ? -sa : e == 2 ? ca : 0.0) : unit_z;
@@ -469,40 +501,40 @@ template <std::size_t K>
           }
         }
     }
-    if (!(last && convention == DhConvention::modified && i > 0)) sincos_block(theta, s, c);
-    apply_link(pose, c, s, rows[i], cos_alpha[i], sin_alpha[i], convention, i == 0, !last);
+    if (!(last && convention == DhConvention::modified && i > 0)) sincos_block<K, L>(theta, s, c);
+    apply_link<K, L>(pose, c, s, rows[i], cos_alpha[i], sin_alpha[i], convention, i == 0, !last);
     if (point < polyline && arm_frames[point - 1] == i + 1) {
-      for (std::size_t k = 0; k < K; ++k) {
+      for (std::size_t k = 0; k < L; ++k) {
         out.x[point][k] = pose.p[0][k];
         out.y[point][k] = pose.p[1][k];
         out.z[point][k] = pose.p[2][k];
       }
       ++point;
     }
-    emit_frame_points(extra, polyline, i + 1, pose, out);
+    emit_frame_points<K, L>(placed, i + 1, pose, out);
   }
-  point_bounds(out);
+  point_bounds<L>(out, !placed.entries.empty() ? polyline : 0);
 }
 
 using BatchArmPoints = void (*)(const std::vector<DhRow>&, DhConvention, const std::vector<double>&,
-                                const std::vector<double>&, const std::vector<std::size_t>&, const std::vector<FramePoint>&, const JointBatch&,
+                                const std::vector<double>&, const std::vector<std::size_t>&, const PlacedPoints&, const JointBatch&,
                                 ArmBatch&, AxisBatch*);
 
 void batch_arm_points_baseline(const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& ca,
-                               const std::vector<double>& sa, const std::vector<std::size_t>& frames, const std::vector<FramePoint>& extra, const JointBatch& q,
+                               const std::vector<double>& sa, const std::vector<std::size_t>& frames, const PlacedPoints& placed, const JointBatch& q,
                                ArmBatch& out, AxisBatch* axes) {
-  batch_arm_points_body(rows, convention, ca, sa, frames, extra, q, out, axes);
+  SEXTIC_DISPATCH_LANES(batch_arm_points_body, rows.size(), rows, convention, ca, sa, frames, placed, q, out, axes);
 }
 #if SEXTIC_VECTOR_VERSIONS
 __attribute__((target("arch=x86-64-v3"))) void batch_arm_points_avx2(
     const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& ca, const std::vector<double>& sa,
-    const std::vector<std::size_t>& frames, const std::vector<FramePoint>& extra, const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
-  batch_arm_points_body(rows, convention, ca, sa, frames, extra, q, out, axes);
+    const std::vector<std::size_t>& frames, const PlacedPoints& placed, const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
+  SEXTIC_DISPATCH_LANES(batch_arm_points_body, rows.size(), rows, convention, ca, sa, frames, placed, q, out, axes);
 }
 __attribute__((target("arch=x86-64-v4"))) void batch_arm_points_avx512(
     const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& ca, const std::vector<double>& sa,
-    const std::vector<std::size_t>& frames, const std::vector<FramePoint>& extra, const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
-  batch_arm_points_body(rows, convention, ca, sa, frames, extra, q, out, axes);
+    const std::vector<std::size_t>& frames, const PlacedPoints& placed, const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
+  SEXTIC_DISPATCH_LANES(batch_arm_points_body, rows.size(), rows, convention, ca, sa, frames, placed, q, out, axes);
 }
 #endif
 
@@ -518,32 +550,34 @@ BatchArmPoints batch_version() {
 }
 
 void batch_arm_points(const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& cos_alpha,
-                      const std::vector<double>& sin_alpha, const std::vector<std::size_t>& arm_frames, const std::vector<FramePoint>& extra,
+                      const std::vector<double>& sin_alpha, const std::vector<std::size_t>& arm_frames, const PlacedPoints& placed,
                       const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
   static const BatchArmPoints version = batch_version();
-  version(rows, convention, cos_alpha, sin_alpha, arm_frames, extra, q, out, axes);
+  version(rows, convention, cos_alpha, sin_alpha, arm_frames, placed, q, out, axes);
 }
 
-using BatchChainPoints = void (*)(const std::vector<Rigid>&, const Vec3&, const std::vector<std::size_t>&, const std::vector<FramePoint>&,
+using BatchChainPoints = void (*)(const std::vector<Rigid>&, const Vec3&, const std::vector<std::size_t>&, const PlacedPoints&,
                                   const JointBatch&, ArmBatch&, AxisBatch*);
 
 void batch_chain_points_baseline(const std::vector<Rigid>& before, const Vec3& tool,
-                                 const std::vector<std::size_t>& frames, const std::vector<FramePoint>& extra, const JointBatch& q, ArmBatch& out,
+                                 const std::vector<std::size_t>& frames, const PlacedPoints& placed, const JointBatch& q, ArmBatch& out,
                                  AxisBatch* axes) {
-  batch_chain_points_body(before, tool, frames, extra, q, out, axes);
+  SEXTIC_DISPATCH_LANES(batch_chain_points_body, before.size(), before, tool, frames, placed, q, out, axes);
 }
 #if SEXTIC_VECTOR_VERSIONS
 __attribute__((target("arch=x86-64-v3"))) void batch_chain_points_avx2(
-    const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& frames, const std::vector<FramePoint>& extra, const JointBatch& q,
+    const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& frames, const PlacedPoints& placed, const JointBatch& q,
     ArmBatch& out, AxisBatch* axes) {
-  batch_chain_points_body(before, tool, frames, extra, q, out, axes);
+  SEXTIC_DISPATCH_LANES(batch_chain_points_body, before.size(), before, tool, frames, placed, q, out, axes);
 }
 __attribute__((target("arch=x86-64-v4"))) void batch_chain_points_avx512(
-    const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& frames, const std::vector<FramePoint>& extra, const JointBatch& q,
+    const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& frames, const PlacedPoints& placed, const JointBatch& q,
     ArmBatch& out, AxisBatch* axes) {
-  batch_chain_points_body(before, tool, frames, extra, q, out, axes);
+  SEXTIC_DISPATCH_LANES(batch_chain_points_body, before.size(), before, tool, frames, placed, q, out, axes);
 }
 #endif
+
+#undef SEXTIC_DISPATCH_LANES
 
 BatchChainPoints chain_version() {
 #if SEXTIC_VECTOR_VERSIONS
@@ -556,10 +590,10 @@ BatchChainPoints chain_version() {
   return batch_chain_points_baseline;
 }
 
-void batch_chain_points(const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& arm_frames, const std::vector<FramePoint>& extra,
+void batch_chain_points(const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& arm_frames, const PlacedPoints& placed,
                         const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
   static const BatchChainPoints version = chain_version();
-  version(before, tool, arm_frames, extra, q, out, axes);
+  version(before, tool, arm_frames, placed, q, out, axes);
 }
 }  // namespace
 
@@ -606,13 +640,13 @@ KinematicsPath kinematics_path() {
 }
 
 void Robot::arm_points(const JointBatch& q, ArmBatch& out) const {
-  if (!dh_) return batch_chain_points(before_, tool_point_, arm_frames_, geometry_points_, q, out, nullptr);
-  batch_arm_points(rows_, convention_, cos_alpha_, sin_alpha_, arm_frames_, geometry_points_, q, out, nullptr);
+  if (!dh_) return batch_chain_points(before_, tool_point_, arm_frames_, placed_, q, out, nullptr);
+  batch_arm_points(rows_, convention_, cos_alpha_, sin_alpha_, arm_frames_, placed_, q, out, nullptr);
 }
 
 void Robot::arm_points(const JointBatch& q, ArmBatch& out, AxisBatch& axes) const {
-  if (!dh_) return batch_chain_points(before_, tool_point_, arm_frames_, geometry_points_, q, out, &axes);
-  batch_arm_points(rows_, convention_, cos_alpha_, sin_alpha_, arm_frames_, geometry_points_, q, out, &axes);
+  if (!dh_) return batch_chain_points(before_, tool_point_, arm_frames_, placed_, q, out, &axes);
+  batch_arm_points(rows_, convention_, cos_alpha_, sin_alpha_, arm_frames_, placed_, q, out, &axes);
 }
 
 void Robot::arm_points(std::span<const double> q, std::span<Vec3> points) const {
@@ -656,6 +690,15 @@ void Robot::set_geometry_points(std::vector<FramePoint> points) {
     throw std::invalid_argument("at most " + std::to_string(kMaxArmPoints - polyline_point_count()) +
                                 " capsule ends and sphere centres are supported for this robot");
   geometry_points_ = std::move(points);
+  placed_ = {};
+  placed_.begin.assign(dof() + 2, 0);
+  for (std::size_t frame = 0; frame <= dof(); ++frame) {
+    placed_.begin[frame] = placed_.entries.size();
+    for (std::size_t e = 0; e < geometry_points_.size(); ++e)
+      if (geometry_points_[e].frame == frame)
+        placed_.entries.push_back({polyline_point_count() + e, single_axis(geometry_points_[e].local), geometry_points_[e].local});
+  }
+  placed_.begin[dof() + 1] = placed_.entries.size();
 }
 
 std::size_t Robot::moving_joints(std::size_t point) const noexcept {

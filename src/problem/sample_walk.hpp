@@ -10,6 +10,30 @@
 
 namespace sextic {
 
+// Joints j0 .. j0 + J - 1 of a block: their increments |q(k) - q(k - 1)| for samples [from, accepted)
+// added to sum in sample order. Each joint's sum is a chain of dependent additions; J joints at a
+// time interleave J chains (each still added in sample order, so the same bits) instead of
+// waiting on one.
+template <std::size_t J>
+inline void add_joint_increments(const JointBatch& q, std::size_t j0, std::size_t from, std::size_t accepted,
+                                 std::size_t count, bool first_block, std::array<double, kMaxJoints>& sum,
+                                 std::array<double, kMaxJoints>& previous) {
+  double s[J], before[J];
+  for (std::size_t i = 0; i < J; ++i) {
+    s[i] = sum[j0 + i];
+    before[i] = first_block ? q.q[j0 + i][0] : previous[j0 + i];
+  }
+  for (std::size_t k = from; k < accepted; ++k)
+    for (std::size_t i = 0; i < J; ++i) {
+      s[i] += std::abs(q.q[j0 + i][k] - before[i]);
+      before[i] = q.q[j0 + i][k];
+    }
+  for (std::size_t i = 0; i < J; ++i) {
+    sum[j0 + i] = s[i];
+    previous[j0 + i] = q.q[j0 + i][count - 1];
+  }
+}
+
 template <class Visit>
 bool TrajectoryProblem::walk_blocks(std::span<const double> g, PathMetrics& path, Visit&& visit) const {
   constexpr std::size_t K = kBatchSamples;
@@ -28,16 +52,10 @@ bool TrajectoryProblem::walk_blocks(std::span<const double> g, PathMetrics& path
     const std::size_t accepted = visit(first, static_cast<const ArmBatch&>(arm));
     // The path metrics: joint increments summed per joint, then over joints; tip steps in order.
     const std::size_t from = first == 0 ? 1 : 0;
-    for (std::size_t j = 0; j < n; ++j) {
-      const double* row = q.q[j];
-      double sum = theta_sum[j], before = first == 0 ? row[0] : previous[j];
-      for (std::size_t k = from; k < accepted; ++k) {
-        sum += std::abs(row[k] - before);
-        before = row[k];
-      }
-      theta_sum[j] = sum;
-      previous[j] = row[count - 1];
-    }
+    std::size_t j = 0;
+    for (; j + 4 <= n; j += 4) add_joint_increments<4>(q, j, from, accepted, count, first == 0, theta_sum, previous);
+    for (; j + 2 <= n; j += 2) add_joint_increments<2>(q, j, from, accepted, count, first == 0, theta_sum, previous);
+    for (; j < n; ++j) add_joint_increments<1>(q, j, from, accepted, count, first == 0, theta_sum, previous);
     const std::size_t tip = robot.polyline_point_count() - 1;  // the tool point, before any capsule ends
     for (std::size_t k = 0; k < K; ++k) {
       const double dx = arm.x[tip][k] - (k == 0 ? previous_tip[0] : arm.x[tip][k - 1]);

@@ -44,6 +44,9 @@ class SelfCollisionChecker final : public CollisionChecker {
   std::unique_ptr<CollisionChecker> inner_;
   std::vector<LinkCapsule> capsules_;
   std::vector<CapsulePair> pairs_;
+  // Which lanes of a block may hold a contact of two capsules (vector loops, in the instruction
+  // set kinematics_path() picks).
+  void (*may_touch_)(const ArmBatch&, const LinkCapsule&, const LinkCapsule&, double, std::size_t, double*);
 };
 
 }  // namespace sextic

@@ -14,6 +14,14 @@ namespace sextic {
 // Samples per block: a multiple of every vector width, and small enough to live on the stack.
 inline constexpr std::size_t kBatchSamples = 32;
 
+// The lanes that hold a block's `samples` in whole vectors of 8: vector loops that only need the
+// valid samples stop there (the lanes past it are filler, copies of the last sample).
+inline constexpr std::size_t vector_lanes(std::size_t samples) noexcept {
+  static_assert(kBatchSamples % 8 == 0);
+  const std::size_t lanes = (samples + 7) / 8 * 8;
+  return lanes < 8 ? 8 : lanes > kBatchSamples ? kBatchSamples : lanes;
+}
+
 // Joint angles q[j][k] of joint j at sample k of the block.
 struct JointBatch {
   std::size_t samples = 0;  // valid samples; lanes beyond hold finite filler

@@ -64,6 +64,18 @@ struct FramePoint {
   Vec3 local = Vec3::Zero();
 };
 
+// The geometry points grouped by frame, for the batched kinematics (Robot::set_geometry_points()).
+struct PlacedPoints {
+  struct Entry {
+    std::size_t slot = 0;  // the arm point it is
+    int axis = -1;         // the one axis of its frame it lies on (its other coordinates 0), or -1
+    Vec3 local = Vec3::Zero();
+  };
+  std::vector<Entry> entries;      // by frame, then in the given order
+  std::vector<std::size_t> begin;  // frame f's entries are [begin[f], begin[f + 1])
+  std::size_t count(std::size_t frame) const noexcept { return frame + 1 < begin.size() ? begin[frame + 1] - begin[frame] : 0; }
+};
+
 // One joint of a general chain: the child frame is parent * origin * Rot(axis, q).
 struct ChainJoint {
   std::string name;
@@ -170,6 +182,7 @@ class Robot {
   std::vector<double> cos_alpha_, sin_alpha_;
   std::vector<std::size_t> arm_frames_;
   std::vector<FramePoint> geometry_points_;
+  PlacedPoints placed_;
   std::vector<double> frame_reach() const;  // joint_reach() over the polyline's points
 };
 

@@ -182,3 +182,44 @@ TEST_CASE("the branch-free sincos is within 2.5 ulp of the correctly rounded val
   CHECK(worst < 2.5);
   CHECK(worst > 0.0);  // the comparison is at the last bit, not trivially exact
 }
+
+TEST_CASE("the fitness's closed-form limit bounds hold the exact maxima and keep limit_maxima()'s verdict") {
+  // The bounds TrajectoryProblem::within_limits() skips the exact maxima with (from the factored
+  // form of the sextic's derivatives): |qd| <= T^4/16 (|a| + |c|), |qdd| <= T^3/2 (|a| + |c|), with
+  // a = 30 D / T^5 and c = 3 G T.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double T = 0.5 + 19.5 * std::abs(unit(rng)), D = 3.0 * unit(rng);
+    // G from nothing up to far past the quintic's scale (30 D / T^6).
+    const double G = unit(rng) * std::pow(10.0, 3.0 * unit(rng)) * 30.0 / std::pow(T, 6.0);
+    const SexticJoint joint(0.1, 0.1 + D, T, trial % 10 == 0 ? 0.0 : G);
+    const double scale = std::abs(30.0 * D / std::pow(T, 5.0)) + std::abs(3.0 * (trial % 10 == 0 ? 0.0 : G) * T);
+    INFO("T " << T << " D " << D << " G " << G);
+    CHECK(joint.max_abs_velocity().value <= std::pow(T, 4.0) / 16.0 * scale * (1.0 + 1e-12));
+    CHECK(joint.max_abs_acceleration().value <= std::pow(T, 3.0) / 2.0 * scale * (1.0 + 1e-12));
+  }
+  // The verdict: with no obstacles the fitness is negative exactly when limit_maxima() finds every
+  // joint within, for limits just below, at and just above the exact maxima and far above them.
+  Scenario s = paper_scenario();
+  s.obstacles.clear();
+  const std::vector<double> g{0.2027e-4, 0.5488e-4, -0.0171e-4, -0.3314e-4, 0.0952e-4, 0.2860e-4};
+  int within = 0, over = 0;
+  for (const double factor : {1.0 - 1e-12, 1.0, 1.0 + 1e-12, 1.0 + 1e-7, 1.5, 10.0, 1e3}) {
+    for (int which = 0; which < 2; ++which) {
+      Scenario t = s;
+      for (std::size_t j = 0; j < g.size(); ++j) {
+        const SexticJoint joint(s.start[j], s.goal[j], s.duration, g[j]);
+        (which == 0 ? t.velocity_limit : t.acceleration_limit)[j] =
+            factor * (which == 0 ? joint.max_abs_velocity() : joint.max_abs_acceleration()).value;
+      }
+      const TrajectoryProblem problem(t);
+      const bool exact = problem.limit_maxima(g, true).within;
+      INFO("factor " << factor << (which == 0 ? " velocity" : " acceleration"));
+      CHECK((problem.fitness(g) < 0.0) == exact);
+      (exact ? within : over) += 1;
+    }
+  }
+  CHECK(within == 12);  // at the maximum is within (max <= limit); just below it is not
+  CHECK(over == 2);
+}

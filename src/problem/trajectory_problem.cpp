@@ -105,6 +105,31 @@ LimitMaxima TrajectoryProblem::limit_maxima(std::span<const double> g, bool stop
   return m;
 }
 
+bool TrajectoryProblem::within_limits(std::span<const double> g) const {
+  if (!sextic_) return limit_maxima(g, true).within;
+  const Scenario& s = scenario_;
+  const bool jerk = !s.jerk_limit.empty();
+  const double T = sextic_->duration(), T2 = T * T;
+  for (std::size_t j = 0; j < joints(); ++j) {
+    // With alpha = 30 D / T^5 and gamma = 3 G T (SexticJoint's factored form):
+    //   qd  = s^2 (alpha + 3 G u),  s = t (t - T), u = 2t - T:  |qd|  <= T^4 / 16 (|alpha| + |gamma|);
+    //   qdd = (T^3 / 8) (v^2 - 1) (5 gamma v^2 + 4 alpha v - gamma), |v| <= 1:  |qdd| <= T^3 / 2 (|alpha| + |gamma|).
+    // A bound below the limit by far more than the maxima's rounding settles the verdict the
+    // exact maximum would give; otherwise the exact maximum decides, as in limit_maxima().
+    const double alpha = 30.0 * (s.goal[j] - s.start[j]) / (T2 * T2 * T), gamma = 3.0 * g[j] * T;
+    const double scale = (std::abs(alpha) + std::abs(gamma)) * (1.0 + 1e-6);
+    const bool velocity_clear = T2 * T2 / 16.0 * scale <= s.velocity_limit[j];
+    const bool acceleration_clear = T2 * T / 2.0 * scale <= s.acceleration_limit[j];
+    if (!velocity_clear || !acceleration_clear) {
+      const SexticJoint joint = sextic_->joint(j, g);
+      if (!velocity_clear && joint.max_abs_velocity().value > s.velocity_limit[j]) return false;
+      if (!acceleration_clear && joint.max_abs_acceleration().value > s.acceleration_limit[j]) return false;
+    }
+    if (jerk && motion_->max_jerk(g, j).value > s.jerk_limit[j]) return false;
+  }
+  return true;
+}
+
 double TrajectoryProblem::total_cost(const PathMetrics& path, std::span<const double> x) const noexcept {
   const FitnessWeights& w = scenario_.weights;
   const double cost = w.n1 * path.f_theta + w.n2 * path.f_c;
@@ -117,7 +142,7 @@ double TrajectoryProblem::fitness(std::span<const double> g) const {
   motion_->check(g);
   const Scenario& s = scenario_;
   // Limits first: a trajectory that breaks one scores 0 without any collision test (the paper).
-  if (!limit_maxima(g, true).within) return 0.0;
+  if (!within_limits(g)) return 0.0;
   PathMetrics path;
   if (!walk_blocks(g, path, [&](std::size_t, const ArmBatch& arm) { return checker_->first_collision(arm); }))
     return 0.0;

@@ -175,6 +175,9 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
   std::int64_t evaluation_count() const noexcept { return count_.load(std::memory_order_relaxed); }
 
  private:
+  // limit_maxima(g, true).within, for the fitness, which needs only the verdict: for the sextic a
+  // joint's maxima are computed only where a closed-form bound cannot show them within the limits.
+  bool within_limits(std::span<const double> g) const;
   // Walks the time samples of g in blocks of kBatchSamples: visit(first sample, block) returns how
   // many of the block's samples to accept; the walk stops (returning false) when that is fewer than
   // all. f_theta and f_c are summed over the accepted samples. Every evaluation path walks this

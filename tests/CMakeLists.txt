@@ -32,6 +32,7 @@ add_executable(sextic_tests
   test_bench_workers.cpp
   test_certification_bulk.cpp
   test_capsules.cpp
+  test_position_limits.cpp
 )
 # The NLopt and Ipopt back ends' own tests; tests elsewhere that need a back end are guarded by
 # SEXTIC_WITH_* so that a build with every back end OFF runs the core's tests.

@@ -55,6 +55,17 @@ void print_report(const TrajectoryProblem& problem, const Evaluation& e) {
             << "\n";
   if (!s.jerk_limit.empty())
     std::cout << "max |jerk|      " << e.max_jerk << " rad/s^3, " << limit_text(e.within_jerk_limit) << "\n";
+  if (std::any_of(s.robot.joint_limits().begin(), s.robot.joint_limits().end(), [](const auto& l) { return l.has_value(); })) {
+    // Which joints leave their limit, and by how much (over [0, T], exact on the polynomials).
+    std::cout << "position        " << limit_text(e.within_position_limit);
+    if (s.position_limits == PositionLimits::ends) std::cout << " (not required: limits.position is ends)";
+    for (const std::size_t j : e.position_limit_joints) {
+      const JointLimit& l = *s.robot.joint_limits()[j];
+      std::cout << "; joint " << j + 1 << " spans [" << std::setprecision(4) << e.min_position_per_joint[j] << ", "
+                << e.max_position_per_joint[j] << "] rad, limit [" << l.lower << ", " << l.upper << "]";
+    }
+    std::cout << "\n";
+  }
   if (e.first_collision) {
     std::cout << "collision       yes, first at t = " << std::setprecision(2) << e.first_collision->time << " s, "
               << describe_link(s, e.first_collision->link)

@@ -2,6 +2,7 @@
 
 #include "sextic/support/overloaded.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "cli_common.hpp"
@@ -31,6 +32,10 @@ nlohmann::json to_json(const Evaluation& e, const Scenario& scenario) {
   j["max_jerk"] = number_or_null(e.max_jerk);
   j["max_jerk_per_joint"] = e.max_jerk_per_joint;
   j["within_jerk_limit"] = e.within_jerk_limit;
+  j["within_position_limit"] = e.within_position_limit;
+  j["min_position_per_joint"] = e.min_position_per_joint;
+  j["max_position_per_joint"] = e.max_position_per_joint;
+  j["position_limit_joints"] = e.position_limit_joints;
   j["duration"] = number_or_null(e.duration);
   j["min_clearance"] = number_or_null(e.min_clearance);
   j["min_clearance_time"] = number_or_null(e.min_clearance_time);
@@ -109,6 +114,9 @@ nlohmann::json to_json(const Scenario& s) {
   if (s.free_duration()) j["motion"]["duration"] = {{"min", s.duration}, {"max", s.duration_max}};
   j["limits"] = {{"velocity", s.velocity_limit}, {"acceleration", s.acceleration_limit}};
   if (!s.jerk_limit.empty()) j["limits"]["jerk"] = s.jerk_limit;
+  const auto& position = s.robot.joint_limits();
+  if (std::any_of(position.begin(), position.end(), [](const auto& l) { return l.has_value(); }))
+    j["limits"]["position"] = s.position_limits == PositionLimits::continuous ? "continuous" : "ends";
   j["fitness"] = {{"n1", s.weights.n1}, {"n2", s.weights.n2}};
   if (s.weights.n3 != 0.0) j["fitness"]["n3"] = s.weights.n3;
   if (s.trajectory.kind != TrajectoryFamily::Kind::sextic) {

@@ -258,6 +258,24 @@ PiecewiseParameterization::PiecewiseParameterization(const TrajectoryFamilySpec&
       }
     }
   }
+  // The angles' own table (order 0), with the constant row last: start - centre is its weight.
+  for (std::size_t p = 0; p < fixed_.size(); ++p) {
+    std::vector<WidePolynomial> rows{fixed_[p]};
+    rows.insert(rows.end(), basis_pieces_[p].begin(), basis_pieces_[p].end());
+    rows.push_back(WidePolynomial{1.0});
+    const int degree = bernstein_degree_;
+    const std::size_t size = static_cast<std::size_t>((degree + 1) * parts);
+    std::vector<double>& table = position_tables_.emplace_back(rows.size() * size, 0.0);
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      for (int s = 0; s < parts; ++s) {
+        const double a = s == 0 ? -1.0 : -1.0 + 2.0 * s / parts, b = s + 1 == parts ? 1.0 : -1.0 + 2.0 * (s + 1) / parts;
+        std::array<double, kWideTerms> coefficients{};
+        to_bernstein(rows[r], degree, a, b, coefficients.data());
+        for (int e = 0; e <= degree; ++e)
+          table[(static_cast<std::size_t>(e) * rows.size() + r) * static_cast<std::size_t>(parts) +
+                static_cast<std::size_t>(s)] = coefficients[static_cast<std::size_t>(e)];
+      }
+  }
   basis_peak_ = 0.0;
   for (const auto& piece : basis_pieces_)
     for (const WidePolynomial& b : piece) basis_peak_ = std::max(basis_peak_, b.max_abs(-1.0, 1.0).value);
@@ -335,6 +353,53 @@ PolynomialExtremum PiecewiseParameterization::maximum(std::span<const double> x,
     if (value > best.value) best = {value, (center + half * m.at) * T};
   }
   return best;
+}
+
+PolynomialExtremum PiecewiseParameterization::max_position_deviation(std::span<const double> x, std::size_t j,
+                                                                     double centre) const {
+  const double T = duration(x);
+  const int parts = bernstein_parts_, n = bernstein_degree_;
+  // The ends exactly as given (the earlier wins a tie): the search below skips them.
+  PolynomialExtremum best{std::abs(start_[j] - centre), 0.0};
+  if (const double end = std::abs(goal_[j] - centre); end > best.value) best = {end, T};
+  std::array<double, kWideTerms + 2> weight{};
+  weight[0] = goal_[j] - start_[j];
+  for (std::size_t i = 0; i < k_; ++i) weight[i + 1] = x[j * k_ + i];
+  weight[k_ + 1] = start_[j] - centre;
+  const int rows = static_cast<int>(k_ + 2);
+  for (std::size_t p = 0; p + 1 < breaks_.size(); ++p) {
+    std::array<double, kWideTerms * kMaxBernsteinParts> c;
+    std::array<double, kMaxBernsteinParts> bound;
+    bernstein_combine(position_tables_[p].data(), n + 1, rows, parts, weight.data(), c.data(), bound.data());
+    // The power form of q - centre and its derivative, for the Newton steps and the values.
+    const WidePolynomial q = piece(x, j, p);
+    std::array<double, kWideTerms> f{}, df{};
+    for (int e = 0; e <= q.degree(); ++e) f[static_cast<std::size_t>(e)] = q.coefficient(e);
+    f[0] -= centre;
+    for (int e = 1; e <= q.degree(); ++e) df[static_cast<std::size_t>(e - 1)] = e * q.coefficient(e);
+    const auto m = bernstein_max_abs_split(c.data(), bound.data(), n, parts, f.data(), df.data(), best.value);
+    if (!m) continue;
+    // The motion's own ends were taken exactly above.
+    if ((p == 0 && m->at == -1.0) || (p + 2 == breaks_.size() && m->at == 1.0)) continue;
+    const double half = 0.5 * (breaks_[p + 1] - breaks_[p]), center = 0.5 * (breaks_[p] + breaks_[p + 1]);
+    best = {m->value, (center + half * m->at) * T};
+  }
+  return best;
+}
+
+void PiecewiseParameterization::position_deviation_gradient(std::span<const double> x, std::size_t j, double centre,
+                                                            const PolynomialExtremum& m, std::span<double> d,
+                                                            double* d_duration) const {
+  if (d_duration) *d_duration = 0.0;
+  const double T = duration(x);
+  std::fill(d.begin(), d.begin() + static_cast<long>(k_), 0.0);
+  if (m.at <= 0.0 || m.at >= T) return;  // the ends do not move with x
+  const double u = m.at / T;
+  const std::size_t p = piece_at(u);
+  const double half = 0.5 * (breaks_[p + 1] - breaks_[p]), center = 0.5 * (breaks_[p] + breaks_[p + 1]);
+  const double v = std::clamp((u - center) / half, -1.0, 1.0);
+  const double sign = piece(x, j, p)(v) - centre < 0.0 ? -1.0 : 1.0;
+  for (std::size_t i = 0; i < k_; ++i) d[i] = sign * basis_pieces_[p][i](v);
 }
 
 void PiecewiseParameterization::maximum_gradient(std::span<const double> x, std::size_t j, int order,

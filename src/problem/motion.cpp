@@ -48,4 +48,19 @@ void Trajectory::jerks(double t, std::span<double> qddd) const {
   for (std::size_t j = 0; j < dof(); ++j) qddd[j] = jerk(j, t);
 }
 
+std::pair<double, double> position_range(const Trajectory& motion, std::size_t joint) {
+  double low = motion.position(joint, 0.0), high = low;
+  auto consider = [&](double q) {
+    low = std::min(low, q);
+    high = std::max(high, q);
+  };
+  for (const MotionPiece& p : motion.pieces(joint)) {
+    const double a = (p.begin - p.offset) * p.scale, b = (p.end - p.offset) * p.scale;
+    consider(p.position(a));
+    consider(p.position(b));
+    for (const double v : p.velocity.real_roots(std::min(a, b), std::max(a, b))) consider(p.position(v));
+  }
+  return {low, high};
+}
+
 }  // namespace sextic

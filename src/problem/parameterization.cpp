@@ -107,6 +107,15 @@ void SexticParameterization::maximum_gradient(std::span<const double> g, std::si
   if (d_duration) *d_duration = 0.0;
 }
 
+void SexticParameterization::position_deviation_gradient(std::span<const double> g, std::size_t j, double centre,
+                                                         const PolynomialExtremum& m, std::span<double> d,
+                                                         double* d_duration) const {
+  // dq/dG = t^3 (t - T)^3, 0 at the ends (where the start and goal do not move with G).
+  const double q = joint(j, g).position(m.at);
+  d[0] = (q - centre < 0.0 ? -1.0 : 1.0) * SexticJoint::g_basis(m.at, duration_);
+  if (d_duration) *d_duration = 0.0;
+}
+
 Trajectory SexticParameterization::trajectory(std::span<const double> g) const {
   check(g);
   std::vector<std::vector<MotionPiece>> pieces(joints());

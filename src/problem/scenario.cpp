@@ -439,7 +439,7 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
   const auto robot_acceleration = robot_limits(s.robot.acceleration_limits());
   const bool from_robot = !root["limits"].IsDefined() && robot_velocity && robot_acceleration;
   const YAML::Node limits = from_robot ? YAML::Node(YAML::NodeType::Map) : r.require(root, "limits", "");
-  r.check_keys(limits, "limits", {"velocity", "acceleration", "jerk"});
+  r.check_keys(limits, "limits", {"velocity", "acceleration", "jerk", "position"});
   s.velocity_limit = robot_velocity && !limits["velocity"].IsDefined()
                          ? *robot_velocity
                          : r.per_joint(r.require(limits, "velocity", "limits"), "limits.velocity", n);
@@ -450,6 +450,14 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
     if (!(s.velocity_limit[i] > 0.0)) r.fail(limits["velocity"], "limits.velocity", "must be positive");
     if (!(s.acceleration_limit[i] > 0.0))
       r.fail(limits["acceleration"], "limits.acceleration", "must be positive");
+  }
+  // The robot's position limits hold over the whole motion unless the file asks for the old check
+  // at the start and goal only.
+  if (const YAML::Node position = limits["position"]; position.IsDefined()) {
+    const std::string mode = r.text(position, "limits.position");
+    if (mode == "continuous") s.position_limits = PositionLimits::continuous;
+    else if (mode == "ends") s.position_limits = PositionLimits::ends;
+    else r.fail(position, "limits.position", "'" + mode + "' is not one of: continuous, ends");
   }
   if (const YAML::Node jerk = limits["jerk"]; jerk.IsDefined() && !jerk.IsNull()) {
     s.jerk_limit = r.per_joint(jerk, "limits.jerk", n);

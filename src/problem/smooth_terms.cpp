@@ -197,7 +197,8 @@ double TrajectoryProblem::smooth_terms(std::span<const double> g, const SmoothTe
   const bool with_t = motion_->free_duration();
   const std::size_t per_term = kc + (with_t ? 1 : 0);
   std::vector<std::size_t> variable(per_term);
-  std::vector<double> derivative(3 * per_term, 0.0);
+  std::vector<double> derivative(4 * per_term, 0.0);
+  std::size_t position_index = base + kinds * n;  // the position terms follow every derivative limit
   for (std::size_t j = 0; j < n; ++j) {
     for (std::size_t i = 0; i < kc; ++i) variable[i] = j * kc + i;
     if (with_t) variable[kc] = dim - 1;
@@ -205,7 +206,7 @@ double TrajectoryProblem::smooth_terms(std::span<const double> g, const SmoothTe
                                                            &maxima.joint[j].jerk};
     const std::array<double, 3> limit{s.velocity_limit[j], s.acceleration_limit[j],
                                       kinds == 3 ? s.jerk_limit[j] : 1.0};
-    std::array<LimitTerm, 3> block;
+    std::array<LimitTerm, 4> block;
     for (std::size_t order = 0; order < kinds; ++order) {
       const std::span<double> d(derivative.data() + order * per_term, per_term);
       if (want_term_gradient)
@@ -216,7 +217,19 @@ double TrajectoryProblem::smooth_terms(std::span<const double> g, const SmoothTe
       block[order] = LimitTerm{base + order * n + j, extrema[order]->value, limit[order], variables,
                                std::span<const double>(d.data(), variables.size())};
     }
-    sink.limits(std::span<const LimitTerm>(block.data(), kinds));
+    std::size_t terms = kinds;
+    if (const auto& l = position_limits_[j]; l && checks_positions()) {
+      // max |q_j - centre_j| <= half_j; its gradient by the envelope theorem (0 in T).
+      const std::span<double> d(derivative.data() + 3 * per_term, per_term);
+      const PolynomialExtremum& deviation = maxima.joint[j].position;
+      if (want_term_gradient)
+        motion_->position_deviation_gradient(g, j, l->centre, deviation, d.first(kc), with_t ? &d[kc] : nullptr);
+      const std::span<const std::size_t> variables =
+          want_term_gradient ? std::span<const std::size_t>(variable) : std::span<const std::size_t>();
+      block[terms++] = LimitTerm{position_index++, deviation.value, l->half, variables,
+                                 std::span<const double>(d.data(), variables.size())};
+    }
+    sink.limits(std::span<const LimitTerm>(block.data(), terms));
   }
   return cost;
 }

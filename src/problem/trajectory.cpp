@@ -9,7 +9,7 @@
 
 namespace sextic {
 
-SexticJoint::SexticJoint(double q0, double qf, double duration, double g) : duration_(duration), g_(g) {
+SexticJoint::SexticJoint(double q0, double qf, double duration, double g) : duration_(duration), g_(g), goal_(qf) {
   if (!(duration > 0.0)) throw std::invalid_argument("trajectory duration must be positive");
   const double T = duration;
   const double D = qf - q0;
@@ -100,6 +100,22 @@ Polynomial::Extremum SexticJoint::max_abs_acceleration() const noexcept {
     const double t = 0.5 * duration_ * (f.cubic_root(a, b) + 1.0);
     const double value = std::abs(acceleration(t));
     if (value > best.value) best = {value, t};
+  }
+  return best;
+}
+
+Polynomial::Extremum SexticJoint::max_abs_deviation(double centre) const noexcept {
+  // The ends first (the earlier wins a tie), exactly as given: a motion without an interior
+  // extreme is within a limit exactly when its ends are.
+  Polynomial::Extremum best{std::abs(start() - centre), 0.0};
+  if (const double end = std::abs(goal_ - centre); end > best.value) best = {end, duration_};
+  if (g_ != 0.0) {
+    // alpha + 3 G (2t - T) = 0 with alpha = 30 D / T^5.
+    const double t = 0.5 * duration_ - alpha_ / (6.0 * g_);
+    if (t > 0.0 && t < duration_) {
+      const double value = std::abs(position(t) - centre);
+      if (value > best.value) best = {value, t};
+    }
   }
   return best;
 }

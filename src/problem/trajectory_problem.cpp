@@ -59,17 +59,45 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
                             World{scenario_.obstacles, scenario_.link_radius, capsules_, scenario_.self_pairs},
                             scenario_.collision_options, scenario_.collision_where);
   reach_ = scenario_.robot.joint_reach();
+  const auto& limits = scenario_.robot.joint_limits();
+  position_limits_.assign(joints(), std::nullopt);
+  for (std::size_t j = 0; j < joints() && j < limits.size(); ++j)
+    if (const auto& l = limits[j]) {
+      if (!(l->lower < l->upper)) throw std::invalid_argument("a joint's lower position limit must be below its upper");
+      position_limits_[j] = PositionLimit{l->lower, l->upper, 0.5 * (l->lower + l->upper), 0.5 * (l->upper - l->lower)};
+    }
+  if (scenario_.position_limits == PositionLimits::continuous)
+    position_terms_ = static_cast<std::size_t>(
+        std::count_if(position_limits_.begin(), position_limits_.end(), [](const auto& l) { return l.has_value(); }));
   for (const Obstacle& o : scenario_.obstacles) obstacle_bounds_.push_back(obstacle_bounds(o));
   obstacle_tree_ = ObstacleTree(obstacle_bounds_);
+}
+
+bool TrajectoryProblem::position_within(std::span<const double> x, std::size_t j, const PolynomialExtremum& m) const {
+  const std::optional<PositionLimit>& l = position_limits_[j];
+  if (!l) return true;
+  if (m.at == 0.0) return scenario_.start[j] >= l->lower && scenario_.start[j] <= l->upper;
+  if (m.at == motion_->duration(x)) return scenario_.goal[j] >= l->lower && scenario_.goal[j] <= l->upper;
+  return m.value <= l->half;
 }
 
 LimitMaxima TrajectoryProblem::limit_maxima(std::span<const double> g, bool stop_at_violation) const {
   LimitMaxima m;
   const Scenario& s = scenario_;
   const bool jerk = !s.jerk_limit.empty();
+  const bool positions = checks_positions();
   for (std::size_t j = 0; j < joints(); ++j) {
     JointMaxima& out = m.joint[j];
     m.joints = j + 1;
+    // The position limit first: the cheapest test (the ends and one interior point for the sextic),
+    // and the one a motion that swings wide breaks.
+    if (positions && position_limits_[j]) {
+      out.position = motion_->max_position_deviation(g, j, position_limits_[j]->centre);
+      if (!position_within(g, j, out.position)) {
+        m.within = false;
+        if (stop_at_violation) return m;
+      }
+    }
     if (sextic_) {
       // The paper's fast path: one joint, closed-form maxima.
       const SexticJoint joint = sextic_->joint(j, g);
@@ -85,7 +113,9 @@ LimitMaxima TrajectoryProblem::limit_maxima(std::span<const double> g, bool stop
       }
     } else {
       // The family's maxima per joint (the jerk only under a jerk limit, as for the sextic).
+      const PolynomialExtremum position = out.position;
       out = motion_->joint_maxima(g, j, jerk);
+      out.position = position;
       const bool within = out.velocity.value <= s.velocity_limit[j] && out.acceleration.value <= s.acceleration_limit[j] &&
                           (!jerk || out.jerk.value <= s.jerk_limit[j]);
       if (!within) {
@@ -171,6 +201,12 @@ double TrajectoryProblem::constraints(std::span<const double> g, std::span<doubl
   const Scenario& s = scenario_;
   const LimitMaxima maxima = limit_maxima(g);
   bool within_limits = true;
+  if (checks_positions())
+    for (std::size_t j = 0; j < n; ++j) {
+      const auto& l = position_limits_[j];
+      c[1 + limit_kinds() * n + j] = l ? maxima.joint[j].position.value / l->half - 1.0 : -1.0;
+      within_limits = within_limits && position_within(g, j, maxima.joint[j].position);
+    }
   for (std::size_t j = 0; j < n; ++j) {
     c[1 + j] = maxima.joint[j].velocity.value / s.velocity_limit[j] - 1.0;
     c[1 + n + j] = maxima.joint[j].acceleration.value / s.acceleration_limit[j] - 1.0;
@@ -229,6 +265,21 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
   e.params.assign(g.begin(), g.end());
   e.duration = motion_->duration(g);
   const LimitMaxima maxima = limit_maxima(g);
+  // Positions over the motion, whether or not limits.position asks for them (reported either way).
+  const Trajectory motion = motion_->trajectory(g);
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto [low, high] = position_range(motion, j);
+    e.min_position_per_joint.push_back(low);
+    e.max_position_per_joint.push_back(high);
+    if (const auto& l = position_limits_[j]) {
+      const PolynomialExtremum deviation =
+          checks_positions() ? maxima.joint[j].position : motion_->max_position_deviation(g, j, l->centre);
+      if (!position_within(g, j, deviation)) {
+        e.within_position_limit = false;
+        e.position_limit_joints.push_back(j);
+      }
+    }
+  }
   for (std::size_t j = 0; j < n; ++j) {
     const double v = maxima.joint[j].velocity.value;
     const double a = maxima.joint[j].acceleration.value;
@@ -282,7 +333,8 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
   e.f_theta = path.f_theta;
   e.f_c = path.f_c;
   e.collision = e.first_collision.has_value();
-  e.feasible = !e.collision && e.within_velocity_limit && e.within_acceleration_limit && e.within_jerk_limit;
+  e.feasible = !e.collision && e.within_velocity_limit && e.within_acceleration_limit && e.within_jerk_limit &&
+               (e.within_position_limit || !checks_positions());
   e.cost = total_cost(path, g);
   e.certification = certify(g, true);
   e.certified_collision_free = e.certification.collision_free;

@@ -62,6 +62,15 @@ ReferenceMetrics reference_evaluate(const Scenario& s, const CollisionChecker& c
     m.max_velocity = std::max(m.max_velocity, v);
     m.max_acceleration = std::max(m.max_acceleration, a);
     if (v > s.velocity_limit[j] || a > s.acceleration_limit[j]) m.within_limits = false;
+    // The position limit over [0, T]: the angle at the ends and where the velocity's generic roots
+    // are, against the limit itself.
+    const auto& limit = s.robot.joint_limits()[j];
+    if (limit && s.position_limits == PositionLimits::continuous) {
+      std::vector<double> q{s.start[j], s.goal[j]};
+      for (const double t : joints[j].velocity_polynomial().real_roots(0.0, s.duration)) q.push_back(joints[j].position(t));
+      for (const double angle : q)
+        if (angle < limit->lower || angle > limit->upper) m.within_limits = false;
+    }
   }
   m.min_clearance = std::numeric_limits<double>::infinity();
   std::vector<double> q(n), previous(n);

@@ -4,6 +4,7 @@
 // every parameterization returns for reports, certification and replay.
 
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "sextic/problem/polynomial.hpp"
@@ -41,5 +42,10 @@ class Trajectory {
   double duration_ = 0.0;
   std::vector<std::vector<MotionPiece>> joints_;
 };
+
+// Joint j's smallest and largest angle over [0, T]: at the pieces' ends or where the velocity
+// vanishes inside one (its real roots), for reports (the limits' check uses
+// Parameterization::max_position_deviation).
+std::pair<double, double> position_range(const Trajectory& motion, std::size_t joint);
 
 }  // namespace sextic

@@ -23,9 +23,11 @@
 
 namespace sextic {
 
-// The exact maxima of |qd|, |qdd| and |qddd| of one joint over [0, T] (jerk only when asked).
+// The exact maxima of |qd|, |qdd| and |qddd| of one joint over [0, T] (jerk only when asked), and
+// of |q - c| with c the centre of the joint's position limit (only for a joint with one).
 struct JointMaxima {
   PolynomialExtremum velocity, acceleration, jerk;
+  PolynomialExtremum position;
 };
 
 class Parameterization {
@@ -62,8 +64,15 @@ class Parameterization {
   virtual PolynomialExtremum max_jerk(std::span<const double> x, std::size_t j) const = 0;
   // All three at once (a family may share the work); the jerk only when asked (else left 0).
   virtual JointMaxima joint_maxima(std::span<const double> x, std::size_t j, bool jerk = true) const {
-    return {max_velocity(x, j), max_acceleration(x, j), jerk ? max_jerk(x, j) : PolynomialExtremum{}};
+    return {max_velocity(x, j), max_acceleration(x, j), jerk ? max_jerk(x, j) : PolynomialExtremum{}, {}};
   }
+  // max over [0, T] of |q_j(t) - centre| and where (the ends' values are the start and goal angles).
+  virtual PolynomialExtremum max_position_deviation(std::span<const double> x, std::size_t j, double centre) const = 0;
+  // Its derivative by the envelope theorem, as maximum_gradient's (order 0): sign(q_j(t*) - centre)
+  // dq_j(t*)/dx; 0 in T (positions at a fixed fraction of T do not depend on T).
+  virtual void position_deviation_gradient(std::span<const double> x, std::size_t j, double centre,
+                                           const PolynomialExtremum& m, std::span<double> d,
+                                           double* d_duration) const = 0;
   // Derivative of a maximum of `order` (1 velocity, 2 acceleration, 3 jerk) attained at m by the
   // envelope theorem: d/dx of |q^(order)(t*)|. Writes k values (joint j's coefficients) into d and,
   // with a free duration, the derivative in T into *d_duration.
@@ -114,6 +123,12 @@ class SexticParameterization final : public Parameterization {
     return joint(j, g).max_abs_acceleration();
   }
   PolynomialExtremum max_jerk(std::span<const double> g, std::size_t j) const override;
+  // In closed form (SexticJoint::max_abs_deviation).
+  PolynomialExtremum max_position_deviation(std::span<const double> g, std::size_t j, double centre) const override {
+    return joint(j, g).max_abs_deviation(centre);
+  }
+  void position_deviation_gradient(std::span<const double> g, std::size_t j, double centre, const PolynomialExtremum& m,
+                                   std::span<double> d, double* d_duration) const override;
   void maximum_gradient(std::span<const double> g, std::size_t j, int order, const PolynomialExtremum& m,
                         std::span<double> d, double* d_duration) const override;
 
@@ -162,6 +177,10 @@ class PiecewiseParameterization final : public Parameterization {
   PolynomialExtremum max_jerk(std::span<const double> x, std::size_t j) const override { return maximum(x, j, 3); }
   // One chain of derivative roots per piece serves all three (the fast path of limit_maxima).
   JointMaxima joint_maxima(std::span<const double> x, std::size_t j, bool jerk = true) const override;
+  // The same Bernstein search on q - centre per piece (from position_tables_).
+  PolynomialExtremum max_position_deviation(std::span<const double> x, std::size_t j, double centre) const override;
+  void position_deviation_gradient(std::span<const double> x, std::size_t j, double centre, const PolynomialExtremum& m,
+                                   std::span<double> d, double* d_duration) const override;
   void maximum_gradient(std::span<const double> x, std::size_t j, int order, const PolynomialExtremum& m,
                         std::span<double> d, double* d_duration) const override;
   Trajectory trajectory(std::span<const double> x) const override;
@@ -194,6 +213,10 @@ class PiecewiseParameterization final : public Parameterization {
   // The same rows' derivatives in the power form: table [piece], coefficient e of row r at
   // r * 16 + e.
   std::vector<std::vector<double>> power_tables_;
+  // The angles themselves in the Bernstein basis, per piece, rows s, b_0 .. b_{k-1}, then the
+  // constant 1 (weighted by start - centre), laid out as bernstein_tables_ in degree
+  // bernstein_degree_.
+  std::vector<std::vector<double>> position_tables_;
 };
 
 // The parameterization a scenario asks for (sextic/problem/scenario.hpp).

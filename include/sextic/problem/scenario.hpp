@@ -40,6 +40,11 @@ struct OptimizerChoice {
 // whole of [0, T] through continuous-time certification.
 enum class CollisionTime { samples, continuous };
 
+// Where the robot's joint position limits (Robot::joint_limits()) are enforced: over the whole of
+// [0, T], exactly on the polynomials, or only at the start and goal (as before they were checked
+// over the motion; `limits.position: ends`, for reproducing older results).
+enum class PositionLimits { continuous, ends };
+
 struct Scenario {
   bool free_duration() const noexcept { return duration_max > duration; }
   std::string name;
@@ -60,6 +65,7 @@ struct Scenario {
   std::vector<double> velocity_limit;      // rad/s per joint
   std::vector<double> acceleration_limit;  // rad/s^2 per joint
   std::vector<double> jerk_limit;          // rad/s^3 per joint; empty: none
+  PositionLimits position_limits = PositionLimits::continuous;  // of the robot's joint limits
   TrajectoryFamily trajectory;
   FitnessWeights weights;
   std::vector<Obstacle> obstacles;

@@ -25,6 +25,13 @@ class SexticJoint {
   // the generic Polynomial::max_abs on velocity_polynomial() gives the same.
   Polynomial::Extremum max_abs_velocity() const noexcept;
   Polynomial::Extremum max_abs_acceleration() const noexcept;
+  // max |q(t) - centre| over [0, T] and where: qd = t^2 (T - t)^2 (30 D / T^5 + 3 G (2t - T)) has
+  // one interior zero at most, t* = T/2 - 5 D / (G T^5), so the extremes are among q(0) = q0,
+  // q(T) = qf (taken exactly) and q(t*).
+  Polynomial::Extremum max_abs_deviation(double centre) const noexcept;
+  // The start and goal angles.
+  double start() const noexcept { return position_.coefficient(0); }
+  double goal() const noexcept { return goal_; }
 
   // a0..a6 of q(t) = sum a_k t^k.
   double coefficient(int k) const noexcept { return position_.coefficient(k); }
@@ -39,6 +46,7 @@ class SexticJoint {
  private:
   double duration_ = 1.0;
   double g_ = 0.0;
+  double goal_ = 0.0;
   double alpha_ = 0.0;  // 30 D / T^5: the quintic's velocity is alpha s^2
   Polynomial position_;
   Polynomial velocity_;

@@ -56,6 +56,9 @@ struct Evaluation {
   bool within_velocity_limit = true;
   bool within_acceleration_limit = true;
   bool within_jerk_limit = true;  // true without jerk limits
+  // Every joint within its position limit over [0, T] (true for joints without one). Reported
+  // whatever limits.position says; part of `feasible` only when it is `continuous` (the default).
+  bool within_position_limit = true;
   bool feasible = false;  // no collision and every limit respected
   double max_velocity = 0.0;      // rad/s, largest |qd| over joints and [0, T]
   double max_acceleration = 0.0;  // rad/s^2
@@ -63,6 +66,11 @@ struct Evaluation {
   std::vector<double> max_acceleration_per_joint;
   double max_jerk = 0.0;  // rad/s^3 (computed with or without jerk limits)
   std::vector<double> max_jerk_per_joint;
+  // rad: each joint's smallest and largest angle over [0, T], exact on the polynomials.
+  std::vector<double> min_position_per_joint;
+  std::vector<double> max_position_per_joint;
+  // 0-based joints whose angle leaves their position limit somewhere in [0, T], in joint order.
+  std::vector<std::size_t> position_limit_joints;
   double duration = 0.0;  // s, T of this motion (a decision variable with a free duration)
   double min_clearance = 0.0;  // mm, in the checker's measure, over the samples
   double min_clearance_time = 0.0;
@@ -82,11 +90,18 @@ struct Evaluation {
   std::string error;
 };
 
-// The exact maxima of |qd|, |qdd| (and |qddd| with jerk limits) over [0, T], per joint.
+// The exact maxima of |qd|, |qdd| (and |qddd| with jerk limits) over [0, T], per joint, and of
+// |q - centre| for the joints whose position limit is checked over the motion.
 struct LimitMaxima {
   std::array<JointMaxima, kMaxJoints> joint{};
   std::size_t joints = 0;   // joints computed (fewer when stopped at a violation)
-  bool within = true;       // every computed joint within its velocity, acceleration (and jerk) limit
+  bool within = true;       // every computed joint within its velocity, acceleration (jerk, position) limit
+};
+
+// A joint's position limit as the problem checks it: |q - centre| <= half over [0, T].
+struct PositionLimit {
+  double lower = 0.0, upper = 0.0;  // rad
+  double centre = 0.0, half = 0.0;  // (lower + upper) / 2, (upper - lower) / 2
 };
 
 class TrajectoryProblem final : public Problem, public SmoothTerms {
@@ -120,9 +135,14 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
   // c[0]:          -(smallest checker clearance over the samples, mm), or over continuous time with
   //                collision_time: continuous (no obstacles: -1);
   // c[1 .. n]:     max |qd_j| / limit_j - 1;   c[n+1 .. 2n]:  max |qdd_j| / limit_j - 1;
-  // c[2n+1 .. 3n]: max |qddd_j| / limit_j - 1 with jerk limits (n joints).
+  // c[2n+1 .. 3n]: max |qddd_j| / limit_j - 1 with jerk limits (n joints);
+  // then, only when the robot's position limits are checked over the motion, n more:
+  //                max |q_j - centre_j| / half_j - 1 (centre and half-range of joint j's limit; a
+  //                constant -1 for a joint without a limit).
   // No Jacobian (the smallest clearance is not smooth: the smooth terms are).
-  std::size_t constraint_count() const noexcept override { return 1 + limit_kinds() * joints(); }
+  std::size_t constraint_count() const noexcept override {
+    return 1 + limit_kinds() * joints() + (checks_positions() ? joints() : 0);
+  }
   double constraints(std::span<const double> g, std::span<double> c, std::span<double> jacobian,
                      double* fitness) const override;
   // Within the limits and collision-free (over continuous time with collision_time: continuous).
@@ -136,12 +156,14 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
   //   separations: per (sample, link, obstacle), the exact signed distance (mm) from the link
   //                segment, less its radius, to the true obstacle shape; then per (sample,
   //                self-collision pair), the distance between the two segments less both radii;
-  //   limits:      per joint, a block {max |qd_j| <= limit, max |qdd_j| <= limit (, max |qddd_j| <= limit)}.
+  //   limits:      per joint, a block {max |qd_j| <= limit, max |qdd_j| <= limit (, max |qddd_j| <= limit)
+  //                (, max |q_j - centre_j| <= half_j: only for a joint whose position limit is checked,
+  //                its index after all the derivative limits', in joint order)}.
   // Gradients: dq_j/dx from the parameterization (t^3 (t - T)^3 for the sextic), the arm's
   // Jacobians, and the envelope theorem for the maxima and the closest points; in T (free duration)
   // only the cost's n3 and the maxima depend on it.
   std::size_t separation_count() const noexcept override;
-  std::size_t limit_count() const noexcept override { return limit_kinds() * joints(); }
+  std::size_t limit_count() const noexcept override { return limit_kinds() * joints() + position_terms_; }
   std::vector<std::string> smoothing_names() const override { return {"joint increments (rad)", "tip steps (mm)"}; }
   std::vector<double> default_smoothing() const override { return {1e-4, 1e-2}; }
   double smooth_terms(std::span<const double> g, const SmoothTermsRequest& request,
@@ -170,6 +192,16 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
   // capsules), over the points of Robot::arm_points(), and how reports name one.
   const std::vector<LinkCapsule>& capsules() const noexcept { return capsules_; }
   std::string link_name(int capsule) const;
+
+  // Joint j's position limit, when the robot has one (whether or not it is checked over the motion).
+  const std::optional<PositionLimit>& position_limit(std::size_t j) const { return position_limits_[j]; }
+  // The robot has position limits and limits.position is `continuous`: the fitness, constraints,
+  // smooth terms and feasibility enforce them over [0, T].
+  bool checks_positions() const noexcept { return position_terms_ > 0; }
+  // Is a maximum |q_j - centre| within joint j's limit? At the motion's ends (m.at 0 or T) the
+  // start or goal angle is compared with the limit itself, so that an end exactly at its limit is
+  // within whatever the rounding of centre and half.
+  bool position_within(std::span<const double> x, std::size_t j, const PolynomialExtremum& m) const;
 
   // Number of evaluations of any kind so far.
   std::int64_t evaluation_count() const noexcept { return count_.load(std::memory_order_relaxed); }
@@ -207,6 +239,8 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
   const SexticParameterization* sextic_ = nullptr;  // motion_ when it is the paper's family
   std::vector<double> reach_;           // Robot::joint_reach()
   std::vector<LinkCapsule> capsules_;   // capsules()
+  std::vector<std::optional<PositionLimit>> position_limits_;  // per joint, from the robot
+  std::size_t position_terms_ = 0;      // joints whose position limit is checked over the motion
   std::vector<Aabb> obstacle_bounds_;   // per obstacle
   ObstacleTree obstacle_tree_;          // over obstacle_bounds_
   mutable std::atomic<std::int64_t> count_{0};

@@ -62,6 +62,13 @@ Counts compare_on_random_g(const Scenario& scenario, int trials, std::uint64_t s
       max_acceleration = std::max(max_acceleration, joint.max_abs_acceleration().value);
       limits = limits && v <= 1.0 && a <= 1.0;
       near_limit = near_limit || std::abs(v - 1.0) < 1e-9 || std::abs(a - 1.0) < 1e-9;
+      // The position limit over [0, T] (the generated scenarios limit every joint to [-pi, pi]), by
+      // the closed form; the reference finds the velocity's roots.
+      if (const auto& l = problem.position_limit(j)) {
+        const double p = joint.max_abs_deviation(l->centre).value / l->half;
+        limits = limits && p <= 1.0;
+        near_limit = near_limit || std::abs(p - 1.0) < 1e-9;
+      }
     }
     CHECK(max_velocity == Approx(ref.max_velocity).epsilon(1e-11));
     CHECK(max_acceleration == Approx(ref.max_acceleration).epsilon(1e-11));

@@ -12,6 +12,7 @@
 
 #include "cli_helpers.hpp"
 #include "sextic/bench/robot_scene_generator.hpp"
+#include "sextic/collision/self_collision.hpp"
 #include "sextic/problem/moveit_scene.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/support/error.hpp"
@@ -35,15 +36,31 @@ Scenario scenario_with_scene(const fs::path& dir, const std::string& scene_line)
 }
 
 #if SEXTIC_WITH_URDF
-// The smallest exact distance (mm) from the arm's polyline at q to the scenario's obstacles, less
-// the link radius.
+// The smallest exact distance (mm) from the arm at q to the scenario's obstacles: its polyline less
+// the link radius, or its capsules less their radii.
 double clearance(const Scenario& s, const std::vector<double>& q) {
   std::vector<Vec3> arm(s.robot.arm_point_count());
   s.robot.arm_points(q, arm);
   double smallest = std::numeric_limits<double>::infinity();
-  for (const Obstacle& o : s.obstacles)
-    for (std::size_t k = 0; k + 1 < arm.size(); ++k)
-      smallest = std::min(smallest, segment_signed_distance(o, arm[k], arm[k + 1]) - s.link_radius);
+  for (const Obstacle& o : s.obstacles) {
+    if (s.capsules.empty())
+      for (std::size_t k = 0; k + 1 < arm.size(); ++k)
+        smallest = std::min(smallest, segment_signed_distance(o, arm[k], arm[k + 1]) - s.link_radius);
+    for (const LinkCapsule& c : s.capsules)
+      smallest = std::min(smallest, segment_signed_distance(o, arm[c.a], arm[c.b]) - c.radius);
+  }
+  return smallest;
+}
+
+// The smallest gap (mm) between the self-collision pairs' capsules at q (+inf without pairs).
+double self_gap(const Scenario& s, const std::vector<double>& q) {
+  std::vector<Vec3> arm(s.robot.arm_point_count());
+  s.robot.arm_points(q, arm);
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const CapsulePair& p : s.self_pairs) {
+    const LinkCapsule &u = s.capsules[p[0]], &v = s.capsules[p[1]];
+    smallest = std::min(smallest, segment_pair_distance(arm[u.a], arm[u.b], arm[v.a], arm[v.b]).distance - u.radius - v.radius);
+  }
   return smallest;
 }
 
@@ -94,6 +111,8 @@ TEST_CASE("scenarios generate --robot/--scene: unknown or missing names are one 
       {"--robot iiwa7", "--scene: --robot needs --scene (one of: table, shelf, bookshelf, bin, cage)"},
       {"--robot panda --scene shelf --library " + (dir / "nothing").string(), "--library: cannot read the shipped file"},
       {"--robot panda --scene shelf --count 0", "--count: must be in [1, 99]"},
+      {"--robot panda --scene shelf --geometry mesh", "--geometry: 'mesh' is not one of: polyline, capsules"},
+      {"--geometry capsules", "--geometry: --geometry needs --robot and --scene"},
   };
   for (const auto& c : cases) {
     CAPTURE(c.args);
@@ -123,6 +142,7 @@ TEST_CASE("a generated robot-scene problem keeps the rules: clear ends in the ta
     std::string robot, scene;
     std::vector<Box3> start;  // mm: the tool point at the start lies in one of these (docs/robots.md)
     Vec3 offset;              // the scene's placement
+    bool capsules = false;    // --geometry capsules
   };
   const std::vector<Case> cases{
       // Any shelf compartment: 550 to 820 mm out, |y| <= 370, from 20 mm above the bottom board
@@ -133,12 +153,16 @@ TEST_CASE("a generated robot-scene problem keeps the rules: clear ends in the ta
       // The cage moved by (400, 400, -300) mm: its back side at x = -350 and its right side at
       // y = -350, the roof at z = 1000; the tool point 50 to 250 mm inside one of the two sides.
       {"iiwa7", "cage", {{{-300, 0, 0}, {-100, 600, 900}}, {{0, -300, 0}, {600, -100, 900}}}, Vec3(400, 400, -300)},
+      // The URDF's capsules with self-collision: the ends clear by each capsule's radius + 10 mm and
+      // of self-collision by 10 mm.
+      {"ur5e", "bin", {{{380, -220, -170}, {720, 220, 20}}}, Vec3::Zero(), true},
   };
   for (const auto& c : cases) {
     CAPTURE(c.robot, c.scene);
     settings.robot = c.robot;
     settings.scene = c.scene;
     settings.threads = 1;
+    settings.capsules = c.capsules;
     const auto one = bench::generate_robot_scene_scenarios(settings);
     REQUIRE(one.size() == 1);
     CHECK(one[0].name == c.robot + "-" + c.scene);
@@ -150,6 +174,11 @@ TEST_CASE("a generated robot-scene problem keeps the rules: clear ends in the ta
     CHECK(within_limits(s, s.goal));
     CHECK(clearance(s, s.start) >= 10.0);
     CHECK(clearance(s, s.goal) >= 10.0);
+    CHECK(s.capsules.empty() != c.capsules);
+    CHECK(s.self_pairs.empty() != c.capsules);
+    CHECK(self_gap(s, s.start) >= 10.0);
+    CHECK(self_gap(s, s.goal) >= 10.0);
+    CHECK((one[0].yaml.find("  self_collision:\n") != std::string::npos) == c.capsules);
     const Vec3 tool = s.robot.end_effector(s.start);
     CHECK(std::any_of(c.start.begin(), c.start.end(), [&](const Box3& b) {
       return (tool.array() >= b.lo.array() - 1e-9).all() && (tool.array() <= b.hi.array() + 1e-9).all();
@@ -208,6 +237,11 @@ TEST_CASE("the committed robot-scene problems: 15, clear ends, the quintic block
       CHECK(within_limits(s, s.goal));
       CHECK(clearance(s, s.start) >= 10.0);
       CHECK(clearance(s, s.goal) >= 10.0);
+      // The URDF's capsules with self-collision on (scripts/generate_robot_scenes.sh).
+      CHECK(!s.capsules.empty());
+      CHECK(!s.self_pairs.empty());
+      CHECK(self_gap(s, s.start) >= 10.0);
+      CHECK(self_gap(s, s.goal) >= 10.0);
       const TrajectoryProblem problem(s);
       CHECK(problem.evaluate(std::vector<double>(problem.dimension(), 0.0)).collision);
       const std::string text = sextic_test::read_file(path);

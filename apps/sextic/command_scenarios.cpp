@@ -17,6 +17,7 @@ struct GenerateArgs {
   std::string count, seed, search_evaluations, threads;
   std::string out;  // default configs/generated, or configs/robot-scenes with --robot and --scene
   std::string robot, scene, library = "configs";
+  std::string geometry;  // polyline (default) or capsules, with --robot
 };
 
 // The search takes minutes; an output folder that cannot be made is found out before it starts.
@@ -46,6 +47,11 @@ int run_robot_scene(const GenerateArgs& args) {
     settings.search_evaluations = parse_whole(args.search_evaluations, "--search-evaluations", 100, 100'000'000);
   if (!args.threads.empty()) settings.threads = parse_threads(args.threads, "--threads");
   settings.library = args.library;
+  if (!args.geometry.empty()) {
+    if (args.geometry != "polyline" && args.geometry != "capsules")
+      throw InputError({}, "--geometry", "'" + args.geometry + "' is not one of: polyline, capsules");
+    settings.capsules = args.geometry == "capsules";
+  }
   settings.out = args.out.empty() ? "configs/robot-scenes" : args.out;
   // The names and the shipped files are checked (by a run of zero problems) before the output
   // folder and the search.
@@ -79,11 +85,15 @@ CommandRunner add_scenarios_command(CLI::App& app) {
                        "Folder for the YAML files (default configs/generated; configs/robot-scenes with --robot)");
   generate->add_option("--robot", args->robot, "A shipped robot (ur5e, panda, iiwa7): problems for it in --scene");
   generate->add_option("--scene", args->scene, "A shipped scene (table, shelf, bookshelf, bin, cage), with --robot");
+  generate->add_option("--geometry", args->geometry,
+                       "With --robot: the arm as the polyline with a link radius (polyline, the default) or as the URDF's "
+                       "collision capsules with self-collision (capsules)");
   generate->add_option("--library", args->library,
                        "The folder with robots/<robot>.urdf and scenes/<scene>.scene (default configs)");
   sub->require_subcommand(1);
   return [args]() {
     if (!args->robot.empty() || !args->scene.empty()) return run_robot_scene(*args);
+    if (!args->geometry.empty()) throw InputError({}, "--geometry", "--geometry needs --robot and --scene");
     // Every argument is checked before the search starts (it takes minutes).
     bench::GeneratorSettings settings;
     if (!args->count.empty()) settings.count = static_cast<std::size_t>(parse_whole(args->count, "--count", 1, 999));

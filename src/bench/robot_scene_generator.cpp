@@ -1,6 +1,7 @@
 #include "sextic/bench/robot_scene_generator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <numbers>
@@ -11,6 +12,7 @@
 #include <Eigen/Cholesky>
 
 #include "bench/yaml_numbers.hpp"
+#include "sextic/collision/self_collision.hpp"
 #include "sextic/optimizers/random.hpp"
 #include "sextic/support/error.hpp"
 
@@ -26,16 +28,57 @@ struct RobotSpec {
   std::vector<double> acceleration;  // rad/s^2 per joint (URDF has none)
   std::string acceleration_note;
   std::vector<double> home;  // a pose within the limits
+  // Self-collision pairs allowed with the capsules: those never in contact over 20,000 random poses
+  // within the joint limits (`sextic robot pairs`, seed 1; docs/robots.md), plus the Panda's flange
+  // against its forearm (configs/panda_shelf_capsules.yaml says why).
+  std::string allowed_source;
+  std::vector<std::array<const char*, 2>> allowed;
 };
 
 const std::vector<RobotSpec>& robots() {
   static const std::vector<RobotSpec> specs{
       {"ur5e", "base_link", "flange", 45, std::vector<double>(6, 5.0),
-       "not published by Universal Robots: an assumption (docs/robots.md)", std::vector<double>(6, 0.0)},
+       "not published by Universal Robots: an assumption (docs/robots.md)", std::vector<double>(6, 0.0),
+       "never in contact over 20,000 random poses (`sextic robot pairs ../robots/ur5e-capsules.yaml --samples 20000`)",
+       {{"base_link", "upper_arm_link"},
+        {"base_link", "wrist_2_link"},
+        {"shoulder_link", "wrist_2_link"},
+        {"forearm_link", "wrist_2_link"},
+        {"wrist_1_link", "wrist_3_link"}}},
       {"panda", "panda_link0", "panda_link8", 50, {15, 7.5, 10, 12.5, 15, 20, 20},
-       "Franka's published values (\"Limits for Panda\")", {0, 0, 0, -1.5, 0, 1.5, 0}},
+       "Franka's published values (\"Limits for Panda\")", {0, 0, 0, -1.5, 0, 1.5, 0},
+       "as configs/panda_shelf_capsules.yaml: never in contact over 20,000 random poses, and the flange (link7)\n"
+       "    # against the forearm (link5), whose capsules overlap near joint 6's lower limit (docs/robots.md)",
+       {{"panda_link0", "panda_link2"},
+        {"panda_link0", "panda_link3"},
+        {"panda_link0", "panda_link4"},
+        {"panda_link1", "panda_link3"},
+        {"panda_link1", "panda_link4"},
+        {"panda_link2", "panda_link4"},
+        {"panda_link2", "panda_link6"},
+        {"panda_link3", "panda_link6"},
+        {"panda_link3", "panda_link7"},
+        {"panda_link4", "panda_link6"},
+        {"panda_link4", "panda_link7"},
+        {"panda_link4", "panda_link8"},
+        {"panda_link5", "panda_link7"}}},
       {"iiwa7", "iiwa_link_0", "iiwa_link_ee", 55, std::vector<double>(7, 5.0),
-       "not published by KUKA: an assumption (docs/robots.md)", std::vector<double>(7, 0.0)},
+       "not published by KUKA: an assumption (docs/robots.md)", std::vector<double>(7, 0.0),
+       "never in contact over 20,000 random poses (`sextic robot pairs ../robots/iiwa7-capsules.yaml --samples 20000`)",
+       {{"iiwa_link_0", "iiwa_link_2"},
+        {"iiwa_link_0", "iiwa_link_3"},
+        {"iiwa_link_0", "iiwa_link_4"},
+        {"iiwa_link_1", "iiwa_link_4"},
+        {"iiwa_link_1", "iiwa_link_5"},
+        {"iiwa_link_1", "iiwa_link_6"},
+        {"iiwa_link_2", "iiwa_link_4"},
+        {"iiwa_link_2", "iiwa_link_5"},
+        {"iiwa_link_2", "iiwa_link_6"},
+        {"iiwa_link_2", "iiwa_link_7"},
+        {"iiwa_link_3", "iiwa_link_6"},
+        {"iiwa_link_3", "iiwa_link_7"},
+        {"iiwa_link_4", "iiwa_link_6"},
+        {"iiwa_link_4", "iiwa_link_7"}}},
   };
   return specs;
 }
@@ -146,12 +189,25 @@ class PoseSampler {
   }
 
   // Clear of every obstacle by the link radius + 10 mm, by the exact distance (every checker then
-  // sees the pose as free).
+  // sees the pose as free); with capsules, each capsule by its radius + 10 mm, and the
+  // self-collision pairs' capsules from each other by 10 mm.
   bool clear(const std::vector<double>& q) {
     scenario_.robot.arm_points(q, arm_);
+    if (scenario_.capsules.empty()) {
+      for (const Obstacle& o : scenario_.obstacles)
+        for (std::size_t k = 0; k + 1 < arm_.size(); ++k)
+          if (segment_signed_distance(o, arm_[k], arm_[k + 1]) < scenario_.link_radius + 10.0) return false;
+      return true;
+    }
+    const auto& capsules = scenario_.capsules;
     for (const Obstacle& o : scenario_.obstacles)
-      for (std::size_t k = 0; k + 1 < arm_.size(); ++k)
-        if (segment_signed_distance(o, arm_[k], arm_[k + 1]) < scenario_.link_radius + 10.0) return false;
+      for (const LinkCapsule& c : capsules)
+        if (segment_signed_distance(o, arm_[c.a], arm_[c.b]) < c.radius + 10.0) return false;
+    for (const CapsulePair& p : scenario_.self_pairs) {
+      const LinkCapsule &u = capsules[p[0]], &v = capsules[p[1]];
+      if (segment_pair_distance(arm_[u.a], arm_[u.b], arm_[v.a], arm_[v.b]).distance < u.radius + v.radius + 10.0)
+        return false;
+    }
     return true;
   }
 
@@ -192,12 +248,20 @@ struct Paths {
 
 std::string yaml_of(const std::string& name, const std::string& comment, const RobotSpec& robot,
                     const SceneSpec& scene, const Paths& paths, const std::vector<double>& start,
-                    const std::vector<double>& goal, const std::string& best) {
+                    const std::vector<double>& goal, const std::string& best, bool capsules) {
   std::ostringstream y;
   y << comment << "name: " << name << "\n\n"
-    << "robot:\n  urdf: " << paths.urdf << "\n  base_link: " << robot.base_link << "\n  tip_link: " << robot.tip_link
-    << "\n  link_radius: " << num(robot.link_radius) << "\n\n"
-    << "motion:\n  start: " << list(start) << "\n  goal: " << list(goal) << "\n  duration: 10\n  samples: 101\n\n"
+    << "robot:\n  urdf: " << paths.urdf << "\n  base_link: " << robot.base_link << "\n  tip_link: " << robot.tip_link;
+  if (capsules) {
+    // The URDF's collision capsules (no link_radius: robot.geometry is then capsules) and
+    // self-collision between the links that are not adjacent, but for the allowed pairs.
+    y << "\n  self_collision:\n    # Allowed: " << robot.allowed_source << ".\n    allowed:\n";
+    for (const auto& [a, b] : robot.allowed) y << "      - [" << a << ", " << b << "]\n";
+    y << "\n";
+  } else {
+    y << "\n  link_radius: " << num(robot.link_radius) << "\n\n";
+  }
+  y << "motion:\n  start: " << list(start) << "\n  goal: " << list(goal) << "\n  duration: 10\n  samples: 101\n\n"
     << "limits:\n  # Velocities from the URDF; accelerations " << robot.acceleration_note << ".\n"
     << "  acceleration: " << list(robot.acceleration) << "\n\n"
     << "fitness:\n  n1: 1\n  n2: 0.005\n\n";
@@ -254,7 +318,7 @@ std::vector<GeneratedScenario> generate_robot_scene_scenarios(const RobotSceneSe
                              (settings.count == 1 ? "" : (i < 9 ? "-0" : "-") + std::to_string(i + 1));
     Random random(Random::derive(pair_seed, i));
     // The robot and the placed scene, for drawing poses.
-    const Scenario base = parse_scenario(yaml_of(name, "", robot, scene, absolute, robot.home, robot.home, ""), source);
+    const Scenario base = parse_scenario(yaml_of(name, "", robot, scene, absolute, robot.home, robot.home, "", settings.capsules), source);
     PoseSampler sampler(base, scene);
     bool kept = false;
     for (int attempt = 0; attempt < 200 && !kept; ++attempt) {
@@ -265,11 +329,11 @@ std::vector<GeneratedScenario> generate_robot_scene_scenarios(const RobotSceneSe
       if (!goal || (goal->tool - start->tool).norm() < scene.min_tool_distance) continue;
 
       const std::string comment =
-          "# Generated by `sextic scenarios generate --robot " + robot.name + " --scene " + scene.name + " --seed " +
-          std::to_string(settings.seed) + (settings.count == 1 ? "" : " --count " + std::to_string(settings.count)) +
+          "# Generated by `sextic scenarios generate --robot " + robot.name + " --scene " + scene.name +
+          (settings.capsules ? " --geometry capsules" : "") + " --seed " + std::to_string(settings.seed) + (settings.count == 1 ? "" : " --count " + std::to_string(settings.count)) +
           "`;\n# see docs/robots.md, \"Robot and scene problems\". Lengths mm, angles rad, time s.\n# The tool point goes from " +
           scene.start_regions[start->region].name + " to " + scene.goal_regions[goal->region].name + ".\n";
-      const Scenario scenario = parse_scenario(yaml_of(name, comment, robot, scene, absolute, start->q, goal->q, ""), source);
+      const Scenario scenario = parse_scenario(yaml_of(name, comment, robot, scene, absolute, start->q, goal->q, "", settings.capsules), source);
       const TrajectoryProblem problem(scenario);
       const std::vector<double> zero(problem.dimension(), 0.0);
       if (!problem.evaluate(zero).collision) continue;  // the quintic must be blocked by the scene
@@ -278,8 +342,8 @@ std::vector<GeneratedScenario> generate_robot_scene_scenarios(const RobotSceneSe
                                                      Random::derive(pair_seed, 1000 + i), settings.threads);
       if (best.params.empty()) continue;  // no feasible G found: draw again
       const std::string record = best_known_yaml(best);
-      GeneratedScenario g{name, yaml_of(name, comment, robot, scene, written, start->q, goal->q, record), {}};
-      g.scenario = parse_scenario(yaml_of(name, comment, robot, scene, absolute, start->q, goal->q, record), source);
+      GeneratedScenario g{name, yaml_of(name, comment, robot, scene, written, start->q, goal->q, record, settings.capsules), {}};
+      g.scenario = parse_scenario(yaml_of(name, comment, robot, scene, absolute, start->q, goal->q, record, settings.capsules), source);
       if (log)
         log(name + ": " + scene.start_regions[start->region].name + " -> " + scene.goal_regions[goal->region].name +
             ", best known " + num(best.fitness) + " (" + best.method + "; attempt " + std::to_string(attempt + 1) + ")");

@@ -125,8 +125,9 @@ struct PoseBlock {
 };
 
 // pose <- pose * link_i (or link_i itself for the first joint), from the cos/sin of the joint
-// angles. Plain loops over the block, so K = 1 (the scalar kinematics) and K = kBatchSamples
-// (vectorized) run the same arithmetic in the same order and agree to the last bit. The
+// angles, for the first L lanes of the block. Plain loops over the block, so K = 1 (the scalar
+// kinematics) and K = kBatchSamples (vectorized) run the same arithmetic in the same order and
+// agree to the last bit. The
 // closed-form link transforms:
 //   modified: RotX(alpha) TransX(a) RotZ(t) TransZ(d) = [RotX(alpha) RotZ(t) | (a, -d sin alpha, d cos alpha)]
 //   standard: RotZ(t) TransZ(d) TransX(a) RotX(alpha) = [RotZ(t) RotX(alpha) | (a cos t, a sin t, d)]
@@ -251,7 +252,8 @@ template <std::size_t K, std::size_t L = K>
   }
 }
 
-// cos and sin of K angles; the fast branch-free form unless an angle is beyond its range.
+// cos and sin of the first L of K angles; the fast branch-free form unless an angle is beyond its
+// range.
 template <std::size_t K, std::size_t L = K>
 [[gnu::always_inline]] inline void sincos_block(const double (&x)[K], double (&s)[K], double (&c)[K]) {
   int out_of_range = 0;

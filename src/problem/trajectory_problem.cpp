@@ -140,7 +140,12 @@ bool TrajectoryProblem::within_limits(std::span<const double> g) const {
   const Scenario& s = scenario_;
   const bool jerk = !s.jerk_limit.empty();
   const double T = sextic_->duration(), T2 = T * T;
+  const bool positions = checks_positions();
   for (std::size_t j = 0; j < joints(); ++j) {
+    // The position limit first, exactly as limit_maxima() (closed form: cheap).
+    if (positions && position_limits_[j] &&
+        !position_within(g, j, motion_->max_position_deviation(g, j, position_limits_[j]->centre)))
+      return false;
     // With alpha = 30 D / T^5 and gamma = 3 G T (SexticJoint's factored form):
     //   qd  = s^2 (alpha + 3 G u),  s = t (t - T), u = 2t - T:  |qd|  <= T^4 / 16 (|alpha| + |gamma|);
     //   qdd = (T^3 / 8) (v^2 - 1) (5 gamma v^2 + 4 alpha v - gamma), |v| <= 1:  |qdd| <= T^3 / 2 (|alpha| + |gamma|).

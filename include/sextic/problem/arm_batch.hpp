@@ -34,7 +34,8 @@ struct ArmBatch {
   alignas(64) double x[kMaxArmPoints][kBatchSamples];
   alignas(64) double y[kMaxArmPoints][kBatchSamples];
   alignas(64) double z[kMaxArmPoints][kBatchSamples];
-  // Bounds of each point over the block's samples (lanes past `samples` repeat the last one).
+  // Bounds of each point over the block's samples (lanes past `samples` repeat the last one). With
+  // geometry points (capsules) the polyline's points get the whole space: no link uses them.
   Aabb bounds[kMaxArmPoints];
 
   Vec3 point(std::size_t p, std::size_t k) const { return {x[p][k], y[p][k], z[p][k]}; }

@@ -248,6 +248,20 @@ TEST_CASE("an end exactly at its limit is within it, whatever the rounding of ce
   const std::vector<double> g{5, 0, 0, 0, 0, 0};
   CHECK(problem.fitness(g) < 0.0);
   CHECK(problem.evaluate(g).within_position_limit);
+  // The constraint agrees, also where |end - centre| / half - 1 rounds to +2.2e-16: limits
+  // [-0.9737, 0.1899] with the start on the upper and the goal on the lower limit.
+  std::string edge = one_joint_yaml("");
+  edge.replace(edge.find("[-0.01, 1.01]"), 13, "[-0.9737, 0.1899]");
+  edge.replace(edge.find("start: [0, 0"), 12, "start: [0.1899, 0");
+  edge.replace(edge.find("goal: [1, 0"), 11, "goal: [-0.9737, 0");
+  const double centre = 0.5 * (-0.9737 + 0.1899), half = 0.5 * (0.1899 + 0.9737);
+  REQUIRE(std::abs(0.1899 - centre) / half - 1.0 > 0.0);  // the rounding this case is about
+  const TrajectoryProblem rounded(parse_scenario(edge, "edge.yaml"));
+  std::vector<double> c(rounded.constraint_count());
+  (void)rounded.constraints(g, c, {}, nullptr);  // G = 5, D = -1.1636: t* > T, monotone
+  CHECK(c.back() <= 0.0);
+  CHECK(rounded.fitness(g) < 0.0);
+  CHECK(rounded.evaluate(g).within_position_limit);
 }
 
 TEST_CASE("limits.position: ends turns the check over the motion off (reported, not required)") {

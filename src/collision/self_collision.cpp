@@ -43,7 +43,8 @@ namespace {
 // lengths plus `reach` apart stay more than `reach` apart. In vector loops without division, so
 // that only the lanes left get the exact distance (the verdict stays the exact test's). With
 // sums instead of midpoints: |(a0 + a1) - (b0 + b1)| > |a1 - a0| + |b1 - b0| + 2 reach. The
-// factor 1 + 1e-9 on the squared limit covers the rounding of these few operations.
+// factor 1 + 1e-9 on the squared limit and 1e-6 mm on the limit cover the rounding of these few
+// operations (relative to the limit, and to the coordinates, for near-points of radius 0).
 [[gnu::always_inline]] inline void may_touch_body(const ArmBatch& batch, const LinkCapsule& a, const LinkCapsule& b,
                                                   double reach, std::size_t lanes, double* near) {
   const double *ax0 = batch.x[a.a], *ay0 = batch.y[a.a], *az0 = batch.z[a.a];
@@ -55,7 +56,7 @@ namespace {
     const double vx = bx1[k] - bx0[k], vy = by1[k] - by0[k], vz = bz1[k] - bz0[k];
     const double dx = (ax0[k] + ax1[k]) - (bx0[k] + bx1[k]), dy = (ay0[k] + ay1[k]) - (by0[k] + by1[k]),
                  dz = (az0[k] + az1[k]) - (bz0[k] + bz1[k]);
-    const double limit = std::sqrt(ux * ux + uy * uy + uz * uz) + std::sqrt(vx * vx + vy * vy + vz * vz) + 2.0 * reach;
+    const double limit = std::sqrt(ux * ux + uy * uy + uz * uz) + std::sqrt(vx * vx + vy * vy + vz * vz) + 2.0 * reach + 1e-6;
     near[k] = dx * dx + dy * dy + dz * dz <= limit * limit * (1.0 + 1e-9) ? 1.0 : 0.0;
   }
 }

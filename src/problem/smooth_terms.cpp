@@ -226,7 +226,7 @@ double TrajectoryProblem::smooth_terms(std::span<const double> g, const SmoothTe
         motion_->position_deviation_gradient(g, j, l->centre, deviation, d.first(kc), with_t ? &d[kc] : nullptr);
       const std::span<const std::size_t> variables =
           want_term_gradient ? std::span<const std::size_t>(variable) : std::span<const std::size_t>();
-      block[terms++] = LimitTerm{position_index++, deviation.value, l->half, variables,
+      block[terms++] = LimitTerm{position_index++, position_value(g, j, deviation), l->half, variables,
                                  std::span<const double>(d.data(), variables.size())};
     }
     sink.limits(std::span<const LimitTerm>(block.data(), terms));

@@ -51,9 +51,14 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
   capsules_ = scenario_.capsules.empty()
                   ? polyline_capsules(scenario_.robot.polyline_point_count(), scenario_.link_radius)
                   : scenario_.capsules;
-  for (const LinkCapsule& c : capsules_)
+  for (const LinkCapsule& c : capsules_) {
     if (c.a >= scenario_.robot.arm_point_count() || c.b >= scenario_.robot.arm_point_count())
       throw std::invalid_argument("a capsule names an arm point the robot does not have");
+    // The batched kinematics bounds only the geometry points when there are any (ArmBatch::bounds).
+    const std::size_t polyline = scenario_.robot.polyline_point_count();
+    if (!scenario_.robot.geometry_points().empty() && (c.a < polyline || c.b < polyline))
+      throw std::invalid_argument("a robot with geometry points takes its capsules on them, not on the polyline");
+  }
   if (!checker_)
     checker_ = make_checker(scenario_.collision,
                             World{scenario_.obstacles, scenario_.link_radius, capsules_, scenario_.self_pairs},
@@ -79,6 +84,11 @@ bool TrajectoryProblem::position_within(std::span<const double> x, std::size_t j
   if (m.at == 0.0) return scenario_.start[j] >= l->lower && scenario_.start[j] <= l->upper;
   if (m.at == motion_->duration(x)) return scenario_.goal[j] >= l->lower && scenario_.goal[j] <= l->upper;
   return m.value <= l->half;
+}
+
+double TrajectoryProblem::position_value(std::span<const double> x, std::size_t j, const PolynomialExtremum& m) const {
+  const bool end = m.at == 0.0 || m.at == motion_->duration(x);
+  return end && position_within(x, j, m) ? std::min(m.value, position_limits_[j]->half) : m.value;
 }
 
 LimitMaxima TrajectoryProblem::limit_maxima(std::span<const double> g, bool stop_at_violation) const {
@@ -234,7 +244,7 @@ double TrajectoryProblem::constraints(std::span<const double> g, std::span<doubl
   if (checks_positions())
     for (std::size_t j = 0; j < n; ++j) {
       const auto& l = position_limits_[j];
-      c[1 + limit_kinds() * n + j] = l ? maxima.joint[j].position.value / l->half - 1.0 : -1.0;
+      c[1 + limit_kinds() * n + j] = l ? position_value(g, j, maxima.joint[j].position) / l->half - 1.0 : -1.0;
       within_limits = within_limits && position_within(g, j, maxima.joint[j].position);
     }
   for (std::size_t j = 0; j < n; ++j) {

@@ -202,6 +202,11 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
   // start or goal angle is compared with the limit itself, so that an end exactly at its limit is
   // within whatever the rounding of centre and half.
   bool position_within(std::span<const double> x, std::size_t j, const PolynomialExtremum& m) const;
+  // The deviation the constraint and the smooth term report for m: at an end (the start or goal,
+  // which no decision variable moves) within the limit it is kept at most the half-range, so that
+  // rounding in the centre and half-range cannot make the constraint positive where
+  // position_within() finds the end within.
+  double position_value(std::span<const double> x, std::size_t j, const PolynomialExtremum& m) const;
 
   // Number of evaluations of any kind so far.
   std::int64_t evaluation_count() const noexcept { return count_.load(std::memory_order_relaxed); }

@@ -15,6 +15,7 @@
 #include "sextic/forms/sample_constraints_form.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/support/error.hpp"
+#include "paper_arm_yaml.hpp"
 
 using namespace sextic;
 
@@ -39,17 +40,7 @@ std::vector<double> random_point(const Parameterization& p, std::mt19937_64& rng
 // A scenario of the paper's arm and box with the given trajectory section and extra lines.
 Scenario scenario_with(const std::string& trajectory, const std::string& duration = "10",
                        const std::string& extra_limits = "", const std::string& fitness = "") {
-  const std::string yaml = R"(
-robot:
-  convention: modified
-  dh:
-    - {a: 0, alpha: 0, d: 144}
-    - {a: 0, alpha: -pi/2, d: 0, offset: -pi/2}
-    - {a: 264, alpha: 0, d: 0}
-    - {a: 236, alpha: 0, d: 106, offset: -pi/2}
-    - {a: 0, alpha: -pi/2, d: 114}
-    - {a: 0, alpha: pi/2, d: 67}
-motion:
+  const std::string yaml = std::string(sextic_test::kPaperArmYaml) + R"(motion:
   start: [0, 0, 0, 0, 0, 0]
   goal: [2*pi/5, pi/5, -pi/5, pi/5, 0, pi/10]
   duration: )" + duration + R"(

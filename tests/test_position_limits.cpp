@@ -15,6 +15,7 @@
 #include "sextic/forms/sample_constraints_form.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/support/error.hpp"
+#include "paper_arm_yaml.hpp"
 
 using namespace sextic;
 
@@ -33,17 +34,7 @@ double dense_deviation(const Trajectory& motion, std::size_t j, double centre, i
 // The paper's arm with a joint limit on joint 1 only (the others unlimited), no obstacles; joint
 // 1 goes from 0 to 1 rad in T = 1 s, the others stay at 0.
 std::string one_joint_yaml(const std::string& limits, std::size_t samples = 3) {
-  return R"(
-robot:
-  convention: modified
-  dh:
-    - {a: 0, alpha: 0, d: 144}
-    - {a: 0, alpha: -pi/2, d: 0, offset: -pi/2}
-    - {a: 264, alpha: 0, d: 0}
-    - {a: 236, alpha: 0, d: 106, offset: -pi/2}
-    - {a: 0, alpha: -pi/2, d: 114}
-    - {a: 0, alpha: pi/2, d: 67}
-  joint_limits: [[-0.01, 1.01], null, null, null, null, null]
+  return std::string(sextic_test::kPaperArmYaml) + R"(  joint_limits: [[-0.01, 1.01], null, null, null, null, null]
 motion:
   start: [0, 0, 0, 0, 0, 0]
   goal: [1, 0, 0, 0, 0, 0]
@@ -60,17 +51,7 @@ bounds: {lower: -30, upper: 30}
 // The paper's arm and box, every joint limited to a band that the motions below leave in the
 // middle of [0, T] for some G (and stay inside for others), with the given trajectory section.
 Scenario banded(const std::string& trajectory, const std::string& duration = "10") {
-  return parse_scenario(R"(
-robot:
-  convention: modified
-  dh:
-    - {a: 0, alpha: 0, d: 144}
-    - {a: 0, alpha: -pi/2, d: 0, offset: -pi/2}
-    - {a: 264, alpha: 0, d: 0}
-    - {a: 236, alpha: 0, d: 106, offset: -pi/2}
-    - {a: 0, alpha: -pi/2, d: 114}
-    - {a: 0, alpha: pi/2, d: 67}
-  joint_limits: [[-0.3, 1.5], [-0.2, 0.8], [-0.9, 0.25], [-0.3, 0.9], [-0.35, 0.35], [-0.2, 0.5]]
+  return parse_scenario(std::string(sextic_test::kPaperArmYaml) + R"(  joint_limits: [[-0.3, 1.5], [-0.2, 0.8], [-0.9, 0.25], [-0.3, 0.9], [-0.35, 0.35], [-0.2, 0.5]]
 motion:
   start: [0, 0, 0, 0, 0, 0]
   goal: [2*pi/5, pi/5, -pi/5, pi/5, 0, pi/10]

@@ -1,7 +1,6 @@
 #include "sextic/collision/self_collision.hpp"
 
 #include "problem/vector_versions.hpp"
-#include "sextic/problem/kinematics_path.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -81,14 +80,7 @@ __attribute__((target("arch=x86-64-v4"))) void may_touch_avx512(const ArmBatch& 
 #endif
 
 MayTouch may_touch_version() {
-#if SEXTIC_VECTOR_VERSIONS
-  switch (kinematics_path()) {
-    case KinematicsPath::avx512: return may_touch_avx512;
-    case KinematicsPath::avx2: return may_touch_avx2;
-    case KinematicsPath::baseline: break;
-  }
-#endif
-  return may_touch_baseline;
+  return SEXTIC_PICK_VERSION(may_touch);
 }
 
 }  // namespace

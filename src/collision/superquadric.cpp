@@ -1,6 +1,5 @@
 #include "sextic/collision/superquadric.hpp"
 #include "problem/vector_versions.hpp"
-#include "sextic/problem/kinematics_path.hpp"
 #include "sextic/problem/obstacle_tree.hpp"
 #include "sextic/support/overloaded.hpp"
 #include "support/safeguarded_newton.hpp"
@@ -319,14 +318,7 @@ __attribute__((target("arch=x86-64-v4"))) void local_candidates_avx512(
 #endif
 
 LocalCandidates local_candidates_version() {
-#if SEXTIC_VECTOR_VERSIONS
-  switch (kinematics_path()) {
-    case KinematicsPath::avx512: return local_candidates_avx512;
-    case KinematicsPath::avx2: return local_candidates_avx2;
-    case KinematicsPath::baseline: break;
-  }
-#endif
-  return local_candidates_baseline;
+  return SEXTIC_PICK_VERSION(local_candidates);
 }
 
 }  // namespace

@@ -439,14 +439,7 @@ __attribute__((target("arch=x86-64-v4"))) void derivative_avx512(const double* c
 #endif
 
 Derivative derivative_version() {
-#if SEXTIC_VECTOR_VERSIONS
-  switch (kinematics_path()) {
-    case KinematicsPath::avx512: return derivative_avx512;
-    case KinematicsPath::avx2: return derivative_avx2;
-    case KinematicsPath::baseline: break;
-  }
-#endif
-  return derivative_baseline;
+  return SEXTIC_PICK_VERSION(derivative);
 }
 
 void combine_baseline(const double* table, int entries, int rows, int parts, const double* weight, double* out, double* bound) noexcept {
@@ -464,14 +457,7 @@ __attribute__((target("arch=x86-64-v4"))) void combine_avx512(const double* tabl
 #endif
 
 Combine combine_version() {
-#if SEXTIC_VECTOR_VERSIONS
-  switch (kinematics_path()) {
-    case KinematicsPath::avx512: return combine_avx512;
-    case KinematicsPath::avx2: return combine_avx2;
-    case KinematicsPath::baseline: break;
-  }
-#endif
-  return combine_baseline;
+  return SEXTIC_PICK_VERSION(combine);
 }
 
 }  // namespace

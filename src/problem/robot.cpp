@@ -541,14 +541,7 @@ __attribute__((target("arch=x86-64-v4"))) void batch_arm_points_avx512(
 #endif
 
 BatchArmPoints batch_version() {
-#if SEXTIC_VECTOR_VERSIONS
-  switch (kinematics_path()) {
-    case KinematicsPath::avx512: return batch_arm_points_avx512;
-    case KinematicsPath::avx2: return batch_arm_points_avx2;
-    case KinematicsPath::baseline: break;
-  }
-#endif
-  return batch_arm_points_baseline;
+  return SEXTIC_PICK_VERSION(batch_arm_points);
 }
 
 void batch_arm_points(const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& cos_alpha,
@@ -582,14 +575,7 @@ __attribute__((target("arch=x86-64-v4"))) void batch_chain_points_avx512(
 #undef SEXTIC_DISPATCH_LANES
 
 BatchChainPoints chain_version() {
-#if SEXTIC_VECTOR_VERSIONS
-  switch (kinematics_path()) {
-    case KinematicsPath::avx512: return batch_chain_points_avx512;
-    case KinematicsPath::avx2: return batch_chain_points_avx2;
-    case KinematicsPath::baseline: break;
-  }
-#endif
-  return batch_chain_points_baseline;
+  return SEXTIC_PICK_VERSION(batch_chain_points);
 }
 
 void batch_chain_points(const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& arm_frames, const PlacedPoints& placed,

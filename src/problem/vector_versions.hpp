@@ -8,3 +8,24 @@
 #else
 #define SEXTIC_VECTOR_VERSIONS 0
 #endif
+
+#include "sextic/problem/kinematics_path.hpp"
+
+// The version of name_baseline / name_avx2 / name_avx512 for the instruction set
+// kinematics_path() picks (only the baseline without vector versions).
+#if SEXTIC_VECTOR_VERSIONS
+#define SEXTIC_PICK_VERSION(name) ::sextic::detail::pick_version(name##_baseline, name##_avx2, name##_avx512)
+namespace sextic::detail {
+template <class F>
+F pick_version(F baseline, F avx2, F avx512) {
+  switch (kinematics_path()) {
+    case KinematicsPath::avx512: return avx512;
+    case KinematicsPath::avx2: return avx2;
+    case KinematicsPath::baseline: break;
+  }
+  return baseline;
+}
+}  // namespace sextic::detail
+#else
+#define SEXTIC_PICK_VERSION(name) name##_baseline
+#endif

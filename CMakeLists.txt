@@ -78,6 +78,27 @@ foreach(backend NLOPT IPOPT FCL PAGMO URDF)
   endif()
 endforeach()
 
+# Precompiled headers: the heavy headers nearly every translation unit includes (the standard
+# library, Eigen, nlohmann-json; Catch2 for the tests, CLI11 for the tool) are parsed once per
+# target instead of once per source file. They change no generated code, only the build's time.
+option(SEXTIC_PRECOMPILED_HEADERS "Precompile the common heavy headers" ON)
+set(SEXTIC_PCH_HEADERS <algorithm> <array> <cmath> <filesystem> <fstream> <functional> <limits> <map> <memory>
+  <optional> <random> <span> <sstream> <stdexcept> <string> <string_view> <variant> <vector>
+  <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp>)
+# sextic_precompile(target [REUSE other] [header...]): the common list plus the headers given, or
+# the precompiled header of `other` (built with the same flags) instead of one of its own.
+function(sextic_precompile target)
+  if(NOT SEXTIC_PRECOMPILED_HEADERS)
+    return()
+  endif()
+  cmake_parse_arguments(PCH "" "REUSE" "" ${ARGN})
+  if(PCH_REUSE)
+    target_precompile_headers(${target} REUSE_FROM ${PCH_REUSE})
+  else()
+    target_precompile_headers(${target} PRIVATE ${SEXTIC_PCH_HEADERS} ${PCH_UNPARSED_ARGUMENTS})
+  endif()
+endfunction()
+
 add_library(sextic_warnings INTERFACE)
 target_compile_options(sextic_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)

@@ -1,11 +1,21 @@
-# The two commands of the README:  make run  (set up, build, plan the paper scenario)
-#                                  make test (set up, build, run the whole test suite)
+# The two commands of the README:  make run  (set up, build the tool, plan the paper scenario)
+#                                  make test (set up, build everything, run the whole test suite)
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CONFIG ?= configs/paper.yaml
 OUT ?= results/paper
 
-.PHONY: all deps configure build run test check check-core test-sanitize fuzz-smoke clean
+# ccache, when installed (scripts/install-deps.sh installs it), serves a compile whose command and
+# inputs it has seen: the core-only check compiles nearly nothing the main build has not. The cache
+# lives in the checkout, so a clean clone starts empty (and its timings are honest).
+CCACHE := $(shell command -v ccache 2>/dev/null)
+export CCACHE_DIR ?= $(CURDIR)/.ccache
+export CCACHE_BASEDIR := $(CURDIR)
+export CCACHE_SLOPPINESS := pch_defines,time_macros,include_file_mtime,include_file_ctime
+export CCACHE_MAXSIZE ?= 10G
+LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE))
+
+.PHONY: all deps configure build run test check check-core sanitize-build test-sanitize fuzz-smoke clean
 
 all: build
 
@@ -13,49 +23,60 @@ deps:
 	./scripts/install-deps.sh
 
 configure: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DSEXTIC_WARNINGS_AS_ERRORS=ON
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DSEXTIC_WARNINGS_AS_ERRORS=ON $(LAUNCHER)
 
 build: configure
 	cmake --build $(BUILD) -j$(JOBS)
 
-run: build
+# Only what the plan needs: the tool and the libraries it links (the tests build with make test).
+run: configure
+	cmake --build $(BUILD) -j$(JOBS) --target sextic_cli
 	$(BUILD)/bin/sextic plan $(CONFIG) --out $(OUT) --force
 
-# The whole suite: the tests, the core alone (every optional back end OFF), the tests again under
-# AddressSanitizer + UndefinedBehaviorSanitizer, and a short run of each fuzz target over its corpus.
+# The whole suite: the tests, the core alone (every optional back end OFF), the Catch suite under
+# AddressSanitizer + UndefinedBehaviorSanitizer, and a short run of each fuzz target over its corpus
+# (the last two from one instrumented build).
 test: check check-core test-sanitize fuzz-smoke
 
 check: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
-# The core library with NLopt, Ipopt, FCL and URDF left out: it builds and passes the tests that do not need
-# them (the rest are compiled out), and the installed package works without them.
+# The core library with NLopt, Ipopt, FCL, pagmo and URDF left out: it configures, builds and passes
+# the tests that do not need them (the test objects ask at run time which back ends the build has),
+# and the installed package works without them. Its sources compile exactly as in the main build,
+# so after `make check` they come from the compiler cache.
 check-core: deps
-	cmake -S . -B build-core -DCMAKE_BUILD_TYPE=Release -DSEXTIC_WARNINGS_AS_ERRORS=ON \
+	cmake -S . -B build-core -DCMAKE_BUILD_TYPE=Release -DSEXTIC_WARNINGS_AS_ERRORS=ON $(LAUNCHER) \
 	  -DSEXTIC_WITH_NLOPT=OFF -DSEXTIC_WITH_IPOPT=OFF -DSEXTIC_WITH_FCL=OFF -DSEXTIC_WITH_URDF=OFF -DSEXTIC_WITH_PAGMO=OFF \
 	  -DSEXTIC_BUILD_BENCHMARKS=OFF -DSEXTIC_BROWSER_TESTS=OFF -DSEXTIC_WITH_PYTHON=OFF
 	cmake --build build-core -j$(JOBS)
 	cd build-core && ctest --output-on-failure -j$(JOBS)
 
-# Warnings are enforced by the Release build; GCC 12 reports false maybe-uninitialized warnings
-# inside the standard library under ASan, so this build does not make them errors. The pagmo back end
-# is left out: Debian's libpagmo allocates Eigen vectors inside its algorithms with the plain
-# allocator, and Eigen code compiled with ASan frees them with its hand-made aligned one (a mismatch
-# of the two builds' Eigen settings, reported as a heap overflow in pagmo::cmaes's destructor).
-test-sanitize: deps
-	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEXTIC_SANITIZE=ON \
-	  -DSEXTIC_BUILD_BENCHMARKS=OFF -DSEXTIC_WARNINGS_AS_ERRORS=OFF -DSEXTIC_BROWSER_TESTS=OFF \
-	  -DSEXTIC_WITH_PAGMO=OFF
-	cmake --build build-asan -j$(JOBS)
-	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS)
+# One clang build with AddressSanitizer, UndefinedBehaviorSanitizer and libFuzzer's coverage serves
+# both: test-sanitize runs the Catch suite in it (every test that exercises the library and the tool;
+# not the browser, cluster, Python and packaging tests, which the main build runs and which run no
+# instrumented code of ours that the Catch suite does not), fuzz-smoke runs the fuzz targets.
+# -O1 with line tables: what ASan's documentation recommends, and half the compile time of -O2 -g.
+# The pagmo back end is left out: Debian's libpagmo allocates Eigen vectors inside its algorithms
+# with the plain allocator, and Eigen code compiled with ASan frees them with its hand-made aligned
+# one (a mismatch of the two builds' Eigen settings, reported as a heap overflow in pagmo::cmaes's
+# destructor).
+SANITIZE_BUILD ?= build-asan
+SANITIZE_TARGETS = sextic_tests sextic_alloc_tests sextic_kdl_tests sextic_cli fuzz_config fuzz_evaluate
+sanitize-build: deps
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" -DCMAKE_CXX_COMPILER=clang++ $(LAUNCHER) \
+	  -DSEXTIC_SANITIZE=ON -DSEXTIC_FUZZ=ON -DSEXTIC_WARNINGS_AS_ERRORS=ON \
+	  -DSEXTIC_BUILD_BENCHMARKS=OFF -DSEXTIC_BROWSER_TESTS=OFF -DSEXTIC_WITH_PAGMO=OFF
+	cmake --build $(SANITIZE_BUILD) -j$(JOBS) --target $(SANITIZE_TARGETS)
+
+test-sanitize: sanitize-build
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS) -L catch
 
 FUZZ_SECONDS ?= 20
-fuzz-smoke: deps
-	cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DSEXTIC_FUZZ=ON \
-	  -DSEXTIC_BUILD_TESTS=OFF -DSEXTIC_BUILD_BENCHMARKS=OFF -DSEXTIC_WITH_PAGMO=OFF
-	cmake --build build-fuzz -j$(JOBS) --target fuzz_config fuzz_evaluate
-	scripts/fuzz_smoke.sh build-fuzz $(FUZZ_SECONDS)
+fuzz-smoke: sanitize-build
+	scripts/fuzz_smoke.sh $(SANITIZE_BUILD) $(FUZZ_SECONDS)
 
 clean:
-	rm -rf $(BUILD) build-core build-asan build-fuzz
+	rm -rf $(BUILD) build-core build-asan build-fuzz .ccache

@@ -32,6 +32,7 @@ add_executable(sextic_cli
 )
 target_include_directories(sextic_cli PRIVATE sextic)
 set_target_properties(sextic_cli PROPERTIES OUTPUT_NAME sextic)
+sextic_precompile(sextic_cli <CLI/CLI.hpp>)
 
 # What manifest.json reports: the commit checked out and the flags in use when CMake configures.
 find_package(Git QUIET)

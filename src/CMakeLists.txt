@@ -36,6 +36,11 @@ function(sextic_library name alias)
   # No errno from math functions: nothing reads it, and with it a loop with a square root stays
   # scalar (sqrt is correctly rounded either way, so no value changes).
   target_compile_options(${name} PRIVATE -ffp-contract=off -fno-math-errno)
+  if(name STREQUAL "sextic_core")
+    sextic_precompile(${name})
+  else()
+    sextic_precompile(${name} REUSE sextic_core)
+  endif()
   if(SEXTIC_SANITIZER_FLAGS)
     target_compile_options(${name} PUBLIC ${SEXTIC_SANITIZER_FLAGS})
     target_link_options(${name} PUBLIC ${SEXTIC_SANITIZER_FLAGS})

@@ -1,14 +1,34 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-add_executable(sextic_tests
-  main.cpp
+# Test code is compiled at -O1: it checks the libraries, which keep the build type's flags (-O3 in
+# Release), and its own arithmetic gives the same bits at any level (IEEE doubles, no FMA
+# contraction, no reassociation); -O3 only made it slower to compile.
+# Catch2 is precompiled too, except for the two runners (main.cpp, test_allocations.cpp), which
+# define CATCH_CONFIG_RUNNER before including it.
+# (GCC 12 at -O1 reports out-of-bounds copies inside std::string concatenation that cannot happen:
+# its known false -Warray-bounds and -Wstringop-overflow positives, which -O3 hid.)
+function(sextic_test_flags target)
+  if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+    target_compile_options(${target} PRIVATE -O1)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-stringop-overflow -Wno-restrict)
+    endif()
+  endif()
+  target_compile_options(${target} PRIVATE -ffp-contract=off)
+  sextic_precompile(${target} ${ARGN})
+endfunction()
+
+# The tests that need no back end's headers, in one object library: they ask at run time which
+# back ends the build has (sextic_test::has_backend) and find the CLI beside their executable, so
+# their compile commands do not depend on the build's options or folder, and the core-only check
+# (make check-core) gets them from the compiler cache instead of compiling them again.
+add_library(sextic_test_objects OBJECT
   test_expression.cpp
   test_polynomial.cpp
   test_trajectory.cpp
   test_robot.cpp
   test_chain.cpp
-  test_urdf.cpp
   test_scene.cpp
   test_superquadric.cpp
   test_problem.cpp
@@ -34,27 +54,45 @@ add_executable(sextic_tests
   test_capsules.cpp
   test_position_limits.cpp
 )
-# The NLopt and Ipopt back ends' own tests; tests elsewhere that need a back end are guarded by
-# SEXTIC_WITH_* so that a build with every back end OFF runs the core's tests.
+target_link_libraries(sextic_test_objects PUBLIC sextic::backends sextic::bench sextic_oracles Catch2::Catch2
+  nlohmann_json::nlohmann_json sextic_warnings)
+target_include_directories(sextic_test_objects PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(sextic_test_objects PUBLIC SEXTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+sextic_test_flags(sextic_test_objects <catch2/catch.hpp>)
+
+# Catch's runner (with register_backends()), compiled once for every test executable.
+add_library(sextic_catch_main OBJECT main.cpp)
+target_link_libraries(sextic_catch_main PUBLIC sextic::backends Catch2::Catch2 sextic_warnings)
+sextic_test_flags(sextic_catch_main)
+
+# Each back end's own tests, which include its headers, in an object library of its own.
+set(SEXTIC_BACKEND_TEST_OBJECTS "")
+function(sextic_backend_tests name)
+  add_library(${name} OBJECT ${ARGN})
+  target_link_libraries(${name} PUBLIC sextic_test_objects)
+  sextic_test_flags(${name} REUSE sextic_test_objects)
+  set(SEXTIC_BACKEND_TEST_OBJECTS ${SEXTIC_BACKEND_TEST_OBJECTS} ${name} PARENT_SCOPE)
+endfunction()
 if(SEXTIC_WITH_NLOPT AND SEXTIC_WITH_IPOPT)
-  target_sources(sextic_tests PRIVATE test_backends.cpp)
+  sextic_backend_tests(sextic_nlopt_ipopt_tests test_backends.cpp)
 endif()
 if(SEXTIC_WITH_PAGMO)
-  target_sources(sextic_tests PRIVATE test_pagmo.cpp)
+  sextic_backend_tests(sextic_pagmo_tests test_pagmo.cpp)
+  target_link_libraries(sextic_pagmo_tests PRIVATE Pagmo::pagmo)
 endif()
-target_link_libraries(sextic_tests PRIVATE sextic::backends sextic::bench sextic_oracles Catch2::Catch2
-  nlohmann_json::nlohmann_json sextic_warnings)
 if(SEXTIC_WITH_FCL)
-  # The collision tests compare against FCL's own distance queries.
-  target_link_libraries(sextic_tests PRIVATE fcl)
+  # Against FCL's own distance queries.
+  sextic_backend_tests(sextic_fcl_tests test_fcl.cpp)
+  target_link_libraries(sextic_fcl_tests PUBLIC fcl)
 endif()
-target_include_directories(sextic_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(sextic_tests PRIVATE
-  SEXTIC_BINARY="$<TARGET_FILE:sextic_cli>"
-  SEXTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  ${SEXTIC_BACKEND_DEFINITIONS})
+if(SEXTIC_WITH_URDF)
+  sextic_backend_tests(sextic_urdf_tests test_urdf.cpp)
+endif()
+
+add_executable(sextic_tests)
+target_link_libraries(sextic_tests PRIVATE sextic_catch_main sextic_test_objects ${SEXTIC_BACKEND_TEST_OBJECTS})
 add_dependencies(sextic_tests sextic_cli)
-catch_discover_tests(sextic_tests)
+catch_discover_tests(sextic_tests PROPERTIES LABELS catch)
 
 add_test(NAME out_of_tree_example_solver
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
@@ -63,10 +101,11 @@ add_test(NAME out_of_tree_example_solver
 # Its own executable: it replaces the global operator new to count allocations.
 add_executable(sextic_alloc_tests test_allocations.cpp)
 target_link_libraries(sextic_alloc_tests PRIVATE sextic::backends Catch2::Catch2 sextic_warnings)
-target_compile_definitions(sextic_alloc_tests PRIVATE ${SEXTIC_BACKEND_DEFINITIONS})
+target_compile_definitions(sextic_alloc_tests PRIVATE SEXTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+sextic_test_flags(sextic_alloc_tests REUSE sextic_catch_main)
 # GCC takes the replaced operators' malloc/free pairing for a mismatch.
 target_compile_options(sextic_alloc_tests PRIVATE -Wno-mismatched-new-delete)
-catch_discover_tests(sextic_alloc_tests)
+catch_discover_tests(sextic_alloc_tests PROPERTIES LABELS catch)
 
 # Forward kinematics of the shipped robots against Orocos KDL (a test-only dependency: kdl_parser
 # reads the same URDF files). Built when URDF support is on and kdl_parser is installed (Debian's
@@ -78,12 +117,13 @@ if(SEXTIC_WITH_URDF)
   find_library(TINYXML_LIBRARY tinyxml)
   find_library(TINYXML2_LIBRARY tinyxml2)
   if(orocos_kdl_FOUND AND KDL_PARSER_INCLUDE_DIR AND KDL_PARSER_LIBRARY AND TINYXML_LIBRARY AND TINYXML2_LIBRARY)
-    add_executable(sextic_kdl_tests main.cpp test_kdl.cpp)
+    add_executable(sextic_kdl_tests test_kdl.cpp)
     target_include_directories(sextic_kdl_tests SYSTEM PRIVATE ${KDL_PARSER_INCLUDE_DIR} ${orocos_kdl_INCLUDE_DIRS})
     target_link_libraries(sextic_kdl_tests PRIVATE sextic::backends ${KDL_PARSER_LIBRARY} ${orocos_kdl_LIBRARIES}
-      ${TINYXML_LIBRARY} ${TINYXML2_LIBRARY} Catch2::Catch2 sextic_warnings)
-    target_compile_definitions(sextic_kdl_tests PRIVATE SEXTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ${SEXTIC_BACKEND_DEFINITIONS})
-    catch_discover_tests(sextic_kdl_tests)
+      ${TINYXML_LIBRARY} ${TINYXML2_LIBRARY} sextic_catch_main Catch2::Catch2 sextic_warnings)
+    target_compile_definitions(sextic_kdl_tests PRIVATE SEXTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    sextic_test_flags(sextic_kdl_tests REUSE sextic_test_objects)
+    catch_discover_tests(sextic_kdl_tests PROPERTIES LABELS catch)
   else()
     message(STATUS "kdl_parser not found: the KDL forward-kinematics tests are not built")
   endif()

@@ -9,9 +9,42 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <sys/wait.h>
 
+#include "sextic/backends.hpp"
+
+// Whether this build runs under AddressSanitizer (GCC defines __SANITIZE_ADDRESS__, clang 14 only
+// answers __has_feature).
+#if defined(__SANITIZE_ADDRESS__)
+#define SEXTIC_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SEXTIC_TEST_UNDER_ASAN 1
+#endif
+#endif
+#ifndef SEXTIC_TEST_UNDER_ASAN
+#define SEXTIC_TEST_UNDER_ASAN 0
+#endif
+
 namespace sextic_test {
+
+// The `sextic` binary of this build: the one beside the test executable (both are in bin/). Found
+// at run time, so that the test objects do not depend on the build folder and one compile serves the
+// full build and the core-only check.
+inline const std::string& sextic_binary() {
+  static const std::string path = (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "sextic").string();
+  return path;
+}
+
+// Whether this build has the optional back end `name` ("nlopt", "ipopt", "pagmo", "fcl", "urdf"):
+// tests that need one by name ask at run time, so that the core-only check (every back end OFF)
+// runs the same test objects.
+inline bool has_backend(std::string_view name) {
+  for (const std::string& b : sextic::built_backends())
+    if (b == name) return true;
+  return false;
+}
 
 struct RunResult {
   int exit_code = -1;
@@ -37,7 +70,7 @@ inline RunResult run_sextic(const std::string& args) {
   static int counter = 0;
   const auto dir = temp_dir("run" + std::to_string(counter++));
   const std::string command =
-      std::string(SEXTIC_BINARY) + " " + args + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
+      sextic_binary() + " " + args + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
   const int status = std::system(command.c_str());
   RunResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_helpers.hpp"
 #include "sextic/backends.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 
@@ -88,8 +89,8 @@ TEST_CASE("fitness() allocates nothing, with the superquadric checkers") {
   }
 }
 
-#if SEXTIC_WITH_FCL
 TEST_CASE("with the fcl checker only FCL's narrow phase allocates") {
+  if (!sextic_test::has_backend("fcl")) return;  // a core-only build
   // FCL 0.7 wraps both shapes in new libccd objects for every GJK query (GJKInitializer::
   // createGJKObject); Sextic's side, including the bounding-box rejection and the reused capsule,
   // allocates nothing. So evaluations that never reach the narrow phase allocate nothing.
@@ -107,7 +108,6 @@ TEST_CASE("with the fcl checker only FCL's narrow phase allocates") {
   CHECK(g_allocations.load() - before == 0);
   CHECK(sum < 0.0);
 }
-#endif  // SEXTIC_WITH_FCL
 
 TEST_CASE("the counter sees allocations") {
   const long before = g_allocations.load();

@@ -57,7 +57,7 @@ void check_same_results(const std::map<std::string, RunRecord>& a, const std::ma
 }
 
 pid_t spawn_sextic(const std::vector<std::string>& args, const fs::path& output) {
-  std::vector<std::string> all{SEXTIC_BINARY};
+  std::vector<std::string> all{sextic_test::sextic_binary()};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : all) argv.push_back(a.data());
@@ -67,7 +67,7 @@ pid_t spawn_sextic(const std::vector<std::string>& args, const fs::path& output)
   posix_spawn_file_actions_addopen(&actions, 1, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, 2, (output.string() + ".err").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = -1;
-  REQUIRE(posix_spawn(&pid, SEXTIC_BINARY, &actions, nullptr, argv.data(), environ) == 0);
+  REQUIRE(posix_spawn(&pid, sextic_test::sextic_binary().c_str(), &actions, nullptr, argv.data(), environ) == 0);
   posix_spawn_file_actions_destroy(&actions);
   return pid;
 }

@@ -57,7 +57,7 @@ TEST_CASE("a worker that crashes, answers nonsense or cannot start gives a faile
   CHECK_THAT(missing.run(suite, runs[1]).error, Catch::Contains("cannot start the bench worker"));
 
   // The real worker answers with exactly the record the bench's own process computes.
-  WorkerProcess real({SEXTIC_BINARY, "bench", "worker", (dir / "workers.yaml").string()});
+  WorkerProcess real({sextic_test::sextic_binary(), "bench", "worker", (dir / "workers.yaml").string()});
   for (const std::size_t i : {std::size_t{4}, std::size_t{1}}) {
     const RunRecord child = real.run(suite, runs[i]);
     const RunRecord here = run_one(suite, runs[i], TrajectoryProblem(suite.scenarios[runs[i].scenario]));
@@ -70,8 +70,8 @@ TEST_CASE("a worker that crashes, answers nonsense or cannot start gives a faile
   fs::remove_all(dir);
 }
 
-#if SEXTIC_WITH_IPOPT
 TEST_CASE("Ipopt's bench runs in worker processes equal those in the bench's process, and a crash fails only its run") {
+  if (!sextic_test::has_backend("ipopt")) return;  // not in this build
   const auto dir = sextic_test::temp_dir("bench_workers_ipopt");
   const fs::path path = write_suite(dir, "  - {label: ga, optimizer: ga, options: {generations: 5}}\n"
                                          "  - {label: ipopt, optimizer: ipopt, options: {start: random}}\n");
@@ -80,7 +80,7 @@ TEST_CASE("Ipopt's bench runs in worker processes equal those in the bench's pro
   here.threads = 2;
   run_suite(suite, dir / "here", here);
   RunOptions children = here;
-  children.worker_command = {SEXTIC_BINARY, "bench", "worker", path.string()};
+  children.worker_command = {sextic_test::sextic_binary(), "bench", "worker", path.string()};
   const RunSummary summary = run_suite(suite, dir / "children", children);
   CHECK(summary.failed == 0);
   const auto a = by_id(dir / "here" / "runs.jsonl"), b = by_id(dir / "children" / "runs.jsonl");
@@ -111,10 +111,9 @@ TEST_CASE("Ipopt's bench runs in worker processes equal those in the bench's pro
   }
   fs::remove_all(dir);
 }
-#endif
 
-#if SEXTIC_WITH_IPOPT
 TEST_CASE("a chain with an Ipopt stage is scheduled like Ipopt: its runs go to the worker processes") {
+  if (!sextic_test::has_backend("ipopt")) return;  // not in this build
   CHECK(runs_serialized("ipopt", {}));
   CHECK_FALSE(runs_serialized("ga", {}));
   CHECK_FALSE(runs_serialized("no-such-optimizer", {}));
@@ -144,4 +143,3 @@ TEST_CASE("a chain with an Ipopt stage is scheduled like Ipopt: its runs go to t
   }
   fs::remove_all(dir);
 }
-#endif

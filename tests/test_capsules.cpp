@@ -244,9 +244,7 @@ TEST_CASE("capsule checkers agree with one checker per capsule radius") {
   World world{obstacles, 0.0};
   world.capsules = {{0, 1, 20.0, "a"}, {2, 3, 45.0, "b"}, {4, 4, 60.0, "c"}, {1, 2, 20.0, "d"}};
   std::vector<std::string> names{"superquadric", "superquadric_conservative"};
-#if SEXTIC_WITH_FCL
-  names.push_back("fcl");
-#endif
+  if (sextic_test::has_backend("fcl")) names.push_back("fcl");
   std::mt19937 random(5);
   std::uniform_real_distribution<double> u(-450.0, 450.0);
   for (const std::string& name : names) {

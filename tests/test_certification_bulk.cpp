@@ -10,6 +10,7 @@
 #include <cmath>
 #include <random>
 
+#include "cli_helpers.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 
 using namespace sextic;
@@ -45,11 +46,9 @@ struct Arm {
 }  // namespace
 
 TEST_CASE("certification in bulk: grazing contacts between samples are caught, hair's-breadth misses are certified") {
-  for (const std::string checker : {"superquadric"
-#if SEXTIC_WITH_FCL
-                                    , "fcl"
-#endif
-       }) {
+  std::vector<std::string> checkers{"superquadric"};
+  if (sextic_test::has_backend("fcl")) checkers.push_back("fcl");
+  for (const std::string& checker : checkers) {
     Scenario base = paper_scenario();
     base.collision = checker;
     base.link_radius = 0.0;

@@ -64,15 +64,14 @@ TEST_CASE("bad input exits with code 2 and one clear line") {
     CHECK(r.exit_code == 2);
     CHECK(r.err == "sextic: --params: expected 6 comma-separated values (one G per joint), got 3\n");
   }
-#if SEXTIC_WITH_FCL  // the scaling configs use the fcl checker
-  SECTION("wrong --params count for a family with a free duration: the real count and layout") {
+  // The scaling configs use the fcl checker.
+  if (sextic_test::has_backend("fcl")) SECTION("wrong --params count for a family with a free duration: the real count and layout") {
     const auto r = run_sextic("evaluate " + std::string(SEXTIC_SOURCE_DIR) + "/configs/scaling/gen04-k4-freeT.yaml --params 1,2,3");
     CHECK(r.exit_code == 2);
     CHECK(r.err ==
           "sextic: --params: expected 25 comma-separated values (4 coefficients per joint for 6 joints, joint by "
           "joint: values 1-4 are joint 1's, 5-8 joint 2's, ...; then the duration T in s), got 3\n");
   }
-#endif
   SECTION("a non-number in --params") {
     const auto r = run_sextic("evaluate " + kPaper + " --params 0,0,x,0,0,0");
     CHECK(r.exit_code == 2);

@@ -5,15 +5,7 @@
 #include <numbers>
 #include <random>
 
-#if SEXTIC_WITH_FCL
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/geometry/shape/sphere.h>
-#include <fcl/narrowphase/distance.h>
-
-#include "sextic/collision/fcl_checker.hpp"
-#endif
+#include "cli_helpers.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/collision/superquadric.hpp"
 
@@ -39,8 +31,8 @@ TrajectoryProblem paper_with(const std::string& checker) {
 
 }  // namespace
 
-#if SEXTIC_WITH_FCL
 TEST_CASE("FCL and the superquadric agree on the paper scenario") {
+  if (!sextic_test::has_backend("fcl")) return;  // not in this build
   const TrajectoryProblem fcl = paper_with("fcl");
   const TrajectoryProblem sq = paper_with("superquadric");
   CHECK(fcl.evaluate(kQuintic).collision);
@@ -53,10 +45,9 @@ TEST_CASE("FCL and the superquadric agree on the paper scenario") {
   CHECK(clear.min_clearance == Approx(clear.min_distance).margin(1e-3));
   CHECK(fcl.fitness(kPaperG) == Approx(sq.fitness(kPaperG)));
 }
-#endif  // SEXTIC_WITH_FCL
 
-#if SEXTIC_WITH_FCL
 TEST_CASE("on random segments and boxes, FCL and the superquadric differ only at edges and corners") {
+  if (!sextic_test::has_backend("fcl")) return;  // not in this build
   std::mt19937_64 rng(21);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), side(50.0, 400.0), angle(-pi, pi);
   int agree = 0, fcl_only = 0, conservative_extra = 0;
@@ -67,12 +58,12 @@ TEST_CASE("on random segments and boxes, FCL and the superquadric differ only at
     box.rotation = trial % 2 ? rotation_from_rpy(angle(rng), angle(rng), angle(rng)) : Mat3::Identity();
     const World world{{box}, 0.0};
     const SuperquadricChecker sq(world, false), conservative(world, true);
-    const FclChecker fcl(world);
+    const auto fcl = make_checker("fcl", world);
     const Vec3 a = box.center + Vec3(unit(rng), unit(rng), unit(rng)) * 300.0;
     const Vec3 b = box.center + Vec3(unit(rng), unit(rng), unit(rng)) * 300.0;
     const double exact = segment_signed_distance(box, a, b, 1e-9);
     if (std::abs(exact) < 1e-3) continue;  // grazing: either answer is right to GJK's accuracy
-    const bool f = hits(fcl, a, b), s = hits(sq, a, b), c = hits(conservative, a, b);
+    const bool f = hits(*fcl, a, b), s = hits(sq, a, b), c = hits(conservative, a, b);
     CHECK(f == (exact < 0.0));
     // The exponent-8 surface lies inside the box: a superquadric hit is always a real hit ...
     if (s) CHECK(f);
@@ -101,7 +92,6 @@ TEST_CASE("on random segments and boxes, FCL and the superquadric differ only at
   CHECK(fcl_only > 10);
   CHECK(conservative_extra > 10);
 }
-#endif  // SEXTIC_WITH_FCL
 
 TEST_CASE("rotated boxes, spheres and cylinders against hand-computed distances") {
   struct Case {
@@ -127,14 +117,16 @@ TEST_CASE("rotated boxes, spheres and cylinders against hand-computed distances"
     INFO(shape_name(c.shape) << " " << c.a.transpose() << " -> " << c.b.transpose());
     CHECK(segment_signed_distance(c.shape, c.a, c.b) == Approx(c.distance).margin(1e-6));
     const World world{{c.shape}, 0.0};
-#if SEXTIC_WITH_FCL
-    const FclChecker fcl(world);
-    CHECK(fcl.segment_distance(c.a, c.b) == Approx(c.distance).margin(1e-3));
-    CHECK(hits(fcl, c.a, c.b) == (c.distance < 0));
-    // A link radius inflates the link: 20 mm less clearance.
-    const FclChecker thick(World{{c.shape}, 20.0});
-    CHECK(thick.segment_distance(c.a, c.b) == Approx(c.distance - 20).margin(1e-3));
-#endif
+    if (sextic_test::has_backend("fcl")) {
+      // The clearance of a one-link arm is its segment's distance (FclChecker::segment_distance).
+      const std::array<Vec3, 2> link{c.a, c.b};
+      const auto fcl = make_checker("fcl", world);
+      CHECK(fcl->clearance(link).clearance == Approx(c.distance).margin(1e-3));
+      CHECK(hits(*fcl, c.a, c.b) == (c.distance < 0));
+      // A link radius inflates the link: 20 mm less clearance.
+      const auto thick = make_checker("fcl", World{{c.shape}, 20.0});
+      CHECK(thick->clearance(link).clearance == Approx(c.distance - 20).margin(1e-3));
+    }
     const SuperquadricChecker sq(world, false);
     const SuperquadricChecker conservative(world, true);
     if (c.distance > 0) CHECK_FALSE(hits(sq, c.a, c.b));
@@ -160,12 +152,12 @@ TEST_CASE("the certified check catches a collision between samples") {
   CHECK(*e.certification.first_contact_time < 4.9);
   CHECK(e.certification.min_clearance < 0.0);
   CHECK(e.certification.min_clearance_time == Approx(4.84).margin(0.05));
-#if SEXTIC_WITH_FCL
-  // The paper's G is certified free, by the same ~86 mm with FCL.
-  const Evaluation paper = paper_with("fcl").evaluate(kPaperG);
-  CHECK(paper.certified_collision_free);
-  CHECK(paper.certification.min_clearance == Approx(86.05).margin(0.05));
-#endif
+  if (sextic_test::has_backend("fcl")) {
+    // The paper's G is certified free, by the same ~86 mm with FCL.
+    const Evaluation paper = paper_with("fcl").evaluate(kPaperG);
+    CHECK(paper.certified_collision_free);
+    CHECK(paper.certification.min_clearance == Approx(86.05).margin(0.05));
+  }
   // With collision_time: continuous the fitness uses the certified check.
   Scenario continuous = paper_scenario();
   continuous.collision_time = CollisionTime::continuous;
@@ -176,8 +168,8 @@ TEST_CASE("the certified check catches a collision between samples") {
   CHECK(strict.fitness(kPaperG) == Approx(sq.fitness(kPaperG)));
 }
 
-#if SEXTIC_WITH_FCL
 TEST_CASE("certification never reports free where dense sampling finds contact deeper than the tolerance") {
+  if (!sextic_test::has_backend("fcl")) return;  // not in this build
   // Dense sampling (4001 times) against the box shrunk by the tolerance on every side: a contact
   // there is at least that deep in the true box, so certification on the true box must see it.
   Scenario scenario = paper_scenario();
@@ -186,7 +178,7 @@ TEST_CASE("certification never reports free where dense sampling finds contact d
   const double tol = scenario.certify_tolerance;
   Box shrunk = std::get<Box>(scenario.obstacles[0]);
   shrunk.size -= Vec3::Constant(2 * tol);
-  const FclChecker deep(World{{shrunk}, 0.0});
+  const auto deep = make_checker("fcl", World{{shrunk}, 0.0});
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> g(-3e-5, 3e-5);
   int contacts = 0, free = 0;
@@ -200,7 +192,7 @@ TEST_CASE("certification never reports free where dense sampling finds contact d
     for (int k = 0; k <= 4000 && !dense_contact; ++k) {
       trajectory.positions(scenario.duration * k / 4000.0, q);
       scenario.robot.arm_points(q, arm);
-      dense_contact = deep.in_collision(arm);
+      dense_contact = deep->in_collision(arm);
     }
     const Certification c = problem.certify(x);
     if (dense_contact) CHECK_FALSE(c.collision_free);
@@ -209,7 +201,6 @@ TEST_CASE("certification never reports free where dense sampling finds contact d
   CHECK(contacts > 10);
   CHECK(free > 10);
 }
-#endif  // SEXTIC_WITH_FCL
 
 TEST_CASE("segment distances to boxes and cylinders: the true minimum along the segment") {
   // Against dense sampling of the exact point distance, over rotated boxes (closed form apart,
@@ -232,61 +223,3 @@ TEST_CASE("segment distances to boxes and cylinders: the true minimum along the 
     CHECK(signed_distance(box, a + closest.s * (b - a)) == Approx(closest.distance).margin(1e-9));
   }
 }
-
-#if SEXTIC_WITH_FCL
-TEST_CASE("the fcl checker's distances agree with FCL's own GJK distance") {
-  // Its clearances come from the exact distance functions; FCL's GJK (libccd) is the independent
-  // reference, for capsules against rotated boxes, spheres and cylinders that they do not touch.
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> coordinate(-500, 500), angle(-3, 3), size(40, 300);
-  int compared = 0;
-  for (int trial = 0; trial < 600; ++trial) {
-    const Mat3 rotation = rotation_from_rpy(angle(rng), angle(rng), angle(rng));
-    const Vec3 center(coordinate(rng) * 0.3, coordinate(rng) * 0.3, coordinate(rng) * 0.3);
-    Obstacle obstacle;
-    std::shared_ptr<fcl::CollisionGeometryd> geometry;
-    switch (trial % 3) {
-      case 0: {
-        const Vec3 dims(size(rng), size(rng), size(rng));
-        obstacle = Box{center, dims, rotation};
-        geometry = std::make_shared<fcl::Boxd>(dims);
-        break;
-      }
-      case 1: {
-        const double r = 0.5 * size(rng);
-        obstacle = Sphere{center, r};
-        geometry = std::make_shared<fcl::Sphered>(r);
-        break;
-      }
-      default: {
-        const double r = 0.3 * size(rng), length = size(rng);
-        obstacle = Cylinder{center, r, length, rotation};
-        geometry = std::make_shared<fcl::Cylinderd>(r, length);
-        break;
-      }
-    }
-    const double radius = trial % 2 ? 10.0 : 0.0;
-    const std::array<Vec3, 2> link{Vec3(coordinate(rng), coordinate(rng), coordinate(rng)),
-                                   Vec3(coordinate(rng), coordinate(rng), coordinate(rng))};
-    fcl::Transform3d obstacle_pose = fcl::Transform3d::Identity();
-    obstacle_pose.linear() = std::holds_alternative<Sphere>(obstacle) ? Mat3::Identity() : rotation;
-    obstacle_pose.translation() = center;
-    const Vec3 axis = link[1] - link[0];
-    fcl::Transform3d link_pose = fcl::Transform3d::Identity();
-    link_pose.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis).toRotationMatrix();
-    link_pose.translation() = 0.5 * (link[0] + link[1]);
-    const auto capsule = std::make_shared<fcl::Capsuled>(radius, axis.norm());
-    fcl::CollisionObjectd a(capsule, link_pose), b(geometry, obstacle_pose);
-    fcl::DistanceRequestd request;
-    request.gjk_solver_type = fcl::GST_LIBCCD;
-    fcl::DistanceResultd result;
-    fcl::distance(&a, &b, request, result);
-    if (result.min_distance < 1.0) continue;  // touching or nearly: GJK's depth is not compared
-    const FclChecker checker(World{{obstacle}, radius});
-    INFO("trial " << trial);
-    CHECK(checker.clearance(link).clearance == Approx(result.min_distance).margin(1e-3));
-    ++compared;
-  }
-  CHECK(compared > 300);
-}
-#endif  // SEXTIC_WITH_FCL

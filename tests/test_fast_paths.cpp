@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_helpers.hpp"
 #include "problem/fast_sincos.hpp"
 #include "sextic/collision/collision.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
@@ -106,9 +107,7 @@ TEST_CASE("fast fitness equals evaluate() and the reference implementation on ra
   // Without the FCL back end, the scenarios that name its checker are left out.
   std::erase_if(scenarios, [](const Scenario& s) { return !CheckerRegistry::instance().find(s.collision); });
   std::vector<std::string> checkers{"superquadric_conservative"};
-#if SEXTIC_WITH_FCL
-  checkers.insert(checkers.begin(), "fcl");
-#endif
+  if (sextic_test::has_backend("fcl")) checkers.insert(checkers.begin(), "fcl");
   for (const std::string& checker : checkers) {
     Scenario s = paper_scenario();
     s.collision = checker;

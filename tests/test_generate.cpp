@@ -44,8 +44,8 @@ TEST_CASE("scenarios generate refuses bad arguments before it searches") {
   fs::remove_all(dir);
 }
 
-#if SEXTIC_WITH_NLOPT && SEXTIC_WITH_IPOPT
 TEST_CASE("the scenario generator gives the same files with 1 and 2 threads, and when run again") {
+  if (!sextic_test::has_backend("nlopt") || !sextic_test::has_backend("ipopt")) return;  // its searches use both
   sextic::bench::GeneratorSettings settings;
   settings.count = 2;
   settings.search_evaluations = 300;
@@ -66,4 +66,3 @@ TEST_CASE("the scenario generator gives the same files with 1 and 2 threads, and
   const auto obstacles = one[0].yaml.substr(one[0].yaml.find("obstacles:"), one[0].yaml.find("bounds:") - one[0].yaml.find("obstacles:"));
   CHECK_THAT(committed, Catch::Contains(obstacles));
 }
-#endif  // SEXTIC_WITH_NLOPT && SEXTIC_WITH_IPOPT

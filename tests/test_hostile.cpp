@@ -43,7 +43,7 @@ struct Spawned {
 };
 
 Spawned spawn_sextic(const std::vector<std::string>& arguments, const fs::path& dir) {
-  std::vector<std::string> args{SEXTIC_BINARY};
+  std::vector<std::string> args{sextic_test::sextic_binary()};
   args.insert(args.end(), arguments.begin(), arguments.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -53,7 +53,7 @@ Spawned spawn_sextic(const std::vector<std::string>& arguments, const fs::path& 
   posix_spawn_file_actions_addopen(&actions, 1, (dir / "stdout").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, 2, (dir / "stderr").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   Spawned s;
-  if (posix_spawn(&s.pid, SEXTIC_BINARY, &actions, nullptr, argv.data(), environ) != 0) s.pid = -1;
+  if (posix_spawn(&s.pid, sextic_test::sextic_binary().c_str(), &actions, nullptr, argv.data(), environ) != 0) s.pid = -1;
   posix_spawn_file_actions_destroy(&actions);
   return s;
 }
@@ -83,16 +83,11 @@ TEST_CASE("every registered optimizer spends the budget it is given, or names it
     else
       solvers.push_back({name, {}});
   }
-#if SEXTIC_WITH_NLOPT
-  solvers.push_back({"nlopt", {{"algorithm", RawOption{"LN_COBYLA", {}}}}});
-#endif
+  const bool nlopt = sextic_test::has_backend("nlopt");
+  if (nlopt) solvers.push_back({"nlopt", {{"algorithm", RawOption{"LN_COBYLA", {}}}}});
   std::size_t expected = 1;  // ga
-#if SEXTIC_WITH_NLOPT
-  expected += 4;  // nlopt, crs2, isres, and COBYLA
-#endif
-#if SEXTIC_WITH_IPOPT
-  expected += 1;
-#endif
+  if (nlopt) expected += 4;  // nlopt, crs2, isres, and COBYLA
+  if (sextic_test::has_backend("ipopt")) expected += 1;
   REQUIRE(solvers.size() >= expected);
   for (const auto& [name, options] : solvers) {
     for (const std::int64_t budget : {500, 3000, 12000}) {
@@ -110,7 +105,7 @@ TEST_CASE("every registered optimizer spends the budget it is given, or names it
       CHECK(r.stop_reason.name() != "maxeval_reached");
     }
   }
-#if SEXTIC_WITH_NLOPT
+  if (!nlopt) return;
   // NLopt used to cap every budget at its own default of 2000.
   RunSettings crs2;
   crs2.optimizer = "crs2";
@@ -127,11 +122,10 @@ TEST_CASE("every registered optimizer spends the budget it is given, or names it
   CHECK(capped.evaluations == 700);
   CHECK(capped.stop_reason.name() == "maxeval_reached");
   CHECK(capped.stop_reason.cause == StopCause::iteration_limit);
-#endif
 }
 
-#if SEXTIC_WITH_NLOPT
 TEST_CASE("COBYLA proposing a non-finite point ends the run with the best so far, the reason and its files") {
+  if (!sextic_test::has_backend("nlopt")) return;
   const auto dir = sextic_test::temp_dir("cobyla_nan");
   const auto r = run_sextic("plan " + kPaper + " --optimizer nlopt -o algorithm=LN_COBYLA -o max_evaluations=2500 --threads 1 --out " +
                             (dir / "out").string());
@@ -151,7 +145,6 @@ TEST_CASE("COBYLA proposing a non-finite point ends the run with the best so far
         "stalled: LN_COBYLA asked 511 times for the point it had just evaluated (converged)");
   fs::remove_all(dir);
 }
-#endif  // SEXTIC_WITH_NLOPT
 
 TEST_CASE("plan's numeric flags are checked like the config's fields") {
   const auto dir = sextic_test::temp_dir("plan_flags");
@@ -193,10 +186,10 @@ TEST_CASE("a thread pool refuses absurd sizes and a failed thread start unwinds 
   // the started workers and throw (it used to hang destroying a condition variable they waited on).
   // AddressSanitizer reserves terabytes of address space at start, so under it the limit only
   // stops the sanitizer: that part is for the plain build.
-#if !defined(__SANITIZE_ADDRESS__)
+#if !SEXTIC_TEST_UNDER_ASAN
   const auto dir = sextic_test::temp_dir("thread_limit");
   const auto started = std::chrono::steady_clock::now();
-  const int status = std::system(("ulimit -v 400000; " + std::string(SEXTIC_BINARY) + " plan " + kPaper +
+  const int status = std::system(("ulimit -v 400000; " + sextic_test::sextic_binary() + " plan " + kPaper +
                                   " --threads 256 --out " + (dir / "out").string() + " 2>" + (dir / "err").string())
                                      .c_str());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -307,7 +300,7 @@ TEST_CASE("a bench suite named without a folder finds its scenarios in the curre
   const auto dir = sextic_test::temp_dir("suite_here");
   std::ofstream(dir / "h1.yaml") << sextic_test::edited_paper("name: paper", "name: h1");
   std::ofstream(dir / "suite.yaml") << "name: here\nseeds: 1\nscenarios: [h*.yaml]\nsolvers:\n  - {optimizer: ga, options: {generations: 1}}\n";
-  const int status = std::system(("cd " + dir.string() + " && " + SEXTIC_BINARY + " bench suite.yaml --quiet --threads 1 --out out >log 2>&1").c_str());
+  const int status = std::system(("cd " + dir.string() + " && " + sextic_test::sextic_binary() + " bench suite.yaml --quiet --threads 1 --out out >log 2>&1").c_str());
   INFO(sextic_test::read_file(dir / "log"));
   CHECK(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 0);
@@ -345,9 +338,7 @@ TEST_CASE("numbers outside the range where the arithmetic is valid are input err
   // The largest box the workspace allows around the arm is contact, for both checkers: the start
   // pose is already in collision.
   std::vector<std::string> checkers{"superquadric"};
-#if SEXTIC_WITH_FCL
-  checkers.push_back("fcl");
-#endif
+  if (sextic_test::has_backend("fcl")) checkers.push_back("fcl");
   for (const std::string& checker : checkers) {
     std::ofstream(dir / "inside.yaml") << sextic_test::edited_paper(box, "{type: box, center: [0, 0, 0], size: [1e6, 1e6, 1e6]}");
     const auto r = run_sextic("plan " + (dir / "inside.yaml").string() + " --collision " + checker + " --out " + (dir / "out").string());
@@ -366,13 +357,13 @@ TEST_CASE("plan's summary states the certification status and warns when the exa
   CHECK_THAT(paper.out, Catch::Contains("WARNING         the superquadric checker passed this plan, but by the exact geometry "
                                         "link 3 (frame 4 -> 5) is 1.44 mm inside obstacle 0 (box) at t = 4.20 s") &&
                             Catch::Contains("(configs/paper-certified.yaml)"));
-#if SEXTIC_WITH_FCL
-  const auto certified = run_sextic("plan " + std::string(SEXTIC_SOURCE_DIR) + "/configs/paper-certified.yaml --threads 1 --out " +
-                                    (dir / "b").string());
-  REQUIRE(certified.exit_code == 0);
-  CHECK_THAT(certified.out, Catch::Contains("certification   certified free of contact over [0, T] (tolerance 0.5 mm)"));
-  CHECK_THAT(certified.out, !Catch::Contains("WARNING"));
-#endif
+  if (sextic_test::has_backend("fcl")) {
+    const auto certified = run_sextic("plan " + std::string(SEXTIC_SOURCE_DIR) + "/configs/paper-certified.yaml --threads 1 --out " +
+                                      (dir / "b").string());
+    REQUIRE(certified.exit_code == 0);
+    CHECK_THAT(certified.out, Catch::Contains("certification   certified free of contact over [0, T] (tolerance 0.5 mm)"));
+    CHECK_THAT(certified.out, !Catch::Contains("WARNING"));
+  }
   // A tolerance below the documented limit is an input error, not "CONTACT (0 checks)".
   CHECK_THROWS_WITH(parse_scenario(sextic_test::edited_paper("collision: superquadric", "collision: superquadric\ncertify_tolerance: 1e-12"), "s.yaml"),
                     Catch::EndsWith("certify_tolerance: must be within [1e-3, 1e6] mm, got 1e-12"));

@@ -57,9 +57,7 @@ TEST_CASE("every kinematics version this machine runs gives bit-identical evalua
       "evaluate " + kPaper + " --json --params=-2e-5,1.6e-5,-3.3e-5,-4.7e-6,-1.5e-5,2.6e-6",  // collides
       "evaluate " + kPaper + " --json --params=0,0,0,0,0,0",
   };
-#if SEXTIC_WITH_FCL
-  evaluations.push_back("evaluate " + gen + " --json --params=1e-5,-2e-5,3e-5,0,1e-5,-1e-5");
-#endif
+  if (sextic_test::has_backend("fcl")) evaluations.push_back("evaluate " + gen + " --json --params=1e-5,-2e-5,3e-5,0,1e-5,-1e-5");
   const fs::path dir = temp_dir("kinematics");
   std::vector<std::string> reference;
   nlohmann::json reference_plan;
@@ -117,21 +115,9 @@ TEST_CASE("plan and bench folders hold a manifest of the build, libraries, kinem
   CHECK(m["build"]["compiler"].get<std::string>().find("GNU") != std::string::npos);
   CHECK_THAT(m["build"]["flags"].get<std::string>(), Catch::Contains("-ffp-contract=off"));
   // Debian 12's versions, or "not built" for a back end this build leaves out.
-#if SEXTIC_WITH_NLOPT
-  CHECK(m["libraries"]["nlopt"] == "2.7.1");
-#else
-  CHECK(m["libraries"]["nlopt"] == "not built");
-#endif
-#if SEXTIC_WITH_IPOPT
-  CHECK(m["libraries"]["ipopt"] == "3.11.9");
-#else
-  CHECK(m["libraries"]["ipopt"] == "not built");
-#endif
-#if SEXTIC_WITH_FCL
-  CHECK(m["libraries"]["fcl"] == "0.7.0");
-#else
-  CHECK(m["libraries"]["fcl"] == "not built");
-#endif
+  CHECK(m["libraries"]["nlopt"] == (sextic_test::has_backend("nlopt") ? "2.7.1" : "not built"));
+  CHECK(m["libraries"]["ipopt"] == (sextic_test::has_backend("ipopt") ? "3.11.9" : "not built"));
+  CHECK(m["libraries"]["fcl"] == (sextic_test::has_backend("fcl") ? "0.7.0" : "not built"));
   CHECK(m["libraries"]["yaml-cpp"] == "0.7.0");
   CHECK(m["libraries"]["pagmo"] == "not built");
   CHECK(m["kinematics"]["path"] == std::string(sextic::kinematics_path_name(sextic::supported_kinematics_paths().back())));

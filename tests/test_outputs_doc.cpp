@@ -145,7 +145,7 @@ TEST_CASE("an unnamed scenario is named by its file's stem in plan's folder and 
   config = std::regex_replace(config, std::regex("\\nname: paper\\n"), "\n");
   REQUIRE(config.find("name: paper") == std::string::npos);
   std::ofstream(dir / "myscene.yaml") << config;
-  const int status = std::system(("cd " + dir.string() + " && " + SEXTIC_BINARY +
+  const int status = std::system(("cd " + dir.string() + " && " + sextic_test::sextic_binary() +
                                   " plan myscene.yaml -o generations=1 --threads 1 >log 2>&1").c_str());
   REQUIRE(WIFEXITED(status));
   REQUIRE(WEXITSTATUS(status) == 0);

@@ -191,9 +191,9 @@ TEST_CASE("pagmo: a tolerance stop is reported as such") {
 // ---------------------------------------------------------------------------------------------
 // The chain optimizer (core), with a pagmo global stage and an NLopt polish.
 
-#if SEXTIC_WITH_NLOPT
 
 TEST_CASE("chain: stages share the budget exactly, the second starts from the first's best point") {
+  if (!sextic_test::has_backend("nlopt")) return;  // not in this build
   const Bowl bowl;
   RawOptions o{{"stages.0.optimizer", RawOption{"cmaes", {}}},
                {"stages.0.share", RawOption{"0.3", {}}},
@@ -246,6 +246,7 @@ TEST_CASE("chain: stages share the budget exactly, the second starts from the fi
 }
 
 TEST_CASE("chain: written as a list of stages in a config, recorded in result.json") {
+  if (!sextic_test::has_backend("nlopt")) return;  // not in this build
   using namespace sextic_test;
   const auto dir = temp_dir("chain");
   std::string config = paper_yaml();
@@ -267,7 +268,6 @@ TEST_CASE("chain: written as a list of stages in a config, recorded in result.js
   CHECK(j["feasible"] == true);
   CHECK(j["fitness"].get<double>() < -0.107);
 }
-#endif
 
 // ---------------------------------------------------------------------------------------------
 // Multi-objective runs: pareto.csv and the hypervolume, checked against independent computations.
@@ -354,8 +354,8 @@ TEST_CASE("pareto: nsga2, moead, nspso and maco write a consistent front of the 
   }
 }
 
-#if SEXTIC_WITH_NLOPT
 TEST_CASE("bench: a suite holds a chain (stages as a list) and a multi-objective run with its hypervolume") {
+  if (!sextic_test::has_backend("nlopt")) return;  // not in this build
   using namespace sextic_test;
   const auto dir = temp_dir("pagmo_suite");
   std::ofstream(dir / "suite.yaml") << "name: tiny\nseed: 1\nseeds: 1\nscenarios:\n  - " << SEXTIC_SOURCE_DIR
@@ -379,7 +379,6 @@ TEST_CASE("bench: a suite holds a chain (stages as a list) and a multi-objective
   CHECK(runs["nsga2"]["evaluations"] == 200);
   CHECK(runs["nsga2"]["hypervolume"].get<double>() > 0.0);
 }
-#endif
 
 // Bench summaries of multi-objective runs: the hypervolume of each written front, recomputed with
 // pagmo's hypervolume utility, and the aggregates of summary.csv from those by hand.

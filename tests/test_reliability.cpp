@@ -11,9 +11,6 @@
 
 #include "cli_helpers.hpp"
 #include "sextic/bench/bench.hpp"
-#if SEXTIC_WITH_FCL
-#include "sextic/collision/fcl_checker.hpp"
-#endif
 #include "sextic/collision/superquadric.hpp"
 
 using namespace sextic;
@@ -66,8 +63,8 @@ TEST_CASE("hostile config values get exact messages") {
   fs::remove_all(dir);
 }
 
-#if SEXTIC_WITH_FCL
 TEST_CASE("degenerate geometry: zero-length links, segments on faces and edges") {
+  if (!sextic_test::has_backend("fcl")) return;
   // A zero-length row in the middle adds no segment and changes nothing else.
   const Robot a({{0, 0, 100, 0}, {0, 0, 0, 0}, {50, 0, 0, 0}}, DhConvention::modified);
   CHECK(a.arm_point_count() == 3);
@@ -78,7 +75,8 @@ TEST_CASE("degenerate geometry: zero-length links, segments on faces and edges")
   const Box box{Vec3::Zero(), Vec3(200, 100, 50), Mat3::Identity()};
   const World world{{box}, 0.0};
   const SuperquadricChecker sq(world), conservative(world, true);
-  const FclChecker fcl(world);
+  const auto fcl_checker = make_checker("fcl", world);
+  const CollisionChecker& fcl = *fcl_checker;
   const std::vector<std::array<Vec3, 2>> segments{
       {Vec3(100, -20, -10), Vec3(100, 20, 10)},     // lying on the face x = 100
       {Vec3(100, 50, -100), Vec3(100, 50, 100)},    // along the edge x = 100, y = 50
@@ -95,7 +93,6 @@ TEST_CASE("degenerate geometry: zero-length links, segments on faces and edges")
   CHECK(sq.in_collision(segments[3]));
   CHECK(fcl.in_collision(segments[3]));
 }
-#endif  // SEXTIC_WITH_FCL
 
 TEST_CASE("G on the bounds and a very long duration evaluate to finite numbers") {
   Scenario s = paper_scenario();
@@ -118,10 +115,10 @@ TEST_CASE("G on the bounds and a very long duration evaluate to finite numbers")
   // Finite, but the angle G (T/2)^6 overflows (found by fuzz_evaluate: NaN poses made FCL abort).
   CHECK_THROWS_WITH(problem.evaluate(std::vector<double>{9.2e305, 0, 0, 0, 0, 0}),
                     "G of joint 1 is too large: it adds more than 1e4 rad to the joint angle");
-#if SEXTIC_WITH_FCL
-  const FclChecker fcl(World{s.obstacles, 0.0});
-  CHECK_THROWS_AS(fcl.in_collision(std::array<Vec3, 2>{Vec3(std::nan(""), 0, 0), Vec3::Zero()}), std::invalid_argument);
-#endif
+  if (sextic_test::has_backend("fcl")) {
+    const auto fcl = make_checker("fcl", World{s.obstacles, 0.0});
+    CHECK_THROWS_AS(fcl->in_collision(std::array<Vec3, 2>{Vec3(std::nan(""), 0, 0), Vec3::Zero()}), std::invalid_argument);
+  }
 }
 
 TEST_CASE("a start pose in collision is reported before any optimization") {
@@ -141,7 +138,7 @@ TEST_CASE("a start pose in collision is reported before any optimization") {
 
 TEST_CASE("SIGINT during plan writes the best so far, whole, and says so") {
   const auto dir = sextic_test::temp_dir("plan_sigint");
-  std::vector<std::string> args{SEXTIC_BINARY, "plan", std::string(SEXTIC_SOURCE_DIR) + "/configs/paper.yaml",
+  std::vector<std::string> args{sextic_test::sextic_binary(), "plan", std::string(SEXTIC_SOURCE_DIR) + "/configs/paper.yaml",
                                 "-o", "generations=10000000", "-o", "stall_generations=0", "--threads", "1",
                                 "--out", (dir / "out").string()};
   std::vector<char*> argv;
@@ -152,7 +149,7 @@ TEST_CASE("SIGINT during plan writes the best so far, whole, and says so") {
   posix_spawn_file_actions_addopen(&actions, 1, (dir / "stdout").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, 2, (dir / "stderr").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = -1;
-  REQUIRE(posix_spawn(&pid, SEXTIC_BINARY, &actions, nullptr, argv.data(), environ) == 0);
+  REQUIRE(posix_spawn(&pid, sextic_test::sextic_binary().c_str(), &actions, nullptr, argv.data(), environ) == 0);
   posix_spawn_file_actions_destroy(&actions);
   std::this_thread::sleep_for(std::chrono::milliseconds(700));
   kill(pid, SIGINT);

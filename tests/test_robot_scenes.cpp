@@ -35,7 +35,6 @@ Scenario scenario_with_scene(const fs::path& dir, const std::string& scene_line)
   return load_scenario(file);
 }
 
-#if SEXTIC_WITH_URDF
 // The smallest exact distance (mm) from the arm at q to the scenario's obstacles: its polyline less
 // the link radius, or its capsules less their radii.
 double clearance(const Scenario& s, const std::vector<double>& q) {
@@ -71,7 +70,6 @@ bool within_limits(const Scenario& s, const std::vector<double>& q) {
   }
   return true;
 }
-#endif  // SEXTIC_WITH_URDF
 
 }  // namespace
 
@@ -126,8 +124,8 @@ TEST_CASE("scenarios generate --robot/--scene: unknown or missing names are one 
   fs::remove_all(dir);
 }
 
-#if SEXTIC_WITH_URDF && SEXTIC_WITH_NLOPT && SEXTIC_WITH_IPOPT
 TEST_CASE("a generated robot-scene problem keeps the rules: clear ends in the task regions, the quintic blocked, best known feasible") {
+  if (!sextic_test::has_backend("urdf") || !sextic_test::has_backend("nlopt") || !sextic_test::has_backend("ipopt")) return;  // not in this build
   const fs::path dir = sextic_test::temp_dir("robot_scene_generate");
   bench::RobotSceneSettings settings;
   settings.search_evaluations = 300;
@@ -222,10 +220,9 @@ TEST_CASE("a generated robot-scene problem keeps the rules: clear ends in the ta
   }
   fs::remove_all(dir);
 }
-#endif  // SEXTIC_WITH_URDF && SEXTIC_WITH_NLOPT && SEXTIC_WITH_IPOPT
 
-#if SEXTIC_WITH_URDF
 TEST_CASE("the committed robot-scene problems: 15, clear ends, the quintic blocked, best known as recorded") {
+  if (!sextic_test::has_backend("urdf")) return;  // not in this build
   std::size_t files = 0;
   for (const std::string robot : {"ur5e", "panda", "iiwa7"})
     for (const std::string scene : {"table", "shelf", "bookshelf", "bin", "cage"}) {
@@ -256,4 +253,3 @@ TEST_CASE("the committed robot-scene problems: 15, clear ends, the quintic block
     }
   CHECK(files == 15);
 }
-#endif  // SEXTIC_WITH_URDF

@@ -1,7 +1,6 @@
 // URDF robots: urdfdom reads the chain; poses derived by hand, errors name the file and link.
 #include <catch2/catch.hpp>
 
-#if SEXTIC_WITH_URDF
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -101,9 +100,7 @@ bounds: {lower: -1, upper: 1}
   CHECK_THROWS_WITH(load_urdf("/dev/zero", "base", "tool"), Catch::Contains("/dev/zero: is not a regular file"));
   CHECK_THROWS_WITH(load_urdf(file.string() + ".missing", "base", "tool"), Catch::Contains("cannot open the file"));
 }
-#endif
 
-#if SEXTIC_WITH_URDF
 // The shipped URDF files encode the manufacturers' DH tables (cited in each file): the chain read
 // from the file and the table's own DH kinematics agree on random poses.
 TEST_CASE("urdf: the shipped robots' files match their manufacturers' DH tables") {
@@ -148,9 +145,7 @@ TEST_CASE("urdf: the shipped robots' files match their manufacturers' DH tables"
   const Vec3 flange = load_urdf(dir + "panda.urdf", "panda_link0", "panda_link8").end_effector(std::vector<double>(7, 0.0));
   CHECK((flange - Vec3(88, 0, 926)).norm() < 1e-9);
 }
-#endif
 
-#if SEXTIC_WITH_URDF
 namespace {
 // The arm of kArm with collision geometry: a cylinder on l1 (0.2 m long, r 0.05, centred 0.1 m up
 // its z), a sphere on l2, a box on the tool (0.02 x 0.3 x 0.04: longest along y) and a mesh on the
@@ -238,4 +233,3 @@ TEST_CASE("urdf: the shipped robots' capsules load, and no self-collision pair t
   const TrajectoryProblem problem(s);
   CHECK_FALSE(problem.endpoint_collision().has_value());
 }
-#endif

@@ -104,7 +104,7 @@ CommandRunner add_bench_command(CLI::App& app) {
   worker->add_option("suite", args->worker_suite, "Suite file")->required();
   worker->group("");
 
-  return [args, sub, merge, summarize, worker]() -> int {
+  return [args, merge, summarize, worker]() -> int {
     if (worker->parsed()) {
       const bench::Suite suite = bench::load_suite(args->worker_suite);
       const SignalStop signals;  // a Ctrl-C reaches the whole process group: end the run as interrupted

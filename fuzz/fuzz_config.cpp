@@ -7,6 +7,7 @@
 
 #include "sextic/backends.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   sextic::register_backends();

@@ -23,15 +23,16 @@
 #include <pagmo/problem.hpp>
 
 #include "../src/optimizers/pagmo_support.hpp"
-#include "sextic/optimizers/random.hpp"
+#include "sextic/support/random.hpp"
 #endif
 #include "sextic/forms/penalty_form.hpp"
-#include "sextic/problem/arm_batch.hpp"
+#include "sextic/model/detail/arm_batch.hpp"
 #include "sextic/collision/fcl_checker.hpp"
 #include "sextic/optimizers/ga.hpp"
-#include "sextic/optimizers/optimizer.hpp"
+#include "sextic/optimizers/run.hpp"
 #include "oracles/reference.hpp"
 #include "sextic/collision/superquadric.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 namespace {
 
@@ -180,7 +181,7 @@ BENCHMARK(BM_EarlyExit_Reference);
 // family evaluates the same feasible motion: the cost of the family alone. Arg: k; bspline: -m.
 Scenario paper_family(long k) {
   Scenario s = sextic::paper_scenario();
-  s.trajectory.kind = k > 0 ? sextic::TrajectoryFamily::Kind::polynomial : sextic::TrajectoryFamily::Kind::bspline;
+  s.trajectory.kind = k > 0 ? sextic::FamilyKind::polynomial : sextic::FamilyKind::bspline;
   s.trajectory.coefficients = static_cast<std::size_t>(k > 0 ? k : -k);
   s.lower.assign(6 * s.trajectory.coefficients, -10.0);
   s.upper.assign(6 * s.trajectory.coefficients, 10.0);

@@ -11,7 +11,7 @@
 # can never disagree.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/paper.yaml)
 file(READ ${PROJECT_SOURCE_DIR}/configs/paper.yaml SEXTIC_PAPER_CONFIG)
-configure_file(paper_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_config.hpp @ONLY)
+configure_file(config/paper_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_config.hpp @ONLY)
 
 # Sanitizer and fuzzing flags travel with the targets (and the installed package), so everything
 # linked against them is instrumented alike.
@@ -51,24 +51,24 @@ sextic_library(sextic_core core
   support/error.cpp
   support/expression.cpp
   support/options.cpp
-  problem/obstacle.cpp
-  problem/obstacle_tree.cpp
+  model/obstacle.cpp
+  model/obstacle_tree.cpp
   problem/polynomial.cpp
   problem/certification.cpp
   problem/parameterization.cpp
   problem/families.cpp
   problem/bernstein.cpp
-  problem/motion.cpp
+  problem/trajectory.cpp
   problem/problem.cpp
   problem/smooth_terms.cpp
   problem/trajectory_problem.cpp
-  problem/robot.cpp
-  problem/scenario.cpp
-  problem/chain_reader.cpp
-  problem/urdf_loader.cpp
-  problem/link_geometry.cpp
-  problem/moveit_scene.cpp
-  problem/trajectory.cpp
+  model/robot.cpp
+  config/scenario_reader.cpp
+  config/chain_reader.cpp
+  config/urdf_loader.cpp
+  model/link_geometry.cpp
+  config/moveit_scene.cpp
+  problem/sextic_joint.cpp
   collision/registry.cpp
   collision/self_collision.cpp
   collision/superquadric.cpp
@@ -81,7 +81,7 @@ sextic_library(sextic_core core
   optimizers/objective.cpp
   optimizers/registry.cpp
   optimizers/stop_reason.cpp
-  optimizers/thread_pool.cpp
+  support/thread_pool.cpp
 )
 target_link_libraries(sextic_core
   PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
@@ -104,7 +104,7 @@ if(SEXTIC_WITH_FCL)
   target_link_libraries(sextic_fcl PUBLIC sextic_core PRIVATE fcl)
 endif()
 if(SEXTIC_WITH_URDF)
-  sextic_library(sextic_urdf urdf problem/urdf_robot.cpp)
+  sextic_library(sextic_urdf urdf config/urdf_robot.cpp)
   target_link_libraries(sextic_urdf PUBLIC sextic_core PRIVATE urdfdom::urdfdom_model)
 endif()
 

@@ -2,7 +2,7 @@
 
 #include <mutex>
 
-#include "sextic/collision/collision.hpp"
+#include "sextic/collision/checker.hpp"
 #include "sextic/optimizers/optimizer.hpp"
 #if SEXTIC_WITH_NLOPT
 #include "sextic/optimizers/nlopt_optimizer.hpp"
@@ -18,7 +18,7 @@
 #include "sextic/collision/fcl_checker.hpp"
 #endif
 #if SEXTIC_WITH_URDF
-#include "sextic/problem/urdf.hpp"
+#include "sextic/config/urdf.hpp"
 #endif
 
 namespace sextic {

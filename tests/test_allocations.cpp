@@ -14,6 +14,7 @@
 #include "cli_helpers.hpp"
 #include "sextic/backends.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};

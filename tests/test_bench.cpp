@@ -12,6 +12,7 @@
 
 #include "cli_helpers.hpp"
 #include "sextic/bench/bench.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
 using namespace sextic::bench;

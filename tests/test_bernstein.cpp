@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "sextic/problem/bernstein.hpp"
+#include "problem/bernstein.hpp"
 
 using namespace sextic;
 

@@ -6,10 +6,11 @@
 
 #include <random>
 
-#include "sextic/collision/collision.hpp"
-#include "sextic/problem/obstacle_tree.hpp"
+#include "sextic/collision/checker.hpp"
+#include "sextic/model/obstacle_tree.hpp"
 #include "sextic/problem/scenario.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
 

@@ -11,13 +11,14 @@
 #include <vector>
 
 #include "cli_helpers.hpp"
-#include "sextic/collision/self_collision.hpp"
+#include "sextic/model/segment_distance.hpp"
 #include "sextic/collision/superquadric.hpp"
-#include "sextic/problem/arm_batch.hpp"
-#include "sextic/problem/link_geometry.hpp"
+#include "sextic/model/detail/arm_batch.hpp"
+#include "sextic/model/link_geometry.hpp"
 #include "sextic/problem/scenario.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/support/error.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
 

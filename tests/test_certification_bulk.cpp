@@ -12,6 +12,7 @@
 
 #include "cli_helpers.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
 

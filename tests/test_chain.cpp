@@ -5,10 +5,11 @@
 #include <numbers>
 #include <random>
 
-#include "sextic/problem/arm_batch.hpp"
-#include "sextic/problem/obstacle.hpp"
-#include "sextic/problem/robot.hpp"
+#include "sextic/model/detail/arm_batch.hpp"
+#include "sextic/model/obstacle.hpp"
+#include "sextic/model/robot.hpp"
 #include "sextic/problem/scenario.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
 constexpr double pi = std::numbers::pi;

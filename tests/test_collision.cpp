@@ -8,6 +8,7 @@
 #include "cli_helpers.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/collision/superquadric.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
 constexpr double pi = std::numbers::pi;

@@ -15,6 +15,7 @@
 #include "sextic/forms/sample_constraints_form.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/support/error.hpp"
+#include "sextic/config/scenario_reader.hpp"
 #include "paper_arm_yaml.hpp"
 
 using namespace sextic;
@@ -25,7 +26,7 @@ const std::vector<double> kStart{0.0, -0.4, 0.3, 1.0, -0.2, 0.5};
 const std::vector<double> kGoal{1.2, 0.4, -0.5, 0.2, 0.9, -0.6};
 const std::string kSexticBounds = "bounds: {lower: -12e-5, upper: 12e-5}\n";
 
-PiecewiseParameterization family(TrajectoryFamilySpec::Kind kind, std::size_t k, double tmin, double tmax) {
+PiecewiseParameterization family(FamilyKind kind, std::size_t k, double tmin, double tmax) {
   return PiecewiseParameterization({kind, k}, kStart, kGoal, tmin, tmax, 101);
 }
 
@@ -66,7 +67,7 @@ std::string num(double v) {
 
 TEST_CASE("every family meets the end conditions for any coefficients") {
   std::mt19937_64 rng(3);
-  for (auto kind : {TrajectoryFamilySpec::Kind::polynomial, TrajectoryFamilySpec::Kind::bspline})
+  for (auto kind : {FamilyKind::polynomial, FamilyKind::bspline})
     for (std::size_t k : {1u, 2u, 4u, 8u}) {
       const auto p = family(kind, k, 4.0, 12.0);
       for (int trial = 0; trial < 20; ++trial) {
@@ -97,7 +98,7 @@ TEST_CASE("polynomial with one coefficient is the paper's sextic: c = G T^6 / 64
   std::vector<double> times(101);
   for (std::size_t k = 0; k < 101; ++k) times[k] = k == 100 ? T : T * static_cast<double>(k) / 100.0;
   const SexticParameterization sextic(kStart, kGoal, T, times);
-  const auto poly = family(TrajectoryFamilySpec::Kind::polynomial, 1, T, T);
+  const auto poly = family(FamilyKind::polynomial, 1, T, T);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-8e-5, 8e-5);
   for (int trial = 0; trial < 50; ++trial) {
@@ -120,9 +121,9 @@ TEST_CASE("exact maxima of velocity, acceleration and jerk bound a dense samplin
   const SexticParameterization sextic(kStart, kGoal, 10.0, std::vector<double>{0.0, 10.0});
   for (int trial = 0; trial < 12; ++trial) {
     std::vector<const Parameterization*> families;
-    const auto poly8 = family(TrajectoryFamilySpec::Kind::polynomial, 8, 5.0, 15.0);
-    const auto poly3 = family(TrajectoryFamilySpec::Kind::polynomial, 3, 10.0, 10.0);
-    const auto spline = family(TrajectoryFamilySpec::Kind::bspline, 6, 5.0, 15.0);
+    const auto poly8 = family(FamilyKind::polynomial, 8, 5.0, 15.0);
+    const auto poly3 = family(FamilyKind::polynomial, 3, 10.0, 10.0);
+    const auto spline = family(FamilyKind::bspline, 6, 5.0, 15.0);
     for (const Parameterization* p : {static_cast<const Parameterization*>(&poly8), static_cast<const Parameterization*>(&poly3),
                                       static_cast<const Parameterization*>(&spline), static_cast<const Parameterization*>(&sextic)}) {
       const bool is_sextic = p == &sextic;
@@ -369,7 +370,7 @@ TEST_CASE("joint_maxima of the polynomial family up to degree 14 agree with a lo
   std::mt19937_64 rng(41);
   int checked = 0;
   for (std::size_t k : {2u, 4u, 6u, 8u, 9u}) {
-    const auto p = family(TrajectoryFamilySpec::Kind::polynomial, k, 4.0, 12.0);
+    const auto p = family(FamilyKind::polynomial, k, 4.0, 12.0);
     for (int trial = 0; trial < 30; ++trial) {
       const std::vector<double> x = random_point(p, rng, trial % 2 ? 0.8 : 0.05, 4.0 + trial % 9);
       const Trajectory t = p.trajectory(x);

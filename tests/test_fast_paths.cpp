@@ -10,11 +10,12 @@
 #include <vector>
 
 #include "cli_helpers.hpp"
-#include "problem/fast_sincos.hpp"
-#include "sextic/collision/collision.hpp"
+#include "model/fast_sincos.hpp"
+#include "sextic/collision/checker.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "oracles/reference.hpp"
-#include "sextic/problem/trajectory.hpp"
+#include "sextic/problem/sextic_joint.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
 

@@ -8,6 +8,7 @@
 #include "sextic/forms/penalty_form.hpp"
 #include "sextic/forms/sample_constraints_form.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
 

@@ -16,8 +16,9 @@
 #include <thread>
 
 #include "cli_helpers.hpp"
-#include "sextic/optimizers/optimizer.hpp"
+#include "sextic/optimizers/run.hpp"
 #include "sextic/problem/scenario.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
 namespace fs = std::filesystem;

@@ -9,7 +9,7 @@
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 
-#include "sextic/problem/urdf.hpp"
+#include "sextic/config/urdf.hpp"
 
 using namespace sextic;
 

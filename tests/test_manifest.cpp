@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_helpers.hpp"
-#include "sextic/problem/kinematics_path.hpp"
+#include "sextic/support/instruction_set.hpp"
 
 using namespace sextic_test;
 namespace fs = std::filesystem;

@@ -6,7 +6,8 @@
 
 #include "shifted_sphere.hpp"
 #include "sextic/optimizers/ga.hpp"
-#include "sextic/optimizers/optimizer.hpp"
+#include "sextic/config/scenario_reader.hpp"
+#include "sextic/optimizers/run.hpp"
 
 using namespace sextic;
 

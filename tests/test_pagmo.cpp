@@ -24,10 +24,11 @@
 #include "optimizers/pagmo_support.hpp"
 #include "sextic/backends.hpp"
 #include "sextic/optimizers/chain.hpp"
-#include "sextic/optimizers/optimizer.hpp"
+#include "sextic/optimizers/run.hpp"
 #include "sextic/optimizers/pagmo_optimizer.hpp"
 #include "sextic/optimizers/pareto_optimizer.hpp"
-#include "sextic/optimizers/random.hpp"
+#include "sextic/support/random.hpp"
+#include "sextic/config/scenario_reader.hpp"
 #include "shifted_sphere.hpp"
 
 using namespace sextic;

@@ -15,6 +15,7 @@
 #include "sextic/forms/sample_constraints_form.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/support/error.hpp"
+#include "sextic/config/scenario_reader.hpp"
 #include "paper_arm_yaml.hpp"
 
 using namespace sextic;
@@ -132,7 +133,7 @@ TEST_CASE("family position extremes: the Bernstein search against 1e5 samples an
   const std::vector<double> start{0.0, -0.4, 0.3, 1.0, -0.2, 0.5}, goal{1.2, 0.4, -0.5, 0.2, 0.9, -0.6};
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  using Kind = TrajectoryFamilySpec::Kind;
+  using Kind = FamilyKind;
   for (const auto& [kind, k] : std::vector<std::pair<Kind, std::size_t>>{
            {Kind::polynomial, 1}, {Kind::polynomial, 4}, {Kind::polynomial, 9}, {Kind::bspline, 2}, {Kind::bspline, 6}}) {
     const PiecewiseParameterization p({kind, k}, start, goal, 6.0, 14.0, 101);
@@ -162,7 +163,7 @@ TEST_CASE("polynomial with one coefficient: the same position extremes as the se
   // c = G T^6 / 64 makes the family's motion the sextic's (test_families.cpp).
   const std::vector<double> start{0.2, -0.1}, goal{1.1, -0.9};
   const double T = 8.0;
-  const PiecewiseParameterization family({TrajectoryFamilySpec::Kind::polynomial, 1}, start, goal, T, T, 51);
+  const PiecewiseParameterization family({FamilyKind::polynomial, 1}, start, goal, T, T, 51);
   const SexticParameterization sextic(start, goal, T, {0.0, T});
   for (const double g : {-6e-5, -1e-5, 0.0, 2e-5, 9e-5}) {
     const std::vector<double> gs{g, -g}, cs{g * std::pow(T, 6) / 64.0, -g * std::pow(T, 6) / 64.0};

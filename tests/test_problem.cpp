@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sextic/problem/trajectory_problem.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
 

@@ -12,6 +12,7 @@
 #include "cli_helpers.hpp"
 #include "sextic/bench/bench.hpp"
 #include "sextic/collision/superquadric.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
 namespace fs = std::filesystem;
@@ -177,8 +178,8 @@ class NanPoints final : public Optimizer {
     return {StopCause::other, "done"};
   }
 };
-const bool registered = register_optimizer({"test_throws", "throws (tests only)", {}, [](const Options&) { return std::make_unique<Throwing>(); }, {}}) &&
-                        register_optimizer({"test_nan", "evaluates NaN (tests only)", {}, [](const Options&) { return std::make_unique<NanPoints>(); }, {}});
+const bool registered = register_optimizer({.name = "test_throws", .description = "throws (tests only)", .make = [](const Options&) { return std::make_unique<Throwing>(); }}) &&
+                        register_optimizer({.name = "test_nan", .description = "evaluates NaN (tests only)", .make = [](const Options&) { return std::make_unique<NanPoints>(); }});
 }  // namespace
 
 TEST_CASE("a solver that throws or feeds NaN is a failed run with its reason, and the bench goes on") {

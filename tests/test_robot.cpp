@@ -4,8 +4,9 @@
 #include <numbers>
 #include <random>
 
-#include "sextic/problem/robot.hpp"
+#include "sextic/model/robot.hpp"
 #include "sextic/problem/scenario.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
 constexpr double pi = std::numbers::pi;

@@ -12,10 +12,11 @@
 
 #include "cli_helpers.hpp"
 #include "sextic/bench/robot_scene_generator.hpp"
-#include "sextic/collision/self_collision.hpp"
-#include "sextic/problem/moveit_scene.hpp"
+#include "sextic/model/segment_distance.hpp"
+#include "sextic/config/moveit_scene.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/support/error.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 namespace fs = std::filesystem;
 using namespace sextic;

@@ -5,6 +5,7 @@
 
 #include "cli_helpers.hpp"
 #include "sextic/problem/scenario.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
 constexpr double pi = std::numbers::pi;

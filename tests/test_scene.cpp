@@ -3,7 +3,7 @@
 
 #include <numbers>
 
-#include "sextic/problem/moveit_scene.hpp"
+#include "sextic/config/moveit_scene.hpp"
 #include "sextic/problem/scenario.hpp"
 #include "sextic/support/error.hpp"
 

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <random>
 
-#include "sextic/problem/trajectory.hpp"
+#include "sextic/problem/sextic_joint.hpp"
 
 using sextic::SexticJoint;
 

@@ -11,8 +11,9 @@
 
 #include "sextic/problem/scenario.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
-#include "sextic/problem/urdf.hpp"
+#include "sextic/config/urdf.hpp"
 #include "sextic/support/error.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
 

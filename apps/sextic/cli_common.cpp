@@ -10,7 +10,8 @@
 #include <sstream>
 
 #include "sextic/support/expression.hpp"
-#include "sextic/optimizers/thread_pool.hpp"
+#include "sextic/support/thread_pool.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 namespace sextic::cli {
 

@@ -3,7 +3,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "sextic/collision/collision.hpp"
+#include "sextic/collision/checker.hpp"
 #include "sextic/optimizers/optimizer.hpp"
 
 namespace sextic::cli {

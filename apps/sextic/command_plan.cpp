@@ -12,7 +12,7 @@
 #include "json_output.hpp"
 #include "manifest.hpp"
 #include "output_files.hpp"
-#include "sextic/optimizers/optimizer.hpp"
+#include "sextic/optimizers/run.hpp"
 #include "view_page.hpp"
 
 namespace sextic::cli {
@@ -222,13 +222,7 @@ CommandRunner add_plan_command(CLI::App& app) {
                        blocked->message);
 
     {  // The optimizer's name and options are checked before the output folder, as before any work.
-      const OptimizerRegistry& registry = OptimizerRegistry::instance();
-      const OptimizerEntry* entry = registry.find(settings.optimizer);
-      if (!entry) throw InputError(settings.where, "optimizer.name", registry.unknown(settings.optimizer));
-      (void)entry->make(entry->passthrough_prefix.empty()
-                            ? Options::resolve(entry->options, settings.options, "optimizer.options")
-                            : Options::resolve_with_extra(entry->options, settings.options, "optimizer.options",
-                                                          entry->passthrough_prefix));
+      (void)find_optimizer(settings.optimizer, settings.where).build(settings.options, "optimizer.options");
     }
     // An unnamed scenario is named by its file's stem, as in bench (docs/config.md).
     const std::string scenario_name =

@@ -12,10 +12,11 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "sextic/collision/self_collision.hpp"
-#include "sextic/optimizers/random.hpp"
+#include "sextic/model/segment_distance.hpp"
+#include "sextic/support/random.hpp"
 #include "sextic/problem/scenario.hpp"
 #include "sextic/support/error.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 namespace sextic::cli {
 namespace {

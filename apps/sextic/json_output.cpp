@@ -119,11 +119,8 @@ nlohmann::json to_json(const Scenario& s) {
     j["limits"]["position"] = s.position_limits == PositionLimits::continuous ? "continuous" : "ends";
   j["fitness"] = {{"n1", s.weights.n1}, {"n2", s.weights.n2}};
   if (s.weights.n3 != 0.0) j["fitness"]["n3"] = s.weights.n3;
-  if (s.trajectory.kind != TrajectoryFamily::Kind::sextic) {
-    const bool polynomial = s.trajectory.kind == TrajectoryFamily::Kind::polynomial;
-    j["trajectory"] = {{"type", polynomial ? "polynomial" : "bspline"},
-                       {polynomial ? "free_coefficients" : "control_points", s.trajectory.coefficients}};
-  }
+  if (const FamilyInfo& family = family_info(s.trajectory.kind); !family.count_key.empty())
+    j["trajectory"] = {{"type", family.name}, {family.count_key, s.trajectory.coefficients}};
   nlohmann::json obstacles = nlohmann::json::array();
   auto vec = [](const Vec3& v) { return nlohmann::json{v.x(), v.y(), v.z()}; };
   auto mat = [&](const Mat3& m) { return nlohmann::json{vec(m.row(0)), vec(m.row(1)), vec(m.row(2))}; };

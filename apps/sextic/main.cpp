@@ -9,7 +9,7 @@
 #include "commands.hpp"
 #include "manifest.hpp"
 #include "sextic/backends.hpp"
-#include "sextic/problem/kinematics_path.hpp"
+#include "sextic/support/instruction_set.hpp"
 
 int main(int argc, char** argv) {
   using namespace sextic::cli;

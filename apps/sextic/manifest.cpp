@@ -12,7 +12,7 @@
 #include "build_info.hpp"
 #include "output_files.hpp"
 #include "sextic/backends.hpp"
-#include "sextic/problem/kinematics_path.hpp"
+#include "sextic/support/instruction_set.hpp"
 
 namespace sextic::cli {
 namespace {

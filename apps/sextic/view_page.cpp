@@ -11,6 +11,7 @@
 #include "json_output.hpp"
 #include "sextic/support/error.hpp"
 #include "sextic/collision/superquadric.hpp"
+#include "sextic/config/scenario_reader.hpp"
 #include "web_assets.hpp"
 
 namespace sextic::cli {

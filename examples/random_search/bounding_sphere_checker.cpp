@@ -6,7 +6,7 @@
 #include <limits>
 #include <memory>
 
-#include <sextic/collision/collision.hpp>
+#include <sextic/collision/checker.hpp>
 
 namespace {
 

@@ -8,6 +8,8 @@
 
 #include <sextic/optimizers/optimizer.hpp>
 #include <sextic/problem/trajectory_problem.hpp>
+#include "sextic/config/scenario_reader.hpp"
+#include "sextic/optimizers/run.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 2) {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include <sextic/optimizers/optimizer.hpp>
-#include <sextic/optimizers/random.hpp>
+#include <sextic/support/random.hpp>
 
 namespace {
 
@@ -35,11 +35,10 @@ class RandomSearch final : public sextic::Optimizer {
 
 // The registration line.
 const bool registered = sextic::register_optimizer({
-    "random_search",
-    "uniform random points within the bounds (out-of-tree example)",
-    {{"batch", sextic::OptionType::integer, std::int64_t{64}, "points drawn and evaluated together", {}, 1, 1e6}},
-    [](const sextic::Options& o) { return std::make_unique<RandomSearch>(o.integer("batch")); },
-    {},
+    .name = "random_search",
+    .description = "uniform random points within the bounds (out-of-tree example)",
+    .options = {{"batch", sextic::OptionType::integer, std::int64_t{64}, "points drawn and evaluated together", {}, 1, 1e6}},
+    .make = [](const sextic::Options& o) { return std::make_unique<RandomSearch>(o.integer("batch")); },
 });
 
 }  // namespace

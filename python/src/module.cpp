@@ -3,7 +3,7 @@
 
 #include "common.hpp"
 #include "sextic/backends.hpp"
-#include "sextic/collision/collision.hpp"
+#include "sextic/collision/checker.hpp"
 
 namespace sextic::python {
 namespace {
@@ -68,7 +68,7 @@ PYBIND11_MODULE(_sextic, m) {
         py::list out = registry_listing(OptimizerRegistry::instance().entries());
         for (std::size_t i = 0; i < out.size(); ++i) {
           const auto& entry = OptimizerRegistry::instance().entries()[i];
-          out[i]["serialized"] = entry.serialized;
+          out[i]["serialized"] = entry.traits.serialized;
         }
         return out;
       },

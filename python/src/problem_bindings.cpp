@@ -7,6 +7,7 @@
 #include "json_output.hpp"
 #include "sextic/forms/constrained_form.hpp"
 #include "sextic/forms/penalty_form.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 namespace sextic::python {
 namespace {

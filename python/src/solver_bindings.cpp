@@ -137,7 +137,7 @@ void register_python_optimizer(const std::string& name, const py::object& factor
   entry.options = specs;
   // Python code runs under the GIL: two such runs at once would take turns, and their wall times
   // would count the waiting. The bench starts one at a time (and other runs beside it).
-  entry.serialized = true;
+  entry.traits.serialized = true;
   entry.make = [name](const Options& resolved) -> std::unique_ptr<Optimizer> {
     py::gil_scoped_acquire gil;
     py::dict kwargs;

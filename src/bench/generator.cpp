@@ -5,7 +5,9 @@
 
 #include "sextic/bench/bench.hpp"
 #include "bench/yaml_numbers.hpp"
-#include "sextic/optimizers/random.hpp"
+#include "sextic/support/random.hpp"
+#include "sextic/config/scenario_reader.hpp"
+#include "sextic/optimizers/run.hpp"
 
 namespace sextic::bench {
 namespace {

@@ -12,9 +12,10 @@
 #include <Eigen/Cholesky>
 
 #include "bench/yaml_numbers.hpp"
-#include "sextic/collision/self_collision.hpp"
-#include "sextic/optimizers/random.hpp"
+#include "sextic/model/segment_distance.hpp"
+#include "sextic/support/random.hpp"
 #include "sextic/support/error.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 namespace sextic::bench {
 namespace {

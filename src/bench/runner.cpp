@@ -11,7 +11,8 @@
 
 #include "sextic/bench/bench.hpp"
 #include "sextic/bench/worker.hpp"
-#include "sextic/optimizers/thread_pool.hpp"
+#include "sextic/support/thread_pool.hpp"
+#include "sextic/optimizers/run.hpp"
 
 namespace sextic::bench {
 namespace {

@@ -5,10 +5,11 @@
 #include <set>
 #include <sstream>
 
-#include "problem/input_file.hpp"
-#include "problem/yaml_reader.hpp"
+#include "config/input_file.hpp"
+#include "config/yaml_reader.hpp"
 #include "sextic/bench/bench.hpp"
-#include "sextic/optimizers/random.hpp"
+#include "sextic/support/random.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 namespace sextic::bench {
 namespace {
@@ -115,11 +116,7 @@ Suite load_suite(const std::filesystem::path& path) {
     // Check the name and options now, not an hour into the bench.
     const OptimizerEntry* entry = OptimizerRegistry::instance().find(solver.optimizer);
     if (!entry) r.fail(solvers[i]["optimizer"], field + ".optimizer", OptimizerRegistry::instance().unknown(solver.optimizer));
-    const Options options = entry->passthrough_prefix.empty()
-                                ? Options::resolve(entry->options, solver.options, field + ".options")
-                                : Options::resolve_with_extra(entry->options, solver.options, field + ".options",
-                                                              entry->passthrough_prefix);
-    (void)entry->make(options);
+    (void)entry->build(solver.options, field + ".options");
     suite.solvers.push_back(std::move(solver));
   }
   if (const YAML::Node budgets = root["budgets"]; budgets.IsDefined()) {

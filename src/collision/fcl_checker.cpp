@@ -1,6 +1,6 @@
 #include "sextic/collision/fcl_checker.hpp"
 #include "sextic/support/overloaded.hpp"
-#include "sextic/problem/obstacle_tree.hpp"
+#include "sextic/model/obstacle_tree.hpp"
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>

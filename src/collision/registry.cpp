@@ -2,7 +2,7 @@
 #include <array>
 #include <cmath>
 
-#include "sextic/collision/collision.hpp"
+#include "sextic/collision/checker.hpp"
 #include "sextic/collision/self_collision.hpp"
 #include "sextic/collision/superquadric.hpp"
 #include "sextic/support/overloaded.hpp"

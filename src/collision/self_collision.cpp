@@ -1,39 +1,12 @@
 #include "sextic/collision/self_collision.hpp"
 
-#include "problem/vector_versions.hpp"
+#include "support/vector_versions.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace sextic {
-
-SegmentPairDistance segment_pair_distance(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1) {
-  // Minimize |a0 + s u - b0 - t v|^2 over the unit square: the unconstrained optimum in s clamped,
-  // t from it clamped, then s again from the clamped t (exact for this convex quadratic).
-  const Vec3 u = a1 - a0, v = b1 - b0, w = a0 - b0;
-  const double uu = u.squaredNorm(), vv = v.squaredNorm(), uv = u.dot(v), uw = u.dot(w), vw = v.dot(w);
-  double s = 0.0, t = 0.0;
-  if (uu <= 0.0 && vv <= 0.0) {
-    // two points
-  } else if (uu <= 0.0) {
-    t = std::clamp(vw / vv, 0.0, 1.0);
-  } else if (vv <= 0.0) {
-    s = std::clamp(-uw / uu, 0.0, 1.0);
-  } else {
-    const double denominator = uu * vv - uv * uv;  // >= 0; 0 when parallel
-    s = denominator > 1e-12 * uu * vv ? std::clamp((uv * vw - vv * uw) / denominator, 0.0, 1.0) : 0.0;
-    t = (uv * s + vw) / vv;
-    if (t < 0.0) {
-      t = 0.0;
-      s = std::clamp(-uw / uu, 0.0, 1.0);
-    } else if (t > 1.0) {
-      t = 1.0;
-      s = std::clamp((uv - uw) / uu, 0.0, 1.0);
-    }
-  }
-  return {(w + s * u - t * v).norm(), s, t};
-}
 
 namespace {
 

@@ -1,6 +1,6 @@
 #include "sextic/collision/superquadric.hpp"
-#include "problem/vector_versions.hpp"
-#include "sextic/problem/obstacle_tree.hpp"
+#include "support/vector_versions.hpp"
+#include "sextic/model/obstacle_tree.hpp"
 #include "sextic/support/overloaded.hpp"
 #include "support/safeguarded_newton.hpp"
 

@@ -38,12 +38,6 @@ class PenaltySink final : public SmoothTermsSink {
   std::span<double> gradient_;
 };
 
-const SmoothTerms& smooth_terms_of(const Problem& problem) {
-  const auto* terms = dynamic_cast<const SmoothTerms*>(&problem);
-  if (!terms) throw std::logic_error("this problem has no smooth terms: no penalty or per-sample form");
-  return *terms;
-}
-
 }  // namespace
 
 std::vector<OptionSpec> penalty_options() {
@@ -70,14 +64,14 @@ ContinuationSettings continuation_settings(const Options& options) {
 }
 
 PenaltyForm::PenaltyForm(Objective& objective, PenaltySettings settings)
-    : objective_(objective), terms_(smooth_terms_of(objective.problem())), settings_(std::move(settings)) {
+    : objective_(objective), terms_(required_smooth_terms(objective.problem())), settings_(std::move(settings)) {
   if (settings_.smoothing.empty()) settings_.smoothing = terms_.default_smoothing();
   if (settings_.smoothing.size() != terms_.smoothing_names().size())
     throw std::invalid_argument("the penalty form needs one smoothing width per smoothed part of the cost");
 }
 
 bool PenaltyForm::available(const Problem& problem) noexcept {
-  return dynamic_cast<const SmoothTerms*>(&problem) != nullptr;
+  return problem.smooth_side() != nullptr;
 }
 
 double PenaltyForm::value(std::span<const double> x, std::span<double> gradient) {

@@ -32,16 +32,10 @@ class ConstraintSink final : public SmoothTermsSink {
   std::span<double> values_, jacobian_;
 };
 
-const SmoothTerms& smooth_terms_of(const Problem& problem) {
-  const auto* terms = dynamic_cast<const SmoothTerms*>(&problem);
-  if (!terms) throw std::logic_error("this problem has no smooth terms: no penalty or per-sample form");
-  return *terms;
-}
-
 }  // namespace
 
 SampleConstraintsForm::SampleConstraintsForm(Objective& objective, SampleConstraintSettings settings)
-    : objective_(objective), terms_(smooth_terms_of(objective.problem())), settings_(std::move(settings)) {
+    : objective_(objective), terms_(required_smooth_terms(objective.problem())), settings_(std::move(settings)) {
   if (settings_.smoothing.empty()) settings_.smoothing = terms_.default_smoothing();
   if (settings_.smoothing.size() != terms_.smoothing_names().size())
     throw std::invalid_argument("the per-sample form needs one smoothing width per smoothed part of the cost");

@@ -73,29 +73,26 @@ ChainOptimizer::ChainOptimizer(std::vector<ChainStage> stages) {
   }
   if (given > 1.0 + 1e-12)
     throw InputError(stages.front().where, std::string(kField), "the stages' shares add up to more than 1");
-  const OptimizerRegistry& registry = OptimizerRegistry::instance();
   for (std::size_t i = 0; i < stages.size(); ++i) {
     ChainStage& s = stages[i];
     const std::string field = std::string(kField) + "." + std::to_string(i);
-    if (s.optimizer == "chain") throw InputError(s.where, field + ".optimizer", "a chain cannot hold a chain");
-    const OptimizerEntry* entry = registry.find(s.optimizer);
-    if (!entry) throw InputError(s.where, field + ".optimizer", registry.unknown(s.optimizer));
+    const OptimizerEntry* entry = &find_optimizer(s.optimizer, s.where, field + ".optimizer");
+    if (entry->traits.runs_others)
+      throw InputError(s.where, field + ".optimizer", "a chain cannot hold a chain");
     Stage stage;
     stage.share = s.share > 0.0 ? s.share : (open > 0 ? (1.0 - given) / static_cast<double>(open) : 0.0);
     stage.specs = entry->options;
     stage.start_given = has_option(entry->options, "start", "given") && has_option(entry->options, "start_point");
     stage.start_best = has_option(entry->options, "start", "best");
     // Validate now (the start point added at run time is checked then).
-    (void)entry->make(entry->passthrough_prefix.empty()
-                          ? Options::resolve(entry->options, s.options, field)
-                          : Options::resolve_with_extra(entry->options, s.options, field, entry->passthrough_prefix));
+    (void)entry->build(s.options, field);
     stage.spec = std::move(s);
     stages_.push_back(std::move(stage));
   }
 }
 
 StopReason ChainOptimizer::minimize(Objective& objective, std::uint64_t seed) {
-  const OptimizerRegistry& registry = OptimizerRegistry::instance();
+  const OptimizerRegistry& registry = OptimizerRegistry::instance();  // the stages' entries, found at construction
   const std::int64_t total = objective.remaining();
   const bool limited = total != std::numeric_limits<std::int64_t>::max();
   reasons_.clear();
@@ -115,10 +112,7 @@ StopReason ChainOptimizer::minimize(Objective& objective, std::uint64_t seed) {
         raw["start"] = RawOption{"best", {}};
       }
     }
-    const Options options = entry->passthrough_prefix.empty()
-                                ? Options::resolve(entry->options, raw, field)
-                                : Options::resolve_with_extra(entry->options, raw, field, entry->passthrough_prefix);
-    std::unique_ptr<Optimizer> optimizer = entry->make(options);
+    std::unique_ptr<Optimizer> optimizer = entry->build(raw, field);
     spent_share += stage.share;
     // The last stage takes whatever is left; the others end at their cumulative share.
     const bool final_stage = i + 1 == stages_.size();
@@ -166,6 +160,8 @@ OptimizerEntry ChainOptimizer::registry_entry() {
                       "options and share of the budget (stages.I.optimizer, stages.I.share, stages.I.OPTION)";
   entry.passthrough_prefix = "stages.";
   entry.make = [](const Options& o) { return std::make_unique<ChainOptimizer>(parse(o)); };
+  entry.traits.runs_others = true;
+  entry.inner_optimizers = stage_optimizers;
   return entry;
 }
 

@@ -274,7 +274,8 @@ StopReason IpoptOptimizer::minimize(Objective& objective, std::uint64_t seed) {
 OptimizerEntry IpoptOptimizer::registry_entry() {
   OptimizerEntry entry;
   entry.name = "ipopt";
-  entry.serialized = true;
+  entry.traits.serialized = true;
+  entry.traits.gradient_based = true;
   entry.description = "Ipopt on the smoothed penalty form with exact gradients (penalty continuation), "
                       "or on per-sample constraints; any Ipopt option as ipopt.NAME";
   entry.options = settings_table().specs();

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "sextic/optimizers/optimizer.hpp"
-#include "sextic/optimizers/random.hpp"
+#include "sextic/support/random.hpp"
 
 namespace sextic::detail {
 

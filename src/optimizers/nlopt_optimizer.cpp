@@ -353,6 +353,7 @@ std::vector<OptimizerEntry> NloptOptimizer::short_entries() {
   entries.push_back(short_entry("isres", "GN_ISRES",
                                 "NLopt's improved stochastic ranking evolution strategy (GN_ISRES) on the constrained form",
                                 constrained));
+  entries.back().traits.constrained = true;
   return entries;
 }
 

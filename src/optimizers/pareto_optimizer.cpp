@@ -14,6 +14,7 @@
 #include <pagmo/utils/multi_objective.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -32,9 +33,7 @@ constexpr double kInfeasibleTheta = 1e4, kInfeasibleC = 1e7;
 
 struct MoEvaluator {
   Objective* objective = nullptr;
-  const TrajectoryProblem* problem = nullptr;
-  const TrajectoryProblem* theta = nullptr;  // the same scenario with weights (1, 0): cost = f_theta
-  const TrajectoryProblem* path = nullptr;   // weights (0, 1): cost = f_c
+  const Problem* problem = nullptr;  // with two objectives (f_theta, f_c)
   const detail::UnitBox* box = nullptr;
   std::vector<ParetoPoint>* archive = nullptr;  // every feasible point evaluated, in order
 
@@ -49,13 +48,15 @@ struct MoEvaluator {
       ParetoPoint& p = points[i];
       box->to_problem(u + i * n, p.g);
       p.fitness = problem->fitness(p.g);
+      std::array<double, 2> f{};
+      problem->objectives(p.g, f);
       if (p.fitness < 0.0) {
-        p.f_theta = theta->cost(p.g);
-        p.f_c = path->cost(p.g);
+        p.f_theta = f[0];
+        p.f_c = f[1];
       } else {
         // Ordered by the objectives, behind every feasible point.
-        p.f_theta = kInfeasibleTheta + theta->cost(p.g);
-        p.f_c = kInfeasibleC + path->cost(p.g);
+        p.f_theta = kInfeasibleTheta + f[0];
+        p.f_c = kInfeasibleC + f[1];
       }
     };
     if (allowed == 1) one(0);
@@ -285,17 +286,16 @@ ParetoOptimizer::ParetoOptimizer(std::string algorithm, Options options)
 }
 
 StopReason ParetoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
-  const auto* problem = dynamic_cast<const TrajectoryProblem*>(&objective.problem());
-  if (!problem) throw std::invalid_argument("multi-objective optimizers need a trajectory problem");
+  const Problem* problem = &objective.problem();
+  if (problem->objective_count() != 2)
+    throw std::invalid_argument("the multi-objective optimizers need a problem with two objectives (f_theta, f_c)");
   const MoAlgorithm& a = find_mo(algorithm_);
-  Scenario theta_scenario = problem->scenario(), path_scenario = problem->scenario();
-  theta_scenario.weights = {1.0, 0.0};
-  path_scenario.weights = {0.0, 1.0};
-  const TrajectoryProblem theta(theta_scenario), path(path_scenario);
   if (options_.text("reference").empty()) {
     const std::vector<double> quintic(problem->dimension(), 0.0);
-    ref_theta_ = 2.0 * theta.cost(quintic);
-    ref_c_ = 2.0 * path.cost(quintic);
+    std::array<double, 2> f{};
+    problem->objectives(quintic, f);
+    ref_theta_ = 2.0 * f[0];
+    ref_c_ = 2.0 * f[1];
   }
   names_.clear();
   for (std::size_t j = 0; j < problem->dimension(); ++j) {
@@ -307,7 +307,7 @@ StopReason ParetoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
   detail::UnitBox box(objective);
   const std::size_t n = box.size(), np = static_cast<std::size_t>(options_.integer("population"));
   std::vector<ParetoPoint> archive;
-  MoEvaluator evaluator{&objective, problem, &theta, &path, &box, &archive};
+  MoEvaluator evaluator{&objective, problem, &box, &archive};
   pagmo::problem prob{MoUdp{&evaluator}};
 
   Random random(seed);
@@ -346,11 +346,16 @@ StopReason ParetoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
 
   front_ = non_dominated(std::move(archive));
   if (options_.boolean("certify")) {
+    // 0: not certified, 1: certified, 2: the problem cannot certify.
     std::vector<char> certified(front_.size(), 0);
     objective.pool().parallel_for(front_.size(), [&](std::size_t i) {
-      certified[i] = problem->certify(front_[i].g).collision_free ? 1 : 0;
+      const std::optional<bool> c = problem->certified(front_[i].g);
+      certified[i] = c ? (*c ? 1 : 0) : 2;
     });
-    for (std::size_t i = 0; i < front_.size(); ++i) front_[i].certified = certified[i] != 0;
+    for (std::size_t i = 0; i < front_.size(); ++i) {
+      if (certified[i] == 2) throw std::invalid_argument("certify: this problem cannot certify its motions");
+      front_[i].certified = certified[i] != 0;
+    }
   }
   hypervolume_ = front_hypervolume(front_, ref_theta_, ref_c_);
   return reason;
@@ -383,6 +388,7 @@ std::vector<OptimizerEntry> ParetoOptimizer::registry_entries() {
     entry.options = mo_common_specs();
     for (const OptionSpec& s : a.specs) entry.options.push_back(s);
     entry.make = [name = a.name](const Options& o) { return std::make_unique<ParetoOptimizer>(name, o); };
+    entry.traits.multi_objective = true;
     entries.push_back(std::move(entry));
   }
   return entries;

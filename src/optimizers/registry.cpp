@@ -4,6 +4,7 @@
 #include "sextic/optimizers/chain.hpp"
 #include "sextic/optimizers/ga.hpp"
 #include "sextic/optimizers/optimizer.hpp"
+#include "sextic/optimizers/run.hpp"
 
 namespace sextic {
 
@@ -20,13 +21,28 @@ OptimizerRegistry& OptimizerRegistry::instance() {
   return registry;
 }
 
+Options OptimizerEntry::resolve(const RawOptions& raw, const std::string& field) const {
+  return passthrough_prefix.empty() ? Options::resolve(options, raw, field)
+                                    : Options::resolve_with_extra(options, raw, field, passthrough_prefix);
+}
+
+const OptimizerEntry& find_optimizer(const std::string& name, const SourceLocation& where, const std::string& field) {
+  const OptimizerRegistry& registry = OptimizerRegistry::instance();
+  const OptimizerEntry* entry = registry.find(name);
+  if (!entry) throw InputError(where, field, registry.unknown(name));
+  return *entry;
+}
+
 bool runs_serialized(const std::string& optimizer, const RawOptions& options) {
   const OptimizerEntry* entry = OptimizerRegistry::instance().find(optimizer);
   if (!entry) return false;
-  if (entry->serialized) return true;
-  if (entry->name == "chain")  // a chain cannot hold a chain
-    for (const std::string& stage : ChainOptimizer::stage_optimizers(options))
-      if (stage != "chain" && runs_serialized(stage, {})) return true;
+  if (entry->traits.serialized) return true;
+  if (entry->traits.runs_others && entry->inner_optimizers)
+    for (const std::string& inner : entry->inner_optimizers(options)) {
+      const OptimizerEntry* e = OptimizerRegistry::instance().find(inner);
+      // An optimizer that runs others cannot be one of them (a chain cannot hold a chain).
+      if (e && !e->traits.runs_others && runs_serialized(inner, {})) return true;
+    }
   return false;
 }
 
@@ -36,13 +52,8 @@ bool register_optimizer(OptimizerEntry entry) {
 }
 
 OptimizerResult run_optimizer(const TrajectoryProblem& problem, const RunSettings& settings) {
-  const OptimizerRegistry& registry = OptimizerRegistry::instance();
-  const OptimizerEntry* entry = registry.find(settings.optimizer);
-  if (!entry) throw InputError(settings.where, "optimizer.name", registry.unknown(settings.optimizer));
-  const Options options = entry->passthrough_prefix.empty()
-                              ? Options::resolve(entry->options, settings.options, "optimizer.options")
-                              : Options::resolve_with_extra(entry->options, settings.options, "optimizer.options",
-                                                            entry->passthrough_prefix);
+  const OptimizerEntry* entry = &find_optimizer(settings.optimizer, settings.where);
+  const Options options = entry->resolve(settings.options, "optimizer.options");
   std::unique_ptr<Optimizer> optimizer = entry->make(options);
   ThreadPool pool(settings.threads);
   Objective objective(problem, settings.budget, pool, settings.observer, settings.stop);

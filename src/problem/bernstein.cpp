@@ -1,12 +1,12 @@
-#include "sextic/problem/bernstein.hpp"
+#include "problem/bernstein.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 
-#include "problem/vector_versions.hpp"
-#include "sextic/problem/kinematics_path.hpp"
+#include "support/vector_versions.hpp"
+#include "sextic/support/instruction_set.hpp"
 
 
 namespace sextic {
@@ -323,7 +323,7 @@ std::optional<PolynomialExtremum> bernstein_max_abs_split(const double* c, const
 }
 
 // The tables' linear combination, compiled for several instruction sets like the batched
-// kinematics (problem/vector_versions.hpp); kinematics_path() picks the version.
+// kinematics (support/vector_versions.hpp); kinematics_path() picks the version.
 
 namespace {
 

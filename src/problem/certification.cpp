@@ -4,7 +4,7 @@
 #include <array>
 #include <limits>
 
-#include "sextic/problem/arm_batch.hpp"
+#include "sextic/model/detail/arm_batch.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 
 namespace sextic {

@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "sextic/problem/bernstein.hpp"
-#include "sextic/problem/limits.hpp"
+#include "problem/bernstein.hpp"
+#include "sextic/support/input_limits.hpp"
 #include "sextic/problem/parameterization.hpp"
 #include "support/safeguarded_newton.hpp"
 
@@ -115,7 +115,7 @@ JointMaxima PiecewiseParameterization::joint_maxima(std::span<const double> x, s
   return best;
 }
 
-PiecewiseParameterization::PiecewiseParameterization(const TrajectoryFamilySpec& family, std::span<const double> start,
+PiecewiseParameterization::PiecewiseParameterization(const TrajectoryFamily& family, std::span<const double> start,
                                                      std::span<const double> goal, double duration_min,
                                                      double duration_max, std::size_t samples)
     : Parameterization(start, goal, samples),
@@ -125,7 +125,7 @@ PiecewiseParameterization::PiecewiseParameterization(const TrajectoryFamilySpec&
   if (k_ < 1) throw std::invalid_argument("a trajectory family needs at least one free coefficient per joint");
   if (!(duration_min > 0.0) || !(duration_max >= duration_min))
     throw std::invalid_argument("the duration range must be positive and ordered");
-  if (family.kind == TrajectoryFamilySpec::Kind::polynomial) {
+  if (family.kind == FamilyKind::polynomial) {
     // q = q0 + D s(u) + (v^2 - 1)^3 sum_i c_i P_i(v), v = 2u - 1 in [-1, 1]. Shifted Legendre
     // polynomials: orthogonal on [0, 1], bounded by 1, with small coefficients in v, so the
     // coefficients are near-independent and none needs a scale of its own (monomials t^i would be
@@ -222,7 +222,7 @@ PiecewiseParameterization::PiecewiseParameterization(const TrajectoryFamilySpec&
   fixed_samples_.front() = 0.0;
   fixed_samples_.back() = 1.0;
   for (std::size_t i = 0; i < k_; ++i) basis_[i] = basis_[(n - 1) * k_ + i] = 0.0;
-  // The same pieces in the Bernstein basis, for the maxima (sextic/problem/bernstein.hpp).
+  // The same pieces in the Bernstein basis, for the maxima (problem/bernstein.hpp).
   for (const auto& piece : basis_pieces_)
     for (const WidePolynomial& b : piece) bernstein_degree_ = std::max(bernstein_degree_, b.degree());
   for (const WidePolynomial& f : fixed_) bernstein_degree_ = std::max(bernstein_degree_, f.degree());
@@ -295,7 +295,7 @@ void PiecewiseParameterization::check(std::span<const double> x) const {
       const double c = x[j * k_ + i];
       const std::string name = "coefficient " + std::to_string(i + 1) + " of joint " + std::to_string(j + 1);
       if (!std::isfinite(c)) throw std::invalid_argument(name + " is not a finite number");
-      // As for the sextic's G: past 1e4 rad (sextic/problem/limits.hpp) no physical angle.
+      // As for the sextic's G: past 1e4 rad (sextic/support/input_limits.hpp) no physical angle.
       if (!(std::abs(c) * basis_peak_ <= kMaxJointAngle))
         throw std::invalid_argument(name + " is too large: it adds more than 1e4 rad to the joint angle");
     }
@@ -447,17 +447,51 @@ Trajectory PiecewiseParameterization::trajectory(std::span<const double> x) cons
 }  // namespace sextic
 
 #include "sextic/problem/scenario.hpp"
+#include "sextic/problem/trajectory_family.hpp"
 
 namespace sextic {
+namespace {
+
+// The largest counts are those the families' exact maxima are built and tested for
+// (docs/problem.md): degree 6 + k for the polynomial, 32 control points for the B-spline.
+constexpr FamilyInfo kFamilies[] = {
+    {FamilyKind::sextic, "sextic", "", 1, false},
+    {FamilyKind::polynomial, "polynomial", "free_coefficients", 11, true},
+    {FamilyKind::bspline, "bspline", "control_points", 32, true},
+};
+
+}  // namespace
+
+std::span<const FamilyInfo> trajectory_families() { return kFamilies; }
+
+const FamilyInfo& family_info(FamilyKind kind) {
+  for (const FamilyInfo& f : kFamilies)
+    if (f.kind == kind) return f;
+  throw std::logic_error("a trajectory family without a row in the table");
+}
+
+const FamilyInfo* find_family(std::string_view name) {
+  for (const FamilyInfo& f : kFamilies)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+std::string family_names() {
+  std::string out;
+  for (const FamilyInfo& f : kFamilies) out += (out.empty() ? "" : ", ") + std::string(f.name);
+  return out;
+}
 
 std::unique_ptr<Parameterization> make_parameterization(const Scenario& s, std::vector<double> sextic_times) {
-  if (s.trajectory.kind == TrajectoryFamily::Kind::sextic)
-    return std::make_unique<SexticParameterization>(s.start, s.goal, s.duration, std::move(sextic_times));
-  TrajectoryFamilySpec spec;
-  spec.kind = s.trajectory.kind == TrajectoryFamily::Kind::polynomial ? TrajectoryFamilySpec::Kind::polynomial
-                                                                       : TrajectoryFamilySpec::Kind::bspline;
-  spec.coefficients = s.trajectory.coefficients;
-  return std::make_unique<PiecewiseParameterization>(spec, s.start, s.goal, s.duration, s.duration_max, s.samples);
+  switch (s.trajectory.kind) {
+    case FamilyKind::sextic:
+      return std::make_unique<SexticParameterization>(s.start, s.goal, s.duration, std::move(sextic_times));
+    case FamilyKind::polynomial:
+    case FamilyKind::bspline:
+      return std::make_unique<PiecewiseParameterization>(s.trajectory, s.start, s.goal, s.duration, s.duration_max,
+                                                         s.samples);
+  }
+  throw std::logic_error("a trajectory family without a parameterization");
 }
 
 }  // namespace sextic

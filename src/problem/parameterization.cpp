@@ -1,7 +1,7 @@
 #include "sextic/problem/parameterization.hpp"
 
 #include <algorithm>
-#include "sextic/problem/limits.hpp"
+#include "sextic/support/input_limits.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -11,7 +11,6 @@ namespace sextic {
 
 std::string Parameterization::layout() const {
   const std::size_t k = coefficients_per_joint();
-  if (dynamic_cast<const SexticParameterization*>(this)) return "one G per joint";
   std::string text = std::to_string(k) + (k == 1 ? " coefficient" : " coefficients") + " per joint for " +
                      std::to_string(joints()) + " joints, joint by joint";
   if (k > 1)
@@ -52,7 +51,7 @@ void SexticParameterization::check(std::span<const double> g) const {
                                 std::to_string(g.size()));
   for (std::size_t j = 0; j < g.size(); ++j) {
     if (!std::isfinite(g[j])) throw std::invalid_argument("G of joint " + std::to_string(j + 1) + " is not a finite number");
-    // |G t^3 (t - T)^3| peaks at G (T/2)^6: past 1e4 rad (sextic/problem/limits.hpp) the angle is no
+    // |G t^3 (t - T)^3| peaks at G (T/2)^6: past 1e4 rad (sextic/support/input_limits.hpp) the angle is no
     // physical angle, and far past it no number at all.
     if (!(std::abs(g[j] * basis_peak_) <= kMaxJointAngle))
       throw std::invalid_argument("G of joint " + std::to_string(j + 1) +

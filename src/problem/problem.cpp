@@ -21,4 +21,10 @@ bool Problem::feasible(std::span<const double> x) const {
   return true;
 }
 
+const SmoothTerms& required_smooth_terms(const Problem& problem) {
+  const SmoothTerms* terms = problem.smooth_side();
+  if (!terms) throw std::logic_error("this problem has no smooth terms: no penalty or per-sample form");
+  return *terms;
+}
+
 }  // namespace sextic

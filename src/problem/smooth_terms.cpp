@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "sextic/collision/self_collision.hpp"
+#include "sextic/model/segment_distance.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/support/overloaded.hpp"
 

@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "problem/sample_walk.hpp"
-#include "sextic/collision/self_collision.hpp"
+#include "sextic/model/segment_distance.hpp"
 
 namespace sextic {
 namespace {
@@ -32,7 +32,7 @@ const Scenario& checked(const Scenario& s) {
   if (s.start.size() != n || s.goal.size() != n || s.velocity_limit.size() != n || s.acceleration_limit.size() != n ||
       (!s.jerk_limit.empty() && s.jerk_limit.size() != n))
     throw std::invalid_argument("scenario vectors must have one entry per joint");
-  if (s.trajectory.kind == TrajectoryFamily::Kind::sextic && s.free_duration())
+  if (!family_info(s.trajectory.kind).free_duration && s.free_duration())
     throw std::invalid_argument("a free duration needs the polynomial or bspline trajectory");
   if (s.samples < 2) throw std::invalid_argument("at least two time samples are needed");
   return s;
@@ -45,7 +45,8 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
       checker_(std::move(checker)),
       times_(time_samples(checked(scenario_).duration, scenario_.samples)),
       motion_(make_parameterization(scenario_, times_)) {
-  sextic_ = dynamic_cast<const SexticParameterization*>(motion_.get());
+  // The paper's family has a fast path; make_parameterization() makes it for FamilyKind::sextic.
+  if (scenario_.trajectory.kind == FamilyKind::sextic) sextic_ = static_cast<const SexticParameterization*>(motion_.get());
   if (scenario_.lower.size() != dimension() || scenario_.upper.size() != dimension())
     throw std::invalid_argument("the bounds must have one entry per decision variable (" + std::to_string(dimension()) + ")");
   capsules_ = scenario_.capsules.empty()
@@ -208,6 +209,15 @@ double TrajectoryProblem::cost(std::span<const double> g) const {
   PathMetrics path;
   walk_blocks(g, path, [](std::size_t, const ArmBatch& arm) { return arm.samples; });
   return total_cost(path, g);
+}
+
+void TrajectoryProblem::objectives(std::span<const double> g, std::span<double> out) const {
+  count();
+  motion_->check(g);
+  PathMetrics path;
+  walk_blocks(g, path, [](std::size_t, const ArmBatch& arm) { return arm.samples; });
+  out[0] = path.f_theta;
+  out[1] = path.f_c;
 }
 
 double TrajectoryProblem::min_sample_clearance(std::span<const double> g, PathMetrics& path) const {

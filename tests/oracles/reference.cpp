@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "sextic/problem/trajectory.hpp"
+#include "sextic/problem/sextic_joint.hpp"
 
 namespace sextic {
 namespace {

@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include "sextic/collision/collision.hpp"
+#include "sextic/collision/checker.hpp"
 #include "sextic/problem/scenario.hpp"
 
 namespace sextic {

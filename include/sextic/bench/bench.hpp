@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sextic/optimizers/optimizer.hpp"
+#include "sextic/optimizers/run.hpp"
 #include "sextic/problem/scenario.hpp"
 
 namespace sextic::bench {

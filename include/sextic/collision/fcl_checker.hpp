@@ -9,7 +9,7 @@
 
 #include <memory>
 
-#include "sextic/collision/collision.hpp"
+#include "sextic/collision/checker.hpp"
 
 namespace sextic {
 

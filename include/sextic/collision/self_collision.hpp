@@ -5,17 +5,10 @@
 
 #include <memory>
 
-#include "sextic/collision/collision.hpp"
+#include "sextic/collision/checker.hpp"
+#include "sextic/model/segment_distance.hpp"
 
 namespace sextic {
-
-// The closest points of segments [a0, a1] and [b0, b1]: a0 + s (a1 - a0) and b0 + t (b1 - b0).
-struct SegmentPairDistance {
-  double distance = 0.0;
-  double s = 0.0;
-  double t = 0.0;
-};
-SegmentPairDistance segment_pair_distance(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1);
 
 class SelfCollisionChecker final : public CollisionChecker {
  public:

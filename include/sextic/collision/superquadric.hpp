@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "sextic/collision/collision.hpp"
-#include "sextic/problem/obstacle_tree.hpp"
+#include "sextic/collision/checker.hpp"
+#include "sextic/model/obstacle_tree.hpp"
 
 namespace sextic {
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "sextic/optimizers/optimizer.hpp"
-#include "sextic/optimizers/random.hpp"
+#include "sextic/support/random.hpp"
 #include "sextic/support/settings.hpp"
 
 namespace sextic {

@@ -1,137 +1,22 @@
 #pragma once
-// One optimizer interface for every back end. A solver receives an Objective, which wraps the
-// trajectory problem: the Objective, not the solver, counts evaluations, keeps the best point,
-// records best-so-far against evaluations and enforces the budget, so every back end is measured
-// the same way. Solvers are created by name from the OptimizerRegistry with typed options.
+// One optimizer interface for every back end: a solver minimizes an Objective (objective.hpp) and
+// says why it stopped. Solvers are created by name from the OptimizerRegistry with typed options;
+// an entry declares what the solver is (OptimizerTraits) so that callers never compare names.
+// Running one on a trajectory problem and evaluating its result: run.hpp.
 
-#include <atomic>
-#include <chrono>
 #include <cstdint>
 #include <functional>
-#include <limits>
 #include <map>
 #include <memory>
-#include <optional>
-#include <span>
 #include <string>
 #include <vector>
 
-#include "sextic/support/options.hpp"
+#include "sextic/optimizers/objective.hpp"
 #include "sextic/optimizers/stop_reason.hpp"
-#include "sextic/problem/budget.hpp"
-#include "sextic/problem/problem.hpp"
-#include "sextic/problem/trajectory_problem.hpp"
+#include "sextic/support/options.hpp"
 #include "sextic/support/registry.hpp"
-#include "sextic/optimizers/thread_pool.hpp"
 
 namespace sextic {
-
-// Best fitness so far, recorded at every improvement.
-struct HistoryPoint {
-  std::int64_t evaluations = 0;
-  double seconds = 0.0;
-  double best_fitness = 0.0;
-};
-
-// For population methods: one row per generation (generation 0 is the initial population). In a
-// chain, generations count on across the stages and `stage` says whose each one is.
-struct GenerationRecord {
-  std::int64_t generation = 0;
-  std::int64_t evaluations = 0;
-  double best_fitness = 0.0;
-  double mean_fitness = 0.0;
-  std::int64_t stage = 0;
-};
-
-class Observer {
- public:
-  virtual ~Observer() = default;
-  virtual void on_improvement(const HistoryPoint&) {}
-  virtual void on_generation(const GenerationRecord&) {}
-};
-
-class Objective {
- public:
-  // `stop`, set from outside (a signal), ends the run as soon as the solver next asks.
-  Objective(const Problem& problem, Budget budget, ThreadPool& pool, Observer* observer = nullptr,
-            const std::atomic<bool>* stop = nullptr);
-
-  const Problem& problem() const noexcept { return problem_; }
-  std::size_t dimension() const noexcept { return problem_.dimension(); }
-  std::span<const double> lower() const noexcept { return problem_.lower(); }
-  std::span<const double> upper() const noexcept { return problem_.upper(); }
-
-  // The paper's fitness of one point (counted). Past the budget it returns +inf without evaluating.
-  double operator()(std::span<const double> x);
-
-  // Fitness of many points, evaluated in parallel and recorded in index order (so the result does
-  // not depend on the thread count). Points past the evaluation budget get +inf and are not
-  // evaluated; returns how many were.
-  std::size_t evaluate_batch(const std::vector<std::vector<double>>& points, std::span<double> fitness);
-
-  // Whether x is feasible, as the problem judges it; counted and recorded like operator() (false
-  // past the budget, without evaluating).
-  bool feasible(std::span<const double> x);
-
-  // For form adapters (sextic/forms/): counts one evaluation of x, whose fitness the adapter
-  // computed, and records it like any other.
-  void record_evaluation(std::span<const double> x, double fitness) { record(x, fitness); }
-
-  // True once the evaluation or time budget is spent or the target reached.
-  bool done() const;
-  // Evaluations left (max of int64 when unlimited), within the stage limit when one is set.
-  std::int64_t remaining() const noexcept;
-  // For a chain of solvers: the current stage ends (done(), reason max_evaluations) once the run has
-  // made `evaluations` in all; 0 lifts the limit. Counting and the best point stay the run's.
-  void set_stage_limit(std::int64_t evaluations) noexcept { stage_limit_ = evaluations; }
-  // Why done() holds (interrupted, a refused non-finite point, max_evaluations, max_seconds or
-  // target_reached), or nothing.
-  std::optional<StopReason> budget_stop_reason() const;
-  // True when the run has an evaluation or time budget (a solver's own default cap must then not apply).
-  bool has_budget() const noexcept { return budget_.max_evaluations > 0 || budget_.max_seconds > 0.0; }
-  // A point with a coordinate that is not finite is the solver's failure, not an evaluation: once a
-  // finite point has been evaluated, the run stops (done()) with the best so far and says why;
-  // before that there is nothing to report, and the problem's error propagates. Forms call it
-  // before evaluating.
-  bool refuse_non_finite(std::span<const double> x);
-
-  std::int64_t evaluations() const noexcept { return evaluations_; }
-  // Wall time of the run so far, less any time the solver reported as waiting (for a lock shared
-  // with other runs), so runs in parallel are timed fairly.
-  double elapsed_seconds() const;
-  void exclude_waiting(double seconds) noexcept { waiting_ += seconds; }
-  double best_fitness() const noexcept { return best_fitness_; }
-  const std::vector<double>& best_point() const noexcept { return best_point_; }
-
-  // `generation` is the solver's own count (0: its initial population); within a chain's stage it
-  // is recorded after the previous stages' generations.
-  void record_generation(std::int64_t generation, std::span<const double> fitness);
-  // For a chain of solvers: the generations recorded from now on are stage `stage`'s, numbered on
-  // from the last one recorded, so that a chain's generations.csv counts up across its stages.
-  void begin_stage(std::int64_t stage) noexcept;
-
-  const std::vector<HistoryPoint>& history() const noexcept { return history_; }
-  const std::vector<GenerationRecord>& generations() const noexcept { return generations_; }
-  ThreadPool& pool() noexcept { return pool_; }
-
- private:
-  void record(std::span<const double> x, double fitness);
-  const Problem& problem_;
-  Budget budget_;
-  const std::atomic<bool>* stop_;
-  ThreadPool& pool_;
-  Observer* observer_;
-  std::chrono::steady_clock::time_point start_;
-  double waiting_ = 0.0;
-  std::int64_t evaluations_ = 0;
-  std::int64_t stage_limit_ = 0;
-  std::int64_t stage_ = 0, generation_offset_ = 0;
-  double best_fitness_ = std::numeric_limits<double>::infinity();
-  std::vector<double> best_point_;
-  std::vector<HistoryPoint> history_;
-  std::vector<GenerationRecord> generations_;
-  std::optional<StopReason> failure_;  // a refused non-finite point
-};
 
 class Optimizer {
  public:
@@ -148,16 +33,36 @@ class Optimizer {
   virtual std::map<std::string, std::string> output_files() const { return {}; }
 };
 
-struct OptimizerEntry {
-  std::string name;
-  std::string description;
-  std::vector<OptionSpec> options;
-  std::function<std::unique_ptr<Optimizer>(const Options&)> make;
-  // Options whose names start with this prefix are passed through unchecked (e.g. "ipopt.").
-  std::string passthrough_prefix;
-  // Its runs take a process-wide lock (Ipopt 3.11's MUMPS is not thread-safe), so schedulers
-  // should not start two at once: the second would only wait.
+// What a solver is, declared by its registry entry (as pagmo's algorithms and OMPL's planners
+// declare theirs), so that schedulers, checks and listings ask the entry, never compare its name.
+struct OptimizerTraits {
+  bool runs_others = false;      // runs other registered optimizers (a chain's stages)
+  bool gradient_based = false;   // uses the problem's smooth terms and their gradients
+  bool constrained = false;      // uses the problem's constraints (its constrained or per-sample form)
+  bool multi_objective = false;  // optimizes the problem's objectives together (a Pareto front)
+  // Not thread-safe: its runs take a process-wide lock (Ipopt 3.11's MUMPS), so schedulers should
+  // not start two at once: the second would only wait.
   bool serialized = false;
+};
+
+// Every member has a default, so that an entry can be written with designated initializers,
+// naming only what it sets ({.name = ..., .description = ..., .options = ..., .make = ...}).
+struct OptimizerEntry {
+  std::string name{};
+  std::string description{};
+  std::vector<OptionSpec> options{};
+  std::function<std::unique_ptr<Optimizer>(const Options&)> make{};
+  // Options whose names start with this prefix are passed through unchecked (e.g. "ipopt.").
+  std::string passthrough_prefix{};
+  OptimizerTraits traits{};
+  // With traits.runs_others: the optimizers a run with these options runs (a chain's stages).
+  std::function<std::vector<std::string>(const RawOptions&)> inner_optimizers{};
+
+  // The options resolved against the entry's own (defaults filled in, every value checked, the
+  // passthrough ones kept aside); InputError at `field` (e.g. "optimizer.options").
+  Options resolve(const RawOptions& raw, const std::string& field) const;
+  // The solver with these options, checked as a run would check them; InputError at `field`.
+  std::unique_ptr<Optimizer> build(const RawOptions& raw, const std::string& field) const { return make(resolve(raw, field)); }
 };
 
 class OptimizerRegistry final : public NamedRegistry<OptimizerEntry> {
@@ -168,41 +73,16 @@ class OptimizerRegistry final : public NamedRegistry<OptimizerEntry> {
   OptimizerRegistry();
 };
 
-// Whether runs of `optimizer` with `options` take a process-wide lock: the entry's own `serialized`,
-// or that of any optimizer it runs (a chain with an Ipopt stage). False for an unknown name.
+// The registered entry of `name`; InputError at `where` and `field` naming the valid ones otherwise.
+const OptimizerEntry& find_optimizer(const std::string& name, const SourceLocation& where,
+                                     const std::string& field = "optimizer.name");
+
+// Whether runs of `optimizer` with `options` take a process-wide lock: the entry's own
+// traits.serialized, or that of any optimizer it runs (a chain with an Ipopt stage). False for an
+// unknown name.
 bool runs_serialized(const std::string& optimizer, const RawOptions& options);
 
 // For solvers outside the library: `static const bool registered = sextic::register_optimizer({...});`
 bool register_optimizer(OptimizerEntry entry);
-
-struct OptimizerResult {
-  std::string optimizer;
-  std::map<std::string, OptionValue> options;
-  std::uint64_t seed = 0;
-  std::size_t threads = 1;
-  std::vector<double> params;  // best G found
-  Evaluation evaluation;       // its exact evaluation
-  std::int64_t evaluations = 0;
-  double wall_seconds = 0.0;
-  StopReason stop_reason;
-  std::vector<HistoryPoint> history;
-  std::vector<GenerationRecord> generations;
-  std::map<std::string, std::string> files;  // the solver's own output files (Optimizer::output_files)
-};
-
-struct RunSettings {
-  std::string optimizer;  // registry name
-  RawOptions options;
-  SourceLocation where;   // of the optimizer's name, for messages
-  Budget budget;
-  const std::atomic<bool>* stop = nullptr;  // set by a signal: end the run as soon as possible
-  std::uint64_t seed = 1;
-  std::size_t threads = 0;  // 0: all cores
-  Observer* observer = nullptr;
-};
-
-// Builds the named optimizer (InputError on an unknown name or a bad option), runs it on the
-// problem and evaluates the best point exactly.
-OptimizerResult run_optimizer(const TrajectoryProblem& problem, const RunSettings& settings);
 
 }  // namespace sextic

@@ -3,7 +3,7 @@
 // Sampling, limits, collision and the smooth forms reach the motion only through this interface, so
 // a family is added without touching collision or solvers:
 //   sextic      the paper's: joint j follows the quintic plus G_j t^3 (t - T)^3, one G per joint
-//               (sextic/problem/trajectory.hpp); the fast path, unchanged;
+//               (sextic/problem/sextic_joint.hpp); the fast path, unchanged;
 //   polynomial  the quintic plus (v^2 - 1)^3 sum_i c_i P_i(v), v = 2t/T - 1, P_i Legendre;
 //   bspline     a clamped quintic B-spline whose interior control points are free.
 // Decision vector: the joints' coefficients, joint-major (joint j owns j*k .. j*k + k - 1), then T
@@ -16,10 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "sextic/problem/arm_batch.hpp"
-#include "sextic/problem/motion.hpp"
-#include "sextic/problem/polynomial.hpp"
+#include "sextic/model/detail/arm_batch.hpp"
 #include "sextic/problem/trajectory.hpp"
+#include "sextic/problem/polynomial.hpp"
+#include "sextic/problem/sextic_joint.hpp"
+#include "sextic/problem/trajectory_family.hpp"
 
 namespace sextic {
 
@@ -41,7 +42,7 @@ class Parameterization {
   std::size_t dimension() const noexcept { return joints() * coefficients_per_joint() + (free_duration() ? 1 : 0); }
   std::size_t samples() const noexcept { return fractions_.size(); }
   // The decision vector's layout in words, for error messages ("one G per joint", ...).
-  std::string layout() const;
+  virtual std::string layout() const;
   // The duration x stands for (T is its last entry when free).
   virtual double duration(std::span<const double> x) const noexcept = 0;
   // Time of sample k for x.
@@ -98,6 +99,7 @@ class SexticParameterization final : public Parameterization {
                          std::vector<double> times);
 
   std::size_t coefficients_per_joint() const noexcept override { return 1; }  // one G per joint
+  std::string layout() const override { return "one G per joint"; }
   double duration() const noexcept { return duration_; }
   double duration(std::span<const double>) const noexcept override { return duration_; }
   double sample_time(std::size_t k, std::span<const double>) const noexcept override { return times_[k]; }
@@ -149,15 +151,10 @@ class SexticParameterization final : public Parameterization {
 // with s and b_i piecewise polynomials fixed by the family, each piece written in its local variable
 // v in [-1, 1] for conditioning. Every b_i and its first two derivatives vanish at both ends and
 // s(0) = 0, s(1) = 1 with zero first and second derivatives, so the end conditions hold for all x.
-struct TrajectoryFamilySpec {
-  enum class Kind { polynomial, bspline } kind = Kind::polynomial;
-  std::size_t coefficients = 1;  // k (polynomial) or m control points (bspline), per joint
-};
-
 class PiecewiseParameterization final : public Parameterization {
  public:
   // A fixed duration when duration_min == duration_max, else T is the last decision variable.
-  PiecewiseParameterization(const TrajectoryFamilySpec& family, std::span<const double> start,
+  PiecewiseParameterization(const TrajectoryFamily& family, std::span<const double> start,
                             std::span<const double> goal, double duration_min, double duration_max,
                             std::size_t samples);
 

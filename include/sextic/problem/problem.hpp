@@ -6,10 +6,18 @@
 // Problem; tests use simple functions with known minima.
 
 #include <cstddef>
+#include <optional>
 #include <span>
+#include <string>
+#include <vector>
 
 namespace sextic {
 
+class SmoothTerms;
+
+// Capabilities are declared, as pagmo's problems declare get_nobj() and has_gradient(): a solver
+// or form asks the problem what it offers (objective_count(), constraint_count() and
+// has_constraint_jacobian(), smooth_side(), certified()) and never inspects its type.
 class Problem {
  public:
   virtual ~Problem() = default;
@@ -37,6 +45,26 @@ class Problem {
 
   // Whether x satisfies every constraint of the problem. Default: every c_i(x) <= 0.
   virtual bool feasible(std::span<const double> x) const;
+
+  // The objectives whose weighted sum is the cost, for multi-objective solvers (lower is better):
+  // objective_count() values with their names (and units). Default: one, the cost.
+  virtual std::size_t objective_count() const noexcept { return 1; }
+  virtual std::vector<std::string> objective_names() const { return {"cost"}; }
+  virtual void objectives(std::span<const double> x, std::span<double> out) const { out[0] = cost(x); }
+
+  // The smooth side of the problem (its smoothed cost and smooth constraint terms with gradients),
+  // for gradient-based forms; nullptr when it has none.
+  virtual const SmoothTerms* smooth_side() const noexcept { return nullptr; }
+
+  // Whether x is certified free of collision over the whole motion (continuous time), when the
+  // problem can certify; nothing otherwise.
+  virtual std::optional<bool> certified(std::span<const double> x) const {
+    (void)x;
+    return std::nullopt;
+  }
 };
+
+// problem.smooth_side(), or std::logic_error: for the forms that cannot work without them.
+const SmoothTerms& required_smooth_terms(const Problem& problem);
 
 }  // namespace sextic

@@ -1,19 +1,20 @@
 #pragma once
 // A scenario: the robot, the motion to plan, the limits, the obstacles, the bounds of G and the
-// choices of collision checker and optimizer. Loaded from YAML; see docs/config.md.
+// choices of collision checker and optimizer. Read from YAML by sextic/config/scenario_reader.hpp;
+// see docs/config.md.
 
 #include <cstdint>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "sextic/problem/budget.hpp"
-#include "sextic/problem/link_geometry.hpp"
-#include "sextic/problem/obstacle.hpp"
+#include "sextic/problem/trajectory_family.hpp"
+#include "sextic/model/link_geometry.hpp"
+#include "sextic/model/obstacle.hpp"
 #include "sextic/support/options.hpp"
-#include "sextic/problem/robot.hpp"
+#include "sextic/model/robot.hpp"
 
 namespace sextic {
 
@@ -21,13 +22,6 @@ struct FitnessWeights {
   double n1 = 1.0;    // weight of f_theta (rad)
   double n2 = 0.005;  // weight of f_c (mm)
   double n3 = 0.0;    // weight of the duration T (s): the time-optimal trade-off
-};
-
-// The trajectory family (docs/problem.md, "Trajectory families"): the paper's sextic, or a richer
-// one with `coefficients` free values per joint (sextic/problem/parameterization.hpp).
-struct TrajectoryFamily {
-  enum class Kind { sextic, polynomial, bspline } kind = Kind::sextic;
-  std::size_t coefficients = 1;  // free_coefficients (polynomial) or control_points (bspline)
 };
 
 struct OptimizerChoice {
@@ -84,12 +78,5 @@ struct Scenario {
   std::optional<double> best_known;
   std::string best_known_method;
 };
-
-// Throws InputError (file, line, column, field) on any problem with the file or its content.
-Scenario load_scenario(const std::filesystem::path& path);
-Scenario parse_scenario(std::string_view yaml_text, const std::string& source_name);
-
-// The paper's experiment (configs/paper.yaml holds the same values).
-Scenario paper_scenario();
 
 }  // namespace sextic

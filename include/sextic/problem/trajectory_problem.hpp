@@ -12,13 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "sextic/collision/collision.hpp"
-#include "sextic/problem/obstacle_tree.hpp"
+#include "sextic/collision/checker.hpp"
+#include "sextic/model/obstacle_tree.hpp"
 #include "sextic/problem/parameterization.hpp"
 #include "sextic/problem/problem.hpp"
 #include "sextic/problem/scenario.hpp"
 #include "sextic/problem/smooth_terms.hpp"
-#include "sextic/problem/trajectory.hpp"
+#include "sextic/problem/sextic_joint.hpp"
 
 namespace sextic {
 
@@ -147,6 +147,14 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
                      double* fitness) const override;
   // Within the limits and collision-free (over continuous time with collision_time: continuous).
   bool feasible(std::span<const double> g) const override;
+
+  // Its two objectives, f_theta (rad) and f_c (mm), over the samples: cost = n1 f_theta + n2 f_c (+ n3 T).
+  std::size_t objective_count() const noexcept override { return 2; }
+  std::vector<std::string> objective_names() const override { return {"f_theta (rad)", "f_c (mm)"}; }
+  void objectives(std::span<const double> g, std::span<double> out) const override;
+  const SmoothTerms* smooth_side() const noexcept override { return this; }
+  // certify(g).collision_free.
+  std::optional<bool> certified(std::span<const double> g) const override { return certify(g).collision_free; }
 
   // The exact maxima per joint, stopping at the first joint over a limit when asked to.
   LimitMaxima limit_maxima(std::span<const double> g, bool stop_at_violation = false) const;

@@ -1,4 +1,4 @@
-#include "sextic/problem/scenario.hpp"
+#include "sextic/config/scenario_reader.hpp"
 
 #include <sstream>
 
@@ -11,12 +11,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include "paper_config.hpp"  // generated from configs/paper.yaml
-#include "problem/chain_reader.hpp"
-#include "problem/input_file.hpp"
-#include "sextic/problem/moveit_scene.hpp"
-#include "sextic/problem/urdf.hpp"
-#include "problem/yaml_reader.hpp"
-#include "sextic/problem/limits.hpp"
+#include "config/chain_reader.hpp"
+#include "config/input_file.hpp"
+#include "sextic/config/moveit_scene.hpp"
+#include "sextic/config/urdf.hpp"
+#include "config/yaml_reader.hpp"
+#include "sextic/support/input_limits.hpp"
 #include "sextic/support/expression.hpp"
 
 namespace sextic {
@@ -318,21 +318,27 @@ void check_within_limits(const Reader& r, const YAML::Node& node, const std::str
 void read_trajectory(const Reader& r, const YAML::Node& root, Scenario& s) {
   const YAML::Node t = root["trajectory"];
   if (!t.IsDefined() || t.IsNull()) return;
-  r.check_keys(t, "trajectory", {"type", "free_coefficients", "control_points", "bounds"});
+  // Every family's count key, then the bounds: the fields that apply to some family.
+  std::vector<std::string> keys;
+  for (const FamilyInfo& f : trajectory_families())
+    if (!f.count_key.empty()) keys.emplace_back(f.count_key);
+  keys.emplace_back("bounds");
+  std::vector<std::string> allowed{"type"};
+  allowed.insert(allowed.end(), keys.begin(), keys.end());
+  r.check_keys(t, "trajectory", allowed);
   const std::string type = r.text(r.require(t, "type", "trajectory"), "trajectory.type");
-  const char* count_key = nullptr;
-  if (type == "sextic") s.trajectory.kind = TrajectoryFamily::Kind::sextic;
-  else if (type == "polynomial") s.trajectory.kind = TrajectoryFamily::Kind::polynomial, count_key = "free_coefficients";
-  else if (type == "bspline") s.trajectory.kind = TrajectoryFamily::Kind::bspline, count_key = "control_points";
-  else r.fail(t["type"], "trajectory.type", "'" + type + "' is not one of: sextic, polynomial, bspline");
-  for (const char* key : {"free_coefficients", "control_points", "bounds"})
-    if (t[key].IsDefined() && (count_key == nullptr || (std::string(key) != count_key && std::string(key) != "bounds")))
-      r.fail(t[key], std::string("trajectory.") + key, "does not apply to trajectory type " + type);
-  if (!count_key) return;
-  const std::string count_field = std::string("trajectory.") + count_key;
-  const YAML::Node count = r.require(t, count_key, "trajectory");
+  const FamilyInfo* family = find_family(type);
+  if (!family) r.fail(t["type"], "trajectory.type", "'" + type + "' is not one of: " + family_names());
+  s.trajectory.kind = family->kind;
+  const std::string count_key(family->count_key);
+  for (const std::string& key : keys)
+    if (t[key].IsDefined() && (count_key.empty() || (key != count_key && key != "bounds")))
+      r.fail(t[key], "trajectory." + key, "does not apply to trajectory type " + type);
+  if (count_key.empty()) return;
+  const std::string count_field = "trajectory." + count_key;
+  const YAML::Node count = r.require(t, count_key.c_str(), "trajectory");
   const std::int64_t k = r.integer(count, count_field);
-  const std::int64_t most = s.trajectory.kind == TrajectoryFamily::Kind::polynomial ? 11 : 32;
+  const auto most = static_cast<std::int64_t>(family->max_count);
   if (k < 1 || k > most)
     r.fail(count, count_field, "expected 1 to " + std::to_string(most) + ", got " + count.Scalar());
   s.trajectory.coefficients = static_cast<std::size_t>(k);
@@ -501,7 +507,7 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
   }
 
   read_trajectory(r, root, s);
-  if (s.trajectory.kind == TrajectoryFamily::Kind::sextic) {
+  if (s.trajectory.kind == FamilyKind::sextic) {
     if (s.free_duration())
       r.fail(motion["duration"], "motion.duration",
              "a free duration needs trajectory type polynomial or bspline (the sextic's G depends on T; "
@@ -565,7 +571,7 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
     r.check_keys(bk, "best_known", {"fitness", "method", "params"});
     s.best_known = r.number(r.require(bk, "fitness", "best_known"), "best_known.fitness");
     if (bk["method"].IsDefined()) s.best_known_method = r.text(bk["method"], "best_known.method");
-    if (bk["params"].IsDefined()) (void)r.numbers(bk["params"], "best_known.params", s.lower.size(), s.trajectory.kind == TrajectoryFamily::Kind::sextic ? "values (one per joint)" : "values (one per decision variable)");
+    if (bk["params"].IsDefined()) (void)r.numbers(bk["params"], "best_known.params", s.lower.size(), s.trajectory.kind == FamilyKind::sextic ? "values (one per joint)" : "values (one per decision variable)");
   }
 
   if (const YAML::Node b = root["budget"]; b.IsDefined()) {

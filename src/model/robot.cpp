@@ -1,9 +1,9 @@
-#include "sextic/problem/robot.hpp"
+#include "sextic/model/robot.hpp"
 
-#include "problem/fast_sincos.hpp"
-#include "problem/vector_versions.hpp"
-#include "sextic/problem/arm_batch.hpp"
-#include "sextic/problem/kinematics_path.hpp"
+#include "model/fast_sincos.hpp"
+#include "support/vector_versions.hpp"
+#include "sextic/model/detail/arm_batch.hpp"
+#include "sextic/support/instruction_set.hpp"
 #include "sextic/support/error.hpp"
 
 #include <algorithm>
@@ -283,7 +283,7 @@ void Robot::forward_kinematics(std::span<const double> q, std::span<Rigid> frame
   }
 }
 
-// The batched kinematics, compiled for several instruction sets (problem/vector_versions.hpp);
+// The batched kinematics, compiled for several instruction sets (support/vector_versions.hpp);
 // kinematics_path() picks one at the first use (the widest the machine has, or SEXTIC_KINEMATICS).
 // An explicit choice rather than target_clones, so that a test can force each version.
 

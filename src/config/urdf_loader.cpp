@@ -1,4 +1,4 @@
-#include "sextic/problem/urdf.hpp"
+#include "sextic/config/urdf.hpp"
 
 namespace sextic {
 namespace {

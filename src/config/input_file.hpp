@@ -13,7 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "sextic/support/error.hpp"
-#include "sextic/problem/limits.hpp"
+#include "sextic/support/input_limits.hpp"
 
 namespace sextic::detail {
 

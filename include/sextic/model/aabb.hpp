@@ -3,7 +3,7 @@
 
 #include <limits>
 
-#include "sextic/problem/robot.hpp"
+#include "sextic/model/robot.hpp"
 
 namespace sextic {
 

@@ -1,5 +1,5 @@
-#include "sextic/problem/obstacle.hpp"
-#include "sextic/problem/obstacle_tree.hpp"
+#include "sextic/model/obstacle.hpp"
+#include "sextic/model/obstacle_tree.hpp"
 #include "sextic/support/overloaded.hpp"
 
 #include <algorithm>

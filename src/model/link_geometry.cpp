@@ -1,4 +1,4 @@
-#include "sextic/problem/link_geometry.hpp"
+#include "sextic/model/link_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>

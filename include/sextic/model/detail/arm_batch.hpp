@@ -6,8 +6,8 @@
 #include <cstddef>
 #include <span>
 
-#include "sextic/problem/aabb.hpp"
-#include "sextic/problem/robot.hpp"
+#include "sextic/model/aabb.hpp"
+#include "sextic/model/robot.hpp"
 
 namespace sextic {
 

@@ -1,4 +1,4 @@
-#include "sextic/optimizers/thread_pool.hpp"
+#include "sextic/support/thread_pool.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sextic/problem/aabb.hpp"
+#include "sextic/model/aabb.hpp"
 
 namespace sextic {
 

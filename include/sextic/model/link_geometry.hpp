@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "sextic/problem/robot.hpp"
+#include "sextic/model/robot.hpp"
 
 namespace sextic {
 

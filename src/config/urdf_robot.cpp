@@ -1,6 +1,6 @@
 // Reading a serial chain from URDF with urdfdom.
 
-#include "sextic/problem/urdf.hpp"
+#include "sextic/config/urdf.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -9,8 +9,8 @@
 
 #include <urdf_parser/urdf_parser.h>
 
-#include "problem/input_file.hpp"
-#include "sextic/problem/limits.hpp"
+#include "config/input_file.hpp"
+#include "sextic/support/input_limits.hpp"
 
 namespace sextic {
 namespace {

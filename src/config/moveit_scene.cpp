@@ -9,7 +9,7 @@
 //   .                 the end
 // A shape's pose is relative to its object's pose when the object has one.
 
-#include "sextic/problem/moveit_scene.hpp"
+#include "sextic/config/moveit_scene.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -18,7 +18,7 @@
 #include <Eigen/Geometry>
 
 #include "sextic/support/error.hpp"
-#include "problem/input_file.hpp"
+#include "config/input_file.hpp"
 
 namespace sextic {
 namespace {

@@ -7,8 +7,8 @@
 #include <functional>
 #include <string>
 
-#include "sextic/problem/link_geometry.hpp"
-#include "sextic/problem/robot.hpp"
+#include "sextic/model/link_geometry.hpp"
+#include "sextic/model/robot.hpp"
 
 namespace sextic {
 

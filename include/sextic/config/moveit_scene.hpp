@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sextic/problem/obstacle.hpp"
+#include "sextic/model/obstacle.hpp"
 
 namespace sextic {
 

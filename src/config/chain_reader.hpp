@@ -3,8 +3,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "problem/yaml_reader.hpp"
-#include "sextic/problem/robot.hpp"
+#include "config/yaml_reader.hpp"
+#include "sextic/model/robot.hpp"
 
 namespace sextic::detail {
 

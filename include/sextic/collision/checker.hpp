@@ -11,9 +11,9 @@
 #include <string_view>
 #include <vector>
 
-#include "sextic/problem/arm_batch.hpp"
-#include "sextic/problem/link_geometry.hpp"
-#include "sextic/problem/obstacle.hpp"
+#include "sextic/model/detail/arm_batch.hpp"
+#include "sextic/model/link_geometry.hpp"
+#include "sextic/model/obstacle.hpp"
 #include "sextic/support/options.hpp"
 #include "sextic/support/registry.hpp"
 

@@ -1,4 +1,4 @@
-#include "sextic/problem/obstacle_tree.hpp"
+#include "sextic/model/obstacle_tree.hpp"
 
 #include <algorithm>
 #include <numeric>

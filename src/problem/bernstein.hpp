@@ -45,7 +45,7 @@ void bernstein_derivative_parts(const double* c, int n, int parts, double* out, 
 // The coefficients from a family's table: out[e * parts + s] = sum_r weight[r] table[(e * rows + r)
 // * parts + s] for e < entries, r < rows (summed in order of r, the same bits on every machine),
 // and bound[s] = max over e of |out[e * parts + s]|. Vectorized for the widest instruction set the
-// machine has (sextic/problem/kinematics_path.hpp) when parts is 2, kMaxBernsteinParts or twice
+// machine has (sextic/support/instruction_set.hpp) when parts is 2, kMaxBernsteinParts or twice
 // that (the last for power forms: a polynomial's coefficients as the lanes).
 void bernstein_combine(const double* table, int entries, int rows, int parts, const double* weight, double* out,
                        double* bound);

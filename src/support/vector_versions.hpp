@@ -9,7 +9,7 @@
 #define SEXTIC_VECTOR_VERSIONS 0
 #endif
 
-#include "sextic/problem/kinematics_path.hpp"
+#include "sextic/support/instruction_set.hpp"
 
 // The version of name_baseline / name_avx2 / name_avx512 for the instruction set
 // kinematics_path() picks (only the baseline without vector versions).

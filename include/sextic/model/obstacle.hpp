@@ -5,8 +5,8 @@
 #include <variant>
 #include <vector>
 
-#include "sextic/problem/aabb.hpp"
-#include "sextic/problem/robot.hpp"
+#include "sextic/model/aabb.hpp"
+#include "sextic/model/robot.hpp"
 
 namespace sextic {
 

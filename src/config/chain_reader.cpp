@@ -1,10 +1,10 @@
-#include "problem/chain_reader.hpp"
+#include "config/chain_reader.hpp"
 
 #include <cmath>
 #include <set>
 
-#include "sextic/problem/limits.hpp"
-#include "sextic/problem/obstacle.hpp"
+#include "sextic/support/input_limits.hpp"
+#include "sextic/model/obstacle.hpp"
 #include <stdexcept>
 
 namespace sextic::detail {

@@ -48,10 +48,13 @@ def load(bench):
     return suite, runs
 
 
-def recorded_best_known(path):
-    """The `best_known: fitness:` recorded in a scenario file, or None."""
+def recorded_best_known(scenario):
+    """The scenario's recorded best fitness, as suite.json carries it (`best_known`), or None.
+    Bench folders written before suite.json carried it: read from the scenario file."""
+    if "best_known" in scenario:
+        return scenario["best_known"]
     try:
-        text = Path(path).read_text()
+        text = Path(scenario["file"]).read_text()
     except OSError:
         return None
     m = re.search(r"^best_known:\s*\n(?:\s+.*\n)*?\s+fitness:\s*([-+0-9.eE]+)", text, re.M)
@@ -62,7 +65,7 @@ def best_known(suite, runs):
     """F* per scenario: min(recorded best known, 0, every feasible run), as sextic's summary uses."""
     best = {}
     for sc in suite["scenarios"]:
-        recorded = recorded_best_known(sc["file"])
+        recorded = recorded_best_known(sc)
         best[sc["name"]] = min(0.0, recorded) if recorded is not None else 0.0
     for r in runs:
         if r["feasible"] and r["fitness"] is not None and r["scenario"] in best:

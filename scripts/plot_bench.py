@@ -22,25 +22,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_stats import best_known  # noqa: E402,F401  (one definition of F*, also for overall_table.py)
+
 
 def load(bench):
     suite = json.loads((bench / "suite.json").read_text())
     runs = [json.loads(line) for line in (bench / "runs.jsonl").read_text().splitlines() if line.strip()]
     return suite, runs
-
-
-def best_known(suite, runs):
-    """min(recorded best known, best feasible run) per scenario, as sextic's summary uses."""
-    import re
-    best = {}
-    for sc in suite["scenarios"]:
-        text = Path(sc["file"]).read_text()
-        m = re.search(r"best_known:\s*\n\s*fitness:\s*([-+0-9.eE]+)", text)
-        best[sc["name"]] = float(m.group(1)) if m else 0.0
-    for r in runs:
-        if r["feasible"] and r["fitness"] is not None:
-            best[r["scenario"]] = min(best[r["scenario"]], r["fitness"])
-    return best
 
 
 def gap_curve(run, f_star, grid):

@@ -24,6 +24,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_stats import best_known  # noqa: E402
+
 TARGET = 0.01
 
 
@@ -34,16 +37,7 @@ def main():
     suite = json.loads((bench / "suite.json").read_text())
     runs = [json.loads(line) for line in (bench / "runs.jsonl").read_text().splitlines() if line.strip()]
     # F* per scenario: the recorded best known or the best in the log, whichever is lower.
-    best = defaultdict(lambda: 0.0)
-    for s in suite.get("scenarios", []):
-        path = Path(s["file"])
-        text = path.read_text() if path.exists() else ""
-        m = re.search(r"^best_known:\s*\n\s+fitness:\s*(\S+)", text, re.M)
-        if m:
-            best[s["name"]] = min(best[s["name"]], float(m.group(1)))
-    for r in runs:
-        if r.get("feasible"):
-            best[r["scenario"]] = min(best[r["scenario"]], r["fitness"])
+    best = defaultdict(lambda: 0.0, best_known(suite, runs))
     # (solver, free, dimension) -> evaluations spent, successes, ratios F/F*
     spent, successes, ratios = defaultdict(float), defaultdict(int), defaultdict(list)
     for r in runs:

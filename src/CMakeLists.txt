@@ -62,6 +62,7 @@ sextic_library(sextic_core core
   problem/problem.cpp
   problem/smooth_terms.cpp
   problem/trajectory_problem.cpp
+  problem/geometry_report.cpp
   model/robot.cpp
   config/scenario_reader.cpp
   config/chain_reader.cpp
@@ -82,6 +83,7 @@ sextic_library(sextic_core core
   optimizers/registry.cpp
   optimizers/stop_reason.cpp
   support/thread_pool.cpp
+  support/instruction_set.cpp
 )
 target_link_libraries(sextic_core
   PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json

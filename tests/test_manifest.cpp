@@ -48,9 +48,9 @@ nlohmann::json timeless(nlohmann::json j) {
 
 }  // namespace
 
-TEST_CASE("every kinematics version this machine runs gives bit-identical evaluations and plans") {
-  const auto paths = sextic::supported_kinematics_paths();
-  REQUIRE(paths.front() == sextic::KinematicsPath::baseline);
+TEST_CASE("every instruction-set version this machine runs gives bit-identical evaluations and plans") {
+  const auto paths = sextic::supported_instruction_sets();
+  REQUIRE(paths.front() == sextic::InstructionSet::baseline);
   INFO("versions this machine supports: " << paths.size());
   const std::string gen = std::string(SEXTIC_SOURCE_DIR) + "/configs/generated/gen02.yaml";  // the fcl checker
   std::vector<std::string> evaluations = {
@@ -62,8 +62,8 @@ TEST_CASE("every kinematics version this machine runs gives bit-identical evalua
   std::vector<std::string> reference;
   nlohmann::json reference_plan;
   for (const auto path : paths) {
-    const std::string name(sextic::kinematics_path_name(path));
-    const ScopedEnv env("SEXTIC_KINEMATICS", name);
+    const std::string name(sextic::instruction_set_name(path));
+    const ScopedEnv env("SEXTIC_INSTRUCTION_SET", name);
     std::vector<std::string> outputs;
     for (const auto& args : evaluations) {
       const auto r = run_sextic(args);
@@ -73,8 +73,8 @@ TEST_CASE("every kinematics version this machine runs gives bit-identical evalua
     const fs::path out = dir / name;
     REQUIRE(run_sextic("plan " + kPaper + " --seed 5 --threads 1 --max-evaluations 400 --out " + out.string()).exit_code == 0);
     const auto manifest = json_file(out / "manifest.json");
-    CHECK(manifest["kinematics"]["path"] == name);
-    CHECK(manifest["kinematics"]["forced_by_SEXTIC_KINEMATICS"] == true);
+    CHECK(manifest["instruction_set"]["name"] == name);
+    CHECK(manifest["instruction_set"]["forced_by"] == "SEXTIC_INSTRUCTION_SET");
     const auto plan = timeless(json_file(out / "result.json"));
     if (reference.empty()) {
       reference = outputs;
@@ -89,24 +89,24 @@ TEST_CASE("every kinematics version this machine runs gives bit-identical evalua
   fs::remove_all(dir);
 }
 
-TEST_CASE("a bad SEXTIC_KINEMATICS is one clear error, exit 2") {
-  {
-    const ScopedEnv env("SEXTIC_KINEMATICS", "sse9");
+TEST_CASE("a bad SEXTIC_INSTRUCTION_SET (or SEXTIC_KINEMATICS, its older name) is one clear error, exit 2") {
+  for (const char* variable : {"SEXTIC_INSTRUCTION_SET", "SEXTIC_KINEMATICS"}) {
+    const ScopedEnv env(variable, "sse9");
     const auto r = run_sextic("evaluate " + kPaper + " --params=0,0,0,0,0,0");
     CHECK(r.exit_code == 2);
-    CHECK(r.err == "sextic: SEXTIC_KINEMATICS: 'sse9' is not a kinematics version; choose one of baseline" +
-                       std::string(sextic::supported_kinematics_paths().size() > 1 ? ", avx2" : "") +
-                       (sextic::supported_kinematics_paths().size() > 2 ? ", avx512" : "") + "\n");
+    CHECK(r.err == "sextic: " + std::string(variable) + ": 'sse9' is not an instruction set; choose one of baseline" +
+                       std::string(sextic::supported_instruction_sets().size() > 1 ? ", avx2" : "") +
+                       (sextic::supported_instruction_sets().size() > 2 ? ", avx512" : "") + "\n");
   }
-  if (sextic::supported_kinematics_paths().size() < 3) {
-    const ScopedEnv env("SEXTIC_KINEMATICS", "avx512");
+  if (sextic::supported_instruction_sets().size() < 3) {
+    const ScopedEnv env("SEXTIC_INSTRUCTION_SET", "avx512");
     const auto r = run_sextic("evaluate " + kPaper + " --params=0,0,0,0,0,0");
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Catch::Contains("'avx512' is not supported by this CPU or build"));
   }
 }
 
-TEST_CASE("plan and bench folders hold a manifest of the build, libraries, kinematics and machine") {
+TEST_CASE("plan and bench folders hold a manifest of the build, libraries, instruction set and machine") {
   const fs::path dir = temp_dir("manifest");
   REQUIRE(run_sextic("plan " + kPaper + " --seed 1 --max-evaluations 50 --out " + (dir / "plan").string()).exit_code == 0);
   const auto m = json_file(dir / "plan" / "manifest.json");
@@ -119,9 +119,9 @@ TEST_CASE("plan and bench folders hold a manifest of the build, libraries, kinem
   CHECK(m["libraries"]["ipopt"] == (sextic_test::has_backend("ipopt") ? "3.11.9" : "not built"));
   CHECK(m["libraries"]["fcl"] == (sextic_test::has_backend("fcl") ? "0.7.0" : "not built"));
   CHECK(m["libraries"]["yaml-cpp"] == "0.7.0");
-  CHECK(m["libraries"]["pagmo"] == "not built");
-  CHECK(m["kinematics"]["path"] == std::string(sextic::kinematics_path_name(sextic::supported_kinematics_paths().back())));
-  CHECK(m["kinematics"]["forced_by_SEXTIC_KINEMATICS"] == false);
+  CHECK(m["libraries"]["pagmo"] == (sextic_test::has_backend("pagmo") ? "2.18.0" : "not built"));
+  CHECK(m["instruction_set"]["name"] == std::string(sextic::instruction_set_name(sextic::supported_instruction_sets().back())));
+  CHECK(m["instruction_set"]["forced_by"].is_null());
   CHECK(!m["machine"]["cpu"].get<std::string>().empty());
   CHECK_THAT(m["machine"]["os"].get<std::string>(), Catch::Contains("Linux"));
   CHECK(m["command"][1] == "plan");

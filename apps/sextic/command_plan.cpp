@@ -104,33 +104,6 @@ RawOptions parse_option_flags(const std::vector<std::string>& flags) {
   return options;
 }
 
-// The deepest point of the arm inside an obstacle's true shape over the samples (exact distance),
-// for a warning when the checker passed a plan that the exact geometry does not.
-struct Intrusion {
-  double depth = 0.0;  // mm, > 0 inside
-  double time = 0.0;
-  std::size_t obstacle = 0;
-  int link = -1;
-};
-std::optional<Intrusion> deepest_intrusion(const TrajectoryProblem& problem, std::span<const double> g) {
-  const Scenario& s = problem.scenario();
-  const Trajectory trajectory = problem.trajectory(g);
-  std::vector<double> q(problem.joints());
-  std::vector<Vec3> points(s.robot.arm_point_count());
-  std::optional<Intrusion> deepest;
-  for (double t : problem.sample_times(g)) {
-    trajectory.positions(t, q);
-    s.robot.arm_points(q, points);
-    for (std::size_t i = 0; i < problem.capsules().size(); ++i)
-      for (std::size_t o = 0; o < s.obstacles.size(); ++o) {
-        const LinkCapsule& c = problem.capsules()[i];
-        const double depth = c.radius - segment_signed_distance(s.obstacles[o], points[c.a], points[c.b], 1e-6);
-        if (depth > 0.0 && (!deepest || depth > deepest->depth)) deepest = Intrusion{depth, t, o, static_cast<int>(i)};
-      }
-  }
-  return deepest;
-}
-
 std::string certification_status(const Scenario& s, const Evaluation& e) {
   if (s.collision_time != CollisionTime::continuous)
     return "not asked (collision_time: samples checks the " + std::to_string(s.samples) +
@@ -159,13 +132,15 @@ void print_summary(const OptimizerResult& r, const TrajectoryProblem& problem, c
             << e.min_distance << " mm exact, at the samples\n"
             << "certification   " << certification_status(problem.scenario(), e) << "\n"
             << "written to      " << out << "/{result.json,trajectory.csv,arm.csv,convergence.csv,generations.csv,manifest.json,view.html}\n";
+  // The deepest point of the arm inside an obstacle's true shape over the samples, when the
+  // checker passed a plan that the exact geometry does not.
   if (e.feasible && problem.scenario().collision_time != CollisionTime::continuous)
-    if (const auto in = deepest_intrusion(problem, r.params)) {
-      const Obstacle& o = problem.scenario().obstacles[in->obstacle];
+    if (const ExactApproach in = exact_closest(problem, r.params).obstacles; in.distance < 0.0) {
+      const Obstacle& o = problem.scenario().obstacles[static_cast<std::size_t>(in.obstacle)];
       const char* type = shape_name(o);
       std::cout << std::setprecision(2) << "WARNING         the " << problem.checker().name()
-                << " checker passed this plan, but by the exact geometry " << describe_link(problem.scenario(), in->link)
-                << " is " << in->depth << " mm inside obstacle " << in->obstacle << " (" << type << ") at t = " << in->time
+                << " checker passed this plan, but by the exact geometry " << describe_link(problem.scenario(), in.link)
+                << " is " << -in.distance << " mm inside obstacle " << in.obstacle << " (" << type << ") at t = " << in.time
                 << " s; for a plan certified free of contact use collision: fcl with collision_time: continuous "
                    "(configs/paper-certified.yaml)\n";
     }

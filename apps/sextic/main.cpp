@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
     return kExitInputError;
   }
   try {
-    sextic::kinematics_path();  // a bad SEXTIC_KINEMATICS is reported before any work
+    sextic::instruction_set();  // a bad SEXTIC_KINEMATICS is reported before any work
     for (const auto& [sub, run] : runners)
       if (sub->parsed()) return run();
   } catch (const sextic::InputError& e) {

@@ -59,9 +59,9 @@ void set_command_line(int argc, char** argv) { command_line().assign(argv, argv 
 nlohmann::json manifest_json() {
   utsname uts{};
   ::uname(&uts);
-  nlohmann::json paths = nlohmann::json::array();
-  for (const auto path : supported_kinematics_paths()) paths.push_back(kinematics_path_name(path));
-  const char* forced = std::getenv("SEXTIC_KINEMATICS");
+  nlohmann::json sets = nlohmann::json::array();
+  for (const auto set : supported_instruction_sets()) sets.push_back(instruction_set_name(set));
+  const std::string_view forced = instruction_set_variable();
   return {
       {"sextic", {{"version", build_info::version},
                   {"git_commit", known_or(build_info::git_commit, "unknown")},
@@ -72,16 +72,16 @@ nlohmann::json manifest_json() {
                  {"compiler", build_info::compiler},
                  {"compiler_path", build_info::compiler_path},
                  {"flags", build_info::cxx_flags}}},
-      {"kinematics", {{"path", kinematics_path_name(kinematics_path())},
-                      {"forced_by_SEXTIC_KINEMATICS", forced && *forced},
-                      {"supported", paths}}},
+      {"instruction_set", {{"name", instruction_set_name(instruction_set())},
+                           {"forced_by", forced.empty() ? nlohmann::json(nullptr) : nlohmann::json(std::string(forced))},
+                           {"supported", sets}}},
       {"libraries", {{"nlopt", backend_version("nlopt", build_info::nlopt)},
                      {"ipopt", backend_version("ipopt", build_info::ipopt)},
                      {"fcl", backend_version("fcl", build_info::fcl)},
                      {"yaml-cpp", known_or(build_info::yaml_cpp, "unknown")},
                      {"eigen", known_or(build_info::eigen, "unknown")},
                      {"nlohmann_json", known_or(build_info::nlohmann_json, "unknown")},
-                     {"pagmo", "not built"}}},
+                     {"pagmo", backend_version("pagmo", build_info::pagmo)}}},
       {"machine", {{"cpu", cpu_model()},
                    {"hardware_threads", std::thread::hardware_concurrency()},
                    {"os", os_release()},

@@ -22,30 +22,16 @@ double round_mm(double x) { return std::round(x * 1e4) / 1e4; }
 
 nlohmann::json vec(const Vec3& v) { return nlohmann::json{v.x(), v.y(), v.z()}; }
 
-// The checker's superquadric of each obstacle (the same half-extents and exponents as
-// SuperquadricChecker), for drawing it; the conservative variant's scaled one when that checker is used.
-// For a robot with capsules the checker keeps one copy per capsule radius: the one drawn is not
-// inflated (link_radius is 0 there), as docs/view.md says.
-nlohmann::json superquadrics(const Scenario& s, std::string_view checker) {
+// The checker's superquadric of each obstacle, for drawing (SuperquadricChecker::surface): the
+// conservative variant's scaled one when the checker is conservative. For a robot with capsules the
+// checker keeps one copy per capsule radius: the one drawn is not inflated (link_radius is 0
+// there), as docs/view.md says.
+nlohmann::json superquadrics(const Scenario& s, const CollisionChecker& checker) {
   nlohmann::json out = nlohmann::json::array();
-  const bool conservative = checker == "superquadric_conservative";
+  const bool conservative = checker.measure() == ClearanceMeasure::conservative;
   for (const Obstacle& o : s.obstacles) {
-    Vec3 half;
-    std::array<int, 3> exponent{};
-    if (const auto* box = std::get_if<Box>(&o)) {
-      half = box->half_extents();
-      exponent = {8, 8, 8};
-    } else if (const auto* sphere = std::get_if<Sphere>(&o)) {
-      half = Vec3::Constant(sphere->radius);
-      exponent = {2, 2, 2};
-    } else {
-      const Cylinder& c = std::get<Cylinder>(o);
-      half = Vec3(c.radius, c.radius, 0.5 * c.length);
-      exponent = {2, 2, 8};
-    }
-    const double scale = conservative ? SuperquadricChecker::conservative_scale(o) : 1.0;
-    half = (half.array() + s.link_radius).matrix() * scale;
-    out.push_back({{"half", vec(half)}, {"exponent", exponent}});
+    const SuperquadricChecker::Surface surface = SuperquadricChecker::surface(o, s.link_radius, conservative);
+    out.push_back({{"half", vec(surface.half)}, {"exponent", surface.exponent}});
   }
   return out;
 }
@@ -132,8 +118,10 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
   nlohmann::json q = nlohmann::json::array(), qd = nlohmann::json::array(), qdd = nlohmann::json::array();
   std::vector<std::vector<double>> qs(n), qds(n), qdds(n);
   nlohmann::json poses = nlohmann::json::array(), tip = nlohmann::json::array();
-  std::vector<std::vector<double>> clearance(links), distance(links);
-  std::vector<std::vector<int>> clearance_obstacle(links), distance_obstacle(links);
+  std::vector<std::vector<double>> clearance(links);
+  std::vector<std::vector<int>> clearance_obstacle(links);
+  // The exact distances to the true shapes, per link and sample (the library's geometry report).
+  const DistanceProfile exact = distance_profile(problem, g);
   nlohmann::json collision = nlohmann::json::array();
   std::vector<double> qv(n), qdv(n), qddv(n);
   std::vector<Vec3> arm(points);
@@ -162,22 +150,11 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
       const PoseClearance c = single[single_of[i]]->clearance(std::span<const Vec3>(link, 2));
       clearance[i].push_back(c.clearance);
       clearance_obstacle[i].push_back(c.obstacle);
-      double d = std::numeric_limits<double>::infinity();
-      int which = -1;
-      for (std::size_t o = 0; o < s.obstacles.size(); ++o) {
-        const double x = segment_signed_distance(s.obstacles[o], link[0], link[1], 1e-6) - capsules[i].radius;
-        if (x < d) {
-          d = x;
-          which = static_cast<int>(o);
-        }
-      }
-      distance[i].push_back(d);
-      distance_obstacle[i].push_back(which);
-      if (d < best_distance) {
+      if (const double d = exact.distance[i][k]; d < best_distance) {
         best_distance = d;
         best_distance_sample = k;
         best_distance_link = static_cast<int>(i);
-        best_distance_obstacle = which;
+        best_distance_obstacle = exact.obstacle[i][k];
       }
     }
     collision.push_back(checker.in_collision(arm));
@@ -195,16 +172,8 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
   // The closest pair of points between a link and an obstacle's true shape at sample k.
   auto closest_pair = [&](std::size_t k, int link, int obstacle) -> nlohmann::json {
     if (link < 0 || obstacle < 0) return nullptr;
-    trajectory.positions(times[k], qv);
-    robot.arm_points(qv, arm);
-    const Obstacle& o = s.obstacles.at(static_cast<std::size_t>(obstacle));
-    const LinkCapsule& capsule = capsules.at(static_cast<std::size_t>(link));
-    const Vec3& a = arm.at(capsule.a);
-    const Vec3& b = arm.at(capsule.b);
-    const SegmentDistance sd = closest_on_segment(o, a, b, 1e-6);
-    const Vec3 p = a + sd.s * (b - a);
-    const Vec3 surface = p - signed_distance(o, p) * signed_distance_gradient(o, p);
-    return {{"link_point", vec(p)}, {"obstacle_point", vec(surface)}};
+    const ClosestPoints pair = closest_points(problem, g, times[k], link, obstacle);
+    return {{"link_point", vec(pair.link_point)}, {"obstacle_point", vec(pair.obstacle_point)}};
   };
   auto sample_of = [&](double time) {
     std::size_t best = 0;
@@ -226,7 +195,7 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
   j["summary"] = summary;
   j["history"] = result.value("history", nlohmann::json::array());
   j["scenario"] = to_json(s);
-  j["superquadrics"] = superquadrics(s, checker.name());
+  j["superquadrics"] = superquadrics(s, checker);
   nlohmann::json link_names = nlohmann::json::array();
   for (std::size_t i = 0; i < links; ++i) link_names.push_back(describe_link(s, static_cast<int>(i)));
   j["links"] = link_names;
@@ -241,8 +210,8 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
   j["tip"] = std::move(tip);
   j["clearance"] = numbers(clearance);
   j["clearance_obstacle"] = clearance_obstacle;
-  j["distance"] = numbers(distance);
-  j["distance_obstacle"] = distance_obstacle;
+  j["distance"] = numbers(exact.distance);
+  j["distance_obstacle"] = exact.obstacle;
   j["collision"] = std::move(collision);
   // The closest approach in the checker's measure (what the planner saw, as in result.json) and in
   // exact distance to the true shapes (which can differ: the superquadric cuts a box's edges).

@@ -25,7 +25,11 @@ nlohmann::json suite_json(const Suite& suite) {
                    {"seed", suite.seed},   {"seeds", suite.seeds},            {"checkpoints", suite.checkpoints},
                    {"targets", suite.targets}};
   for (std::size_t i = 0; i < suite.scenarios.size(); ++i)
-    j["scenarios"].push_back({{"name", suite.scenarios[i].name}, {"file", suite.scenario_files[i].string()}});
+    j["scenarios"].push_back({{"name", suite.scenarios[i].name},
+                              {"file", suite.scenario_files[i].string()},
+                              // The scenario's recorded best fitness (best_known.fitness), for the statistics.
+                              {"best_known", suite.scenarios[i].best_known ? nlohmann::json(*suite.scenarios[i].best_known)
+                                                                           : nlohmann::json(nullptr)}});
   for (const auto& s : suite.solvers) {
     nlohmann::json options = nlohmann::json::object();
     for (const auto& [k, v] : s.options) options[k] = v.text;

@@ -155,37 +155,46 @@ double SuperquadricChecker::conservative_scale(const Obstacle& obstacle) {
                     obstacle);
 }
 
+SuperquadricChecker::Surface SuperquadricChecker::surface(const Obstacle& obstacle, double radius, bool conservative) {
+  Surface out;
+  std::visit(Overloaded{
+                 [&](const Box& box) {
+                   out.half = box.half_extents();
+                   out.exponent = {8, 8, 8};
+                 },
+                 [&](const Sphere& sphere) {
+                   out.half = Vec3::Constant(sphere.radius);
+                   out.exponent = {2, 2, 2};
+                 },
+                 [&](const Cylinder& c) {
+                   out.half = Vec3(c.radius, c.radius, 0.5 * c.length);
+                   out.exponent = {2, 2, 8};
+                 },
+             },
+             obstacle);
+  const double scale = conservative ? conservative_scale(obstacle) : 1.0;
+  out.half = (out.half.array() + radius).matrix() * scale;
+  return out;
+}
+
 SuperquadricChecker::SuperquadricChecker(const World& world, bool conservative)
-    : name_(conservative ? "superquadric_conservative" : "superquadric"), links_(world) {
+    : name_(conservative ? "superquadric_conservative" : "superquadric"), conservative_(conservative), links_(world) {
   for (const double r : links_.radii()) {
     ShapeSet set;
     for (const Obstacle& obstacle : world.obstacles) {
       Shape shape;
-      const double scale = conservative ? conservative_scale(obstacle) : 1.0;
+      const Surface surface_shape = surface(obstacle, r, conservative);
+      shape.half = surface_shape.half;
+      shape.exponent = surface_shape.exponent;
+      shape.center = obstacle_center(obstacle);
       Mat3 rotation = Mat3::Identity();
       bool round = false;  // a sphere: its own bound is tighter than a box
       std::visit(Overloaded{
-                     [&](const Box& box) {
-                       shape.center = box.center;
-                       rotation = box.rotation;
-                       shape.half = box.half_extents();
-                       shape.exponent = {8, 8, 8};
-                     },
-                     [&](const Sphere& sphere) {
-                       shape.center = sphere.center;
-                       shape.half = Vec3::Constant(sphere.radius);
-                       shape.exponent = {2, 2, 2};
-                       round = true;
-                     },
-                     [&](const Cylinder& c) {
-                       shape.center = c.center;
-                       rotation = c.rotation;
-                       shape.half = Vec3(c.radius, c.radius, 0.5 * c.length);
-                       shape.exponent = {2, 2, 8};
-                     },
+                     [&](const Box& box) { rotation = box.rotation; },
+                     [&](const Sphere&) { round = true; },
+                     [&](const Cylinder& c) { rotation = c.rotation; },
                  },
                  obstacle);
-      shape.half = (shape.half.array() + r).matrix() * scale;
       shape.inv_half = shape.half.cwiseInverse();
       shape.to_local = rotation.transpose();
       // Every point with sum |u_k|^e_k <= 1 has |u_k| <= 1: the box of half-extents h contains the

@@ -284,7 +284,7 @@ void Robot::forward_kinematics(std::span<const double> q, std::span<Rigid> frame
 }
 
 // The batched kinematics, compiled for several instruction sets (support/vector_versions.hpp);
-// kinematics_path() picks one at the first use (the widest the machine has, or SEXTIC_KINEMATICS).
+// instruction_set() picks one at the first use (the widest the machine has, or SEXTIC_KINEMATICS).
 // An explicit choice rather than target_clones, so that a test can force each version.
 
 namespace {
@@ -584,48 +584,6 @@ void batch_chain_points(const std::vector<Rigid>& before, const Vec3& tool, cons
   version(before, tool, arm_frames, placed, q, out, axes);
 }
 }  // namespace
-
-std::string_view kinematics_path_name(KinematicsPath path) {
-  switch (path) {
-    case KinematicsPath::avx512: return "avx512";
-    case KinematicsPath::avx2: return "avx2";
-    case KinematicsPath::baseline: break;
-  }
-  return "baseline";
-}
-
-std::vector<KinematicsPath> supported_kinematics_paths() {
-  std::vector<KinematicsPath> paths{KinematicsPath::baseline};
-#if SEXTIC_VECTOR_VERSIONS
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("x86-64-v3")) paths.push_back(KinematicsPath::avx2);
-  if (__builtin_cpu_supports("x86-64-v4")) paths.push_back(KinematicsPath::avx512);
-#endif
-  return paths;
-}
-
-namespace {
-KinematicsPath choose_kinematics_path() {
-  const auto supported = supported_kinematics_paths();
-  const char* forced = std::getenv("SEXTIC_KINEMATICS");
-  if (!forced || !*forced) return supported.back();
-  std::string names;
-  for (const auto path : supported) {
-    if (kinematics_path_name(path) == forced) return path;
-    names += (names.empty() ? "" : ", ") + std::string(kinematics_path_name(path));
-  }
-  const std::string_view all[] = {"baseline", "avx2", "avx512"};
-  const bool known = std::find(std::begin(all), std::end(all), std::string_view(forced)) != std::end(all);
-  throw InputError({}, "SEXTIC_KINEMATICS",
-                   "'" + std::string(forced) + (known ? "' is not supported by this CPU or build" : "' is not a kinematics version") +
-                       "; choose one of " + names);
-}
-}  // namespace
-
-KinematicsPath kinematics_path() {
-  static const KinematicsPath path = choose_kinematics_path();
-  return path;
-}
 
 void Robot::arm_points(const JointBatch& q, ArmBatch& out) const {
   if (!dh_) return batch_chain_points(before_, tool_point_, arm_frames_, placed_, q, out, nullptr);

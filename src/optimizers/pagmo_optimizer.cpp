@@ -158,6 +158,15 @@ struct Algorithm {
   Run run = Run::by_generation;
   bool takes_constraints = false;
   bool has_tolerances = false;  // ftol / xtol apply
+  bool wraps_another = false;   // runs another algorithm of this list (mbh)
+  // Why a whole run ends when it ends on its own (Run::whole): its schedule, or its own test.
+  StopReason own_stop{StopCause::iteration_limit, "generations"};
+  // Whether, with these options, it carries nothing from one generation to the next but its
+  // population and its random engine, so that one evolve of many generations is the same run as an
+  // evolve per generation (and the evaluator can record the generations).
+  std::function<bool(const Options& own)> memoryless = [](const Options&) { return false; };
+  // Checks of its options against the common ones (the population), beyond their ranges.
+  std::function<void(const Options& own, const Options& common)> check = [](const Options&, const Options&) {};
   // Evaluations per generation for a population of `np` (to size a whole run to the budget).
   std::function<double(std::size_t np)> per_generation = [](std::size_t np) { return static_cast<double>(np); };
   std::function<pagmo::algorithm(const Options& own, const Build& build)> make;
@@ -269,6 +278,12 @@ std::vector<Algorithm> make_algorithms() {
                                           return pagmo::algorithm(pagmo::de(b.gen, s.F, s.CR, u32(s.variant), 0, 0, b.seed));
                                         });
     a.has_tolerances = true;
+    // Variants 2, 5, 7 and 10 draw all their donors at random; the others mutate around the best
+    // point, whose ties a restart breaks differently.
+    a.memoryless = [](const Options& own) {
+      const std::int64_t v = own.integer("variant");
+      return v == 2 || v == 5 || v == 7 || v == 10;
+    };
     list.push_back(std::move(a));
   }
   {
@@ -429,6 +444,7 @@ std::vector<Algorithm> make_algorithms() {
           return pagmo::algorithm(pagmo::simulated_annealing(s.Ts, s.Tf, u32(s.n_T_adj), u32(s.n_range_adj),
                                                              u32(s.bin_size), s.start_range, b.seed));
         });
+    a.own_stop = {StopCause::iteration_limit, "annealing_schedule"};
     list.push_back(std::move(a));
   }
   {
@@ -445,6 +461,7 @@ std::vector<Algorithm> make_algorithms() {
           return pagmo::algorithm(pagmo::compass_search(u32(std::min<std::int64_t>(b.budget, 4'000'000'000)), s.start_range,
                                                         s.stop_range, s.reduction_coeff));
         });
+    a.own_stop = {StopCause::converged, "stop_range"};
     list.push_back(std::move(a));
   }
   {
@@ -489,6 +506,14 @@ std::vector<Algorithm> make_algorithms() {
           return pagmo::algorithm(std::move(g));
         });
     a.takes_constraints = true;
+    a.check = [](const Options& own, const Options& common) {
+      if (own.integer("ker") <= common.integer("population")) return;
+      SourceLocation where = own.where("ker");
+      if (where.file.empty()) where = common.where("population");
+      throw InputError(where, "optimizer.options.gaco.ker",
+                       std::to_string(own.integer("ker")) + " exceeds the population (" +
+                           std::to_string(common.integer("population")) + "); gaco's archive must fit in it");
+    };
     list.push_back(std::move(a));
   }
   {
@@ -512,12 +537,14 @@ std::vector<Algorithm> make_algorithms() {
         "mbh", "monotonic basin hopping around another algorithm (option mbh.inner, with its default settings)", t,
         Run::whole, [](const MbhSettings& s, const Build& b) {
           const Algorithm& inner = find_algorithm(s.inner, {});
-          if (inner.name == "mbh") throw InputError({}, "optimizer.options.mbh.inner", "mbh cannot hop around itself");
+          if (inner.wraps_another) throw InputError({}, "optimizer.options.mbh.inner", "mbh cannot hop around itself");
           const Options defaults = Options::resolve(inner.specs, {}, "optimizer.options.mbh");
           pagmo::algorithm local =
               inner.make(defaults, Build{u32(s.inner_generations), s.inner_generations, b.seed ^ 0x9e3779b9u, b.batch});
           return pagmo::algorithm(pagmo::mbh(std::move(local), u32(s.stop), s.perturb, b.seed));
         });
+    a.wraps_another = true;
+    a.own_stop = {StopCause::converged, "mbh_stop"};
     list.push_back(std::move(a));
   }
   return list;
@@ -633,13 +660,7 @@ PagmoOptimizer::PagmoOptimizer(Options options) : options_(std::move(options)), 
                      "cstrs_self_adaptive needs an algorithm run generation by generation; " + a.name + " is not");
   if (cstrs && a.takes_constraints)
     throw InputError(options_.where("cstrs"), "optimizer.options.cstrs", a.name + " handles constraints itself");
-  if (a.name == "gaco" && own_.integer("ker") > options_.integer("population")) {
-    SourceLocation where = own_.where("ker");
-    if (where.file.empty()) where = options_.where("population");
-    throw InputError(where, "optimizer.options.gaco.ker",
-                     std::to_string(own_.integer("ker")) + " exceeds the population (" +
-                         std::to_string(options_.integer("population")) + "); gaco's archive must fit in it");
-  }
+  a.check(own_, options_);
   if (requested == "auto") form_ = constrained_capable ? PagmoForm::constrained : PagmoForm::fitness;
   else if (requested == "fitness") form_ = PagmoForm::fitness;
   else if (requested == "unconstrained") form_ = PagmoForm::unconstrained;
@@ -728,21 +749,16 @@ StopReason PagmoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
       pagmo::algorithm algo = a.make(own_, Build{u32(std::min<std::int64_t>(gen, 4'000'000'000)),
                                                  unlimited ? 100'000 : remaining, algorithm_seed, batch});
       pop = evolve(algo, pop);
-      if (a.name == "simulated_annealing") return {StopCause::iteration_limit, "annealing_schedule"};
-      if (a.name == "compass_search") return {StopCause::converged, "stop_range"};
-      if (a.name == "mbh") return {StopCause::converged, "mbh_stop"};
-      return {StopCause::iteration_limit, "generations"};
+      return a.own_stop;
     }
     const std::int64_t limit = own_limit > 0 ? own_limit : (unlimited ? 100 : std::numeric_limits<std::int64_t>::max());
     const double ftol = options_.real("ftol"), xtol = options_.real("xtol");
-    // DE whose donors are all drawn at random (variants 2, 5, 7 and 10; the others mutate around
-    // the best point, whose ties a restart breaks differently) carries nothing from one generation
-    // to the next but its population and its random engine: one evolve of many generations is then
-    // the same run as an evolve per generation, without pagmo's preamble to each call (it copies
-    // the population's vectors three times over). The evaluator records the generations; the
-    // budget still ends the run at its exact count.
-    const std::int64_t variant = a.name == "de" ? own_.integer("variant") : 0;
-    if (record && ftol == 0.0 && xtol == 0.0 && (variant == 2 || variant == 5 || variant == 7 || variant == 10)) {
+    // An algorithm that carries nothing from one generation to the next but its population and its
+    // random engine (Algorithm::memoryless: DE with donors all drawn at random): one evolve of many
+    // generations is the same run as an evolve per generation, without pagmo's preamble to each
+    // call (it copies the population's vectors three times over). The evaluator records the
+    // generations; the budget still ends the run at its exact count.
+    if (record && ftol == 0.0 && xtol == 0.0 && a.memoryless(own_)) {
       if (objective.done()) return {};
       const std::int64_t gen =
           unlimited ? limit

@@ -123,6 +123,8 @@ struct MoAlgorithm {
   std::vector<OptionSpec> specs;
   bool by_generation = true;  // gen = 1 repeated (memory where it has it)
   std::function<pagmo::algorithm(const Options&, unsigned gen, unsigned seed)> make;
+  // Checks of its options against the population, beyond their ranges.
+  std::function<void(const Options&)> check = [](const Options&) {};
 };
 
 const std::vector<MoAlgorithm>& mo_algorithms() {
@@ -143,6 +145,11 @@ const std::vector<MoAlgorithm>& mo_algorithms() {
                       a.set_bfe(pagmo::bfe(pagmo::member_bfe{}));
                       return pagmo::algorithm(std::move(a));
                     }});
+    list.back().check = [](const Options& o) {
+      const std::int64_t np = o.integer("population");
+      if (np % 4 != 0)
+        throw InputError(o.where("population"), "optimizer.options.population", "nsga2 needs a multiple of 4, got " + std::to_string(np));
+    };
     static const SettingsTable<MoeadSettings> moead = [] {
       SettingsTable<MoeadSettings> t;
       t.choice("weight_generation", &MoeadSettings::weight_generation,
@@ -169,6 +176,11 @@ const std::vector<MoAlgorithm>& mo_algorithms() {
                                                            s.F, s.eta_m, s.realb, u32(s.limit), s.preserve_diversity,
                                                            seed));
                     }});
+    list.back().check = [](const Options& o) {
+      const std::int64_t np = o.integer("population");
+      if (o.integer("neighbours") >= np)
+        throw InputError(o.where("neighbours"), "optimizer.options.neighbours", "must be below the population (" + std::to_string(np) + ")");
+    };
     static const SettingsTable<NspsoSettings> nspso = [] {
       SettingsTable<NspsoSettings> t;
       t.real("omega", &NspsoSettings::omega, "particles' inertia", 0, 1)
@@ -210,6 +222,12 @@ const std::vector<MoAlgorithm>& mo_algorithms() {
                       a.set_bfe(pagmo::bfe(pagmo::member_bfe{}));
                       return pagmo::algorithm(std::move(a));
                     }});
+    list.back().check = [](const Options& o) {
+      const std::int64_t np = o.integer("population");
+      if (o.integer("ker") > np)
+        throw InputError(o.where("ker"), "optimizer.options.ker",
+                         std::to_string(o.integer("ker")) + " exceeds the population (" + std::to_string(np) + ")");
+    };
     return list;
   }();
   return all;
@@ -266,16 +284,7 @@ double front_hypervolume(const std::vector<ParetoPoint>& front, double ref_theta
 
 ParetoOptimizer::ParetoOptimizer(std::string algorithm, Options options)
     : algorithm_(std::move(algorithm)), options_(std::move(options)) {
-  const std::int64_t np = options_.integer("population");
-  if (algorithm_ == "nsga2" && np % 4 != 0)
-    throw InputError(options_.where("population"), "optimizer.options.population",
-                     "nsga2 needs a multiple of 4, got " + std::to_string(np));
-  if (algorithm_ == "maco" && options_.integer("ker") > np)
-    throw InputError(options_.where("ker"), "optimizer.options.ker",
-                     std::to_string(options_.integer("ker")) + " exceeds the population (" + std::to_string(np) + ")");
-  if (algorithm_ == "moead" && options_.integer("neighbours") >= np)
-    throw InputError(options_.where("neighbours"), "optimizer.options.neighbours",
-                     "must be below the population (" + std::to_string(np) + ")");
+  find_mo(algorithm_).check(options_);
   if (const std::string& r = options_.text("reference"); !r.empty()) {
     std::istringstream in(r);
     char comma = 0;

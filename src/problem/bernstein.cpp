@@ -323,7 +323,7 @@ std::optional<PolynomialExtremum> bernstein_max_abs_split(const double* c, const
 }
 
 // The tables' linear combination, compiled for several instruction sets like the batched
-// kinematics (support/vector_versions.hpp); kinematics_path() picks the version.
+// kinematics (support/vector_versions.hpp); instruction_set() picks the version.
 
 namespace {
 

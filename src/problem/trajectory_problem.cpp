@@ -282,6 +282,30 @@ double TrajectoryProblem::constraints(std::span<const double> g, std::span<doubl
   return cost;
 }
 
+void TrajectoryProblem::exact_pose(std::span<const Vec3> arm, std::size_t k, double t, ExactClosest& closest) const {
+  const Scenario& s = scenario_;
+  ExactApproach& o = closest.obstacles;
+  for (std::size_t i = 0; i < capsules_.size(); ++i) {
+    const LinkCapsule& capsule = capsules_[i];
+    const Vec3 &a = arm[capsule.a], &b = arm[capsule.b];
+    auto measure = [&](std::size_t j) {
+      const double d = segment_signed_distance(s.obstacles[j], a, b, 1e-6) - capsule.radius;
+      if (d < o.distance) o = {d, t, k, static_cast<int>(i), static_cast<int>(j), -1};
+    };
+    // An obstacle lies in its box: its distance is at least the gap to the link's box, so the
+    // boxes no nearer than the best so far are skipped (the minimum does not depend on the order).
+    if (obstacle_tree_.active()) obstacle_tree_.near(segment_box(a, b), capsule.radius, o.distance, measure);
+    else
+      for (std::size_t j = 0; j < s.obstacles.size(); ++j) measure(j);
+  }
+  // Self-collision: the capsules' exact gaps (the same measure for every checker).
+  for (const CapsulePair& p : s.self_pairs) {
+    const LinkCapsule &u = capsules_[p[0]], &v = capsules_[p[1]];
+    const double d = segment_pair_distance(arm[u.a], arm[u.b], arm[v.a], arm[v.b]).distance - u.radius - v.radius;
+    if (d < closest.self.distance) closest.self = {d, t, k, static_cast<int>(p[0]), -1, static_cast<int>(p[1])};
+  }
+}
+
 std::string TrajectoryProblem::link_name(int capsule) const {
   if (capsule < 0 || static_cast<std::size_t>(capsule) >= capsules_.size()) return "no link";
   if (scenario_.capsules.empty()) return "arm segment " + std::to_string(capsule);
@@ -345,7 +369,7 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
     if (!s.jerk_limit.empty() && jk > s.jerk_limit[j]) e.within_jerk_limit = false;
   }
   e.min_clearance = std::numeric_limits<double>::infinity();
-  e.min_distance = std::numeric_limits<double>::infinity();
+  ExactClosest exact;
   auto time_of = [&](std::size_t k) { return motion_->sample_time(k, g); };
   PathMetrics path;
   walk_samples(g, path, [&](std::size_t k, std::span<const Vec3> arm) {
@@ -357,29 +381,12 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
       e.min_clearance_obstacle = c.obstacle;
       e.min_clearance_other_link = c.other_link;
     }
-    for (const LinkCapsule& capsule : capsules_) {
-      const Vec3 &a = arm[capsule.a], &b = arm[capsule.b];
-      auto measure = [&](const Obstacle& obstacle) {
-        e.min_distance = std::min(e.min_distance, segment_signed_distance(obstacle, a, b, 1e-6) - capsule.radius);
-      };
-      // An obstacle lies in its box: its distance is at least the gap to the link's box (a minimum,
-      // so the order of the visits does not matter).
-      if (obstacle_tree_.active())
-        obstacle_tree_.near(segment_box(a, b), capsule.radius, e.min_distance,
-                            [&](std::size_t o) { measure(s.obstacles[o]); });
-      else
-        for (const Obstacle& obstacle : s.obstacles) measure(obstacle);
-    }
-    // Self-collision: the capsules' exact gaps (the same measure for every checker).
-    for (const CapsulePair& p : s.self_pairs) {
-      const LinkCapsule &u = capsules_[p[0]], &v = capsules_[p[1]];
-      e.min_distance = std::min(
-          e.min_distance, segment_pair_distance(arm[u.a], arm[u.b], arm[v.a], arm[v.b]).distance - u.radius - v.radius);
-    }
+    exact_pose(arm, k, time_of(k), exact);
     if (!e.first_collision && checker_->in_collision(arm))
       e.first_collision = CollisionEvent{time_of(k), k, c.link, c.obstacle, c.other_link};
     return true;
   });
+  e.min_distance = exact.distance();
   e.f_theta = path.f_theta;
   e.f_c = path.f_c;
   e.collision = e.first_collision.has_value();

@@ -65,10 +65,20 @@ class ArmLinks {
   std::vector<double> radii_;
 };
 
+// What a checker's clearance measures against the obstacles' true shapes (docs/collision.md).
+enum class ClearanceMeasure {
+  exact,         // the true signed distance: a pose it passes clears the true shapes
+  conservative,  // a surface that encloses each shape: it never passes a pose in contact
+  approximate,   // a surface that may cut into a shape (the paper's superquadric rounds a box's corners)
+};
+
 class CollisionChecker {
  public:
   virtual ~CollisionChecker() = default;
   virtual std::string_view name() const noexcept = 0;
+
+  // What its clearance and hit test measure; a checker that does not say is taken as approximate.
+  virtual ClearanceMeasure measure() const noexcept { return ClearanceMeasure::approximate; }
 
   // True when any link of the pose hits any obstacle. May stop at the first hit; the hot path.
   virtual bool in_collision(std::span<const Vec3> arm) const = 0;

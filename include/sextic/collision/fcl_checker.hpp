@@ -21,6 +21,7 @@ class FclChecker final : public CollisionChecker {
   FclChecker& operator=(const FclChecker&) = delete;
 
   std::string_view name() const noexcept override { return "fcl"; }
+  ClearanceMeasure measure() const noexcept override { return ClearanceMeasure::exact; }
   bool in_collision(std::span<const Vec3> arm) const override;
   double clearance_lower_bound(std::span<const Vec3> arm) const override;
   std::size_t first_collision(const ArmBatch& batch) const override;

@@ -17,6 +17,8 @@ class SelfCollisionChecker final : public CollisionChecker {
   SelfCollisionChecker(std::unique_ptr<CollisionChecker> inner, const World& world);
 
   std::string_view name() const noexcept override { return inner_->name(); }
+  // The capsule pairs are measured exactly, so the obstacles' measure is the whole's.
+  ClearanceMeasure measure() const noexcept override { return inner_->measure(); }
   bool in_collision(std::span<const Vec3> arm) const override;
   PoseClearance clearance(std::span<const Vec3> arm) const override;
   PoseClearance clearance_below(std::span<const Vec3> arm, double cutoff) const override;
@@ -38,7 +40,7 @@ class SelfCollisionChecker final : public CollisionChecker {
   std::vector<LinkCapsule> capsules_;
   std::vector<CapsulePair> pairs_;
   // Which lanes of a block may hold a contact of two capsules (vector loops, in the instruction
-  // set kinematics_path() picks).
+  // set instruction_set() picks).
   void (*may_touch_)(const ArmBatch&, const LinkCapsule&, const LinkCapsule&, double, std::size_t, double*);
 };
 

@@ -57,6 +57,18 @@ class SuperquadricChecker final : public CollisionChecker {
   // The factor by which the conservative variant scales a shape's half-extents.
   static double conservative_scale(const Obstacle& obstacle);
 
+  // The superquadric the checker tests for one obstacle, sum |x_k / h_k|^(e_k) = 1 in the shape's
+  // frame: its half-extents grown by `radius` (a link's) and scaled by conservative_scale() for the
+  // conservative variant. For drawing it as the checker sees it.
+  struct Surface {
+    Vec3 half = Vec3::Zero();
+    std::array<int, 3> exponent{};
+  };
+  static Surface surface(const Obstacle& obstacle, double radius, bool conservative);
+  ClearanceMeasure measure() const noexcept override {
+    return conservative_ ? ClearanceMeasure::conservative : ClearanceMeasure::approximate;
+  }
+
  private:
   struct Shape {
     Vec3 center;
@@ -98,6 +110,7 @@ class SuperquadricChecker final : public CollisionChecker {
                             PoseClearance& best, std::vector<std::size_t>& near) const;
 
   std::string name_;
+  bool conservative_ = false;
   ArmLinks links_;
   std::vector<ShapeSet> sets_;  // one per radius group of links_
   std::vector<Aabb> contact_bounds_;  // each shape's world_bounds at the largest radius

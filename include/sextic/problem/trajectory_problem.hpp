@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sextic/collision/checker.hpp"
+#include "sextic/problem/geometry_report.hpp"
 #include "sextic/model/obstacle_tree.hpp"
 #include "sextic/problem/parameterization.hpp"
 #include "sextic/problem/problem.hpp"
@@ -195,6 +196,11 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
   // Certifies the motion over [0, T]; with measure_clearance it also tracks the smallest clearance
   // at the checked times (and does not stop at the first contact). Thread-safe.
   Certification certify(std::span<const double> g, bool measure_clearance = false) const;
+
+  // The exact distances of one pose (Robot::arm_points()) at sample k, time t, folded into
+  // `closest`: every capsule against every obstacle's true shape (those whose box is no nearer
+  // than the best so far are skipped) and every self-collision pair (sextic/problem/geometry_report.hpp).
+  void exact_pose(std::span<const Vec3> arm, std::size_t k, double t, ExactClosest& closest) const;
 
   // The arm's capsules (the polyline's segments with link_radius unless the scenario gives
   // capsules), over the points of Robot::arm_points(), and how reports name one.

@@ -99,6 +99,37 @@ function(sextic_precompile target)
   endif()
 endfunction()
 
+# Unity builds: each library, the tool and the Python module compile as a few large translation
+# units instead of one per source file, so the headers they share are parsed and their templates
+# instantiated a few times rather than dozens (about half the compile time). The sources keep file-
+# local names apart (no two anonymous-namespace helpers of one target share a name). The floating
+# point is unchanged: no contraction, no fast-math, so inlining across files moves no bit (the
+# suites are compared bit for bit). The tests compile one file at a time.
+option(SEXTIC_UNITY_BUILD "Compile the libraries, the tool and the Python module as unity builds" ON)
+function(sextic_unity target)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ${SEXTIC_UNITY_BUILD})
+endfunction()
+
+# Sanitizers and fuzzing instrument Sextic's own code: the libraries, the tool and the fuzz targets
+# compile with the flags below, at -O1 with line tables (what ASan's documentation recommends; half
+# the compile time of -O2 -g). Everything linked against the libraries links the runtimes (a public
+# link option), but the test code itself is compiled as in the plain build: it calls the
+# instrumented libraries, whose bugs are what the sanitizer stage looks for, and its objects then
+# come from the compiler cache the plain build filled.
+set(SEXTIC_SANITIZER_FLAGS "")
+if(SEXTIC_SANITIZE OR SEXTIC_FUZZ)
+  set(SEXTIC_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  if(SEXTIC_FUZZ)
+    list(APPEND SEXTIC_SANITIZER_FLAGS -fsanitize=fuzzer-no-link)
+  endif()
+endif()
+function(sextic_instrument target)
+  if(SEXTIC_SANITIZER_FLAGS)
+    target_compile_options(${target} PRIVATE ${SEXTIC_SANITIZER_FLAGS} -O1 $<IF:$<CXX_COMPILER_ID:Clang>,-gline-tables-only,-g1>)
+    target_link_options(${target} PUBLIC ${SEXTIC_SANITIZER_FLAGS})
+  endif()
+endfunction()
+
 add_library(sextic_warnings INTERFACE)
 target_compile_options(sextic_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)

@@ -34,8 +34,7 @@ run: configure
 	$(BUILD)/bin/sextic plan $(CONFIG) --out $(OUT) --force
 
 # The whole suite: the tests, the core alone (every optional back end OFF), the Catch suite under
-# AddressSanitizer + UndefinedBehaviorSanitizer, and a short run of each fuzz target over its corpus
-# (the last two from one instrumented build).
+# AddressSanitizer + UndefinedBehaviorSanitizer, and a short run of each fuzz target over its corpus.
 test: check check-core test-sanitize fuzz-smoke
 
 check: build
@@ -52,31 +51,33 @@ check-core: deps
 	cmake --build build-core -j$(JOBS)
 	cd build-core && ctest --output-on-failure -j$(JOBS)
 
-# One clang build with AddressSanitizer, UndefinedBehaviorSanitizer and libFuzzer's coverage serves
-# both: test-sanitize runs the Catch suite in it (every test that exercises the library and the tool;
-# not the browser, cluster, Python and packaging tests, which the main build runs and which run no
-# instrumented code of ours that the Catch suite does not), fuzz-smoke runs the fuzz targets.
-# -O1 with line tables: what ASan's documentation recommends, and half the compile time of -O2 -g.
-# The pagmo back end is left out: Debian's libpagmo allocates Eigen vectors inside its algorithms
-# with the plain allocator, and Eigen code compiled with ASan frees them with its hand-made aligned
-# one (a mismatch of the two builds' Eigen settings, reported as a heap overflow in pagmo::cmaes's
-# destructor).
-SANITIZE_BUILD ?= build-asan
-SANITIZE_TARGETS = sextic_tests sextic_alloc_tests sextic_kdl_tests sextic_cli fuzz_config fuzz_evaluate
+# The Catch suite under AddressSanitizer + UndefinedBehaviorSanitizer (GCC): every test that
+# exercises the library and the tool (not the browser, cluster, Python and packaging tests, which
+# the main build runs and which run no code of ours that the Catch suite does not). Sextic's
+# libraries and tool are instrumented (at -O1 with line tables, CMakeLists.txt); the test code is
+# compiled as in the main build, so its objects come from the compiler cache, and only the targets
+# the suite runs are built. The pagmo back end is left out: Debian's libpagmo allocates Eigen
+# vectors inside its algorithms with the plain allocator, and Eigen code compiled with ASan frees
+# them with its hand-made aligned one (a mismatch of the two builds' Eigen settings, reported as a
+# heap overflow in pagmo::cmaes's destructor).
+SANITIZE_TARGETS = sextic_tests sextic_alloc_tests sextic_kdl_tests sextic_cli
 sanitize-build: deps
-	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" -DCMAKE_CXX_COMPILER=clang++ $(LAUNCHER) \
-	  -DSEXTIC_SANITIZE=ON -DSEXTIC_FUZZ=ON -DSEXTIC_WARNINGS_AS_ERRORS=ON \
-	  -DSEXTIC_BUILD_BENCHMARKS=OFF -DSEXTIC_BROWSER_TESTS=OFF -DSEXTIC_WITH_PAGMO=OFF
-	cmake --build $(SANITIZE_BUILD) -j$(JOBS) --target $(SANITIZE_TARGETS)
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DSEXTIC_WARNINGS_AS_ERRORS=ON $(LAUNCHER) \
+	  -DSEXTIC_SANITIZE=ON -DSEXTIC_BUILD_BENCHMARKS=OFF -DSEXTIC_BROWSER_TESTS=OFF -DSEXTIC_WITH_PAGMO=OFF
+	cmake --build build-asan -j$(JOBS) --target $(SANITIZE_TARGETS)
 
 test-sanitize: sanitize-build
-	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS) -L catch
 
+# libFuzzer needs clang: the libraries and the two fuzz targets alone, instrumented for coverage,
+# ASan and UBSan.
 FUZZ_SECONDS ?= 20
-fuzz-smoke: sanitize-build
-	scripts/fuzz_smoke.sh $(SANITIZE_BUILD) $(FUZZ_SECONDS)
+fuzz-smoke: deps
+	cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ $(LAUNCHER) -DSEXTIC_FUZZ=ON \
+	  -DSEXTIC_BUILD_TESTS=OFF -DSEXTIC_BUILD_BENCHMARKS=OFF -DSEXTIC_WITH_PAGMO=OFF -DSEXTIC_WITH_PYTHON=OFF
+	cmake --build build-fuzz -j$(JOBS) --target fuzz_config fuzz_evaluate
+	scripts/fuzz_smoke.sh build-fuzz $(FUZZ_SECONDS)
 
 clean:
 	rm -rf $(BUILD) build-core build-asan build-fuzz .ccache

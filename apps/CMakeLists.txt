@@ -33,6 +33,8 @@ add_executable(sextic_cli
 target_include_directories(sextic_cli PRIVATE sextic)
 set_target_properties(sextic_cli PROPERTIES OUTPUT_NAME sextic)
 sextic_precompile(sextic_cli <CLI/CLI.hpp>)
+sextic_unity(sextic_cli)
+sextic_instrument(sextic_cli)
 
 # What manifest.json reports: the commit checked out and the flags in use when CMake configures.
 find_package(Git QUIET)

@@ -27,6 +27,7 @@ target_compile_definitions(sextic_python PRIVATE SEXTIC_VERSION="${PROJECT_VERSI
 # the CLI's bits.
 target_compile_options(sextic_python PRIVATE -ffp-contract=off)
 sextic_precompile(sextic_python <pybind11/numpy.h> <pybind11/pybind11.h> <pybind11/stl.h>)
+sextic_unity(sextic_python)
 
 set(SEXTIC_PYTHON_SOURCES __init__.py _errors.py _result.py bench.py)
 foreach(file ${SEXTIC_PYTHON_SOURCES})

@@ -13,16 +13,6 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 file(READ ${PROJECT_SOURCE_DIR}/configs/paper.yaml SEXTIC_PAPER_CONFIG)
 configure_file(config/paper_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_config.hpp @ONLY)
 
-# Sanitizer and fuzzing flags travel with the targets (and the installed package), so everything
-# linked against them is instrumented alike.
-set(SEXTIC_SANITIZER_FLAGS "")
-if(SEXTIC_SANITIZE OR SEXTIC_FUZZ)
-  set(SEXTIC_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  if(SEXTIC_FUZZ)
-    list(APPEND SEXTIC_SANITIZER_FLAGS -fsanitize=fuzzer-no-link)
-  endif()
-endif()
-
 function(sextic_library name alias)
   add_library(${name} STATIC ${ARGN})
   add_library(sextic::${alias} ALIAS ${name})
@@ -36,15 +26,13 @@ function(sextic_library name alias)
   # No errno from math functions: nothing reads it, and with it a loop with a square root stays
   # scalar (sqrt is correctly rounded either way, so no value changes).
   target_compile_options(${name} PRIVATE -ffp-contract=off -fno-math-errno)
+  sextic_unity(${name})
   if(name STREQUAL "sextic_core")
     sextic_precompile(${name})
   else()
     sextic_precompile(${name} REUSE sextic_core)
   endif()
-  if(SEXTIC_SANITIZER_FLAGS)
-    target_compile_options(${name} PUBLIC ${SEXTIC_SANITIZER_FLAGS})
-    target_link_options(${name} PUBLIC ${SEXTIC_SANITIZER_FLAGS})
-  endif()
+  sextic_instrument(${name})
 endfunction()
 
 sextic_library(sextic_core core

@@ -14,20 +14,14 @@
 
 #include "sextic/backends.hpp"
 
-// Whether this build runs under AddressSanitizer (GCC defines __SANITIZE_ADDRESS__, clang 14 only
-// answers __has_feature).
-#if defined(__SANITIZE_ADDRESS__)
-#define SEXTIC_TEST_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SEXTIC_TEST_UNDER_ASAN 1
-#endif
-#endif
-#ifndef SEXTIC_TEST_UNDER_ASAN
-#define SEXTIC_TEST_UNDER_ASAN 0
-#endif
+// AddressSanitizer's runtime, when the build links it (a weak reference: null without it). The test
+// code is compiled without instrumentation even in the sanitizer build, so this is asked at run time.
+extern "C" void __asan_init() __attribute__((weak));
 
 namespace sextic_test {
+
+// Whether this executable (and the tool built beside it) runs under AddressSanitizer.
+inline bool under_asan() { return __asan_init != nullptr; }
 
 // The `sextic` binary of this build: the one beside the test executable (both are in bin/). Found
 // at run time, so that the test objects do not depend on the build folder and one compile serves the

@@ -187,7 +187,7 @@ TEST_CASE("a thread pool refuses absurd sizes and a failed thread start unwinds 
   // the started workers and throw (it used to hang destroying a condition variable they waited on).
   // AddressSanitizer reserves terabytes of address space at start, so under it the limit only
   // stops the sanitizer: that part is for the plain build.
-#if !SEXTIC_TEST_UNDER_ASAN
+  if (sextic_test::under_asan()) return;
   const auto dir = sextic_test::temp_dir("thread_limit");
   const auto started = std::chrono::steady_clock::now();
   const int status = std::system(("ulimit -v 400000; " + sextic_test::sextic_binary() + " plan " + kPaper +
@@ -202,7 +202,6 @@ TEST_CASE("a thread pool refuses absurd sizes and a failed thread start unwinds 
     CHECK_FALSE(fs::exists(dir / "out" / "result.json"));
   }
   fs::remove_all(dir);
-#endif
 }
 
 TEST_CASE("SIGTERM and SIGINT end plan within a second at any stage") {

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "bench/file_text.hpp"
 #include "sextic/bench/bench.hpp"
 #include "sextic/bench/worker.hpp"
 #include "sextic/support/thread_pool.hpp"
@@ -71,13 +72,6 @@ std::vector<FrontPoint> front_of(const std::string& csv) {
                      cells[n - 1] != "not_checked"});
   }
   return front;
-}
-
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 }  // namespace
@@ -156,7 +150,7 @@ RunRecord record_from_json(const nlohmann::json& j) {
 std::vector<RunRecord> read_log(const std::filesystem::path& path, bool repair) {
   std::vector<RunRecord> records;
   if (!std::filesystem::exists(path)) return records;
-  const std::string text = read_text(path);
+  const std::string text = detail::file_text(path);
   std::size_t start = 0, line = 0, good_end = 0;
   while (start < text.size()) {
     ++line;
@@ -236,7 +230,7 @@ RunSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir, c
   const auto log_path = out_dir / "runs.jsonl";
   const auto suite_path = out_dir / "suite.json";
   if (std::filesystem::exists(suite_path)) {
-    const auto existing = nlohmann::json::parse(read_text(suite_path), nullptr, false);
+    const auto existing = nlohmann::json::parse(detail::file_text(suite_path), nullptr, false);
     if (!existing.is_object() || existing.value("hash", "") != suite.hash)
       throw InputError({suite_path.string(), 0, 0}, "--out",
                        "this folder holds a different suite's runs; use another --out");
@@ -349,7 +343,7 @@ std::size_t merge_logs(const std::vector<std::filesystem::path>& shard_dirs, con
   for (const auto& dir : shard_dirs) {
     const auto suite_path = dir / "suite.json";
     if (!std::filesystem::exists(suite_path)) throw InputError({suite_path.string(), 0, 0}, "", "not a bench folder (no suite.json)");
-    const std::string text = read_text(suite_path);
+    const std::string text = detail::file_text(suite_path);
     const auto j = nlohmann::json::parse(text, nullptr, false);
     const std::string h = j.is_object() ? j.value("hash", "") : "";
     if (hash.empty()) {

@@ -7,6 +7,7 @@
 
 #include "config/input_file.hpp"
 #include "config/yaml_reader.hpp"
+#include "bench/file_text.hpp"
 #include "sextic/bench/bench.hpp"
 #include "sextic/support/random.hpp"
 #include "sextic/config/scenario_reader.hpp"
@@ -14,8 +15,8 @@
 namespace sextic::bench {
 namespace {
 
-using detail::indexed;
-using detail::Reader;
+using sextic::detail::indexed;
+using sextic::detail::Reader;
 
 std::uint64_t fnv1a(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -30,13 +31,6 @@ std::string hex(std::uint64_t v) {
   std::ostringstream out;
   out << std::hex << v;
   return out.str();
-}
-
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // A scenario entry is a path relative to the suite file, or a pattern with * and ? in its last part.
@@ -66,8 +60,8 @@ std::uint64_t derive_run_seed(std::uint64_t suite_seed, const std::string& run_i
 }
 
 Suite load_suite(const std::filesystem::path& path) {
-  const std::string text = detail::read_input_file(path, "suite file");
-  const YAML::Node root = detail::load_single_document(text, path.string());
+  const std::string text = sextic::detail::read_input_file(path, "suite file");
+  const YAML::Node root = sextic::detail::load_single_document(text, path.string());
   const Reader r(path.string());
   if (!root.IsDefined() || root.IsNull()) r.fail(root, "", "the file is empty");
   r.check_keys(root, "", {"name", "seed", "seeds", "scenarios", "solvers", "budgets", "checkpoints", "targets"});
@@ -112,7 +106,7 @@ Suite load_suite(const std::filesystem::path& path) {
       r.fail(solvers[i], field + ".label", "a label has no spaces or '/': it names files and runs");
     if (!labels.insert(solver.label).second)
       r.fail(solvers[i], field + ".label", "label '" + solver.label + "' is used twice; give each configuration its own");
-    solver.options = detail::read_options(r, solvers[i]["options"], field + ".options");
+    solver.options = sextic::detail::read_options(r, solvers[i]["options"], field + ".options");
     // Check the name and options now, not an hour into the bench.
     const OptimizerEntry* entry = OptimizerRegistry::instance().find(solver.optimizer);
     if (!entry) r.fail(solvers[i]["optimizer"], field + ".optimizer", OptimizerRegistry::instance().unknown(solver.optimizer));
@@ -150,7 +144,7 @@ Suite load_suite(const std::filesystem::path& path) {
   // The hash covers everything that decides a run's result.
   nlohmann::json identity{{"name", suite.name}, {"seed", suite.seed}, {"seeds", suite.seeds}};
   for (std::size_t i = 0; i < suite.scenarios.size(); ++i)
-    identity["scenarios"].push_back({suite.scenarios[i].name, hex(fnv1a(read_text(suite.scenario_files[i])))});
+    identity["scenarios"].push_back({suite.scenarios[i].name, hex(fnv1a(detail::file_text(suite.scenario_files[i])))});
   for (const auto& s : suite.solvers) {
     nlohmann::json options = nlohmann::json::object();
     for (const auto& [k, v] : s.options) options[k] = v.text;

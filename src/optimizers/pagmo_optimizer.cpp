@@ -172,8 +172,6 @@ struct Algorithm {
   std::function<pagmo::algorithm(const Options& own, const Build& build)> make;
 };
 
-unsigned u32(std::int64_t v) { return static_cast<unsigned>(v); }
-
 // One evolve of any algorithm above, the population moved in and out (pagmo_support.hpp).
 pagmo::population evolve(const pagmo::algorithm& algo, pagmo::population& pop) {
   return detail::evolve_moving<pagmo::de, pagmo::sade, pagmo::de1220, pagmo::pso, pagmo::pso_gen, pagmo::cmaes,
@@ -275,7 +273,7 @@ std::vector<Algorithm> make_algorithms() {
     }();
     Algorithm a = algorithm<DeSettings>("de", "differential evolution (Storn and Price)", t, Run::by_generation,
                                         [](const DeSettings& s, const Build& b) {
-                                          return pagmo::algorithm(pagmo::de(b.gen, s.F, s.CR, u32(s.variant), 0, 0, b.seed));
+                                          return pagmo::algorithm(pagmo::de(b.gen, s.F, s.CR, detail::u32(s.variant), 0, 0, b.seed));
                                         });
     a.has_tolerances = true;
     // Variants 2, 5, 7 and 10 draw all their donors at random; the others mutate around the best
@@ -296,7 +294,7 @@ std::vector<Algorithm> make_algorithms() {
     Algorithm a = algorithm<SadeSettings>("sade", "self-adaptive differential evolution (jDE / iDE)", t, Run::by_generation,
                                           [](const SadeSettings& s, const Build& b) {
                                             return pagmo::algorithm(
-                                                pagmo::sade(b.gen, u32(s.variant), u32(s.variant_adptv), 0, 0, true, b.seed));
+                                                pagmo::sade(b.gen, detail::u32(s.variant), detail::u32(s.variant_adptv), 0, 0, true, b.seed));
                                           });
     a.has_tolerances = true;
     list.push_back(std::move(a));
@@ -310,7 +308,7 @@ std::vector<Algorithm> make_algorithms() {
     Algorithm a = algorithm<De1220Settings>(
         "de1220", "pagmo's DE 1220: self-adaptive DE that also adapts the mutation variant", t, Run::by_generation,
         [](const De1220Settings& s, const Build& b) {
-          return pagmo::algorithm(pagmo::de1220(b.gen, pagmo::de1220_statics<void>::allowed_variants, u32(s.variant_adptv),
+          return pagmo::algorithm(pagmo::de1220(b.gen, pagmo::de1220_statics<void>::allowed_variants, detail::u32(s.variant_adptv),
                                                 0, 0, true, b.seed));
         });
     a.has_tolerances = true;
@@ -330,13 +328,13 @@ std::vector<Algorithm> make_algorithms() {
   list.push_back(algorithm<PsoSettings>("pso", "particle swarm optimization", pso_table, Run::by_generation,
                                         [](const PsoSettings& s, const Build& b) {
                                           return pagmo::algorithm(pagmo::pso(b.gen, s.omega, s.eta1, s.eta2, s.max_vel,
-                                                                             u32(s.variant), u32(s.neighb_type),
-                                                                             u32(s.neighb_param), true, b.seed));
+                                                                             detail::u32(s.variant), detail::u32(s.neighb_type),
+                                                                             detail::u32(s.neighb_param), true, b.seed));
                                         }));
   list.push_back(algorithm<PsoSettings>(
       "pso_gen", "particle swarm optimization, generational (the whole swarm is evaluated as one batch)", pso_table,
       Run::by_generation, [](const PsoSettings& s, const Build& b) {
-        pagmo::pso_gen p(b.gen, s.omega, s.eta1, s.eta2, s.max_vel, u32(s.variant), u32(s.neighb_type), u32(s.neighb_param),
+        pagmo::pso_gen p(b.gen, s.omega, s.eta1, s.eta2, s.max_vel, detail::u32(s.variant), detail::u32(s.neighb_type), detail::u32(s.neighb_param),
                          true, b.seed);
         if (b.batch) p.set_bfe(pagmo::bfe(pagmo::member_bfe{}));
         return pagmo::algorithm(std::move(p));
@@ -388,7 +386,7 @@ std::vector<Algorithm> make_algorithms() {
     }();
     Algorithm a = algorithm<BeeSettings>("bee_colony", "artificial bee colony (ABC)", t, Run::whole,
                                          [](const BeeSettings& s, const Build& b) {
-                                           return pagmo::algorithm(pagmo::bee_colony(b.gen, u32(s.limit), b.seed));
+                                           return pagmo::algorithm(pagmo::bee_colony(b.gen, detail::u32(s.limit), b.seed));
                                          });
     a.per_generation = [](std::size_t np) { return 2.0 * static_cast<double>(np); };  // employed and onlooker bees
     list.push_back(std::move(a));
@@ -423,7 +421,7 @@ std::vector<Algorithm> make_algorithms() {
     list.push_back(algorithm<SgaSettings>("sga", "pagmo's simple genetic algorithm", t, Run::by_generation,
                                           [](const SgaSettings& s, const Build& b) {
                                             return pagmo::algorithm(pagmo::sga(b.gen, s.cr, s.eta_c, s.m, s.param_m,
-                                                                               u32(s.param_s), s.crossover, s.mutation,
+                                                                               detail::u32(s.param_s), s.crossover, s.mutation,
                                                                                s.selection, b.seed));
                                           }));
   }
@@ -441,8 +439,8 @@ std::vector<Algorithm> make_algorithms() {
     Algorithm a = algorithm<SaSettings>(
         "simulated_annealing", "Corana's simulated annealing from the best initial point (its schedule fixes its length)", t,
         Run::whole, [](const SaSettings& s, const Build& b) {
-          return pagmo::algorithm(pagmo::simulated_annealing(s.Ts, s.Tf, u32(s.n_T_adj), u32(s.n_range_adj),
-                                                             u32(s.bin_size), s.start_range, b.seed));
+          return pagmo::algorithm(pagmo::simulated_annealing(s.Ts, s.Tf, detail::u32(s.n_T_adj), detail::u32(s.n_range_adj),
+                                                             detail::u32(s.bin_size), s.start_range, b.seed));
         });
     a.own_stop = {StopCause::iteration_limit, "annealing_schedule"};
     list.push_back(std::move(a));
@@ -458,7 +456,7 @@ std::vector<Algorithm> make_algorithms() {
     Algorithm a = algorithm<CompassSettings>(
         "compass_search", "compass search from the best initial point (stops at stop_range)", t, Run::whole,
         [](const CompassSettings& s, const Build& b) {
-          return pagmo::algorithm(pagmo::compass_search(u32(std::min<std::int64_t>(b.budget, 4'000'000'000)), s.start_range,
+          return pagmo::algorithm(pagmo::compass_search(detail::u32(std::min<std::int64_t>(b.budget, 4'000'000'000)), s.start_range,
                                                         s.stop_range, s.reduction_coeff));
         });
     a.own_stop = {StopCause::converged, "stop_range"};
@@ -500,8 +498,8 @@ std::vector<Algorithm> make_algorithms() {
     Algorithm a = algorithm<GacoSettings>(
         "gaco", "extended ant colony optimization (constrained form; the population is evaluated as one batch)", t,
         Run::by_generation, [](const GacoSettings& s, const Build& b) {
-          pagmo::gaco g(b.gen, u32(s.ker), s.q, s.oracle, s.acc, u32(s.threshold), u32(s.n_gen_mark), u32(s.impstop),
-                        u32(s.evalstop), s.focus, true, b.seed);
+          pagmo::gaco g(b.gen, detail::u32(s.ker), s.q, s.oracle, s.acc, detail::u32(s.threshold), detail::u32(s.n_gen_mark), detail::u32(s.impstop),
+                        detail::u32(s.evalstop), s.focus, true, b.seed);
           if (b.batch) g.set_bfe(pagmo::bfe(pagmo::member_bfe{}));
           return pagmo::algorithm(std::move(g));
         });
@@ -540,8 +538,8 @@ std::vector<Algorithm> make_algorithms() {
           if (inner.wraps_another) throw InputError({}, "optimizer.options.mbh.inner", "mbh cannot hop around itself");
           const Options defaults = Options::resolve(inner.specs, {}, "optimizer.options.mbh");
           pagmo::algorithm local =
-              inner.make(defaults, Build{u32(s.inner_generations), s.inner_generations, b.seed ^ 0x9e3779b9u, b.batch});
-          return pagmo::algorithm(pagmo::mbh(std::move(local), u32(s.stop), s.perturb, b.seed));
+              inner.make(defaults, Build{detail::u32(s.inner_generations), s.inner_generations, b.seed ^ 0x9e3779b9u, b.batch});
+          return pagmo::algorithm(pagmo::mbh(std::move(local), detail::u32(s.stop), s.perturb, b.seed));
         });
     a.wraps_another = true;
     a.own_stop = {StopCause::converged, "mbh_stop"};
@@ -746,7 +744,7 @@ StopReason PagmoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
       if (gen == 0)
         gen = unlimited ? 100
                         : static_cast<std::int64_t>(std::ceil(static_cast<double>(remaining) / a.per_generation(np))) + 1;
-      pagmo::algorithm algo = a.make(own_, Build{u32(std::min<std::int64_t>(gen, 4'000'000'000)),
+      pagmo::algorithm algo = a.make(own_, Build{detail::u32(std::min<std::int64_t>(gen, 4'000'000'000)),
                                                  unlimited ? 100'000 : remaining, algorithm_seed, batch});
       pop = evolve(algo, pop);
       return a.own_stop;
@@ -763,7 +761,7 @@ StopReason PagmoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
       const std::int64_t gen =
           unlimited ? limit
                     : std::min(limit, (remaining + static_cast<std::int64_t>(np) - 1) / static_cast<std::int64_t>(np) + 1);
-      pagmo::algorithm algo = a.make(own_, Build{u32(std::min<std::int64_t>(gen, 4'000'000'000)), remaining, algorithm_seed, batch});
+      pagmo::algorithm algo = a.make(own_, Build{detail::u32(std::min<std::int64_t>(gen, 4'000'000'000)), remaining, algorithm_seed, batch});
       Evaluator::Generations generations{f, 0, 0};
       evaluator.generations = &generations;
       pop = evolve(algo, pop);

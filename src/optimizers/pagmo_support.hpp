@@ -34,6 +34,9 @@ pagmo::population evolve_moving(const pagmo::algorithm& algorithm, pagmo::popula
   else return algorithm.evolve(pop);
 }
 
+// pagmo's settings are unsigned where Sextic's options are 64-bit integers (checked in range).
+inline unsigned u32(std::int64_t v) { return static_cast<unsigned>(v); }
+
 // pagmo's messages carry its source location on the lines before "what: ".
 inline std::string pagmo_message(const std::exception& e) {
   std::string m = e.what();

@@ -116,8 +116,6 @@ struct MacoSettings {
   double focus = 0.0;
 };
 
-unsigned u32(std::int64_t v) { return static_cast<unsigned>(v); }
-
 struct MoAlgorithm {
   std::string name, description;
   std::vector<OptionSpec> specs;
@@ -173,7 +171,7 @@ const std::vector<MoAlgorithm>& mo_algorithms() {
                       const MoeadSettings s = moead.read(o);
                       return pagmo::algorithm(pagmo::moead(gen, s.weight_generation, s.decomposition,
                                                            static_cast<pagmo::population::size_type>(s.neighbours), s.CR,
-                                                           s.F, s.eta_m, s.realb, u32(s.limit), s.preserve_diversity,
+                                                           s.F, s.eta_m, s.realb, detail::u32(s.limit), s.preserve_diversity,
                                                            seed));
                     }});
     list.back().check = [](const Options& o) {
@@ -199,7 +197,7 @@ const std::vector<MoAlgorithm>& mo_algorithms() {
     list.push_back({"nspso", "pagmo's non-dominated sorting PSO", nspso.specs(), true,
                     [](const Options& o, unsigned gen, unsigned seed) {
                       const NspsoSettings s = nspso.read(o);
-                      pagmo::nspso a(gen, s.omega, s.c1, s.c2, s.chi, s.v_coeff, u32(s.leader_selection_range),
+                      pagmo::nspso a(gen, s.omega, s.c1, s.c2, s.chi, s.v_coeff, detail::u32(s.leader_selection_range),
                                      s.diversity_mechanism, true, seed);
                       a.set_bfe(pagmo::bfe(pagmo::member_bfe{}));
                       return pagmo::algorithm(std::move(a));
@@ -217,7 +215,7 @@ const std::vector<MoAlgorithm>& mo_algorithms() {
     list.push_back({"maco", "pagmo's multi-objective hypervolume-based ant colony optimization", maco.specs(), true,
                     [](const Options& o, unsigned gen, unsigned seed) {
                       const MacoSettings s = maco.read(o);
-                      pagmo::maco a(gen, u32(s.ker), s.q, u32(s.threshold), u32(s.n_gen_mark), u32(s.evalstop), s.focus,
+                      pagmo::maco a(gen, detail::u32(s.ker), s.q, detail::u32(s.threshold), detail::u32(s.n_gen_mark), detail::u32(s.evalstop), s.focus,
                                     true, seed);
                       a.set_bfe(pagmo::bfe(pagmo::member_bfe{}));
                       return pagmo::algorithm(std::move(a));
@@ -339,7 +337,7 @@ StopReason ParetoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
     if (!a.by_generation) {
       const std::int64_t gen =
           own > 0 ? own : (unlimited ? 100 : remaining / static_cast<std::int64_t>(np) + 2);
-      pagmo::algorithm algo = a.make(options_, u32(std::min<std::int64_t>(gen, 4'000'000'000)), algorithm_seed);
+      pagmo::algorithm algo = a.make(options_, detail::u32(std::min<std::int64_t>(gen, 4'000'000'000)), algorithm_seed);
       pop = detail::evolve_moving<pagmo::nsga2, pagmo::moead, pagmo::nspso, pagmo::maco>(algo, pop);
     } else {
       pagmo::algorithm algo = a.make(options_, 1u, algorithm_seed);

@@ -126,6 +126,10 @@ endif()
 function(sextic_instrument target)
   if(SEXTIC_SANITIZER_FLAGS)
     target_compile_options(${target} PRIVATE ${SEXTIC_SANITIZER_FLAGS} -O1 $<IF:$<CXX_COMPILER_ID:Clang>,-gline-tables-only,-g1>)
+    # Under ASan, Eigen stops trusting malloc's 16-byte alignment and frees with its own aligned
+    # allocator; code compiled without ASan (the tests, Debian's libpagmo) frees with plain free.
+    # ASan's malloc is 16-byte aligned on x86-64, as glibc's: both sides then allocate alike.
+    target_compile_definitions(${target} PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
     target_link_options(${target} PUBLIC ${SEXTIC_SANITIZER_FLAGS})
   endif()
 endfunction()

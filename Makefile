@@ -56,14 +56,11 @@ check-core: deps
 # the main build runs and which run no code of ours that the Catch suite does not). Sextic's
 # libraries and tool are instrumented (at -O1 with line tables, CMakeLists.txt); the test code is
 # compiled as in the main build, so its objects come from the compiler cache, and only the targets
-# the suite runs are built. The pagmo back end is left out: Debian's libpagmo allocates Eigen
-# vectors inside its algorithms with the plain allocator, and Eigen code compiled with ASan frees
-# them with its hand-made aligned one (a mismatch of the two builds' Eigen settings, reported as a
-# heap overflow in pagmo::cmaes's destructor).
+# the suite runs are built.
 SANITIZE_TARGETS = sextic_tests sextic_alloc_tests sextic_kdl_tests sextic_cli
 sanitize-build: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DSEXTIC_WARNINGS_AS_ERRORS=ON $(LAUNCHER) \
-	  -DSEXTIC_SANITIZE=ON -DSEXTIC_BUILD_BENCHMARKS=OFF -DSEXTIC_BROWSER_TESTS=OFF -DSEXTIC_WITH_PAGMO=OFF
+	  -DSEXTIC_SANITIZE=ON -DSEXTIC_BUILD_BENCHMARKS=OFF -DSEXTIC_BROWSER_TESTS=OFF
 	cmake --build build-asan -j$(JOBS) --target $(SANITIZE_TARGETS)
 
 test-sanitize: sanitize-build

@@ -53,6 +53,7 @@ add_library(sextic_test_objects OBJECT
   test_certification_bulk.cpp
   test_capsules.cpp
   test_position_limits.cpp
+  test_extending.cpp
 )
 target_link_libraries(sextic_test_objects PUBLIC sextic::backends sextic::bench sextic_oracles Catch2::Catch2
   nlohmann_json::nlohmann_json sextic_warnings)
@@ -129,6 +130,23 @@ if(SEXTIC_WITH_URDF)
   endif()
 endif()
 
+# The installed headers each compile on their own, included first and twice (nothing they need is
+# left to an earlier include; the include guard holds), with only the public include folder, Eigen
+# and nlohmann-json on the path and no precompiled header to hide a missing include.
+file(GLOB_RECURSE SEXTIC_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
+  ${PROJECT_SOURCE_DIR}/include/sextic/*.hpp)
+set(SEXTIC_HEADER_CHECKS "")
+foreach(header ${SEXTIC_PUBLIC_HEADERS})
+  string(MAKE_C_IDENTIFIER ${header} stem)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/header_checks/${stem}.cpp)
+  file(CONFIGURE OUTPUT ${source} CONTENT "#include \"${header}\"\n#include \"${header}\"\n")
+  list(APPEND SEXTIC_HEADER_CHECKS ${source})
+endforeach()
+add_library(sextic_header_checks OBJECT ${SEXTIC_HEADER_CHECKS})
+target_include_directories(sextic_header_checks PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(sextic_header_checks PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json sextic_warnings)
+target_compile_options(sextic_header_checks PRIVATE -O0)
+
 # The bench statistics (scripts/bench_stats.py) against independently computed values. The
 # interpreter is the first python3 that has SciPy (a python3 earlier on PATH may lack it).
 find_program(SEXTIC_PATH_PYTHON3 python3)
@@ -148,6 +166,9 @@ else()
   add_test(NAME bench_stats_python
     COMMAND sh -c "echo 'python3 with SciPy and matplotlib not found: run scripts/install-deps.sh'; exit 1")
 endif()
+
+# The include graph against the layer order (scripts/check_layers.py, docs/extending.md).
+add_test(NAME include_layers COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
 
 # The interactive pages in a real browser: headless Debian Chromium driven by playwright-core
 # (web/test/pages.test.mjs), after the npm packages of web/package-lock.json are installed (a

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_helpers.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/config/scenario_reader.hpp"
 
@@ -127,7 +128,9 @@ TEST_CASE("the constrained form's smallest clearance is evaluate()'s, with boxes
       const TrajectoryProblem problem(s);
       std::vector<double> c(problem.constraint_count());
       std::uniform_real_distribution<double> unit(0.0, 1.0);
-      for (int trial = 0; trial < 40; ++trial) {
+      // 40 random G each; 8 under AddressSanitizer (about 15 times slower).
+      const int trials = sextic_test::under_asan() ? 8 : 40;
+      for (int trial = 0; trial < trials; ++trial) {
         std::vector<double> g(problem.dimension());
         for (std::size_t j = 0; j < g.size(); ++j) g[j] = problem.lower()[j] + unit(rng) * (problem.upper()[j] - problem.lower()[j]);
         problem.constraints(g, c, {}, nullptr);

@@ -156,7 +156,11 @@ TEST_CASE("a generated robot-scene problem keeps the rules: clear ends in the ta
       // of self-collision by 10 mm.
       {"ur5e", "bin", {{{380, -220, -170}, {720, 220, 20}}}, Vec3::Zero(), true},
   };
-  for (const auto& c : cases) {
+  // Under AddressSanitizer (about 15 times slower here) the polyline case and the capsule case: the
+  // two code paths; the plain build checks all four.
+  const std::size_t step = sextic_test::under_asan() ? 3 : 1;
+  for (std::size_t i = 0; i < cases.size(); i += step) {
+    const Case& c = cases[i];
     CAPTURE(c.robot, c.scene);
     settings.robot = c.robot;
     settings.scene = c.scene;
@@ -224,13 +228,17 @@ TEST_CASE("a generated robot-scene problem keeps the rules: clear ends in the ta
 
 TEST_CASE("the committed robot-scene problems: 15, clear ends, the quintic blocked, best known as recorded") {
   if (!sextic_test::has_backend("urdf")) return;  // not in this build
-  std::size_t files = 0;
+  std::size_t files = 0, checked = 0;
+  // Under AddressSanitizer one problem of each robot (a different scene each); all 15 otherwise.
+  const bool sample = sextic_test::under_asan();
   for (const std::string robot : {"ur5e", "panda", "iiwa7"})
     for (const std::string scene : {"table", "shelf", "bookshelf", "bin", "cage"}) {
+      ++files;
+      if (sample && files % 6 != 1) continue;
+      ++checked;
       const fs::path path = source_dir / "configs/robot-scenes" / (robot + "-" + scene + ".yaml");
       CAPTURE(path);
       const Scenario s = load_scenario(path);
-      ++files;
       CHECK(within_limits(s, s.start));
       CHECK(within_limits(s, s.goal));
       CHECK(clearance(s, s.start) >= 10.0);
@@ -253,4 +261,5 @@ TEST_CASE("the committed robot-scene problems: 15, clear ends, the quintic block
       CHECK(best.fitness == *s.best_known);
     }
   CHECK(files == 15);
+  CHECK(checked == (sample ? 3u : 15u));
 }

@@ -32,6 +32,7 @@ option(SEXTIC_WITH_PAGMO "Build the pagmo2 optimizer back end (DE, PSO, CMA-ES, 
 option(SEXTIC_WITH_URDF "Build the URDF robot reader (urdfdom)" ON)
 if(SEXTIC_WITH_URDF)
   find_package(urdfdom REQUIRED)
+  find_package(tinyxml2 REQUIRED)
 endif()
 if(SEXTIC_WITH_FCL)
   find_package(fcl 0.7 REQUIRED)

@@ -57,6 +57,7 @@ sextic_library(sextic_core core
   config/urdf_loader.cpp
   model/link_geometry.cpp
   config/moveit_scene.cpp
+  config/motionbenchmaker.cpp
   problem/sextic_joint.cpp
   collision/registry.cpp
   collision/self_collision.cpp
@@ -94,8 +95,8 @@ if(SEXTIC_WITH_FCL)
   target_link_libraries(sextic_fcl PUBLIC sextic_core PRIVATE fcl)
 endif()
 if(SEXTIC_WITH_URDF)
-  sextic_library(sextic_urdf urdf config/urdf_robot.cpp)
-  target_link_libraries(sextic_urdf PUBLIC sextic_core PRIVATE urdfdom::urdfdom_model)
+  sextic_library(sextic_urdf urdf config/urdf_robot.cpp config/srdf_reader.cpp)
+  target_link_libraries(sextic_urdf PUBLIC sextic_core PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
 endif()
 
 set(SEXTIC_BACKEND_TARGETS "")

@@ -18,6 +18,7 @@
 #include "sextic/collision/fcl_checker.hpp"
 #endif
 #if SEXTIC_WITH_URDF
+#include "sextic/config/motionbenchmaker.hpp"
 #include "sextic/config/urdf.hpp"
 #endif
 
@@ -48,6 +49,7 @@ void register_backends() {
 #endif
 #if SEXTIC_WITH_URDF
     set_urdf_loader(load_urdf_model);
+    set_srdf_reader(load_srdf);
 #endif
   });
 }

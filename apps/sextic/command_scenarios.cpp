@@ -1,13 +1,17 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <unistd.h>
+
+#include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "output_files.hpp"
 #include "sextic/bench/bench.hpp"
 #include "sextic/bench/robot_scene_generator.hpp"
+#include "sextic/config/motionbenchmaker.hpp"
 #include "sextic/support/error.hpp"
 
 namespace sextic::cli {
@@ -70,6 +74,60 @@ int run_robot_scene(const GenerateArgs& args) {
   return 0;
 }
 
+struct ImportArgs {
+  std::string set_dir, urdf, srdf, base, tip, out, acceleration, control_points;
+};
+
+// `sextic scenarios import motionbenchmaker SET_DIR ...` (docs/motionbenchmaker.md).
+int run_import(const ImportArgs& args) {
+  MbmImportSettings settings;
+  settings.set_dir = args.set_dir;
+  settings.urdf = args.urdf;
+  settings.srdf = args.srdf;
+  settings.base_link = args.base;
+  settings.tip_link = args.tip;
+  settings.out = args.out;
+  if (!args.control_points.empty())
+    settings.control_points = static_cast<std::size_t>(parse_whole(args.control_points, "--control-points", 1, 32));
+  if (!args.acceleration.empty()) {
+    std::stringstream list(args.acceleration);
+    for (std::string item; std::getline(list, item, ',');) {
+      double v = 0.0;
+      try {
+        std::size_t used = 0;
+        v = std::stod(item, &used);
+        if (used != item.size()) throw std::invalid_argument(item);
+      } catch (const std::exception&) {
+        throw InputError({}, "--acceleration", "'" + item + "' is not a number (give a,b,c,... in rad/s^2)");
+      }
+      if (!(v > 0.0 && v < 1e6)) throw InputError({}, "--acceleration", "'" + item + "' is not in (0, 1e6) rad/s^2");
+      settings.acceleration.push_back(v);
+    }
+  }
+  check_output_folder(settings.out);
+  MbmImport imported;
+  try {
+    imported = import_motionbenchmaker(settings);
+  } catch (const std::invalid_argument& e) {
+    throw InputError({}, "scenarios import", e.what());
+  }
+  OutputSet files(settings.out);
+  for (const auto& s : imported.valid) {
+    files.add(s.name + ".yaml", s.yaml);
+    files.add(s.name + ".scene", s.scene);
+  }
+  std::string invalid;
+  for (const auto& i : imported.invalid)
+    invalid += nlohmann::json{{"problem", i.problem}, {"reason", i.reason}}.dump() + "\n";
+  files.add("invalid.jsonl", invalid);
+  files.commit();
+  const std::size_t total = imported.valid.size() + imported.invalid.size();
+  std::cout << "imported " << total << " problems of " << settings.set_dir.filename().string() << " for " << imported.robot
+            << " (" << imported.base_link << " to " << imported.tip_link << "): " << imported.valid.size() << " valid, "
+            << imported.invalid.size() << " invalid (invalid.jsonl says why), in " << settings.out.string() << "\n";
+  return 0;
+}
+
 }  // namespace
 
 CommandRunner add_scenarios_command(CLI::App& app) {
@@ -90,8 +148,23 @@ CommandRunner add_scenarios_command(CLI::App& app) {
                        "collision capsules with self-collision (capsules)");
   generate->add_option("--library", args->library,
                        "The folder with robots/<robot>.urdf and scenes/<scene>.scene (default configs)");
+  auto import_args = std::make_shared<ImportArgs>();
+  CLI::App* import = sub->add_subcommand("import", "Import problems of a benchmark as scenarios");
+  CLI::App* mbm = import->add_subcommand("motionbenchmaker", "MotionBenchMaker problems (sceneNNNN.yaml, requestNNNN.yaml)");
+  mbm->add_option("set_dir", import_args->set_dir, "One problem set's folder (e.g. box_panda)")->required();
+  mbm->add_option("--urdf", import_args->urdf, "The robot the problems were made with")->required();
+  mbm->add_option("--srdf", import_args->srdf, "Its SRDF: the group's chain and the disabled self-collision pairs");
+  mbm->add_option("--base", import_args->base, "The chain's base link (default: the SRDF's chain of the request's group)");
+  mbm->add_option("--tip", import_args->tip, "The chain's tip link (default: the SRDF's chain of the request's group)");
+  mbm->add_option("--acceleration", import_args->acceleration,
+                  "Acceleration limits a,b,... in rad/s^2, one per moving joint (default: the robot's published values, "
+                  "for robots the importer knows)");
+  mbm->add_option("--control-points", import_args->control_points, "B-spline control points per joint, 1 to 32 (default 8)");
+  mbm->add_option("--out", import_args->out, "Folder for the scenarios, their scenes and invalid.jsonl")->required();
+  import->require_subcommand(1);
   sub->require_subcommand(1);
-  return [args]() {
+  return [args, import_args, import]() {
+    if (import->parsed()) return run_import(*import_args);
     if (!args->robot.empty() || !args->scene.empty()) return run_robot_scene(*args);
     if (!args->geometry.empty()) throw InputError({}, "--geometry", "--geometry needs --robot and --scene");
     // Every argument is checked before the search starts (it takes minutes).

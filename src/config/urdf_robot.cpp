@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -84,46 +85,77 @@ UrdfRobot load_urdf_model(const std::filesystem::path& file, const std::string& 
   if (static_cast<std::size_t>(moving) > kMaxJoints)
     throw std::invalid_argument("URDF '" + file.string() + "': at most " + std::to_string(kMaxJoints) +
                                 " moving joints are supported");
-  UrdfRobot out{Robot(std::move(joints), Rigid{}, base_link), {}, {}};
-  // The collision geometry of every link on the chain, in the links' order.
+  UrdfRobot out{model->getName(), Robot(std::move(joints), Rigid{}, base_link), {}, {}, {}};
+  std::set<std::string> on_chain;
+  for (const Robot::LinkPlacement& placement : out.robot.links()) on_chain.insert(placement.name);
+  // The links rigidly attached to each link of the chain: itself, then, depth first, the links
+  // hanging from it by fixed joints off the chain (a hand and its fingers beyond the tip), with
+  // their poses in its frame.
+  struct Attached {
+    urdf::LinkConstSharedPtr link;
+    Rigid pose;
+  };
+  auto attached_to = [&](const urdf::LinkConstSharedPtr& root) {
+    std::vector<Attached> out_links{{root, Rigid{}}};
+    for (std::size_t i = 0; i < out_links.size(); ++i) {
+      const Attached a = out_links[i];
+      for (const urdf::JointSharedPtr& j : a.link->child_joints) {
+        if (!j || j->type != urdf::Joint::FIXED || on_chain.count(j->child_link_name)) continue;
+        const urdf::LinkConstSharedPtr child = model->getLink(j->child_link_name);
+        if (!child) continue;
+        const Rigid origin = to_rigid(j->parent_to_joint_origin_transform);
+        if (!(origin.translation.cwiseAbs().maxCoeff() <= kWorkspaceMm) || !origin.rotation.allFinite())
+          throw std::invalid_argument("URDF '" + file.string() + "': joint '" + j->name +
+                                      "' has an origin outside the workspace (|x| <= 1e6 mm) or not finite");
+        out_links.push_back({child, a.pose * origin});
+      }
+    }
+    return out_links;
+  };
+  // The collision geometry of every link on the chain and of the links fixed to it, in the
+  // links' order; each shape belongs to the chain's link.
   for (const Robot::LinkPlacement& placement : out.robot.links()) {
-    const urdf::LinkConstSharedPtr l = model->getLink(placement.name);
-    if (!l) continue;
-    for (const urdf::CollisionSharedPtr& c : l->collision_array) {
-      if (!c || !c->geometry) continue;
-      const Rigid pose = to_rigid(c->origin);
-      const std::string where = "URDF '" + file.string() + "': link '" + placement.name + "'";
-      auto length = [&](double metres, const char* what) {
-        const double mm = metres * kMetre;
-        if (!(mm >= 0.0 && mm <= kWorkspaceMm))
-          throw std::invalid_argument(where + " has a collision " + what + " outside [0, 1e6] mm");
-        return mm;
-      };
-      if (!(pose.translation.cwiseAbs().maxCoeff() <= kWorkspaceMm))
-        throw std::invalid_argument(where + " has a collision origin outside the workspace (|x| <= 1e6 mm)");
-      switch (c->geometry->type) {
-        case urdf::Geometry::CYLINDER: {
-          const auto& g = static_cast<const urdf::Cylinder&>(*c->geometry);
-          const double half = 0.5 * length(g.length, "cylinder length");
-          out.shapes.push_back({placement.name, pose * Vec3(0, 0, -half), pose * Vec3(0, 0, half),
-                                length(g.radius, "cylinder radius")});
-          break;
+    const urdf::LinkConstSharedPtr chain_link = model->getLink(placement.name);
+    if (!chain_link) continue;
+    for (const Attached& attached : attached_to(chain_link)) {
+      const urdf::LinkConstSharedPtr& l = attached.link;
+      out.rigid_links.emplace_back(l->name, placement.name);
+      for (const urdf::CollisionSharedPtr& c : l->collision_array) {
+        if (!c || !c->geometry) continue;
+        const Rigid pose = attached.pose * to_rigid(c->origin);
+        const std::string where = "URDF '" + file.string() + "': link '" + l->name + "'";
+        auto length = [&](double metres, const char* what) {
+          const double mm = metres * kMetre;
+          if (!(mm >= 0.0 && mm <= kWorkspaceMm))
+            throw std::invalid_argument(where + " has a collision " + what + " outside [0, 1e6] mm");
+          return mm;
+        };
+        if (!(pose.translation.cwiseAbs().maxCoeff() <= kWorkspaceMm))
+          throw std::invalid_argument(where + " has a collision origin outside the workspace (|x| <= 1e6 mm)");
+        switch (c->geometry->type) {
+          case urdf::Geometry::CYLINDER: {
+            const auto& g = static_cast<const urdf::Cylinder&>(*c->geometry);
+            const double half = 0.5 * length(g.length, "cylinder length");
+            out.shapes.push_back({placement.name, pose * Vec3(0, 0, -half), pose * Vec3(0, 0, half),
+                                  length(g.radius, "cylinder radius")});
+            break;
+          }
+          case urdf::Geometry::SPHERE: {
+            const auto& g = static_cast<const urdf::Sphere&>(*c->geometry);
+            out.shapes.push_back({placement.name, pose.translation, pose.translation, length(g.radius, "sphere radius")});
+            break;
+          }
+          case urdf::Geometry::BOX: {
+            const auto& g = static_cast<const urdf::Box&>(*c->geometry);
+            out.shapes.push_back(box_capsule(placement.name, pose,
+                                             Vec3(length(g.dim.x, "box size"), length(g.dim.y, "box size"),
+                                                  length(g.dim.z, "box size"))));
+            break;
+          }
+          default:
+            if (std::find(out.mesh_links.begin(), out.mesh_links.end(), placement.name) == out.mesh_links.end())
+              out.mesh_links.push_back(placement.name);
         }
-        case urdf::Geometry::SPHERE: {
-          const auto& g = static_cast<const urdf::Sphere&>(*c->geometry);
-          out.shapes.push_back({placement.name, pose.translation, pose.translation, length(g.radius, "sphere radius")});
-          break;
-        }
-        case urdf::Geometry::BOX: {
-          const auto& g = static_cast<const urdf::Box&>(*c->geometry);
-          out.shapes.push_back(box_capsule(placement.name, pose,
-                                           Vec3(length(g.dim.x, "box size"), length(g.dim.y, "box size"),
-                                                length(g.dim.z, "box size"))));
-          break;
-        }
-        default:
-          if (std::find(out.mesh_links.begin(), out.mesh_links.end(), placement.name) == out.mesh_links.end())
-            out.mesh_links.push_back(placement.name);
       }
     }
   }

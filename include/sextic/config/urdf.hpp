@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sextic/model/link_geometry.hpp"
 #include "sextic/model/robot.hpp"
@@ -17,9 +19,14 @@ namespace sextic {
 // box_capsule(); `mesh_links` lists the links whose collision geometry is a mesh (which needs
 // capsules given in the scenario).
 struct UrdfRobot {
+  std::string name;  // the URDF's robot name
   Robot robot;
   std::vector<LinkShape> shapes;
   std::vector<std::string> mesh_links;
+  // Every URDF link that moves with a link of the chain (the chain's links, and the links fixed to
+  // them off the chain, such as a hand and its fingers beyond the tip, whose shapes are the chain
+  // link's): (URDF link, chain link).
+  std::vector<std::pair<std::string, std::string>> rigid_links;
 };
 
 // The chain from base_link to tip_link: joints (revolute, continuous, fixed; lengths converted

@@ -24,7 +24,8 @@ using Mat3 = Eigen::Matrix3d;
 inline constexpr std::size_t kMaxJoints = 16;
 // Points of the arm: the polyline's (the base, one per moving frame, and a tool point), then the
 // ends of the links' capsules and the centres of their spheres (Robot::set_geometry_points()).
-inline constexpr std::size_t kMaxArmPoints = 64;
+// 128: a spherized model of a whole arm and hand (MotionBenchMaker's Panda has 59 spheres).
+inline constexpr std::size_t kMaxArmPoints = 128;
 
 struct JointBatch;  // arm_batch.hpp
 struct ArmBatch;

@@ -1,0 +1,58 @@
+# Imported by `sextic scenarios import motionbenchmaker` from cage_panda/scene0036.yaml and cage_panda/request0036.yaml
+# (MotionBenchMaker, Chamzas et al., RA-L 2022, BSD-3-Clause). Lengths mm, angles rad, time s;
+# the duration and the limits follow docs/motionbenchmaker.md, "Import".
+name: cage_panda-0036
+
+robot:
+  urdf: ../../../../data/motionbenchmaker/panda/panda_spherized.urdf
+  base_link: panda_link0
+  tip_link: panda_link8
+  self_collision:
+    # Allowed: the SRDF's disabled pairs and the scene's allowed-collision matrix.
+    allowed:
+      - [panda_link0, panda_link1]
+      - [panda_link0, panda_link2]
+      - [panda_link0, panda_link3]
+      - [panda_link0, panda_link4]
+      - [panda_link1, panda_link2]
+      - [panda_link1, panda_link3]
+      - [panda_link1, panda_link4]
+      - [panda_link2, panda_link3]
+      - [panda_link2, panda_link4]
+      - [panda_link2, panda_link6]
+      - [panda_link3, panda_link4]
+      - [panda_link3, panda_link5]
+      - [panda_link3, panda_link6]
+      - [panda_link3, panda_link7]
+      - [panda_link3, panda_link8]
+      - [panda_link4, panda_link5]
+      - [panda_link4, panda_link6]
+      - [panda_link4, panda_link7]
+      - [panda_link4, panda_link8]
+      - [panda_link5, panda_link6]
+      - [panda_link6, panda_link7]
+      - [panda_link6, panda_link8]
+      - [panda_link7, panda_link8]
+
+motion:
+  start: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
+  goal: [0.7402082898613955, 0.5212281682348922, -0.6927275730135112, -1.913491600832834, -2.8973, 2.415517526604074, -2.204583206000038]
+  duration: {min: 2, max: 7.9}
+  samples: 101
+
+limits:
+  # Velocities from the URDF; accelerations Franka's published values ("Limits for Panda").
+  acceleration: [15, 7.5, 10, 12.5, 15, 20, 20]
+
+trajectory:
+  type: bspline
+  control_points: 8
+
+fitness:
+  n1: 1
+  n2: 0.005
+
+scene: cage_panda-0036.scene
+
+collision: fcl
+collision_time: continuous

@@ -1,0 +1,58 @@
+# Imported by `sextic scenarios import motionbenchmaker` from table_pick_panda/scene0012.yaml and table_pick_panda/request0012.yaml
+# (MotionBenchMaker, Chamzas et al., RA-L 2022, BSD-3-Clause). Lengths mm, angles rad, time s;
+# the duration and the limits follow docs/motionbenchmaker.md, "Import".
+name: table_pick_panda-0012
+
+robot:
+  urdf: ../../../../data/motionbenchmaker/panda/panda_spherized.urdf
+  base_link: panda_link0
+  tip_link: panda_link8
+  self_collision:
+    # Allowed: the SRDF's disabled pairs and the scene's allowed-collision matrix.
+    allowed:
+      - [panda_link0, panda_link1]
+      - [panda_link0, panda_link2]
+      - [panda_link0, panda_link3]
+      - [panda_link0, panda_link4]
+      - [panda_link1, panda_link2]
+      - [panda_link1, panda_link3]
+      - [panda_link1, panda_link4]
+      - [panda_link2, panda_link3]
+      - [panda_link2, panda_link4]
+      - [panda_link2, panda_link6]
+      - [panda_link3, panda_link4]
+      - [panda_link3, panda_link5]
+      - [panda_link3, panda_link6]
+      - [panda_link3, panda_link7]
+      - [panda_link3, panda_link8]
+      - [panda_link4, panda_link5]
+      - [panda_link4, panda_link6]
+      - [panda_link4, panda_link7]
+      - [panda_link4, panda_link8]
+      - [panda_link5, panda_link6]
+      - [panda_link6, panda_link7]
+      - [panda_link6, panda_link8]
+      - [panda_link7, panda_link8]
+
+motion:
+  start: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
+  goal: [-1.322243108951089, 1.13505718471578, -0.2875869964306897, -0.6644689249861072, -2.897286659544104, 2.935067050056527, 0.8071044299700366]
+  duration: {min: 1.9000000000000001, max: 7.6000000000000005}
+  samples: 101
+
+limits:
+  # Velocities from the URDF; accelerations Franka's published values ("Limits for Panda").
+  acceleration: [15, 7.5, 10, 12.5, 15, 20, 20]
+
+trajectory:
+  type: bspline
+  control_points: 8
+
+fitness:
+  n1: 1
+  n2: 0.005
+
+scene: table_pick_panda-0012.scene
+
+collision: fcl
+collision_time: continuous

@@ -27,6 +27,14 @@ function(sextic_library name alias)
   # scalar (sqrt is correctly rounded either way, so no value changes).
   target_compile_options(${name} PRIVATE -ffp-contract=off -fno-math-errno)
   sextic_unity(${name})
+  # The hot path (the model, the checkers, the problem) compiles one file at a time, as without
+  # unity builds: in a larger translation unit GCC's inlining budget runs out and small kernels
+  # (the superquadric's Newton steps) become calls: 3 % more instructions per Panda fitness.
+  foreach(source ${ARGN})
+    if(source MATCHES "^(model|collision|problem)/")
+      set_source_files_properties(${source} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+    endif()
+  endforeach()
   if(name STREQUAL "sextic_core")
     sextic_precompile(${name})
   else()

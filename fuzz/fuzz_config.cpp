@@ -19,7 +19,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::vector<double> g(problem.dimension(), 0.0);
     (void)problem.fitness(g);
     (void)problem.evaluate(g);
-  } catch (const sextic::InputError&) {
-  }
+  } catch (const sextic::InputError&) {}
   return 0;
 }

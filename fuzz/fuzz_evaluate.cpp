@@ -22,7 +22,8 @@ const sextic::TrajectoryProblem& problem(int which) {
     // Enough obstacles for the broadphase tree: spheres near the arm's path and far from it.
     if (crowded)
       for (int i = 0; i < 40; ++i)
-        s.obstacles.push_back(sextic::Sphere{sextic::Vec3(-600.0 + 60.0 * i, 300.0 * (i % 3) - 300.0, 100.0 * (i % 5)), 30.0});
+        s.obstacles.push_back(
+            sextic::Sphere{sextic::Vec3(-600.0 + 60.0 * i, 300.0 * (i % 3) - 300.0, 100.0 * (i % 5)), 30.0});
     return std::make_unique<sextic::TrajectoryProblem>(s);
   };
   static const auto superquadric = make("superquadric", false);
@@ -59,7 +60,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     sextic::SampleConstraintsForm sampled(objective, sextic::SampleConstraintSettings{});
     std::vector<double> values(sampled.constraint_count()), jacobian(values.size() * 6);
     (void)sampled.evaluate(g, values, jacobian, grad);
-  } catch (const std::invalid_argument&) {
-  }
+  } catch (const std::invalid_argument&) {}
   return 0;
 }

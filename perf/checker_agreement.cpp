@@ -35,19 +35,25 @@ int main(int argc, char** argv) {
       continue;
     }
     const bool f = fcl.in_collision(seg), s = sq.in_collision(seg), c = conservative.in_collision(seg);
-    if (f && s) ++hit;
-    else if (!f && !s) ++miss;
-    else if (f) ++fcl_only;
-    else ++sq_only;
+    if (f && s)
+      ++hit;
+    else if (!f && !s)
+      ++miss;
+    else if (f)
+      ++fcl_only;
+    else
+      ++sq_only;
     if (c && !f) ++cons_extra;
     if (f && !c) ++cons_missed;
   }
   const double n = static_cast<double>(trials - grazing);
   const auto pct = [n](long count) { return 100.0 * static_cast<double>(count) / n; };
-  std::printf("| segments | both hit | both miss | FCL only (edge/corner) | superquadric only | conservative extra | conservative missed |\n");
+  std::printf(
+      "| segments | both hit | both miss | FCL only (edge/corner) | superquadric only | conservative extra | "
+      "conservative missed |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
-  std::printf("| %ld | %ld (%.2f%%) | %ld (%.2f%%) | %ld (%.2f%%) | %ld | %ld (%.2f%%) | %ld |\n",
-              static_cast<long>(n), hit, pct(hit), miss, pct(miss), fcl_only, pct(fcl_only), sq_only, cons_extra,
-              pct(cons_extra), cons_missed);
+  std::printf("| %ld | %ld (%.2f%%) | %ld (%.2f%%) | %ld (%.2f%%) | %ld | %ld (%.2f%%) | %ld |\n", static_cast<long>(n),
+              hit, pct(hit), miss, pct(miss), fcl_only, pct(fcl_only), sq_only, cons_extra, pct(cons_extra),
+              cons_missed);
   return 0;
 }

@@ -94,7 +94,8 @@ void BM_ForwardKinematics_Batched(benchmark::State& state) {
   q.samples = sextic::kBatchSamples;
   std::mt19937_64 rng(1);
   for (std::size_t j = 0; j < robot.dof(); ++j)
-    for (std::size_t k = 0; k < sextic::kBatchSamples; ++k) q.q[j][k] = std::uniform_real_distribution<double>(-3, 3)(rng);
+    for (std::size_t k = 0; k < sextic::kBatchSamples; ++k)
+      q.q[j][k] = std::uniform_real_distribution<double>(-3, 3)(rng);
   sextic::ArmBatch arm;
   for (auto _ : state) {
     robot.arm_points(q, arm);
@@ -127,7 +128,8 @@ BENCHMARK(BM_Fitness)->DenseRange(0, 2);
 #if SEXTIC_WITH_URDF
 // The Panda (7 joints, URDF) against the 10-box shelf, 101 samples, at a feasible G (sextic plan
 // configs/panda_shelf.yaml --seed 1): every sample is checked. (G = 0, the quintic, collides.)
-const std::vector<double> kPandaG{-1.52903e-05, 1.12572e-05, 9.31547e-06, 4.52022e-05, 7.63515e-06, -3.84502e-06, -9.52886e-07};
+const std::vector<double> kPandaG{-1.52903e-05, 1.12572e-05,  9.31547e-06, 4.52022e-05,
+                                  7.63515e-06,  -3.84502e-06, -9.52886e-07};
 void BM_Fitness_PandaShelf(benchmark::State& state) {
   const char* checker = kCheckers[state.range(0)];
   const auto& problem = panda_shelf(checker);
@@ -146,8 +148,8 @@ void BM_Fitness_PandaShelfCapsules(benchmark::State& state) {
   const char* checker = kCheckers[state.range(0)];
   const auto& problem = panda_shelf(checker, "panda_shelf_capsules");
   for (auto _ : state) benchmark::DoNotOptimize(problem.fitness(kPandaCapsulesG));
-  state.SetLabel(std::string(checker) + (problem.evaluate(kPandaCapsulesG).collision ? ", colliding" : ", free") + ", " +
-                 std::to_string(problem.capsules().size()) + " capsules, " +
+  state.SetLabel(std::string(checker) + (problem.evaluate(kPandaCapsulesG).collision ? ", colliding" : ", free") +
+                 ", " + std::to_string(problem.capsules().size()) + " capsules, " +
                  std::to_string(problem.scenario().self_pairs.size()) + " self pairs");
 }
 BENCHMARK(BM_Fitness_PandaShelfCapsules)->DenseRange(0, 2);
@@ -436,7 +438,8 @@ std::vector<sextic::Obstacle> scattered_boxes(std::size_t count) {
     std::mt19937_64 rng(17);
     std::uniform_real_distribution<double> xy(-1000, 1000), z(-200, 1000), size(40, 120);
     while (out.size() < 200) {
-      const sextic::Box box{Vec3(xy(rng), xy(rng), z(rng)), Vec3(size(rng), size(rng), size(rng)), sextic::Mat3::Identity()};
+      const sextic::Box box{Vec3(xy(rng), xy(rng), z(rng)), Vec3(size(rng), size(rng), size(rng)),
+                            sextic::Mat3::Identity()};
       Scenario s = paper_with("fcl");
       s.obstacles = {box};
       s.link_radius = 10.0;  // keep a margin, so the box stays clear for every checker
@@ -472,10 +475,10 @@ void BM_FarSpheres(benchmark::State& state) {
   const auto& problem = problem_for(std::string("far/") + checker + "/" + std::to_string(count), [&] {
     Scenario s = paper_with(checker);
     for (std::size_t i = 0; i < count; ++i)
-      s.obstacles.push_back(sextic::Sphere{Vec3(3000.0 + 100.0 * static_cast<double>(i % 30),
-                                                -1500.0 + 100.0 * static_cast<double>((i / 30) % 30),
-                                                100.0 * static_cast<double>(i / 900)),
-                                           50.0});
+      s.obstacles.push_back(sextic::Sphere{
+          Vec3(3000.0 + 100.0 * static_cast<double>(i % 30), -1500.0 + 100.0 * static_cast<double>((i / 30) % 30),
+               100.0 * static_cast<double>(i / 900)),
+          50.0});
     return s;
   });
   for (auto _ : state) benchmark::DoNotOptimize(problem.evaluate(kPaperG));
@@ -490,8 +493,9 @@ BENCHMARK(BM_FarSpheres)
 // Joints: the 6-DOF paper arm against the 7-DOF configs/iiwa7.yaml, both feasible G.
 void BM_Scaling_Joints(benchmark::State& state) {
   const bool seven = state.range(0) == 7;
-  const auto& problem = seven ? problem_for("iiwa7", [] { return sextic::load_scenario(SEXTIC_SOURCE_DIR "/configs/iiwa7.yaml"); })
-                              : paper();
+  const auto& problem =
+      seven ? problem_for("iiwa7", [] { return sextic::load_scenario(SEXTIC_SOURCE_DIR "/configs/iiwa7.yaml"); })
+            : paper();
   const std::vector<double>& g = seven ? kIiwaG : kPaperG;
   for (auto _ : state) benchmark::DoNotOptimize(problem.fitness(g));
   state.counters["joints"] = static_cast<double>(problem.dimension());
@@ -517,7 +521,10 @@ void BM_Certify(benchmark::State& state) {
   state.counters["tolerance_mm"] = tolerance;
   state.SetLabel(checker);
 }
-BENCHMARK(BM_Certify)->ArgNames({"checker", "tol_x10"})->ArgsProduct({{0, 2}, {1, 5, 20, 100}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Certify)
+    ->ArgNames({"checker", "tol_x10"})
+    ->ArgsProduct({{0, 2}, {1, 5, 20, 100}})
+    ->Unit(benchmark::kMicrosecond);
 
 // ---------------------------------------------------------------- single link tests
 
@@ -530,8 +537,10 @@ void link_test(benchmark::State& state, bool near, bool distance) {
   const std::array<Vec3, 2> link = near ? std::array<Vec3, 2>{Vec3(-260, -150, 100), Vec3(-100, -150, 300)}
                                         : std::array<Vec3, 2>{Vec3(200, 300, 100), Vec3(300, 300, 300)};
   for (auto _ : state) {
-    if (distance) benchmark::DoNotOptimize(checker.clearance(link).clearance);
-    else benchmark::DoNotOptimize(checker.in_collision(link));
+    if (distance)
+      benchmark::DoNotOptimize(checker.clearance(link).clearance);
+    else
+      benchmark::DoNotOptimize(checker.in_collision(link));
   }
 }
 void BM_Link_Superquadric_HitTest_Near(benchmark::State& s) { link_test<sextic::SuperquadricChecker>(s, true, false); }

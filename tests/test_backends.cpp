@@ -64,13 +64,17 @@ TEST_CASE("the form follows the algorithm, and unsuited algorithms are clear err
 
   const auto unknown = run_sextic("plan " + kPaper + " --optimizer nlopt -o algorithm=GN_CRS3 --out /tmp/x_sextic");
   CHECK(unknown.exit_code == 2);
-  CHECK_THAT(unknown.err, Catch::Contains("--option: optimizer.options.algorithm: unknown NLopt algorithm 'GN_CRS3'; NLopt's are: GN_DIRECT") &&
-                              Catch::Contains("GN_ISRES") && Catch::Contains("LD_SLSQP"));
-  const auto unsuited = run_sextic("plan " + kPaper + " --optimizer nlopt -o algorithm=GN_CRS2_LM -o form=constrained --out /tmp/x_sextic");
+  CHECK_THAT(unknown.err,
+             Catch::Contains(
+                 "--option: optimizer.options.algorithm: unknown NLopt algorithm 'GN_CRS3'; NLopt's are: GN_DIRECT") &&
+                 Catch::Contains("GN_ISRES") && Catch::Contains("LD_SLSQP"));
+  const auto unsuited = run_sextic(
+      "plan " + kPaper + " --optimizer nlopt -o algorithm=GN_CRS2_LM -o form=constrained --out /tmp/x_sextic");
   CHECK(unsuited.exit_code == 2);
   CHECK_THAT(unsuited.err, Catch::Contains("GN_CRS2_LM cannot take the constrained form") &&
                                Catch::Contains("algorithms that can: GN_ORIG_DIRECT") && Catch::Contains("GN_ISRES"));
-  const auto needs_gradient = run_sextic("plan " + kPaper + " --optimizer nlopt -o algorithm=LD_MMA -o form=fitness --out /tmp/x_sextic");
+  const auto needs_gradient =
+      run_sextic("plan " + kPaper + " --optimizer nlopt -o algorithm=LD_MMA -o form=fitness --out /tmp/x_sextic");
   CHECK(needs_gradient.exit_code == 2);
   CHECK_THAT(needs_gradient.err, Catch::Contains("LD_MMA needs gradients"));
   const auto no_local = run_sextic("plan " + kPaper + " --optimizer nlopt -o algorithm=G_MLSL --out /tmp/x_sextic");
@@ -79,14 +83,18 @@ TEST_CASE("the form follows the algorithm, and unsuited algorithms are clear err
   const auto no_bounds = run_sextic("plan " + kPaper + " --optimizer nlopt -o algorithm=LN_NEWUOA --out /tmp/x_sextic");
   CHECK(no_bounds.exit_code == 2);
   CHECK_THAT(no_bounds.err, Catch::Contains("LN_NEWUOA ignores bounds"));
-  const auto bad_ipopt = run_sextic("plan " + kPaper + " --optimizer ipopt -o ipopt.no_such_option=1 --out /tmp/x_sextic");
+  const auto bad_ipopt =
+      run_sextic("plan " + kPaper + " --optimizer ipopt -o ipopt.no_such_option=1 --out /tmp/x_sextic");
   CHECK(bad_ipopt.exit_code == 2);
-  CHECK(bad_ipopt.err == "sextic: --option: optimizer.options.ipopt.no_such_option: Ipopt does not accept this option "
-                         "or value '1' (see Ipopt's option list)\n");
-  const auto bad_start = run_sextic("plan " + kPaper + " --optimizer ipopt -o start=given -o start_point=1,2 --out /tmp/x_sextic");
+  CHECK(bad_ipopt.err ==
+        "sextic: --option: optimizer.options.ipopt.no_such_option: Ipopt does not accept this option "
+        "or value '1' (see Ipopt's option list)\n");
+  const auto bad_start =
+      run_sextic("plan " + kPaper + " --optimizer ipopt -o start=given -o start_point=1,2 --out /tmp/x_sextic");
   CHECK(bad_start.exit_code == 2);
-  CHECK(bad_start.err == "sextic: --option: optimizer.options.start_point: expected 6 comma-separated values (one per "
-                         "decision variable, in the problem's order), got 2\n");
+  CHECK(bad_start.err ==
+        "sextic: --option: optimizer.options.start_point: expected 6 comma-separated values (one per "
+        "decision variable, in the problem's order), got 2\n");
   std::filesystem::remove_all("/tmp/x_sextic");
 }
 
@@ -97,8 +105,8 @@ TEST_CASE("Ipopt's derivative checker agrees with the analytic gradient") {
     INFO(start);
     const auto r = run_sextic("plan " + kPaper + " --optimizer ipopt -o start=given -o start_point=" + start +
                               " -o max_iterations=0 -o max_rounds=1 -o margin=20 -o ipopt.derivative_test=first-order"
-                              " -o ipopt.output_file=" + log.string() + " -o ipopt.file_print_level=5 --force --out " +
-                              (dir / "out").string());
+                              " -o ipopt.output_file=" +
+                              log.string() + " -o ipopt.file_print_level=5 --force --out " + (dir / "out").string());
     REQUIRE(r.exit_code == 0);
     const std::string text = sextic_test::read_file(log);
     CHECK_THAT(text, Catch::Contains("Starting derivative checker for first derivatives."));
@@ -136,7 +144,8 @@ TEST_CASE("crs2 and isres list and take only the options they use; typed setting
   CHECK(std::find(all.begin(), all.end(), "smooth_length") != all.end());
   const auto list = run_sextic("list");
   REQUIRE(list.exit_code == 0);
-  const std::string crs2 = list.out.substr(list.out.find("\n  crs2\n"), list.out.find("\n  isres\n") - list.out.find("\n  crs2\n"));
+  const std::string crs2 =
+      list.out.substr(list.out.find("\n  crs2\n"), list.out.find("\n  isres\n") - list.out.find("\n  crs2\n"));
   CHECK_THAT(crs2, !Catch::Contains("start") && !Catch::Contains("penalty") && !Catch::Contains("local_algorithm"));
   // An option that does not apply is an error that lists the ones that do.
   const auto start = run_sextic("plan " + kPaper + " --optimizer crs2 -o start=random --out /tmp/x_sextic_crs2");

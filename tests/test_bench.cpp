@@ -30,7 +30,8 @@ fs::path write_suite(const fs::path& dir, int seeds, const std::string& name = "
   const fs::path path = dir / (name + ".yaml");
   std::ofstream(path) << "name: " << name << "\nseed: 99\nseeds: " << seeds << "\nscenarios: [" << kPaper << "]\n"
                       << "solvers:\n"
-                      << "  - {label: ga, optimizer: ga, options: {generations: " << generations << ", stall_generations: 0}}\n"
+                      << "  - {label: ga, optimizer: ga, options: {generations: " << generations
+                      << ", stall_generations: 0}}\n"
                       << "  - {label: ga-rank, optimizer: ga, options: {generations: " << generations
                       << ", stall_generations: 0, selection: stochastic_uniform}}\n"
                       << "budgets:\n  - {max_evaluations: 5000}\ncheckpoints: [100, 1000]\n";
@@ -122,13 +123,15 @@ TEST_CASE("a bench killed mid-run resumes to exactly the full set of runs, once 
   const auto dir = sextic_test::temp_dir("bench_resume");
   const fs::path suite = write_suite(dir, 6);
   // The reference: the same suite without interruption.
-  REQUIRE(run_sextic("bench " + suite.string() + " --threads 2 --quiet --out " + (dir / "full").string()).exit_code == 0);
+  REQUIRE(run_sextic("bench " + suite.string() + " --threads 2 --quiet --out " + (dir / "full").string()).exit_code ==
+          0);
   const auto full = by_id(read_log(dir / "full" / "runs.jsonl"));
   REQUIRE(full.size() == 12);
 
   const fs::path out = dir / "killed";
   const pid_t pid = spawn_sextic({"bench", suite.string(), "--threads", "1", "--out", out.string()}, dir / "first.txt");
-  for (int i = 0; i < 3000 && count_lines(out / "runs.jsonl") < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  for (int i = 0; i < 3000 && count_lines(out / "runs.jsonl") < 3; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   kill(pid, SIGKILL);
   wait_for(pid);
   const std::size_t before = count_lines(out / "runs.jsonl");
@@ -140,7 +143,8 @@ TEST_CASE("a bench killed mid-run resumes to exactly the full set of runs, once 
   CHECK_THAT(refused.err, Catch::Contains("already holds runs; pass --resume"));
   const auto resumed = run_sextic("bench " + suite.string() + " --threads 2 --resume --out " + out.string());
   REQUIRE(resumed.exit_code == 0);
-  CHECK_THAT(resumed.out, Catch::Contains(std::to_string(12 - before) + " runs done now, " + std::to_string(before) + " already done, of 12"));
+  CHECK_THAT(resumed.out, Catch::Contains(std::to_string(12 - before) + " runs done now, " + std::to_string(before) +
+                                          " already done, of 12"));
   CHECK_THAT(resumed.err, Catch::Contains("bench: 12/12 runs done"));  // plain progress lines off a terminal
   check_same_results(full, by_id(read_log(out / "runs.jsonl")));
   // A second resume has nothing to do.
@@ -154,11 +158,13 @@ TEST_CASE("SIGINT stops a bench cleanly and says how to resume") {
   const fs::path suite = write_suite(dir, 6);
   const fs::path out = dir / "out";
   const pid_t pid = spawn_sextic({"bench", suite.string(), "--threads", "1", "--out", out.string()}, dir / "out.txt");
-  for (int i = 0; i < 3000 && count_lines(out / "runs.jsonl") < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  for (int i = 0; i < 3000 && count_lines(out / "runs.jsonl") < 2; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   kill(pid, SIGINT);
   CHECK(wait_for(pid) == 130);
   const std::string text = sextic_test::read_file(dir / "out.txt");
-  CHECK_THAT(text, Catch::Contains("interrupted: the finished runs are saved; continue with") && Catch::Contains("--resume"));
+  CHECK_THAT(text,
+             Catch::Contains("interrupted: the finished runs are saved; continue with") && Catch::Contains("--resume"));
   const auto runs = read_log(out / "runs.jsonl");  // whole lines only
   CHECK(runs.size() >= 2);
   CHECK(runs.size() < 12);
@@ -174,7 +180,9 @@ TEST_CASE("shards merged equal the unsharded bench, and merge rejects duplicates
   REQUIRE(run_sextic("bench " + suite.string() + " --quiet --shard 1/3 --out " + (dir / "s1").string()).exit_code == 0);
   REQUIRE(run_sextic("bench " + suite.string() + " --quiet --shard 2/3 --out " + (dir / "s2").string()).exit_code == 0);
   REQUIRE(run_sextic("bench " + suite.string() + " --quiet --shard 3/3 --out " + (dir / "s3").string()).exit_code == 0);
-  CHECK(count_lines(dir / "s1" / "runs.jsonl") + count_lines(dir / "s2" / "runs.jsonl") + count_lines(dir / "s3" / "runs.jsonl") == 8);
+  CHECK(count_lines(dir / "s1" / "runs.jsonl") + count_lines(dir / "s2" / "runs.jsonl") +
+            count_lines(dir / "s3" / "runs.jsonl") ==
+        8);
   const auto merged = run_sextic("bench merge " + (dir / "s1").string() + " " + (dir / "s2").string() + " " +
                                  (dir / "s3").string() + " --out " + (dir / "merged").string());
   REQUIRE(merged.exit_code == 0);
@@ -309,8 +317,10 @@ TEST_CASE("suite errors name the file, line and field") {
              Catch::Contains("s.yaml:4:17: solvers[0].optimizer: unknown optimizer 'gaa' (did you mean 'ga'?)"));
   CHECK_THAT(failure(head + "solvers:\n  - {optimizer: ga, options: {populaton: 3}}\n"),
              Catch::Contains("solvers[0].options.populaton: unknown option (did you mean 'population'?)"));
-  CHECK_THAT(failure(head + "solvers:\n  - {optimizer: ga}\n  - {optimizer: ga}\n"), Catch::Contains("label 'ga' is used twice"));
-  CHECK_THAT(failure("scenarios: [nope.yaml]\nsolvers: [{optimizer: ga}]\n"), Catch::Contains("scenarios[0]: no such scenario file"));
+  CHECK_THAT(failure(head + "solvers:\n  - {optimizer: ga}\n  - {optimizer: ga}\n"),
+             Catch::Contains("label 'ga' is used twice"));
+  CHECK_THAT(failure("scenarios: [nope.yaml]\nsolvers: [{optimizer: ga}]\n"),
+             Catch::Contains("scenarios[0]: no such scenario file"));
   CHECK_THAT(failure(head + "solvers: [{optimizer: ga}]\nseeds: 0\n"), Catch::Contains("seeds: at least 1 run"));
   CHECK_THAT(failure(head + "solvers: [{optimizer: ga}]\nbudgets: [{max_evaluations: 0}]\n"),
              Catch::Contains("budgets[0].max_evaluations: must be at least 1"));

@@ -22,7 +22,8 @@ const std::string kGenerated = std::string(SEXTIC_SOURCE_DIR) + "/configs/genera
 fs::path write_suite(const fs::path& dir, const std::string& solvers) {
   const fs::path path = dir / "workers.yaml";
   std::ofstream(path) << "name: workers\nseed: 3\nseeds: 3\nscenarios: [" << kPaper << ", " << kGenerated << "]\n"
-                      << "solvers:\n" << solvers << "budgets:\n  - {max_evaluations: 300}\n";
+                      << "solvers:\n"
+                      << solvers << "budgets:\n  - {max_evaluations: 300}\n";
   return path;
 }
 
@@ -73,8 +74,9 @@ TEST_CASE("a worker that crashes, answers nonsense or cannot start gives a faile
 TEST_CASE("Ipopt's bench runs in worker processes equal those in the bench's process, and a crash fails only its run") {
   if (!sextic_test::has_backend("ipopt")) return;  // not in this build
   const auto dir = sextic_test::temp_dir("bench_workers_ipopt");
-  const fs::path path = write_suite(dir, "  - {label: ga, optimizer: ga, options: {generations: 5}}\n"
-                                         "  - {label: ipopt, optimizer: ipopt, options: {start: random}}\n");
+  const fs::path path = write_suite(dir,
+                                    "  - {label: ga, optimizer: ga, options: {generations: 5}}\n"
+                                    "  - {label: ipopt, optimizer: ipopt, options: {start: random}}\n");
   const Suite suite = load_suite(path);
   RunOptions here;
   here.threads = 2;
@@ -117,7 +119,8 @@ TEST_CASE("a chain with an Ipopt stage is scheduled like Ipopt: its runs go to t
   CHECK(runs_serialized("ipopt", {}));
   CHECK_FALSE(runs_serialized("ga", {}));
   CHECK_FALSE(runs_serialized("no-such-optimizer", {}));
-  const RawOptions ga_then_ipopt{{"stages.0.optimizer", RawOption{"ga", {}}}, {"stages.1.optimizer", RawOption{"ipopt", {}}}};
+  const RawOptions ga_then_ipopt{{"stages.0.optimizer", RawOption{"ga", {}}},
+                                 {"stages.1.optimizer", RawOption{"ipopt", {}}}};
   const RawOptions ga_then_ga{{"stages.0.optimizer", RawOption{"ga", {}}}, {"stages.1.optimizer", RawOption{"ga", {}}}};
   CHECK(runs_serialized("chain", ga_then_ipopt));
   CHECK_FALSE(runs_serialized("chain", ga_then_ga));
@@ -125,10 +128,12 @@ TEST_CASE("a chain with an Ipopt stage is scheduled like Ipopt: its runs go to t
   // Workers that die at once: each run of the chain with an Ipopt stage was sent to one (and fails
   // with the reason), the chain of two GAs and the GA ran in the bench's own process.
   const auto dir = sextic_test::temp_dir("bench_workers_chain");
-  const fs::path path =
-      write_suite(dir, "  - {label: ga, optimizer: ga, options: {generations: 5}}\n"
-                       "  - {label: ga-ga, optimizer: chain, options: {stages: [{optimizer: ga, generations: 2}, {optimizer: ga}]}}\n"
-                       "  - {label: ga-ipopt, optimizer: chain, options: {stages: [{optimizer: ga, share: 0.5}, {optimizer: ipopt}]}}\n");
+  const fs::path path = write_suite(
+      dir,
+      "  - {label: ga, optimizer: ga, options: {generations: 5}}\n"
+      "  - {label: ga-ga, optimizer: chain, options: {stages: [{optimizer: ga, generations: 2}, {optimizer: ga}]}}\n"
+      "  - {label: ga-ipopt, optimizer: chain, options: {stages: [{optimizer: ga, share: 0.5}, {optimizer: "
+      "ipopt}]}}\n");
   const Suite suite = load_suite(path);
   RunOptions crashing;
   crashing.threads = 2;
@@ -138,8 +143,10 @@ TEST_CASE("a chain with an Ipopt stage is scheduled like Ipopt: its runs go to t
   CHECK(crashed.failed == 6);
   for (const auto& [id, r] : by_id(dir / "crashing" / "runs.jsonl")) {
     INFO(id);
-    if (r.solver == "ga-ipopt") CHECK_THAT(r.error, Catch::Contains("killed by signal 6"));
-    else CHECK(r.error.empty());
+    if (r.solver == "ga-ipopt")
+      CHECK_THAT(r.error, Catch::Contains("killed by signal 6"));
+    else
+      CHECK(r.error.empty());
   }
   fs::remove_all(dir);
 }

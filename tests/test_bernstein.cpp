@@ -27,7 +27,8 @@ double bernstein_value(const std::vector<double>& b, double v) {
   const int n = static_cast<int>(b.size()) - 1;
   const double w = 0.5 * (v + 1.0);
   double sum = 0.0;
-  for (int k = 0; k <= n; ++k) sum += b[static_cast<std::size_t>(k)] * binomial(n, k) * std::pow(w, k) * std::pow(1.0 - w, n - k);
+  for (int k = 0; k <= n; ++k)
+    sum += b[static_cast<std::size_t>(k)] * binomial(n, k) * std::pow(w, k) * std::pow(1.0 - w, n - k);
   return sum;
 }
 
@@ -179,8 +180,10 @@ Oracle oracle_max_abs(const std::vector<long double>& c, int grid = 4000) {
       long double a = lo, b = hi;
       for (int i = 0; i < 80; ++i) {
         const long double m = 0.5L * (a + b);
-        if ((eval(d, m) < 0.0L) == (dlo < 0.0L)) a = m;
-        else b = m;
+        if ((eval(d, m) < 0.0L) == (dlo < 0.0L))
+          a = m;
+        else
+          b = m;
       }
       consider(0.5L * (a + b));
     }
@@ -219,10 +222,12 @@ TEST_CASE("bernstein_max_abs_split agrees with a long-double oracle on random po
     std::vector<double> b(static_cast<std::size_t>((degree + 1) * parts)), bound(static_cast<std::size_t>(parts), 0.0);
     for (int s = 0; s < parts; ++s) {
       std::vector<double> local(static_cast<std::size_t>(degree) + 1);
-      to_bernstein(f, degree, -1.0 + 2.0 * s / parts, s + 1 == parts ? 1.0 : -1.0 + 2.0 * (s + 1) / parts, local.data());
+      to_bernstein(f, degree, -1.0 + 2.0 * s / parts, s + 1 == parts ? 1.0 : -1.0 + 2.0 * (s + 1) / parts,
+                   local.data());
       for (int e = 0; e <= degree; ++e) {
         b[static_cast<std::size_t>(e * parts + s)] = local[static_cast<std::size_t>(e)];
-        bound[static_cast<std::size_t>(s)] = std::max(bound[static_cast<std::size_t>(s)], std::abs(local[static_cast<std::size_t>(e)]));
+        bound[static_cast<std::size_t>(s)] =
+            std::max(bound[static_cast<std::size_t>(s)], std::abs(local[static_cast<std::size_t>(e)]));
       }
     }
     std::array<double, 17> power{}, slope{};
@@ -236,7 +241,8 @@ TEST_CASE("bernstein_max_abs_split agrees with a long-double oracle on random po
     CHECK(m->value == Approx(static_cast<double>(reference.value)).epsilon(1e-12));
     CHECK(std::abs(f(m->at)) == Approx(m->value).epsilon(1e-12));  // attained where reported
     // A floor at the maximum: nothing beats it.
-    CHECK_FALSE(bernstein_max_abs_split(b.data(), bound.data(), degree, parts, power.data(), slope.data(), m->value * (1 + 1e-9)));
+    CHECK_FALSE(bernstein_max_abs_split(b.data(), bound.data(), degree, parts, power.data(), slope.data(),
+                                        m->value * (1 + 1e-9)));
     ++cases;
   }
   CHECK(cases == 600);

@@ -135,8 +135,11 @@ TEST_CASE("through the tree each checker gives what one checker per obstacle giv
   world.link_radius = 10.0;
   for (int i = 0; i < 40; ++i) {
     const Vec3 c(where(rng), where(rng), where(rng));
-    if (i % 2) world.obstacles.push_back(Sphere{c, size(rng)});
-    else world.obstacles.push_back(Box{c, Vec3(size(rng), size(rng), size(rng)), rotation_from_rpy(angle(rng), angle(rng), angle(rng))});
+    if (i % 2)
+      world.obstacles.push_back(Sphere{c, size(rng)});
+    else
+      world.obstacles.push_back(
+          Box{c, Vec3(size(rng), size(rng), size(rng)), rotation_from_rpy(angle(rng), angle(rng), angle(rng))});
   }
   const Robot robot = paper_scenario().robot;
   std::vector<std::string> checkers{"superquadric", "superquadric_conservative"};
@@ -187,7 +190,7 @@ TEST_CASE("through the tree each checker gives what one checker per obstacle giv
       CHECK(got_below.obstacle == below.obstacle);
       hits += expected_hit;
     }
-    CHECK(hits > 10);   // the poses test contact and clearance alike
+    CHECK(hits > 10);  // the poses test contact and clearance alike
     CHECK(hits < 290);
   }
 }

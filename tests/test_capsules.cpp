@@ -40,8 +40,8 @@ std::string arm_yaml(const std::string& q, const std::string& extra_robot = "  s
          "    - {link: link2, from: [0, 0, 0], to: [400, 0, 0], radius: 40}\n"
          "    - {link: link3, from: [0, 0, 0], to: [300, 0, 0], radius: 30}\n"
          "    - {link: link3, center: [300, 0, 0], radius: 60}\n" +
-         extra_robot +
-         "motion: {start: " + q + ", goal: " + (goal.empty() ? q : goal) + ", duration: 10, samples: 21}\n"
+         extra_robot + "motion: {start: " + q + ", goal: " + (goal.empty() ? q : goal) +
+         ", duration: 10, samples: 21}\n"
          "limits: {velocity: 1, acceleration: 1}\n"
          "obstacles: []\n"
          "bounds: {lower: -1e-4, upper: 1e-4}\n";
@@ -200,12 +200,12 @@ TEST_CASE("self-collision: certification finds a contact between samples") {
 TEST_CASE("self-collision separations and capsule separations: gradients match central differences") {
   // A motion with obstacles and self-collision; every separation's gradient against differences of
   // its value.
-  const std::string yaml = arm_yaml("[0.2, 0.3, 2.2]",
-                                    "  self_collision: true\n", "[-0.4, 0.1, 2.6]");
+  const std::string yaml = arm_yaml("[0.2, 0.3, 2.2]", "  self_collision: true\n", "[-0.4, 0.1, 2.6]");
   std::string with_obstacles = yaml;
-  with_obstacles.replace(with_obstacles.find("obstacles: []"), 13,
-                         "obstacles:\n  - {type: box, center: [500, 100, 150], size: [120, 80, 200], rpy: [0.1, 0.2, 0.3]}\n"
-                         "  - {type: sphere, center: [-200, 300, 400], radius: 90}");
+  with_obstacles.replace(
+      with_obstacles.find("obstacles: []"), 13,
+      "obstacles:\n  - {type: box, center: [500, 100, 150], size: [120, 80, 200], rpy: [0.1, 0.2, 0.3]}\n"
+      "  - {type: sphere, center: [-200, 300, 400], radius: 90}");
   const TrajectoryProblem problem(parse_scenario(with_obstacles, "capsules.yaml"));
   const std::vector<double> g{0.3e-4, -0.2e-4, 0.5e-4};
   const std::vector<double> smoothing{1e-4, 1e-2};
@@ -323,11 +323,13 @@ TEST_CASE("robot geometry fields: errors name the field") {
   std::string yaml = arm_yaml("[0, 0, 0]");
   std::string bad_link = yaml;
   bad_link.replace(bad_link.find("link: link2"), 11, "link: lnk2 ");
-  CHECK_THAT(error_of(bad_link), Catch::Contains("robot.capsules") && Catch::Contains("link 'lnk2' is not on the robot's chain"));
+  CHECK_THAT(error_of(bad_link),
+             Catch::Contains("robot.capsules") && Catch::Contains("link 'lnk2' is not on the robot's chain"));
   std::string both = yaml;
   both.replace(both.find("  capsules:"), 11, "  link_radius: 10\n  capsules:");
   CHECK_THAT(error_of(both), Catch::Contains("robot.link_radius") && Catch::Contains("robot.padding"));
-  CHECK_THAT(error_of(arm_yaml("[0, 0, 0]", "  self_collision: maybe\n")), Catch::Contains("robot.self_collision: expected true, false"));
+  CHECK_THAT(error_of(arm_yaml("[0, 0, 0]", "  self_collision: maybe\n")),
+             Catch::Contains("robot.self_collision: expected true, false"));
   CHECK_THAT(error_of(arm_yaml("[0, 0, 0]", "  self_collision: {allowed: [[link1, link9]]}\n")),
              Catch::Contains("link 'link9' is not on the robot's chain"));
   CHECK_THAT(error_of(arm_yaml("[0, 0, 0]", "  self_collision: {allowed: [link1]}\n")),
@@ -336,10 +338,11 @@ TEST_CASE("robot geometry fields: errors name the field") {
   sphere_and_ends.replace(sphere_and_ends.find("center: [300, 0, 0]"), 19, "center: [300, 0, 0], from: [0, 0, 0]");
   CHECK_THAT(error_of(sphere_and_ends), Catch::Contains("not both"));
   // The polyline robots reject self-collision (their segments belong to no link) and padding.
-  const std::string paper_like = "name: p\nrobot:\n  dh:\n    - {a: 0, alpha: 0, d: 100}\n    - {a: 200, alpha: 0, d: 0}\n"
-                                 "  link_radius: 10\n  self_collision: true\n"
-                                 "motion: {start: [0, 0], goal: [1, 1], duration: 10, samples: 11}\n"
-                                 "limits: {velocity: 1, acceleration: 1}\nobstacles: []\n";
+  const std::string paper_like =
+      "name: p\nrobot:\n  dh:\n    - {a: 0, alpha: 0, d: 100}\n    - {a: 200, alpha: 0, d: 0}\n"
+      "  link_radius: 10\n  self_collision: true\n"
+      "motion: {start: [0, 0], goal: [1, 1], duration: 10, samples: 11}\n"
+      "limits: {velocity: 1, acceleration: 1}\nobstacles: []\n";
   CHECK_THAT(error_of(paper_like), Catch::Contains("robot.self_collision: needs capsules"));
   // Padding grows every capsule.
   std::string padded = yaml;
@@ -424,8 +427,8 @@ TEST_CASE("capsules on a chain whose last joint sits at the previous frame's ori
 
 TEST_CASE("robot.geometry: capsules with no capsules is an error; evaluate names a self-collision's two links") {
   const std::string chain = arm_yaml("[0, 0, 0]");
-  std::string no_capsules = chain.substr(0, chain.find("  capsules:")) + "  geometry: capsules\n" +
-                            chain.substr(chain.find("motion:"));
+  std::string no_capsules =
+      chain.substr(0, chain.find("  capsules:")) + "  geometry: capsules\n" + chain.substr(chain.find("motion:"));
   try {
     parse_scenario(no_capsules, "capsules.yaml");
     FAIL("no error");

@@ -39,7 +39,8 @@ struct Arm {
   double distance(const Vec3& c, double t) const {
     const auto p = at(t);
     double d = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i + 1 < scenario.robot.arm_point_count(); ++i) d = std::min(d, point_segment_distance(c, p[i], p[i + 1]));
+    for (std::size_t i = 0; i + 1 < scenario.robot.arm_point_count(); ++i)
+      d = std::min(d, point_segment_distance(c, p[i], p[i + 1]));
     return d;
   }
 };
@@ -93,7 +94,8 @@ TEST_CASE("certification in bulk: grazing contacts between samples are caught, h
         s.obstacles = {Sphere{centre, closest + depth}};
         const TrajectoryProblem problem(s);
         bool samples_clear = true;
-        for (std::size_t i = 0; i < times.size(); ++i) samples_clear = samples_clear && arm.distance(centre, times[i]) > closest + depth;
+        for (std::size_t i = 0; i < times.size(); ++i)
+          samples_clear = samples_clear && arm.distance(centre, times[i]) > closest + depth;
         if (depth > 0 && samples_clear) ++missed_by_samples;
         const Certification bulk = problem.certify(g);
         const Certification stepwise = problem.certify(g, true);

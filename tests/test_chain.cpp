@@ -44,8 +44,7 @@ TEST_CASE("rotation_from_rpy follows URDF: RotZ(yaw) RotY(pitch) RotX(roll)") {
 TEST_CASE("chain: a planar arm with x axes, a fixed joint and a tool, derived by hand") {
   // Joint 1 turns about z at the base; joint 2 sits 300 mm up and turns about x; a fixed joint
   // adds 200 mm along the link's y; the tool is 100 mm further along y.
-  std::vector<ChainJoint> joints{joint({0, 0, 0}, {0, 0, 0}, {0, 0, 1}),
-                                 joint({0, 0, 300}, {0, 0, 0}, {1, 0, 0}),
+  std::vector<ChainJoint> joints{joint({0, 0, 0}, {0, 0, 0}, {0, 0, 1}), joint({0, 0, 300}, {0, 0, 0}, {1, 0, 0}),
                                  joint({0, 200, 0}, {0, 0, 0}, {0, 0, 1}, JointType::fixed)};
   Rigid tool;
   tool.translation = Vec3(0, 100, 0);
@@ -80,8 +79,12 @@ TEST_CASE("chain: DH rows written as a chain give the same end effector", "[chai
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> angle(-pi, pi);
   for (const DhConvention convention : {DhConvention::modified, DhConvention::standard}) {
-    const Robot dh({{0, 0, 144, 0}, {0, pi / 2, 0, -pi / 2}, {264, 0, 0, 0}, {236, 0, 106, -pi / 2},
-                    {0, pi / 2, 114, 0}, {0, -pi / 2, 67, 0.3}},
+    const Robot dh({{0, 0, 144, 0},
+                    {0, pi / 2, 0, -pi / 2},
+                    {264, 0, 0, 0},
+                    {236, 0, 106, -pi / 2},
+                    {0, pi / 2, 114, 0},
+                    {0, -pi / 2, 67, 0.3}},
                    convention);
     const Robot chain(dh.joints(), dh.tool());
     for (int trial = 0; trial < 200; ++trial) {
@@ -92,10 +95,8 @@ TEST_CASE("chain: DH rows written as a chain give the same end effector", "[chai
   }
 }
 
-TEST_CASE("chain: the batched kinematics agree with the scalar ones to the last bit; axes by differences",
-          "[chain]") {
-  std::vector<ChainJoint> joints{joint({0, 0, 333}, {0, 0, 0}, {0, 0, 1}),
-                                 joint({0, 0, 0}, {-pi / 2, 0, 0}, {0, 0, 1}),
+TEST_CASE("chain: the batched kinematics agree with the scalar ones to the last bit; axes by differences", "[chain]") {
+  std::vector<ChainJoint> joints{joint({0, 0, 333}, {0, 0, 0}, {0, 0, 1}), joint({0, 0, 0}, {-pi / 2, 0, 0}, {0, 0, 1}),
                                  joint({0, -316, 0}, {pi / 2, 0, 0}, {0, 0, 1}),
                                  joint({82.5, 0, 0}, {pi / 2, 0, 0}, {0, 1, 1}),
                                  joint({-82.5, 384, 0}, {-pi / 2, 0.2, 0}, {1, 0, 0})};
@@ -162,16 +163,21 @@ bounds: {lower: -1, upper: 1}
 
 TEST_CASE("scenario: a chain's geometry is checked like DH rows, with the place of the fault") {
   auto chain = [](const std::string& robot) {
-    return "robot:\n" + robot + "motion: {start: [0], goal: [1], duration: 5}\nlimits: {velocity: 1, acceleration: 1}\nbounds: {lower: -1, upper: 1}\n";
+    return "robot:\n" + robot +
+           "motion: {start: [0], goal: [1], duration: 5}\nlimits: {velocity: 1, acceleration: 1}\nbounds: {lower: -1, "
+           "upper: 1}\n";
   };
   // No length at all: the polyline would be one point and miss every obstacle.
-  CHECK_THROWS_WITH(parse_scenario(chain("  joints: [{type: revolute}]\n"), "c.yaml"),
-                    "c.yaml:2:11: robot.joints: the arm has no length: every joint origin and the tool point are at the base");
-  CHECK_THROWS_WITH(parse_scenario(chain("  joints: [{axis: [1e200, 1e200, 1e200]}]\n  tool: {xyz: [0, 0, 1]}\n"), "c.yaml"),
-                    Catch::StartsWith("c.yaml:2:19: robot.joints[0].axis: the axis must be a finite direction"));
+  CHECK_THROWS_WITH(
+      parse_scenario(chain("  joints: [{type: revolute}]\n"), "c.yaml"),
+      "c.yaml:2:11: robot.joints: the arm has no length: every joint origin and the tool point are at the base");
+  CHECK_THROWS_WITH(
+      parse_scenario(chain("  joints: [{axis: [1e200, 1e200, 1e200]}]\n  tool: {xyz: [0, 0, 1]}\n"), "c.yaml"),
+      Catch::StartsWith("c.yaml:2:19: robot.joints[0].axis: the axis must be a finite direction"));
   CHECK_THROWS_WITH(parse_scenario(chain("  joints: [{xyz: [0, 0, 2e6]}]\n"), "c.yaml"),
                     Catch::StartsWith("c.yaml:2:25: robot.joints[0].xyz[2]: must be within the workspace"));
-  CHECK_THROWS_WITH(parse_scenario(chain("  joints: [{type: revolute}]\n  tool: {xyz: [0, 0, 1]}\n  link_radius: 1e300\n"), "c.yaml"),
-                    Catch::StartsWith("c.yaml:4:16: robot.link_radius: must be within the workspace"));
+  CHECK_THROWS_WITH(
+      parse_scenario(chain("  joints: [{type: revolute}]\n  tool: {xyz: [0, 0, 1]}\n  link_radius: 1e300\n"), "c.yaml"),
+      Catch::StartsWith("c.yaml:4:16: robot.link_radius: must be within the workspace"));
   CHECK(parse_scenario(chain("  joints: [{type: revolute}]\n  tool: {xyz: [0, 0, 1]}\n"), "c.yaml").robot.dof() == 1);
 }

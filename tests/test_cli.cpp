@@ -26,8 +26,8 @@ TEST_CASE("evaluate --json prints the contract fields") {
   const auto r = run_sextic("evaluate " + kPaper + " --params " + kPaperG + " --json");
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"feasible", "collision", "fitness", "f_theta", "f_c", "max_velocity", "max_acceleration",
-                          "min_clearance"})
+  for (const char* key :
+       {"feasible", "collision", "fitness", "f_theta", "f_c", "max_velocity", "max_acceleration", "min_clearance"})
     CHECK(j.contains(key));
   CHECK(j["feasible"] == true);
   CHECK(j["collision"] == false);
@@ -65,13 +65,15 @@ TEST_CASE("bad input exits with code 2 and one clear line") {
     CHECK(r.err == "sextic: --params: expected 6 comma-separated values (one G per joint), got 3\n");
   }
   // The scaling configs use the fcl checker.
-  if (sextic_test::has_backend("fcl")) SECTION("wrong --params count for a family with a free duration: the real count and layout") {
-    const auto r = run_sextic("evaluate " + std::string(SEXTIC_SOURCE_DIR) + "/configs/scaling/gen04-k4-freeT.yaml --params 1,2,3");
-    CHECK(r.exit_code == 2);
-    CHECK(r.err ==
-          "sextic: --params: expected 25 comma-separated values (4 coefficients per joint for 6 joints, joint by "
-          "joint: values 1-4 are joint 1's, 5-8 joint 2's, ...; then the duration T in s), got 3\n");
-  }
+  if (sextic_test::has_backend("fcl"))
+    SECTION("wrong --params count for a family with a free duration: the real count and layout") {
+      const auto r = run_sextic("evaluate " + std::string(SEXTIC_SOURCE_DIR) +
+                                "/configs/scaling/gen04-k4-freeT.yaml --params 1,2,3");
+      CHECK(r.exit_code == 2);
+      CHECK(r.err ==
+            "sextic: --params: expected 25 comma-separated values (4 coefficients per joint for 6 joints, joint by "
+            "joint: values 1-4 are joint 1's, 5-8 joint 2's, ...; then the duration T in s), got 3\n");
+    }
   SECTION("a non-number in --params") {
     const auto r = run_sextic("evaluate " + kPaper + " --params 0,0,x,0,0,0");
     CHECK(r.exit_code == 2);
@@ -83,8 +85,9 @@ TEST_CASE("bad input exits with code 2 and one clear line") {
     const auto r = run_sextic("evaluate " + path + " --params " + kPaperG);
     CHECK(r.exit_code == 2);
     const std::string line = std::to_string(sextic_test::line_of(text, "superquadrik"));
-    CHECK_THAT(r.err, Catch::Contains(path + ":" + line + ":12: collision: unknown collision checker 'superquadrik' "
-                                             "(did you mean 'superquadric'?); available: superquadric"));
+    CHECK_THAT(r.err, Catch::Contains(path + ":" + line +
+                                      ":12: collision: unknown collision checker 'superquadrik' "
+                                      "(did you mean 'superquadric'?); available: superquadric"));
   }
   SECTION("an unknown checker on the command line") {
     const auto r = run_sextic("evaluate " + kPaper + " --params " + kPaperG + " --collision nope");

@@ -130,12 +130,15 @@ TEST_CASE("rotated boxes, spheres and cylinders against hand-computed distances"
     }
     const SuperquadricChecker sq(world, false);
     const SuperquadricChecker conservative(world, true);
-    if (c.distance > 0) CHECK_FALSE(hits(sq, c.a, c.b));
-    else CHECK(hits(conservative, c.a, c.b));
+    if (c.distance > 0)
+      CHECK_FALSE(hits(sq, c.a, c.b));
+    else
+      CHECK(hits(conservative, c.a, c.b));
   }
   // The sphere's superquadric is the sphere: its clearance is exact.
   const SuperquadricChecker sphere(World{{Sphere{Vec3(100, 0, 0), 50}}, 0.0});
-  CHECK(sphere.clearance(std::array<Vec3, 2>{Vec3(0, -100, 0), Vec3(0, 100, 0)}).clearance == Approx(50.0).margin(1e-9));
+  CHECK(sphere.clearance(std::array<Vec3, 2>{Vec3(0, -100, 0), Vec3(0, 100, 0)}).clearance ==
+        Approx(50.0).margin(1e-9));
   CHECK(SuperquadricChecker::conservative_scale(Box{}) == Approx(std::pow(3.0, 0.125)));
   const double s = SuperquadricChecker::conservative_scale(Cylinder{});
   CHECK(std::pow(s, -2.0) + std::pow(s, -8.0) == Approx(1.0));

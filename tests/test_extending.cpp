@@ -58,8 +58,10 @@ TEST_CASE("a problem form written from docs/extending.md agrees with the problem
   std::size_t feasible = 0;
   for (int trial = 0; trial < 50; ++trial) {
     std::vector<double> g(problem.dimension());
-    for (std::size_t j = 0; j < g.size(); ++j) g[j] = problem.lower()[j] + unit(rng) * (problem.upper()[j] - problem.lower()[j]);
-    if (trial == 0) g = {0.2027e-4, 0.5488e-4, -0.0171e-4, -0.3314e-4, 0.0952e-4, 0.2860e-4};  // the paper's G: feasible
+    for (std::size_t j = 0; j < g.size(); ++j)
+      g[j] = problem.lower()[j] + unit(rng) * (problem.upper()[j] - problem.lower()[j]);
+    if (trial == 0)
+      g = {0.2027e-4, 0.5488e-4, -0.0171e-4, -0.3314e-4, 0.0952e-4, 0.2860e-4};  // the paper's G: feasible
     double worst = 0.0;
     const double cost = form.evaluate(g, worst);
     CHECK(cost == reference.evaluate(g, c));

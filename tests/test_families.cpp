@@ -48,7 +48,8 @@ Scenario scenario_with(const std::string& trajectory, const std::string& duratio
 limits:
   velocity: 0.5
   acceleration: 0.4
-)" + extra_limits + fitness + R"(
+)" + extra_limits + fitness +
+                           R"(
 obstacles:
   - {type: box, center: [-150, 300, 400], size: [100, 200, 400]}
 )" + trajectory;
@@ -124,8 +125,9 @@ TEST_CASE("exact maxima of velocity, acceleration and jerk bound a dense samplin
     const auto poly8 = family(FamilyKind::polynomial, 8, 5.0, 15.0);
     const auto poly3 = family(FamilyKind::polynomial, 3, 10.0, 10.0);
     const auto spline = family(FamilyKind::bspline, 6, 5.0, 15.0);
-    for (const Parameterization* p : {static_cast<const Parameterization*>(&poly8), static_cast<const Parameterization*>(&poly3),
-                                      static_cast<const Parameterization*>(&spline), static_cast<const Parameterization*>(&sextic)}) {
+    for (const Parameterization* p :
+         {static_cast<const Parameterization*>(&poly8), static_cast<const Parameterization*>(&poly3),
+          static_cast<const Parameterization*>(&spline), static_cast<const Parameterization*>(&sextic)}) {
       const bool is_sextic = p == &sextic;
       std::vector<double> x = is_sextic ? std::vector<double>(6) : random_point(*p, rng, 0.8, 5.0 + trial);
       if (is_sextic)
@@ -199,8 +201,8 @@ TEST_CASE("penalty gradients in the new variables, T included, match central dif
   std::mt19937_64 rng(21);
   const std::string jerk = "  jerk: 0.5\n";
   const std::string n3 = "fitness: {n1: 1, n2: 0.005, n3: 0.2}\n";
-  for (const std::string trajectory : {"trajectory: {type: polynomial, free_coefficients: 3}\n",
-                                       "trajectory: {type: bspline, control_points: 4}\n"}) {
+  for (const std::string trajectory :
+       {"trajectory: {type: polynomial, free_coefficients: 3}\n", "trajectory: {type: bspline, control_points: 4}\n"}) {
     const TrajectoryProblem problem(scenario_with(trajectory, "{min: 6, max: 14}", jerk, n3));
     REQUIRE(problem.dimension() == 6 * (trajectory.find("bspline") != std::string::npos ? 4 : 3) + 1);
     REQUIRE(problem.limit_count() == 18);
@@ -300,7 +302,8 @@ TEST_CASE("the trajectory section: defaults, bounds and errors") {
   CHECK(s.upper[0] == Approx(0.5 * 12 / 3.434));
   CHECK(s.lower[24] == 4.0);
   CHECK(s.upper[24] == 12.0);
-  const Scenario b = scenario_with("trajectory:\n  type: bspline\n  control_points: 2\n  bounds: {lower: [-1, -2], upper: 1}\n");
+  const Scenario b =
+      scenario_with("trajectory:\n  type: bspline\n  control_points: 2\n  bounds: {lower: [-1, -2], upper: 1}\n");
   REQUIRE(b.lower.size() == 12);
   CHECK(b.lower[1] == -2.0);
   CHECK(b.lower[3] == -2.0);
@@ -321,8 +324,11 @@ TEST_CASE("the trajectory section: defaults, bounds and errors") {
              Catch::Contains("trajectory.control_points: does not apply to trajectory type polynomial"));
   CHECK_THAT(error_of([] { scenario_with("bounds: {lower: -1, upper: 1}\n", "{min: 4, max: 12}"); }),
              Catch::Contains("motion.duration: a free duration needs trajectory type polynomial or bspline"));
-  CHECK_THAT(error_of([] { scenario_with("", "{min: 4, max: 4}"); }), Catch::Contains("motion.duration: max must be above min"));
-  CHECK_THAT(error_of([] { scenario_with("bounds: {lower: -1, upper: 1}\ntrajectory: {type: bspline, control_points: 3}\n"); }),
+  CHECK_THAT(error_of([] { scenario_with("", "{min: 4, max: 4}"); }),
+             Catch::Contains("motion.duration: max must be above min"));
+  CHECK_THAT(error_of([] {
+               scenario_with("bounds: {lower: -1, upper: 1}\ntrajectory: {type: bspline, control_points: 3}\n");
+             }),
              Catch::Contains("bounds: bounds of G apply to the sextic trajectory only"));
   CHECK_THAT(error_of([] { scenario_with("bounds: {lower: -1, upper: 1}\n", "10", "  jerk: -1\n"); }),
              Catch::Contains("limits.jerk: must be positive"));
@@ -351,8 +357,10 @@ long double oracle_max_abs(const std::vector<long double>& g) {
       long double a = lo, b = hi;
       for (int i = 0; i < 70; ++i) {
         const long double m = 0.5L * (a + b);
-        if ((eval(d, m) < 0.0L) == (dlo < 0.0L)) a = m;
-        else b = m;
+        if ((eval(d, m) < 0.0L) == (dlo < 0.0L))
+          a = m;
+        else
+          b = m;
       }
       best = std::max(best, std::fabs(eval(g, 0.5L * (a + b))));
     }
@@ -389,7 +397,9 @@ TEST_CASE("joint_maxima of the polynomial family up to degree 14 agree with a lo
           const PolynomialExtremum& got = order == 1 ? m.velocity : order == 2 ? m.acceleration : m.jerk;
           INFO("k " << k << " trial " << trial << " joint " << j << " order " << order);
           CHECK(got.value == Approx(reference).epsilon(1e-12));
-          const double attained = order == 1 ? t.velocity(j, got.at) : order == 2 ? t.acceleration(j, got.at) : t.jerk(j, got.at);
+          const double attained = order == 1   ? t.velocity(j, got.at)
+                                  : order == 2 ? t.acceleration(j, got.at)
+                                               : t.jerk(j, got.at);
           CHECK(std::abs(attained) == Approx(got.value).epsilon(1e-12));
           ++checked;
         }

@@ -41,7 +41,8 @@ Counts compare_on_random_g(const Scenario& scenario, int trials, std::uint64_t s
     // Up to twice beyond the bounds (limits fail), within them, and near the middle (feasible).
     for (std::size_t j = 0; j < g.size(); ++j) {
       const double spread = trial % 3 == 0 ? 2.0 : trial % 3 == 1 ? 1.0 : 0.15;
-      const double mid = 0.5 * (problem.lower()[j] + problem.upper()[j]), half = 0.5 * (problem.upper()[j] - problem.lower()[j]);
+      const double mid = 0.5 * (problem.lower()[j] + problem.upper()[j]),
+                   half = 0.5 * (problem.upper()[j] - problem.lower()[j]);
       g[j] = std::uniform_real_distribution<double>(mid - spread * half, mid + spread * half)(rng);
     }
     const double fast = problem.fitness(g);
@@ -83,8 +84,10 @@ Counts compare_on_random_g(const Scenario& scenario, int trials, std::uint64_t s
       continue;
     }
     CHECK(limits == ref.within_limits);
-    if (ref.fitness != 0.0) CHECK(fast == Approx(ref.fitness).epsilon(1e-12));
-    else CHECK(fast == 0.0);
+    if (ref.fitness != 0.0)
+      CHECK(fast == Approx(ref.fitness).epsilon(1e-12));
+    else
+      CHECK(fast == 0.0);
     counts.feasible += fast < 0.0;
     counts.limits += !limits;
     counts.collision += ref.collision;
@@ -120,10 +123,12 @@ TEST_CASE("fast fitness equals evaluate() and the reference implementation on ra
   for (const Scenario& s : scenarios) {
     if (s.collision_time == CollisionTime::continuous) continue;  // the reference samples only
     const Counts c = compare_on_random_g(s, 100, seed++);
-    total.feasible += c.feasible, total.limits += c.limits, total.collision += c.collision, total.borderline += c.borderline;
+    total.feasible += c.feasible, total.limits += c.limits, total.collision += c.collision,
+        total.borderline += c.borderline;
   }
   // The comparison covered every outcome.
-  INFO("feasible " << total.feasible << ", limits " << total.limits << ", collision " << total.collision << ", borderline " << total.borderline);
+  INFO("feasible " << total.feasible << ", limits " << total.limits << ", collision " << total.collision
+                   << ", borderline " << total.borderline);
   CHECK(total.feasible > 20);
   CHECK(total.limits > 50);
   CHECK(total.collision > 50);
@@ -137,7 +142,8 @@ TEST_CASE("batched kinematics equal the per-pose kinematics to the last bit") {
     JointBatch q;
     q.samples = kBatchSamples;
     for (std::size_t j = 0; j < s.robot.dof(); ++j)
-      for (std::size_t k = 0; k < kBatchSamples; ++k) q.q[j][k] = k == 3 ? 2e5 * angle(rng) : angle(rng);  // one beyond the fast sincos range
+      for (std::size_t k = 0; k < kBatchSamples; ++k)
+        q.q[j][k] = k == 3 ? 2e5 * angle(rng) : angle(rng);  // one beyond the fast sincos range
     ArmBatch batch;
     s.robot.arm_points(q, batch);
     ArmBatch with_axes;

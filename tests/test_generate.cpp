@@ -33,7 +33,8 @@ TEST_CASE("scenarios generate refuses bad arguments before it searches") {
     // One scenario with a small search, unless the case sets them: on a failure to check, the
     // search would run and log "gen01".
     std::string args = c.args;
-    for (const std::string& flag : std::vector<std::string>{"--count 1", "--search-evaluations 200", "--out " + (dir / "out").string()})
+    for (const std::string& flag :
+         std::vector<std::string>{"--count 1", "--search-evaluations 200", "--out " + (dir / "out").string()})
       if (c.args.find(flag.substr(0, flag.find(' ') + 1)) == std::string::npos) args += " " + flag;
     const auto r = run_sextic("scenarios generate " + args);
     CHECK(r.exit_code == 2);
@@ -62,7 +63,9 @@ TEST_CASE("the scenario generator gives the same files with 1 and 2 threads, and
     CHECK(one[i].yaml == two[i].yaml);
   }
   // The geometry of the committed suite: the first scenario's obstacle line as committed.
-  const std::string committed = sextic_test::read_file(fs::path(SEXTIC_SOURCE_DIR) / "configs" / "generated" / "gen01.yaml");
-  const auto obstacles = one[0].yaml.substr(one[0].yaml.find("obstacles:"), one[0].yaml.find("bounds:") - one[0].yaml.find("obstacles:"));
+  const std::string committed =
+      sextic_test::read_file(fs::path(SEXTIC_SOURCE_DIR) / "configs" / "generated" / "gen01.yaml");
+  const auto obstacles =
+      one[0].yaml.substr(one[0].yaml.find("obstacles:"), one[0].yaml.find("bounds:") - one[0].yaml.find("obstacles:"));
   CHECK_THAT(committed, Catch::Contains(obstacles));
 }

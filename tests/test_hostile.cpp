@@ -54,7 +54,8 @@ Spawned spawn_sextic(const std::vector<std::string>& arguments, const fs::path& 
   posix_spawn_file_actions_addopen(&actions, 1, (dir / "stdout").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, 2, (dir / "stderr").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   Spawned s;
-  if (posix_spawn(&s.pid, sextic_test::sextic_binary().c_str(), &actions, nullptr, argv.data(), environ) != 0) s.pid = -1;
+  if (posix_spawn(&s.pid, sextic_test::sextic_binary().c_str(), &actions, nullptr, argv.data(), environ) != 0)
+    s.pid = -1;
   posix_spawn_file_actions_destroy(&actions);
   return s;
 }
@@ -79,8 +80,8 @@ TEST_CASE("every registered optimizer spends the budget it is given, or names it
     if (name.rfind("test_", 0) == 0) continue;  // test_* are other tests' failing solvers
     // A chain needs its stages: two GA stages sharing the budget.
     if (name == "chain")
-      solvers.push_back({name,
-                         {{"stages.0.optimizer", RawOption{"ga", {}}}, {"stages.1.optimizer", RawOption{"ga", {}}}}});
+      solvers.push_back(
+          {name, {{"stages.0.optimizer", RawOption{"ga", {}}}, {"stages.1.optimizer", RawOption{"ga", {}}}}});
     else
       solvers.push_back({name, {}});
   }
@@ -101,8 +102,10 @@ TEST_CASE("every registered optimizer spends the budget it is given, or names it
       INFO(name << " " << (options.empty() ? "" : options.begin()->second.text) << " budget " << budget << ": "
                 << r.evaluations << " evaluations, " << r.stop_reason.name());
       CHECK(r.evaluations <= budget);
-      if (r.evaluations == budget) CHECK(r.stop_reason.cause == StopCause::max_evaluations);
-      else CHECK(own_convergence_rule(r.stop_reason.name()));
+      if (r.evaluations == budget)
+        CHECK(r.stop_reason.cause == StopCause::max_evaluations);
+      else
+        CHECK(own_convergence_rule(r.stop_reason.name()));
       CHECK(r.stop_reason.name() != "maxeval_reached");
     }
   }
@@ -128,19 +131,23 @@ TEST_CASE("every registered optimizer spends the budget it is given, or names it
 TEST_CASE("COBYLA proposing a non-finite point ends the run with the best so far, the reason and its files") {
   if (!sextic_test::has_backend("nlopt")) return;
   const auto dir = sextic_test::temp_dir("cobyla_nan");
-  const auto r = run_sextic("plan " + kPaper + " --optimizer nlopt -o algorithm=LN_COBYLA -o max_evaluations=2500 --threads 1 --out " +
+  const auto r = run_sextic("plan " + kPaper +
+                            " --optimizer nlopt -o algorithm=LN_COBYLA -o max_evaluations=2500 --threads 1 --out " +
                             (dir / "out").string());
   CHECK(r.err.empty());
   REQUIRE(r.exit_code == 0);
-  CHECK_THAT(r.out, Catch::Contains("stopped by non_finite_point: the solver proposed G of joint 1 = nan after 489 evaluations"));
+  CHECK_THAT(r.out, Catch::Contains(
+                        "stopped by non_finite_point: the solver proposed G of joint 1 = nan after 489 evaluations"));
   const auto j = nlohmann::json::parse(sextic_test::read_file(dir / "out" / "result.json"));
   CHECK(j["evaluations"] == 489);
   CHECK(j["feasible"] == true);
   CHECK_THAT(j["stop_reason"].get<std::string>(), Catch::StartsWith("non_finite_point: "));
-  for (const char* file : {"trajectory.csv", "arm.csv", "convergence.csv", "generations.csv"}) CHECK(fs::exists(dir / "out" / file));
+  for (const char* file : {"trajectory.csv", "arm.csv", "convergence.csv", "generations.csv"})
+    CHECK(fs::exists(dir / "out" / file));
   // With a budget it stops when it stops moving, and says so rather than "maxeval_reached".
-  const auto stalled = run_sextic("plan " + kPaper + " --optimizer nlopt -o algorithm=LN_COBYLA --max-evaluations 1000 --threads 1 --json --out " +
-                                  (dir / "out2").string());
+  const auto stalled = run_sextic(
+      "plan " + kPaper + " --optimizer nlopt -o algorithm=LN_COBYLA --max-evaluations 1000 --threads 1 --json --out " +
+      (dir / "out2").string());
   REQUIRE(stalled.exit_code == 0);
   CHECK(nlohmann::json::parse(stalled.out)["stop_reason"] ==
         "stalled: LN_COBYLA asked 511 times for the point it had just evaluated (converged)");
@@ -154,10 +161,13 @@ TEST_CASE("plan's numeric flags are checked like the config's fields") {
       {"--max-evaluations -1", "sextic: --max-evaluations: must be in [0, 9000000000000000], got -1"},
       {"--max-evaluations 2.5", "sextic: --max-evaluations: expected a whole number, got 2.5"},
       {"--max-seconds -1", "sextic: --max-seconds: must not be negative, got -1"},
-      {"--max-seconds nan", "sextic: --max-seconds: expected a number or expression: unknown name 'nan' (known: pi, e, deg(x)) in 'nan'"},
-      {"--max-seconds inf", "sextic: --max-seconds: expected a number or expression: unknown name 'inf' (known: pi, e, deg(x)) in 'inf'"},
+      {"--max-seconds nan",
+       "sextic: --max-seconds: expected a number or expression: unknown name 'nan' (known: pi, e, deg(x)) in 'nan'"},
+      {"--max-seconds inf",
+       "sextic: --max-seconds: expected a number or expression: unknown name 'inf' (known: pi, e, deg(x)) in 'inf'"},
       {"--seed -1", "sextic: --seed: expected a whole number from 0 to 18446744073709551615, got '-1'"},
-      {"--seed 18446744073709551616", "sextic: --seed: at most 18446744073709551615 (2^64-1), got 18446744073709551616"},
+      {"--seed 18446744073709551616",
+       "sextic: --seed: at most 18446744073709551615 (2^64-1), got 18446744073709551616"},
       {"--threads -1", "sextic: --threads: must be in [0, 256], got -1"},
       {"--threads 100000000", "sextic: --threads: must be in [0, 256], got 100000000"},
       {"-o population=20 -o population=30", "sextic: --option: option 'population' is given twice"},
@@ -170,11 +180,13 @@ TEST_CASE("plan's numeric flags are checked like the config's fields") {
     CHECK_FALSE(fs::exists(dir / "out"));
   }
   // The largest seed is valid and kept exactly.
-  const auto top = run_sextic("plan " + kPaper + " --seed 18446744073709551615 -o generations=1 --threads 1 --json" + out);
+  const auto top =
+      run_sextic("plan " + kPaper + " --seed 18446744073709551615 -o generations=1 --threads 1 --json" + out);
   REQUIRE(top.exit_code == 0);
   CHECK(nlohmann::json::parse(top.out)["seed"].get<std::uint64_t>() == 18446744073709551615ULL);
   std::ofstream(dir / "suite.yaml") << "name: threads\nscenarios: [" << kPaper << "]\nsolvers:\n  - {optimizer: ga}\n";
-  const auto bench = run_sextic("bench " + (dir / "suite.yaml").string() + " --threads -1 --out " + (dir / "bench").string());
+  const auto bench =
+      run_sextic("bench " + (dir / "suite.yaml").string() + " --threads -1 --out " + (dir / "bench").string());
   CHECK(bench.exit_code == 2);
   CHECK(bench.err == "sextic: --threads: must be in [0, 256], got -1\n");
   fs::remove_all(dir);
@@ -198,7 +210,8 @@ TEST_CASE("a thread pool refuses absurd sizes and a failed thread start unwinds 
   REQUIRE(WIFEXITED(status));
   if (WEXITSTATUS(status) != 0) {  // the limit bit (it depends on the machine's stack size)
     CHECK(WEXITSTATUS(status) == 1);
-    CHECK_THAT(sextic_test::read_file(dir / "err"), Catch::StartsWith("sextic: cannot start thread") && Catch::Contains("use fewer threads"));
+    CHECK_THAT(sextic_test::read_file(dir / "err"),
+               Catch::StartsWith("sextic: cannot start thread") && Catch::Contains("use fewer threads"));
     CHECK_FALSE(fs::exists(dir / "out" / "result.json"));
   }
   fs::remove_all(dir);
@@ -219,16 +232,18 @@ TEST_CASE("SIGTERM and SIGINT end plan within a second at any stage") {
     for (const int delay_ms : {0, 30, 300, 900}) {
       for (const std::string& config : {kPaper, (dir / "slow.yaml").string()}) {
         const fs::path out = dir / ("out" + std::to_string(case_number++));
-        const Spawned s = spawn_sextic({"plan", config, "-o", "generations=10000000", "-o", "stall_generations=0", "--threads",
-                                        "2", "--out", out.string()},
+        const Spawned s = spawn_sextic({"plan", config, "-o", "generations=10000000", "-o", "stall_generations=0",
+                                        "--threads", "2", "--out", out.string()},
                                        dir);
         REQUIRE(s.pid > 0);
         const auto [seconds, status] = stop_after(s, std::chrono::milliseconds(delay_ms), signal);
         INFO("signal " << signal << " after " << delay_ms << " ms, " << config);
         CHECK(seconds < 1.0);
         // Either the default action (killed by the signal, before the handler was set up) or exit 128 + signal.
-        if (WIFEXITED(status)) CHECK(WEXITSTATUS(status) == 128 + signal);
-        else CHECK((WIFSIGNALED(status) && WTERMSIG(status) == signal));
+        if (WIFEXITED(status))
+          CHECK(WEXITSTATUS(status) == 128 + signal);
+        else
+          CHECK((WIFSIGNALED(status) && WTERMSIG(status) == signal));
         // Whatever was written is whole: no temporary files left, and a result.json parses.
         if (fs::exists(out / "result.json"))
           CHECK_NOTHROW(nlohmann::json::parse(sextic_test::read_file(out / "result.json")));
@@ -244,8 +259,9 @@ TEST_CASE("plan refuses to replace an earlier result unless --force, as bench do
   REQUIRE(run_sextic(args).exit_code == 0);
   const auto again = run_sextic(args);
   CHECK(again.exit_code == 2);
-  CHECK(again.err == "sextic: " + (dir / "out").string() +
-                         ": --out: already holds a result (result.json); pass --force to replace it, or choose another --out\n");
+  CHECK(again.err ==
+        "sextic: " + (dir / "out").string() +
+            ": --out: already holds a result (result.json); pass --force to replace it, or choose another --out\n");
   CHECK(run_sextic(args + " --force").exit_code == 0);
   fs::remove_all(dir);
 }
@@ -268,7 +284,8 @@ TEST_CASE("inputs that are not regular files, too large, not UTF-8 or two docume
   std::ofstream(dir / "latin1.yaml") << text;
   const auto latin1 = run_sextic("plan " + (dir / "latin1.yaml").string() + out);
   CHECK(latin1.exit_code == 2);
-  CHECK(latin1.err == "sextic: " + (dir / "latin1.yaml").string() + ":" + std::to_string(sextic_test::line_of(text, "name: paper")) +
+  CHECK(latin1.err == "sextic: " + (dir / "latin1.yaml").string() + ":" +
+                          std::to_string(sextic_test::line_of(text, "name: paper")) +
                           ":19: invalid UTF-8 byte 0xE9 (a config file is UTF-8 text)\n");
   CHECK_FALSE(fs::exists(dir / "out"));
   // Valid UTF-8 is fine, in a name too.
@@ -299,8 +316,11 @@ TEST_CASE("inputs that are not regular files, too large, not UTF-8 or two docume
 TEST_CASE("a bench suite named without a folder finds its scenarios in the current folder") {
   const auto dir = sextic_test::temp_dir("suite_here");
   std::ofstream(dir / "h1.yaml") << sextic_test::edited_paper("name: paper", "name: h1");
-  std::ofstream(dir / "suite.yaml") << "name: here\nseeds: 1\nscenarios: [h*.yaml]\nsolvers:\n  - {optimizer: ga, options: {generations: 1}}\n";
-  const int status = std::system(("cd " + dir.string() + " && " + sextic_test::sextic_binary() + " bench suite.yaml --quiet --threads 1 --out out >log 2>&1").c_str());
+  std::ofstream(dir / "suite.yaml")
+      << "name: here\nseeds: 1\nscenarios: [h*.yaml]\nsolvers:\n  - {optimizer: ga, options: {generations: 1}}\n";
+  const int status = std::system(("cd " + dir.string() + " && " + sextic_test::sextic_binary() +
+                                  " bench suite.yaml --quiet --threads 1 --out out >log 2>&1")
+                                     .c_str());
   INFO(sextic_test::read_file(dir / "log"));
   CHECK(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 0);
@@ -326,22 +346,29 @@ TEST_CASE("numbers outside the range where the arithmetic is valid are input err
     return std::string("no error");
   };
   const std::string box = "{type: box, center: [-400, -200, 0], size: [300, 200, 500]}";
-  CHECK_THAT(message("  duration: 10", "  duration: 1e300"), Catch::EndsWith("motion.duration: must be within [1e-3, 1e6] s, got 1e300"));
-  CHECK_THAT(message("  duration: 10", "  duration: 1e-300"), Catch::EndsWith("motion.duration: must be within [1e-3, 1e6] s, got 1e-300"));
+  CHECK_THAT(message("  duration: 10", "  duration: 1e300"),
+             Catch::EndsWith("motion.duration: must be within [1e-3, 1e6] s, got 1e300"));
+  CHECK_THAT(message("  duration: 10", "  duration: 1e-300"),
+             Catch::EndsWith("motion.duration: must be within [1e-3, 1e6] s, got 1e-300"));
   CHECK_THAT(message(box, "{type: box, center: [0, 0, 0], size: [1e100, 1e100, 1e100]}"),
              Catch::EndsWith("obstacles[0].size[0]: must be within the workspace, |x| <= 1e6 mm, got 1e100"));
   CHECK_THAT(message(box, "{type: sphere, center: [1e7, 0, 0], radius: 5}"),
              Catch::EndsWith("obstacles[0].center[0]: must be within the workspace, |x| <= 1e6 mm, got 1e7"));
-  CHECK_THAT(message("start: [2*pi/5,", "start: [1e300,"), Catch::EndsWith("motion.start[0]: must be within [-1e4, 1e4] rad, got 1e300"));
-  CHECK_THAT(message("  upper: 12e-5", "  upper: 1"),
-             Catch::EndsWith("bounds: the bounds of joint 1 let G add up to 15625 rad to the joint angle (|G| (T/2)^6); at most 1e4 rad"));
+  CHECK_THAT(message("start: [2*pi/5,", "start: [1e300,"),
+             Catch::EndsWith("motion.start[0]: must be within [-1e4, 1e4] rad, got 1e300"));
+  CHECK_THAT(
+      message("  upper: 12e-5", "  upper: 1"),
+      Catch::EndsWith(
+          "bounds: the bounds of joint 1 let G add up to 15625 rad to the joint angle (|G| (T/2)^6); at most 1e4 rad"));
   // The largest box the workspace allows around the arm is contact, for both checkers: the start
   // pose is already in collision.
   std::vector<std::string> checkers{"superquadric"};
   if (sextic_test::has_backend("fcl")) checkers.push_back("fcl");
   for (const std::string& checker : checkers) {
-    std::ofstream(dir / "inside.yaml") << sextic_test::edited_paper(box, "{type: box, center: [0, 0, 0], size: [1e6, 1e6, 1e6]}");
-    const auto r = run_sextic("plan " + (dir / "inside.yaml").string() + " --collision " + checker + " --out " + (dir / "out").string());
+    std::ofstream(dir / "inside.yaml") << sextic_test::edited_paper(
+        box, "{type: box, center: [0, 0, 0], size: [1e6, 1e6, 1e6]}");
+    const auto r = run_sextic("plan " + (dir / "inside.yaml").string() + " --collision " + checker + " --out " +
+                              (dir / "out").string());
     INFO(checker << ": " << r.err);
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Catch::Contains("motion.start: the start pose is already in collision"));
@@ -353,31 +380,39 @@ TEST_CASE("plan's summary states the certification status and warns when the exa
   const auto dir = sextic_test::temp_dir("report_status");
   const auto paper = run_sextic("plan " + kPaper + " --threads 1 --out " + (dir / "a").string());
   REQUIRE(paper.exit_code == 0);
-  CHECK_THAT(paper.out, Catch::Contains("certification   not asked (collision_time: samples checks the 101 samples only"));
-  CHECK_THAT(paper.out, Catch::Contains("WARNING         the superquadric checker passed this plan, but by the exact geometry "
-                                        "link 3 (frame 4 -> 5) is 1.44 mm inside obstacle 0 (box) at t = 4.20 s") &&
-                            Catch::Contains("(configs/paper-certified.yaml)"));
+  CHECK_THAT(paper.out,
+             Catch::Contains("certification   not asked (collision_time: samples checks the 101 samples only"));
+  CHECK_THAT(paper.out,
+             Catch::Contains("WARNING         the superquadric checker passed this plan, but by the exact geometry "
+                             "link 3 (frame 4 -> 5) is 1.44 mm inside obstacle 0 (box) at t = 4.20 s") &&
+                 Catch::Contains("(configs/paper-certified.yaml)"));
   if (sextic_test::has_backend("fcl")) {
-    const auto certified = run_sextic("plan " + std::string(SEXTIC_SOURCE_DIR) + "/configs/paper-certified.yaml --threads 1 --out " +
-                                      (dir / "b").string());
+    const auto certified = run_sextic("plan " + std::string(SEXTIC_SOURCE_DIR) +
+                                      "/configs/paper-certified.yaml --threads 1 --out " + (dir / "b").string());
     REQUIRE(certified.exit_code == 0);
-    CHECK_THAT(certified.out, Catch::Contains("certification   certified free of contact over [0, T] (tolerance 0.5 mm)"));
+    CHECK_THAT(certified.out,
+               Catch::Contains("certification   certified free of contact over [0, T] (tolerance 0.5 mm)"));
     CHECK_THAT(certified.out, !Catch::Contains("WARNING"));
   }
   // A tolerance below the documented limit is an input error, not "CONTACT (0 checks)".
-  CHECK_THROWS_WITH(parse_scenario(sextic_test::edited_paper("collision: superquadric", "collision: superquadric\ncertify_tolerance: 1e-12"), "s.yaml"),
+  CHECK_THROWS_WITH(parse_scenario(sextic_test::edited_paper("collision: superquadric",
+                                                             "collision: superquadric\ncertify_tolerance: 1e-12"),
+                                   "s.yaml"),
                     Catch::EndsWith("certify_tolerance: must be within [1e-3, 1e6] mm, got 1e-12"));
   // The exact-distance line names what it measures, boxes or not.
-  std::ofstream(dir / "sphere.yaml") << sextic_test::edited_paper("{type: box, center: [-400, -200, 0], size: [300, 200, 500]}",
-                                                                  "{type: sphere, center: [-400, -200, 0], radius: 100}");
+  std::ofstream(dir / "sphere.yaml") << sextic_test::edited_paper(
+      "{type: box, center: [-400, -200, 0], size: [300, 200, 500]}",
+      "{type: sphere, center: [-400, -200, 0], radius: 100}");
   const auto sphere = run_sextic("evaluate " + (dir / "sphere.yaml").string() + " --params 0,0,0,0,0,0");
   REQUIRE(sphere.exit_code == 0);
-  CHECK_THAT(sphere.out, Catch::Contains("mm (links to the obstacles' true shapes, at the samples)") && !Catch::Contains("boxes"));
+  CHECK_THAT(sphere.out,
+             Catch::Contains("mm (links to the obstacles' true shapes, at the samples)") && !Catch::Contains("boxes"));
   fs::remove_all(dir);
 }
 
 TEST_CASE("a name used in output paths cannot leave the results folder") {
   CHECK_THROWS_WITH(parse_scenario(sextic_test::edited_paper("name: paper", "name: \"../../../x\""), "s.yaml"),
-                    "s.yaml:3:7: name: names the output folder, so it cannot be empty, '.', '..' or contain '/' or '\\', got '../../../x'");
+                    "s.yaml:3:7: name: names the output folder, so it cannot be empty, '.', '..' or contain '/' or "
+                    "'\\', got '../../../x'");
   CHECK_NOTHROW(parse_scenario(sextic_test::edited_paper("name: paper", "name: paper-2.b"), "s.yaml"));
 }

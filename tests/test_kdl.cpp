@@ -44,15 +44,13 @@ void compare(const std::string& file, const std::string& base, const std::string
       const Rigid got = robot.link_pose(frames, s + 1);
       for (int i = 0; i < 3; ++i) {
         worst = std::max(worst, std::abs(got.translation[i] - 1000.0 * expected.p(i)));
-        for (int k = 0; k < 3; ++k)
-          worst = std::max(worst, 1000.0 * std::abs(got.rotation(i, k) - expected.M(i, k)));
+        for (int k = 0; k < 3; ++k) worst = std::max(worst, 1000.0 * std::abs(got.rotation(i, k) - expected.M(i, k)));
       }
     }
     KDL::Frame tool;
     solver.JntToCart(q, tool);
     const Vec3 tip_point = robot.end_effector(angles);
-    for (int i = 0; i < 3; ++i)
-      worst = std::max(worst, std::abs(tip_point[i] - 1000.0 * tool.p(i)));
+    for (int i = 0; i < 3; ++i) worst = std::max(worst, std::abs(tip_point[i] - 1000.0 * tool.p(i)));
   }
   INFO(file << ": largest difference " << worst << " mm (rotations scaled by 1 m)");
   CHECK(worst <= 1e-9);

@@ -24,8 +24,10 @@ class ScopedEnv {
     ::setenv(name, value.c_str(), 1);
   }
   ~ScopedEnv() {
-    if (old_) ::setenv(name_, old_->c_str(), 1);
-    else ::unsetenv(name_);
+    if (old_)
+      ::setenv(name_, old_->c_str(), 1);
+    else
+      ::unsetenv(name_);
   }
   ScopedEnv(const ScopedEnv&) = delete;
   ScopedEnv& operator=(const ScopedEnv&) = delete;
@@ -57,7 +59,8 @@ TEST_CASE("every instruction-set version this machine runs gives bit-identical e
       "evaluate " + kPaper + " --json --params=-2e-5,1.6e-5,-3.3e-5,-4.7e-6,-1.5e-5,2.6e-6",  // collides
       "evaluate " + kPaper + " --json --params=0,0,0,0,0,0",
   };
-  if (sextic_test::has_backend("fcl")) evaluations.push_back("evaluate " + gen + " --json --params=1e-5,-2e-5,3e-5,0,1e-5,-1e-5");
+  if (sextic_test::has_backend("fcl"))
+    evaluations.push_back("evaluate " + gen + " --json --params=1e-5,-2e-5,3e-5,0,1e-5,-1e-5");
   const fs::path dir = temp_dir("kinematics");
   std::vector<std::string> reference;
   nlohmann::json reference_plan;
@@ -71,7 +74,9 @@ TEST_CASE("every instruction-set version this machine runs gives bit-identical e
       outputs.push_back(r.out);
     }
     const fs::path out = dir / name;
-    REQUIRE(run_sextic("plan " + kPaper + " --seed 5 --threads 1 --max-evaluations 400 --out " + out.string()).exit_code == 0);
+    REQUIRE(
+        run_sextic("plan " + kPaper + " --seed 5 --threads 1 --max-evaluations 400 --out " + out.string()).exit_code ==
+        0);
     const auto manifest = json_file(out / "manifest.json");
     CHECK(manifest["instruction_set"]["name"] == name);
     CHECK(manifest["instruction_set"]["forced_by"] == "SEXTIC_INSTRUCTION_SET");
@@ -108,7 +113,8 @@ TEST_CASE("a bad SEXTIC_INSTRUCTION_SET (or SEXTIC_KINEMATICS, its older name) i
 
 TEST_CASE("plan and bench folders hold a manifest of the build, libraries, instruction set and machine") {
   const fs::path dir = temp_dir("manifest");
-  REQUIRE(run_sextic("plan " + kPaper + " --seed 1 --max-evaluations 50 --out " + (dir / "plan").string()).exit_code == 0);
+  REQUIRE(run_sextic("plan " + kPaper + " --seed 1 --max-evaluations 50 --out " + (dir / "plan").string()).exit_code ==
+          0);
   const auto m = json_file(dir / "plan" / "manifest.json");
   CHECK(m["sextic"]["version"] == "0.1.0");
   CHECK(m["sextic"]["git_commit"].get<std::string>().size() == 40);
@@ -120,7 +126,8 @@ TEST_CASE("plan and bench folders hold a manifest of the build, libraries, instr
   CHECK(m["libraries"]["fcl"] == (sextic_test::has_backend("fcl") ? "0.7.0" : "not built"));
   CHECK(m["libraries"]["yaml-cpp"] == "0.7.0");
   CHECK(m["libraries"]["pagmo"] == (sextic_test::has_backend("pagmo") ? "2.18.0" : "not built"));
-  CHECK(m["instruction_set"]["name"] == std::string(sextic::instruction_set_name(sextic::supported_instruction_sets().back())));
+  CHECK(m["instruction_set"]["name"] ==
+        std::string(sextic::instruction_set_name(sextic::supported_instruction_sets().back())));
   CHECK(m["instruction_set"]["forced_by"].is_null());
   CHECK(!m["machine"]["cpu"].get<std::string>().empty());
   CHECK_THAT(m["machine"]["os"].get<std::string>(), Catch::Contains("Linux"));

@@ -73,8 +73,9 @@ TEST_CASE("MotionBenchMaker: a box problem's objects, poses, start, goal and rob
   // request0001.yaml: the start by joint name (the fingers' joints are not on the chain), the goal
   // from the joint constraints.
   const std::vector<double> start{0, -0.785, 0, -2.356, 0, 1.571, 0.785};
-  const std::vector<double> goal{0.4534448383669427, 1.7628, 0.1941262264518609, -0.8667848896139277,
-                                 -0.3798524112731043, 2.606927984171601, -0.1898611792470702};
+  const std::vector<double> goal{
+      0.4534448383669427, 1.7628, 0.1941262264518609, -0.8667848896139277, -0.3798524112731043, 2.606927984171601,
+      -0.1898611792470702};
   CHECK(s.start == start);
   CHECK(s.goal == goal);
 
@@ -90,7 +91,8 @@ TEST_CASE("MotionBenchMaker: a box problem's objects, poses, start, goal and rob
   // allowed. panda_link1 and panda_link7 are not disabled: that pair is checked.
   CHECK_FALSE(s.self_pairs.empty());
   const std::string& yaml = imported.valid[0].yaml;
-  CHECK_THAT(yaml, Catch::Contains("      - [panda_link0, panda_link1]\n") && Catch::Contains("      - [panda_link6, panda_link8]\n"));
+  CHECK_THAT(yaml, Catch::Contains("      - [panda_link0, panda_link1]\n") &&
+                       Catch::Contains("      - [panda_link6, panda_link8]\n"));
   CHECK_THAT(yaml, !Catch::Contains("[panda_link1, panda_link7]"));
   // Solved means feasible and certified against the true shapes.
   CHECK(s.collision == "fcl");
@@ -110,7 +112,8 @@ TEST_CASE("MotionBenchMaker: a problem whose goal is in collision is invalid, wi
   CHECK(imported.valid.size() == 49);
   REQUIRE(imported.invalid.size() == 1);
   CHECK(imported.invalid[0].problem == "table_pick_panda-0041");
-  CHECK_THAT(imported.invalid[0].reason, Catch::StartsWith("goal in collision: ") && Catch::Contains("(panda_link8) against Object3") &&
+  CHECK_THAT(imported.invalid[0].reason, Catch::StartsWith("goal in collision: ") &&
+                                             Catch::Contains("(panda_link8) against Object3") &&
                                              Catch::EndsWith(" mm deep"));
 }
 
@@ -132,7 +135,8 @@ TEST_CASE("MotionBenchMaker: limits, meshes and missing joints are reported by p
   CHECK(imported.valid.empty());
   REQUIRE(imported.invalid.size() == 1);
   CHECK(imported.invalid[0].problem == "mine_panda-0001");
-  CHECK_THAT(imported.invalid[0].reason, Catch::StartsWith("goal: panda_joint4 = 0.5 is outside the URDF's limits [-3.1416, 0.0873]"));
+  CHECK_THAT(imported.invalid[0].reason,
+             Catch::StartsWith("goal: panda_joint4 = 0.5 is outside the URDF's limits [-3.1416, 0.0873]"));
 
   // A joint of the chain missing from the request: an input error naming the file.
   write_set(scene, std::regex_replace(request, std::regex("joint_name: panda_joint3"), "joint_name: panda_joint9"));
@@ -140,45 +144,57 @@ TEST_CASE("MotionBenchMaker: limits, meshes and missing joints are reported by p
                     Catch::Contains("request0001.yaml") && Catch::Contains("has no joint 'panda_joint3'"));
 
   // A mesh: an input error at the object's line and field.
-  write_set(std::regex_replace(scene, std::regex("    - id: Can1\n"), "    - id: Can1\n      meshes: [{vertices: []}]\n"), request);
+  write_set(
+      std::regex_replace(scene, std::regex("    - id: Can1\n"), "    - id: Can1\n      meshes: [{vertices: []}]\n"),
+      request);
   try {
     (void)import_motionbenchmaker(panda_settings(set, dir / "out"));
     FAIL("a mesh was accepted");
   } catch (const InputError& e) {
-    CHECK_THAT(std::string(e.what()), Catch::Contains("scene0001.yaml:") && Catch::Contains("world.collision_objects[0].meshes") &&
+    CHECK_THAT(std::string(e.what()), Catch::Contains("scene0001.yaml:") &&
+                                          Catch::Contains("world.collision_objects[0].meshes") &&
                                           Catch::Contains("only box, sphere and cylinder primitives are supported"));
   }
   fs::remove_all(dir);
 }
 
-TEST_CASE("sextic scenarios import motionbenchmaker writes the scenarios, their scenes and invalid.jsonl, and the committed ones match") {
+TEST_CASE(
+    "sextic scenarios import motionbenchmaker writes the scenarios, their scenes and invalid.jsonl, and the committed "
+    "ones match") {
   if (!sextic_test::has_backend("urdf")) return;
   const fs::path out = sextic_test::temp_dir("mbm_cli");
-  const std::string common = " --urdf " + (kData / "panda_spherized.urdf").string() + " --srdf " + (kData / "panda.srdf").string();
-  const auto r = sextic_test::run_sextic("scenarios import motionbenchmaker " + (kData / "table_pick_panda").string() + common +
-                                         " --out " + (out / "t").string());
+  const std::string common =
+      " --urdf " + (kData / "panda_spherized.urdf").string() + " --srdf " + (kData / "panda.srdf").string();
+  const auto r = sextic_test::run_sextic("scenarios import motionbenchmaker " + (kData / "table_pick_panda").string() +
+                                         common + " --out " + (out / "t").string());
   REQUIRE(r.exit_code == 0);
-  CHECK_THAT(r.out, Catch::Contains("imported 50 problems of table_pick_panda for panda (panda_link0 to panda_link8): 49 valid, 1 invalid"));
+  CHECK_THAT(
+      r.out,
+      Catch::Contains(
+          "imported 50 problems of table_pick_panda for panda (panda_link0 to panda_link8): 49 valid, 1 invalid"));
   CHECK(fs::exists(out / "t/table_pick_panda-0001.yaml"));
   CHECK(fs::exists(out / "t/table_pick_panda-0001.scene"));
   CHECK_FALSE(fs::exists(out / "t/table_pick_panda-0041.yaml"));
-  CHECK_THAT(sextic_test::read_file(out / "t/invalid.jsonl"), Catch::StartsWith("{\"problem\":\"table_pick_panda-0041\",\"reason\":\"goal in collision: "));
+  CHECK_THAT(sextic_test::read_file(out / "t/invalid.jsonl"),
+             Catch::StartsWith("{\"problem\":\"table_pick_panda-0041\",\"reason\":\"goal in collision: "));
   // The committed scenarios are what the importer writes (scripts/import_motionbenchmaker.sh), but
   // for their folder: the same robot, objects and motion.
   const fs::path committed = fs::path(SEXTIC_SOURCE_DIR) / "configs/motionbenchmaker/panda/table_pick_panda";
-  CHECK(sextic_test::read_file(committed / "table_pick_panda-0007.scene") == sextic_test::read_file(out / "t/table_pick_panda-0007.scene"));
+  CHECK(sextic_test::read_file(committed / "table_pick_panda-0007.scene") ==
+        sextic_test::read_file(out / "t/table_pick_panda-0007.scene"));
   CHECK(sextic_test::read_file(committed / "invalid.jsonl") == sextic_test::read_file(out / "t/invalid.jsonl"));
   const std::regex urdf_line("  urdf: [^\n]*\n");
   CHECK(std::regex_replace(sextic_test::read_file(committed / "table_pick_panda-0007.yaml"), urdf_line, "") ==
         std::regex_replace(sextic_test::read_file(out / "t/table_pick_panda-0007.yaml"), urdf_line, ""));
 
   // Bad input: a clear error and a non-zero exit, nothing written.
-  const auto missing = sextic_test::run_sextic("scenarios import motionbenchmaker " + (out / "nowhere").string() + common +
-                                               " --out " + (out / "u").string());
+  const auto missing = sextic_test::run_sextic("scenarios import motionbenchmaker " + (out / "nowhere").string() +
+                                               common + " --out " + (out / "u").string());
   CHECK(missing.exit_code != 0);
   CHECK_THAT(missing.err, Catch::Contains("is not a folder of MotionBenchMaker problems"));
-  const auto acceleration = sextic_test::run_sextic("scenarios import motionbenchmaker " + (kData / "box_panda").string() + common +
-                                                    " --acceleration 1,2 --out " + (out / "u").string());
+  const auto acceleration =
+      sextic_test::run_sextic("scenarios import motionbenchmaker " + (kData / "box_panda").string() + common +
+                              " --acceleration 1,2 --out " + (out / "u").string());
   CHECK(acceleration.exit_code != 0);
   CHECK_THAT(acceleration.err, Catch::Contains("--acceleration needs 7 values (one per moving joint), got 2"));
   CHECK_FALSE(fs::exists(out / "u"));

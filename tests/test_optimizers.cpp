@@ -29,7 +29,8 @@ TEST_CASE("registry: unknown names and bad options are errors that list what is 
   const TrajectoryProblem problem(paper_scenario());
   RunSettings s = ga_settings(1, 1);
   s.optimizer = "gaa";
-  CHECK_THROWS_WITH(run_optimizer(problem, s), Catch::Contains("unknown optimizer 'gaa' (did you mean 'ga'?); available: ga"));
+  CHECK_THROWS_WITH(run_optimizer(problem, s),
+                    Catch::Contains("unknown optimizer 'gaa' (did you mean 'ga'?); available: ga"));
   s = ga_settings(1, 1);
   s.options["populaton"] = {"10", {}};
   CHECK_THROWS_WITH(run_optimizer(problem, s),
@@ -44,8 +45,9 @@ TEST_CASE("registry: unknown names and bad options are errors that list what is 
   CHECK_THROWS_WITH(run_optimizer(problem, s), Catch::Contains("must be in [2, 1e+06], got 1"));
   s = ga_settings(1, 1);
   s.options["selection"] = {"rulette", {}};
-  CHECK_THROWS_WITH(run_optimizer(problem, s),
-                    Catch::Contains("'rulette' is not one of: roulette, stochastic_uniform, tournament (did you mean 'roulette'?)"));
+  CHECK_THROWS_WITH(
+      run_optimizer(problem, s),
+      Catch::Contains("'rulette' is not one of: roulette, stochastic_uniform, tournament (did you mean 'roulette'?)"));
   s = ga_settings(1, 1);
   s.options["elite_count"] = {"50", {}};
   CHECK_THROWS_WITH(run_optimizer(problem, s), Catch::Contains("elite_count: must be below the population (50)"));
@@ -210,7 +212,8 @@ TEST_CASE("chain: generations count on across the stages, each row with its stag
                        {"stages.1.population", RawOption{"20", {}}}};
   const OptimizerEntry* entry = OptimizerRegistry::instance().find("chain");
   REQUIRE(entry != nullptr);
-  ChainOptimizer chain(ChainOptimizer::parse(Options::resolve_with_extra(entry->options, raw, "optimizer.options", "stages.")));
+  ChainOptimizer chain(
+      ChainOptimizer::parse(Options::resolve_with_extra(entry->options, raw, "optimizer.options", "stages.")));
   ThreadPool pool(1);
   Budget budget;
   budget.max_evaluations = 400;

@@ -62,7 +62,8 @@ void key_paths(const nlohmann::json& j, const std::string& path, std::set<std::s
 }
 
 // A CSV header's columns, with numbered ones (q1, best_at_100, ert_evals_0.1) as the doc names them.
-std::set<std::string> csv_columns(const fs::path& file, const std::vector<std::pair<std::regex, std::string>>& patterns) {
+std::set<std::string> csv_columns(const fs::path& file,
+                                  const std::vector<std::pair<std::regex, std::string>>& patterns) {
   std::istringstream in(read_file(file));
   std::string header, cell;
   std::getline(in, header);
@@ -97,9 +98,10 @@ TEST_CASE("docs/outputs.md lists exactly the fields of result.json and the colum
   const fs::path dir = sextic_test::temp_dir("outputs_doc");
   // Every shape, so that every obstacle field is written.
   std::string config = read_file(fs::path(SEXTIC_SOURCE_DIR) / "configs" / "paper.yaml");
-  config = std::regex_replace(config, std::regex("obstacles:\\n"),
-                              "obstacles:\n  - {type: sphere, center: [2000, 0, 0], radius: 50}\n"
-                              "  - {type: cylinder, center: [0, 2000, 0], radius: 50, length: 100, rpy: [0.1, 0, 0]}\n");
+  config =
+      std::regex_replace(config, std::regex("obstacles:\\n"),
+                         "obstacles:\n  - {type: sphere, center: [2000, 0, 0], radius: 50}\n"
+                         "  - {type: cylinder, center: [0, 2000, 0], radius: 50, length: 100, rpy: [0.1, 0, 0]}\n");
   std::ofstream(dir / "shapes.yaml") << config;
   const auto plan = run_sextic("plan " + (dir / "shapes.yaml").string() + " -o generations=2 --threads 1 --out " +
                                (dir / "plan").string());
@@ -108,23 +110,28 @@ TEST_CASE("docs/outputs.md lists exactly the fields of result.json and the colum
   key_paths(nlohmann::json::parse(read_file(dir / "plan" / "result.json")), "", written);
   // The paper's quintic (G = 0) runs into the box: evaluate --json writes the fields of a contact,
   // as result.json's `evaluation` does.
-  const auto evaluate = run_sextic("evaluate " + std::string(SEXTIC_SOURCE_DIR) + "/configs/paper.yaml --params 0,0,0,0,0,0 --json");
+  const auto evaluate =
+      run_sextic("evaluate " + std::string(SEXTIC_SOURCE_DIR) + "/configs/paper.yaml --params 0,0,0,0,0,0 --json");
   REQUIRE(evaluate.exit_code == 0);
   const auto contact = nlohmann::json::parse(evaluate.out);
   REQUIRE(contact.contains("first_collision"));
   REQUIRE(contact["first_collision"].is_object());
-  for (const auto& [key, value] : contact["first_collision"].items()) written.insert("evaluation.first_collision." + key);
+  for (const auto& [key, value] : contact["first_collision"].items())
+    written.insert("evaluation.first_collision." + key);
   check_same("result.json", written, doc.at("result.json"));
 
   const std::regex joint("^(q|qd|qdd)[0-9]+$");
-  check_same("trajectory.csv", csv_columns(dir / "plan" / "trajectory.csv", {{joint, "$1N"}}), doc.at("trajectory.csv"));
+  check_same("trajectory.csv", csv_columns(dir / "plan" / "trajectory.csv", {{joint, "$1N"}}),
+             doc.at("trajectory.csv"));
   for (const char* file : {"arm.csv", "convergence.csv", "generations.csv"})
     check_same(file, csv_columns(dir / "plan" / file, {}), doc.at(file));
 
-  std::ofstream(dir / "suite.yaml") << "name: docs\nseeds: 1\nscenarios: [" << SEXTIC_SOURCE_DIR
-                                    << "/configs/paper.yaml]\nsolvers:\n  - {optimizer: ga, options: {generations: 1}}\n"
-                                       "budgets:\n  - {max_evaluations: 100}\ncheckpoints: [50]\ntargets: [0.1]\n";
-  const auto bench = run_sextic("bench " + (dir / "suite.yaml").string() + " --threads 1 --out " + (dir / "bench").string());
+  std::ofstream(dir / "suite.yaml")
+      << "name: docs\nseeds: 1\nscenarios: [" << SEXTIC_SOURCE_DIR
+      << "/configs/paper.yaml]\nsolvers:\n  - {optimizer: ga, options: {generations: 1}}\n"
+         "budgets:\n  - {max_evaluations: 100}\ncheckpoints: [50]\ntargets: [0.1]\n";
+  const auto bench =
+      run_sextic("bench " + (dir / "suite.yaml").string() + " --threads 1 --out " + (dir / "bench").string());
   REQUIRE(bench.exit_code == 0);
   std::istringstream runs(read_file(dir / "bench" / "runs.jsonl"));
   std::string line;
@@ -146,7 +153,8 @@ TEST_CASE("an unnamed scenario is named by its file's stem in plan's folder and 
   REQUIRE(config.find("name: paper") == std::string::npos);
   std::ofstream(dir / "myscene.yaml") << config;
   const int status = std::system(("cd " + dir.string() + " && " + sextic_test::sextic_binary() +
-                                  " plan myscene.yaml -o generations=1 --threads 1 >log 2>&1").c_str());
+                                  " plan myscene.yaml -o generations=1 --threads 1 >log 2>&1")
+                                     .c_str());
   REQUIRE(WIFEXITED(status));
   REQUIRE(WEXITSTATUS(status) == 0);
   const fs::path result = dir / "results" / "myscene" / "ga-seed1" / "result.json";
@@ -154,7 +162,8 @@ TEST_CASE("an unnamed scenario is named by its file's stem in plan's folder and 
   CHECK(nlohmann::json::parse(read_file(result))["scenario"]["name"] == "myscene");
   std::ofstream(dir / "suite.yaml") << "name: unnamed\nseeds: 1\nscenarios: [myscene.yaml]\n"
                                        "solvers:\n  - {optimizer: ga, options: {generations: 1}}\n";
-  const auto bench = run_sextic("bench " + (dir / "suite.yaml").string() + " --threads 1 --out " + (dir / "bench").string());
+  const auto bench =
+      run_sextic("bench " + (dir / "suite.yaml").string() + " --threads 1 --out " + (dir / "bench").string());
   REQUIRE(bench.exit_code == 0);
   std::istringstream runs(read_file(dir / "bench" / "runs.jsonl"));
   std::string line;

@@ -85,10 +85,20 @@ RawOptions with(std::string algorithm, RawOptions more = {}) {
 
 TEST_CASE("pagmo: every algorithm finds the sphere's minimum, at the budget's count, the same on 1 and 2 threads") {
   // Tolerances: what each reaches in 3000 evaluations on this sphere (the start is ~25 away).
-  const std::vector<std::pair<std::string, double>> cases{
-      {"de", 1e-3},   {"sade", 1e-6},   {"de1220", 1e-6},         {"pso", 1e-3},  {"pso_gen", 1e-3},
-      {"cmaes", 1e-9}, {"xnes", 1e-6},  {"bee_colony", 1e-3},     {"sea", 1e-2},  {"sga", 0.5},
-      {"simulated_annealing", 0.05},    {"compass_search", 0.05}, {"gwo", 1e-4},  {"mbh", 1e-3}};
+  const std::vector<std::pair<std::string, double>> cases{{"de", 1e-3},
+                                                          {"sade", 1e-6},
+                                                          {"de1220", 1e-6},
+                                                          {"pso", 1e-3},
+                                                          {"pso_gen", 1e-3},
+                                                          {"cmaes", 1e-9},
+                                                          {"xnes", 1e-6},
+                                                          {"bee_colony", 1e-3},
+                                                          {"sea", 1e-2},
+                                                          {"sga", 0.5},
+                                                          {"simulated_annealing", 0.05},
+                                                          {"compass_search", 0.05},
+                                                          {"gwo", 1e-4},
+                                                          {"mbh", 1e-3}};
   const Bowl sphere;
   for (const auto& [name, tolerance] : cases) {
     INFO(name);
@@ -132,9 +142,12 @@ TEST_CASE("pagmo: gaco, ihs and cstrs_self_adaptive see the constrained form and
   // The form must suit the algorithm.
   CHECK_THROWS_WITH(run(problem, "pagmo", with("de", {{"form", RawOption{"constrained", {}}}}), 100, 1),
                     Catch::Contains("de takes no constraints"));
-  CHECK_THROWS_WITH(run(problem, "pagmo", with("gaco", {{"form", RawOption{"fitness", {}}}, {"population", RawOption{"63", {}}}}), 100, 1),
-                    Catch::Contains("gaco needs the constrained form"));
-  CHECK_THROWS_WITH(run(problem, "pagmo", with("gaco"), 100, 1), Catch::Contains("gaco.ker: 63 exceeds the population (20)"));
+  CHECK_THROWS_WITH(
+      run(problem, "pagmo", with("gaco", {{"form", RawOption{"fitness", {}}}, {"population", RawOption{"63", {}}}}),
+          100, 1),
+      Catch::Contains("gaco needs the constrained form"));
+  CHECK_THROWS_WITH(run(problem, "pagmo", with("gaco"), 100, 1),
+                    Catch::Contains("gaco.ker: 63 exceeds the population (20)"));
   CHECK_THROWS_WITH(run(problem, "pagmo", with("de", {{"pso.omega", RawOption{"0.5", {"x.yaml", 3, 5}}}}), 100, 1),
                     Catch::Contains("is an option of pagmo's pso, and the algorithm is de"));
 }
@@ -143,7 +156,8 @@ TEST_CASE("pagmo: form unconstrained goes through pagmo's unconstrain with each 
   const ConstrainedSphere problem;
   for (const std::string method : {"death", "kuri", "weighted", "ignore_o"}) {
     INFO(method);
-    RawOptions o{{"form", RawOption{"unconstrained", {}}}, {"unconstrain", RawOption{method, {}}},
+    RawOptions o{{"form", RawOption{"unconstrained", {}}},
+                 {"unconstrain", RawOption{method, {}}},
                  {"penalty_weight", RawOption{"1000", {}}}};
     const Outcome one = run(problem, "pagmo", with("sade", o), 3000, 1);
     const Outcome two = run(problem, "pagmo", with("sade", o), 3000, 2);
@@ -153,9 +167,9 @@ TEST_CASE("pagmo: form unconstrained goes through pagmo's unconstrain with each 
     CHECK(one.point[0] >= 2.0 - 1e-6);
     if (method != "ignore_o") CHECK(one.best < 1.05);
   }
-  const Outcome c = run(problem, "pagmo", with("sade", {{"form", RawOption{"unconstrained", {}}},
-                                                         {"unconstrain", RawOption{"ignore_c", {}}}}),
-                        3000, 1);
+  const Outcome c = run(
+      problem, "pagmo",
+      with("sade", {{"form", RawOption{"unconstrained", {}}}, {"unconstrain", RawOption{"ignore_c", {}}}}), 3000, 1);
   // Constraints ignored: the search heads for the bowl's own minimum at x_0 = 1, infeasible; the
   // Objective still reports the best point by the fitness (which marks infeasible points).
   CHECK(c.evaluations == 3000);
@@ -164,9 +178,12 @@ TEST_CASE("pagmo: form unconstrained goes through pagmo's unconstrain with each 
 
 TEST_CASE("pagmo: short names are the same solver as pagmo -o algorithm=NAME") {
   const Bowl sphere;
-  for (const auto& [short_name, algorithm] :
-       std::vector<std::pair<std::string, std::string>>{{"de", "de"}, {"sade", "sade"}, {"pso", "pso"},
-                                                        {"cmaes", "cmaes"}, {"xnes", "xnes"}, {"abc", "bee_colony"}}) {
+  for (const auto& [short_name, algorithm] : std::vector<std::pair<std::string, std::string>>{{"de", "de"},
+                                                                                              {"sade", "sade"},
+                                                                                              {"pso", "pso"},
+                                                                                              {"cmaes", "cmaes"},
+                                                                                              {"xnes", "xnes"},
+                                                                                              {"abc", "bee_colony"}}) {
     INFO(short_name);
     const Outcome a = run(sphere, short_name, {}, 500, 1);
     const Outcome b = run(sphere, "pagmo", with(algorithm), 500, 1);
@@ -192,7 +209,6 @@ TEST_CASE("pagmo: a tolerance stop is reported as such") {
 // ---------------------------------------------------------------------------------------------
 // The chain optimizer (core), with a pagmo global stage and an NLopt polish.
 
-
 TEST_CASE("chain: stages share the budget exactly, the second starts from the first's best point") {
   if (!sextic_test::has_backend("nlopt")) return;  // not in this build
   const Bowl bowl;
@@ -206,7 +222,7 @@ TEST_CASE("chain: stages share the budget exactly, the second starts from the fi
   CHECK(one.point == two.point);
   CHECK(one.evaluations > 120);
   CHECK(one.evaluations <= 400);  // BOBYQA may converge before the budget
-  CHECK(one.best < 1e-10);  // BOBYQA polishes CMA-ES's point to the bowl's minimum
+  CHECK(one.best < 1e-10);        // BOBYQA polishes CMA-ES's point to the bowl's minimum
   // cmaes alone on its 120 evaluations is far from that (stage 0's seed is the run's + 0x9e37...).
   const Outcome global = run(bowl, "cmaes", {{"population", RawOption{"10", {}}}}, 120, 1, 7 + 0x9e3779b97f4a7c15ULL);
   CHECK(global.best > 1e-6);
@@ -237,13 +253,16 @@ TEST_CASE("chain: stages share the budget exactly, the second starts from the fi
   CHECK_THROWS_WITH(run(bowl, "chain", {{"stages.0.optimizer", RawOption{"cmaez", {}}}}, 100, 1),
                     Catch::Contains("unknown optimizer 'cmaez'"));
   CHECK_THROWS_WITH(run(bowl, "chain",
-                        {{"stages.0.optimizer", RawOption{"cmaes", {}}}, {"stages.0.share", RawOption{"0.8", {}}},
-                         {"stages.1.optimizer", RawOption{"cmaes", {}}}, {"stages.1.share", RawOption{"0.5", {}}}},
+                        {{"stages.0.optimizer", RawOption{"cmaes", {}}},
+                         {"stages.0.share", RawOption{"0.8", {}}},
+                         {"stages.1.optimizer", RawOption{"cmaes", {}}},
+                         {"stages.1.share", RawOption{"0.5", {}}}},
                         100, 1),
                     Catch::Contains("add up to more than 1"));
-  CHECK_THROWS_WITH(run(bowl, "chain", {{"stages.0.optimizer", RawOption{"cmaes", {}}}, {"stages.0.omega", RawOption{"1", {}}}},
-                        100, 1),
-                    Catch::Contains("optimizer.options.stages.0.omega: unknown option"));
+  CHECK_THROWS_WITH(
+      run(bowl, "chain", {{"stages.0.optimizer", RawOption{"cmaes", {}}}, {"stages.0.omega", RawOption{"1", {}}}}, 100,
+          1),
+      Catch::Contains("optimizer.options.stages.0.omega: unknown option"));
 }
 
 TEST_CASE("chain: written as a list of stages in a config, recorded in result.json") {
@@ -252,12 +271,13 @@ TEST_CASE("chain: written as a list of stages in a config, recorded in result.js
   const auto dir = temp_dir("chain");
   std::string config = paper_yaml();
   config = config.substr(0, config.find("optimizer:\n  name: ga"));
-  config += "optimizer:\n  name: chain\n  options:\n    stages:\n"
-            "      - {optimizer: cmaes, share: 0.7}\n"
-            "      - {optimizer: nlopt, algorithm: LD_SLSQP}\n";
+  config +=
+      "optimizer:\n  name: chain\n  options:\n    stages:\n"
+      "      - {optimizer: cmaes, share: 0.7}\n"
+      "      - {optimizer: nlopt, algorithm: LD_SLSQP}\n";
   std::ofstream(dir / "chain.yaml") << config;
-  const RunResult r = run_sextic("plan " + (dir / "chain.yaml").string() + " --max-evaluations 600 --threads 1 --json --out " +
-                                 (dir / "out").string());
+  const RunResult r = run_sextic("plan " + (dir / "chain.yaml").string() +
+                                 " --max-evaluations 600 --threads 1 --json --out " + (dir / "out").string());
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
@@ -359,13 +379,15 @@ TEST_CASE("bench: a suite holds a chain (stages as a list) and a multi-objective
   if (!sextic_test::has_backend("nlopt")) return;  // not in this build
   using namespace sextic_test;
   const auto dir = temp_dir("pagmo_suite");
-  std::ofstream(dir / "suite.yaml") << "name: tiny\nseed: 1\nseeds: 1\nscenarios:\n  - " << SEXTIC_SOURCE_DIR
-                                    << "/configs/paper.yaml\nsolvers:\n"
-                                       "  - {label: chain, optimizer: chain, options: {stages: [{optimizer: cmaes, share: 0.7},"
-                                       " {optimizer: nlopt, algorithm: LD_SLSQP}]}}\n"
-                                       "  - {label: nsga2, optimizer: nsga2}\n"
-                                       "budgets:\n  - {max_evaluations: 200}\n";
-  const RunResult r = run_sextic("bench " + (dir / "suite.yaml").string() + " --threads 1 --out " + (dir / "out").string());
+  std::ofstream(dir / "suite.yaml")
+      << "name: tiny\nseed: 1\nseeds: 1\nscenarios:\n  - " << SEXTIC_SOURCE_DIR
+      << "/configs/paper.yaml\nsolvers:\n"
+         "  - {label: chain, optimizer: chain, options: {stages: [{optimizer: cmaes, share: 0.7},"
+         " {optimizer: nlopt, algorithm: LD_SLSQP}]}}\n"
+         "  - {label: nsga2, optimizer: nsga2}\n"
+         "budgets:\n  - {max_evaluations: 200}\n";
+  const RunResult r =
+      run_sextic("bench " + (dir / "suite.yaml").string() + " --threads 1 --out " + (dir / "out").string());
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   std::ifstream log(dir / "out" / "runs.jsonl");
@@ -393,7 +415,8 @@ TEST_CASE("bench: multi-objective runs are summarized by the front's hypervolume
                                        "  - {label: nsga2, optimizer: nsga2}\n"
                                        "  - {label: nspso, optimizer: nspso}\n"
                                        "budgets:\n  - {max_evaluations: 240}\n";
-  const RunResult r = run_sextic("bench " + (dir / "suite.yaml").string() + " --threads 2 --out " + (dir / "out").string());
+  const RunResult r =
+      run_sextic("bench " + (dir / "suite.yaml").string() + " --threads 2 --out " + (dir / "out").string());
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
 
@@ -415,7 +438,8 @@ TEST_CASE("bench: multi-objective runs are summarized by the front's hypervolume
     double b = 0.0, c = 0.0;
     REQUIRE(j["front"].size() >= 2);
     for (const auto& p : j["front"]) {
-      if (p[0].get<double>() < rt && p[1].get<double>() < rc) points.push_back({p[0].get<double>(), p[1].get<double>()});
+      if (p[0].get<double>() < rt && p[1].get<double>() < rc)
+        points.push_back({p[0].get<double>(), p[1].get<double>()});
       b = std::min(b, p[2].get<double>());
       if (p[3].get<bool>()) c = std::min(c, p[2].get<double>());
     }
@@ -440,8 +464,10 @@ TEST_CASE("bench: multi-objective runs are summarized by the front's hypervolume
     std::vector<std::string> cells;
     std::string cell;
     for (char ch : line) {
-      if (ch == ',') cells.push_back(std::exchange(cell, {}));
-      else cell += ch;
+      if (ch == ',')
+        cells.push_back(std::exchange(cell, {}));
+      else
+        cell += ch;
     }
     cells.push_back(cell);
     return cells;
@@ -473,7 +499,8 @@ TEST_CASE("bench: multi-objective runs are summarized by the front's hypervolume
     CHECK(std::stod(column(row, "hypervolume_best")) == Approx(*std::max_element(v.begin(), v.end())).epsilon(1e-9));
     CHECK(std::stod(column(row, "hypervolume_worst")) == Approx(*std::min_element(v.begin(), v.end())).epsilon(1e-9));
     CHECK(std::stod(column(row, "median_front_best")) == Approx(middle(best_f[solver])).epsilon(1e-9));
-    CHECK(std::stod(column(row, "median_front_best_certified")) == Approx(middle(best_certified[solver])).epsilon(1e-9));
+    CHECK(std::stod(column(row, "median_front_best_certified")) ==
+          Approx(middle(best_certified[solver])).epsilon(1e-9));
     CHECK(std::stod(column(row, "median_front_size")) == middle(sizes[solver]));
     CHECK(std::stod(column(row, "median")) == Approx(middle(best_f[solver])).epsilon(1e-9));
     CHECK(std::stod(column(row, "hypervolume_reference_f_theta")) > 0.0);
@@ -496,7 +523,8 @@ TEST_CASE("bench: a front whose points were not checked reports no certified F (
                                     << "/configs/paper.yaml\nsolvers:\n"
                                        "  - {label: nsga2, optimizer: nsga2, options: {certify: false}}\n"
                                        "budgets:\n  - {max_evaluations: 160}\n";
-  const RunResult r = run_sextic("bench " + (dir / "suite.yaml").string() + " --threads 1 --out " + (dir / "out").string());
+  const RunResult r =
+      run_sextic("bench " + (dir / "suite.yaml").string() + " --threads 1 --out " + (dir / "out").string());
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   std::ifstream log(dir / "out" / "runs.jsonl");
@@ -542,8 +570,10 @@ TEST_CASE("pagmo: an evolve with the population moved in is pagmo's own evolve, 
     }
     CHECK(a.get_problem().get_fevals() > 20u);  // they did evolve
   };
-  both(pagmo::algorithm(pagmo::de(1u, 0.8, 0.9, 2u, 0, 0, 5u)), pagmo::algorithm(pagmo::de(1u, 0.8, 0.9, 2u, 0, 0, 5u)));
-  both(pagmo::algorithm(pagmo::sade(1u, 2u, 1u, 0, 0, true, 5u)), pagmo::algorithm(pagmo::sade(1u, 2u, 1u, 0, 0, true, 5u)));
+  both(pagmo::algorithm(pagmo::de(1u, 0.8, 0.9, 2u, 0, 0, 5u)),
+       pagmo::algorithm(pagmo::de(1u, 0.8, 0.9, 2u, 0, 0, 5u)));
+  both(pagmo::algorithm(pagmo::sade(1u, 2u, 1u, 0, 0, true, 5u)),
+       pagmo::algorithm(pagmo::sade(1u, 2u, 1u, 0, 0, true, 5u)));
   both(pagmo::algorithm(pagmo::pso(1u, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, true, 5u)),
        pagmo::algorithm(pagmo::pso(1u, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, true, 5u)));
   both(pagmo::algorithm(pagmo::cmaes(1u, -1, -1, -1, -1, 0.5, 0, 0, true, true, 5u)),

@@ -42,8 +42,10 @@ TEST_CASE("plan solves the paper scenario and writes every result file") {
 }
 
 TEST_CASE("plan is reproducible from its seed whatever the thread count") {
-  const auto a = run_sextic("plan " + kPaper + " --seed 9 --threads 1 --json --out " + sextic_test::temp_dir("p1").string());
-  const auto b = run_sextic("plan " + kPaper + " --seed 9 --threads 2 --json --out " + sextic_test::temp_dir("p2").string());
+  const auto a =
+      run_sextic("plan " + kPaper + " --seed 9 --threads 1 --json --out " + sextic_test::temp_dir("p1").string());
+  const auto b =
+      run_sextic("plan " + kPaper + " --seed 9 --threads 2 --json --out " + sextic_test::temp_dir("p2").string());
   REQUIRE(a.exit_code == 0);
   REQUIRE(b.exit_code == 0);
   const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);

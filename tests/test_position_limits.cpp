@@ -40,11 +40,13 @@ motion:
   start: [0, 0, 0, 0, 0, 0]
   goal: [1, 0, 0, 0, 0, 0]
   duration: 1
-  samples: )" + std::to_string(samples) + R"(
+  samples: )" +
+         std::to_string(samples) + R"(
 limits:
   velocity: 100
   acceleration: 1000
-)" + limits + R"(
+)" + limits +
+         R"(
 bounds: {lower: -30, upper: 30}
 )";
 }
@@ -52,18 +54,21 @@ bounds: {lower: -30, upper: 30}
 // The paper's arm and box, every joint limited to a band that the motions below leave in the
 // middle of [0, T] for some G (and stay inside for others), with the given trajectory section.
 Scenario banded(const std::string& trajectory, const std::string& duration = "10") {
-  return parse_scenario(std::string(sextic_test::kPaperArmYaml) + R"(  joint_limits: [[-0.3, 1.5], [-0.2, 0.8], [-0.9, 0.25], [-0.3, 0.9], [-0.35, 0.35], [-0.2, 0.5]]
+  return parse_scenario(
+      std::string(sextic_test::kPaperArmYaml) +
+          R"(  joint_limits: [[-0.3, 1.5], [-0.2, 0.8], [-0.9, 0.25], [-0.3, 0.9], [-0.35, 0.35], [-0.2, 0.5]]
 motion:
   start: [0, 0, 0, 0, 0, 0]
   goal: [2*pi/5, pi/5, -pi/5, pi/5, 0, pi/10]
-  duration: )" + duration + R"(
+  duration: )" +
+          duration + R"(
 limits:
   velocity: 0.5
   acceleration: 0.4
 obstacles:
   - {type: box, center: [-150, 300, 400], size: [100, 200, 400]}
 )" + trajectory,
-                        "banded.yaml");
+      "banded.yaml");
 }
 
 InputError parse_error(const std::string& text) {
@@ -134,8 +139,11 @@ TEST_CASE("family position extremes: the Bernstein search against 1e5 samples an
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   using Kind = FamilyKind;
-  for (const auto& [kind, k] : std::vector<std::pair<Kind, std::size_t>>{
-           {Kind::polynomial, 1}, {Kind::polynomial, 4}, {Kind::polynomial, 9}, {Kind::bspline, 2}, {Kind::bspline, 6}}) {
+  for (const auto& [kind, k] : std::vector<std::pair<Kind, std::size_t>>{{Kind::polynomial, 1},
+                                                                         {Kind::polynomial, 4},
+                                                                         {Kind::polynomial, 9},
+                                                                         {Kind::bspline, 2},
+                                                                         {Kind::bspline, 6}}) {
     const PiecewiseParameterization p({kind, k}, start, goal, 6.0, 14.0, 101);
     for (int trial = 0; trial < 12; ++trial) {
       std::vector<double> x(p.dimension());
@@ -271,8 +279,9 @@ TEST_CASE("limits.position: errors name the field") {
   const InputError bad = parse_error(one_joint_yaml("  position: sometimes\n"));
   CHECK(bad.field() == "limits.position");
   CHECK(bad.where().line == 20);
-  CHECK_THAT(std::string(bad.what()), Catch::StartsWith("bad.yaml:20:") &&
-                                          Catch::Contains("limits.position: 'sometimes' is not one of: continuous, ends"));
+  CHECK_THAT(std::string(bad.what()),
+             Catch::StartsWith("bad.yaml:20:") &&
+                 Catch::Contains("limits.position: 'sometimes' is not one of: continuous, ends"));
   const InputError list = parse_error(one_joint_yaml("  position: [ends]\n"));
   CHECK(list.field() == "limits.position");
   CHECK_THAT(std::string(list.what()), Catch::Contains("expected a name"));
@@ -301,8 +310,9 @@ double penalty(const TrajectoryProblem& problem, const std::vector<double>& x, s
 TEST_CASE("position limit terms: values and gradients match central differences") {
   std::mt19937_64 rng(31);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (const std::string& trajectory : {std::string(), std::string("trajectory: {type: polynomial, free_coefficients: 3}\n"),
-                                       std::string("trajectory: {type: bspline, control_points: 4}\n")}) {
+  for (const std::string& trajectory :
+       {std::string(), std::string("trajectory: {type: polynomial, free_coefficients: 3}\n"),
+        std::string("trajectory: {type: bspline, control_points: 4}\n")}) {
     const bool sextic = trajectory.empty();
     const TrajectoryProblem problem(
         banded(sextic ? "bounds: {lower: -12e-5, upper: 12e-5}\n" : trajectory, sextic ? "10" : "{min: 8, max: 12}"));
@@ -312,8 +322,9 @@ TEST_CASE("position limit terms: values and gradients match central differences"
     int violated = 0;
     for (int trial = 0; trial < 8; ++trial) {
       std::vector<double> x(n);
-      for (std::size_t i = 0; i < n; ++i) x[i] = 0.5 * (problem.lower()[i] + problem.upper()[i]) +
-                                               0.5 * u(rng) * (problem.upper()[i] - problem.lower()[i]);
+      for (std::size_t i = 0; i < n; ++i)
+        x[i] =
+            0.5 * (problem.lower()[i] + problem.upper()[i]) + 0.5 * u(rng) * (problem.upper()[i] - problem.lower()[i]);
       std::vector<double> values(m), jacobian(m * n), plus(m), minus(m);
       (void)sample_constraints(problem, x, values, jacobian);
       // The position terms are the last six: 1 - max |q_j - centre_j| / half_j, by the exact maxima.
@@ -341,8 +352,10 @@ TEST_CASE("position limit terms: values and gradients match central differences"
         }
         INFO((sextic ? "sextic" : trajectory) << " trial " << trial << " joint " << j);
         // An extreme at an end does not move with x: both are zero.
-        if (norm == 0.0) CHECK(diff == 0.0);
-        else CHECK(std::sqrt(diff / norm) < 1e-6);
+        if (norm == 0.0)
+          CHECK(diff == 0.0);
+        else
+          CHECK(std::sqrt(diff / norm) < 1e-6);
       }
       // And the penalty form's gradient, which sums the violated terms.
       std::vector<double> analytic(n);

@@ -117,9 +117,12 @@ TEST_CASE("the constrained form's smallest clearance is evaluate()'s, with boxes
     for (int i = 0; i < count; ++i) {
       const Vec3 c(where(rng), where(rng), 300.0 + where(rng) / 2);
       const Mat3 r = rotation_from_rpy(angle(rng), angle(rng), angle(rng));
-      if (i % 3 == 0) s.obstacles.push_back(Box{c, Vec3(size(rng), size(rng), size(rng)), r});
-      else if (i % 3 == 1) s.obstacles.push_back(Sphere{c, size(rng) / 2});
-      else s.obstacles.push_back(Cylinder{c, size(rng) / 4, size(rng), r});
+      if (i % 3 == 0)
+        s.obstacles.push_back(Box{c, Vec3(size(rng), size(rng), size(rng)), r});
+      else if (i % 3 == 1)
+        s.obstacles.push_back(Sphere{c, size(rng) / 2});
+      else
+        s.obstacles.push_back(Cylinder{c, size(rng) / 4, size(rng), r});
     }
     std::vector<std::string> checkers{"superquadric", "superquadric_conservative"};
     if (CheckerRegistry::instance().find("fcl")) checkers.push_back("fcl");
@@ -132,7 +135,8 @@ TEST_CASE("the constrained form's smallest clearance is evaluate()'s, with boxes
       const int trials = sextic_test::under_asan() ? 8 : 40;
       for (int trial = 0; trial < trials; ++trial) {
         std::vector<double> g(problem.dimension());
-        for (std::size_t j = 0; j < g.size(); ++j) g[j] = problem.lower()[j] + unit(rng) * (problem.upper()[j] - problem.lower()[j]);
+        for (std::size_t j = 0; j < g.size(); ++j)
+          g[j] = problem.lower()[j] + unit(rng) * (problem.upper()[j] - problem.lower()[j]);
         problem.constraints(g, c, {}, nullptr);
         CAPTURE(count, checker, trial);
         CHECK(-c[0] == problem.evaluate(g).min_clearance);

@@ -41,8 +41,10 @@ TEST_CASE("hostile config values get exact messages") {
   const std::string at = "bad.yaml:" + std::to_string(line) + ":13: motion.duration: ";
   CHECK(message_for(edited(duration, "  duration: nan")) ==
         at + "expected a number or expression: unknown name 'nan' (known: pi, e, deg(x)) in 'nan'");
-  CHECK(message_for(edited(duration, "  duration: .inf")) == at + "expected a number or expression: malformed number '.' in '.inf'");
-  CHECK(message_for(edited(duration, "  duration: 1e999")) == at + "expected a number or expression: value is not finite");
+  CHECK(message_for(edited(duration, "  duration: .inf")) ==
+        at + "expected a number or expression: malformed number '.' in '.inf'");
+  CHECK(message_for(edited(duration, "  duration: 1e999")) ==
+        at + "expected a number or expression: value is not finite");
   CHECK(message_for(edited(duration, "  duration: 0")) == at + "must be positive, got 0");
   CHECK(message_for(edited(duration, "  duration: [1, 2]")) == at + "expected a number, got a list");
   CHECK_THAT(message_for(edited("start: [2*pi/5, pi/4, pi/2, 0, 0, 0]", "start: []")),
@@ -55,7 +57,8 @@ TEST_CASE("hostile config values get exact messages") {
   const auto begin = text.find("  dh:\n"), end = text.find("  link_radius");
   text.replace(begin, end - begin, many_rows);
   CHECK_THAT(message_for(text), Catch::EndsWith("robot.dh: at most 16 joints are supported, got 40"));
-  CHECK_THAT(message_for(edited("  samples: 101", "  samples: 1e12")), Catch::EndsWith("motion.samples: at most 10000 samples, got 1e12"));
+  CHECK_THAT(message_for(edited("  samples: 101", "  samples: 1e12")),
+             Catch::EndsWith("motion.samples: at most 10000 samples, got 1e12"));
   CHECK_THAT(message_for(edited("  n1: 1 ", "  n1: -1 ")), Catch::EndsWith("fitness.n1: must not be negative, got -1"));
   CHECK_THAT(message_for(edited("collision: superquadric", "collison: superquadric")),
              Catch::Contains("collison: unknown field (did you mean 'collision'?)"));
@@ -79,10 +82,10 @@ TEST_CASE("degenerate geometry: zero-length links, segments on faces and edges")
   const auto fcl_checker = make_checker("fcl", world);
   const CollisionChecker& fcl = *fcl_checker;
   const std::vector<std::array<Vec3, 2>> segments{
-      {Vec3(100, -20, -10), Vec3(100, 20, 10)},     // lying on the face x = 100
-      {Vec3(100, 50, -100), Vec3(100, 50, 100)},    // along the edge x = 100, y = 50
-      {Vec3(100, 50, 25), Vec3(300, 200, 100)},     // touching only the corner
-      {Vec3(0, 0, 0), Vec3(0, 0, 0)},               // a point inside
+      {Vec3(100, -20, -10), Vec3(100, 20, 10)},   // lying on the face x = 100
+      {Vec3(100, 50, -100), Vec3(100, 50, 100)},  // along the edge x = 100, y = 50
+      {Vec3(100, 50, 25), Vec3(300, 200, 100)},   // touching only the corner
+      {Vec3(0, 0, 0), Vec3(0, 0, 0)},             // a point inside
   };
   for (const auto& s : segments) {
     const double exact = segment_signed_distance(box, s[0], s[1]);
@@ -118,7 +121,8 @@ TEST_CASE("G on the bounds and a very long duration evaluate to finite numbers")
                     "G of joint 1 is too large: it adds more than 1e4 rad to the joint angle");
   if (sextic_test::has_backend("fcl")) {
     const auto fcl = make_checker("fcl", World{s.obstacles, 0.0});
-    CHECK_THROWS_AS(fcl->in_collision(std::array<Vec3, 2>{Vec3(std::nan(""), 0, 0), Vec3::Zero()}), std::invalid_argument);
+    CHECK_THROWS_AS(fcl->in_collision(std::array<Vec3, 2>{Vec3(std::nan(""), 0, 0), Vec3::Zero()}),
+                    std::invalid_argument);
   }
 }
 
@@ -131,17 +135,26 @@ TEST_CASE("a start pose in collision is reported before any optimization") {
   const auto r = run_sextic("plan " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
   CHECK(r.exit_code == 2);
   const std::string line = std::to_string(sextic_test::line_of(text, "  start:"));
-  CHECK_THAT(r.err, Catch::Contains((dir / "s.yaml").string() + ":" + line + ":10: motion.start: the start pose is already in "
-                                                                     "collision (arm segment 0 with obstacle 1, superquadric checker)"));
+  CHECK_THAT(r.err, Catch::Contains((dir / "s.yaml").string() + ":" + line +
+                                    ":10: motion.start: the start pose is already in "
+                                    "collision (arm segment 0 with obstacle 1, superquadric checker)"));
   CHECK_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
 }
 
 TEST_CASE("SIGINT during plan writes the best so far, whole, and says so") {
   const auto dir = sextic_test::temp_dir("plan_sigint");
-  std::vector<std::string> args{sextic_test::sextic_binary(), "plan", std::string(SEXTIC_SOURCE_DIR) + "/configs/paper.yaml",
-                                "-o", "generations=10000000", "-o", "stall_generations=0", "--threads", "1",
-                                "--out", (dir / "out").string()};
+  std::vector<std::string> args{sextic_test::sextic_binary(),
+                                "plan",
+                                std::string(SEXTIC_SOURCE_DIR) + "/configs/paper.yaml",
+                                "-o",
+                                "generations=10000000",
+                                "-o",
+                                "stall_generations=0",
+                                "--threads",
+                                "1",
+                                "--out",
+                                (dir / "out").string()};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -158,11 +171,13 @@ TEST_CASE("SIGINT during plan writes the best so far, whole, and says so") {
   waitpid(pid, &status, 0);
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 130);
-  CHECK_THAT(sextic_test::read_file(dir / "stderr"), Catch::Contains("interrupted after") && Catch::Contains("best trajectory found so far"));
+  CHECK_THAT(sextic_test::read_file(dir / "stderr"),
+             Catch::Contains("interrupted after") && Catch::Contains("best trajectory found so far"));
   const auto result = nlohmann::json::parse(sextic_test::read_file(dir / "out" / "result.json"));
   CHECK(result["stop_reason"] == "interrupted");
   CHECK(result["feasible"] == true);
-  for (const auto& entry : fs::directory_iterator(dir / "out")) CHECK(entry.path().string().find(".tmp") == std::string::npos);
+  for (const auto& entry : fs::directory_iterator(dir / "out"))
+    CHECK(entry.path().string().find(".tmp") == std::string::npos);
   fs::remove_all(dir);
 }
 
@@ -178,14 +193,20 @@ class NanPoints final : public Optimizer {
     return {StopCause::other, "done"};
   }
 };
-const bool registered = register_optimizer({.name = "test_throws", .description = "throws (tests only)", .make = [](const Options&) { return std::make_unique<Throwing>(); }}) &&
-                        register_optimizer({.name = "test_nan", .description = "evaluates NaN (tests only)", .make = [](const Options&) { return std::make_unique<NanPoints>(); }});
+const bool registered =
+    register_optimizer({.name = "test_throws",
+                        .description = "throws (tests only)",
+                        .make = [](const Options&) { return std::make_unique<Throwing>(); }}) &&
+    register_optimizer({.name = "test_nan", .description = "evaluates NaN (tests only)", .make = [](const Options&) {
+                          return std::make_unique<NanPoints>();
+                        }});
 }  // namespace
 
 TEST_CASE("a solver that throws or feeds NaN is a failed run with its reason, and the bench goes on") {
   REQUIRE(registered);
   const auto dir = sextic_test::temp_dir("bench_failures");
-  std::ofstream(dir / "s.yaml") << "name: failing\nseeds: 2\nscenarios: [" << SEXTIC_SOURCE_DIR << "/configs/paper.yaml]\n"
+  std::ofstream(dir / "s.yaml") << "name: failing\nseeds: 2\nscenarios: [" << SEXTIC_SOURCE_DIR
+                                << "/configs/paper.yaml]\n"
                                 << "solvers:\n  - {optimizer: test_throws}\n  - {optimizer: test_nan}\n"
                                 << "  - {optimizer: ga, options: {generations: 2}}\n";
   const bench::Suite suite = bench::load_suite(dir / "s.yaml");

@@ -59,7 +59,8 @@ double self_gap(const Scenario& s, const std::vector<double>& q) {
   double smallest = std::numeric_limits<double>::infinity();
   for (const CapsulePair& p : s.self_pairs) {
     const LinkCapsule &u = s.capsules[p[0]], &v = s.capsules[p[1]];
-    smallest = std::min(smallest, segment_pair_distance(arm[u.a], arm[u.b], arm[v.a], arm[v.b]).distance - u.radius - v.radius);
+    smallest = std::min(smallest,
+                        segment_pair_distance(arm[u.a], arm[u.b], arm[v.a], arm[v.b]).distance - u.radius - v.radius);
   }
   return smallest;
 }
@@ -85,11 +86,13 @@ TEST_CASE("scene: {file, offset} moves every object of the scene by the offset i
   CHECK(box.center.isApprox(Vec3(900, -30, -50)));
   CHECK(box.size.isApprox(Vec3(100, 200, 300)));
   // Without an offset the map form is the plain one.
-  CHECK(std::get<Box>(scenario_with_scene(dir, "scene: {file: one.scene}").obstacles[0]).center.isApprox(Vec3(500, 0, 250)));
+  CHECK(std::get<Box>(scenario_with_scene(dir, "scene: {file: one.scene}").obstacles[0])
+            .center.isApprox(Vec3(500, 0, 250)));
 
   CHECK_THROWS_WITH(scenario_with_scene(dir, "scene: {file: one.scene, offset: [1, 2]}"),
                     Catch::Contains("scene.offset: expected 3 coordinates, got 2"));
-  CHECK_THROWS_WITH(scenario_with_scene(dir, "scene: {file: one.scene, shift: [1, 2, 3]}"), Catch::Contains("scene.shift"));
+  CHECK_THROWS_WITH(scenario_with_scene(dir, "scene: {file: one.scene, shift: [1, 2, 3]}"),
+                    Catch::Contains("scene.shift"));
   CHECK_THROWS_WITH(scenario_with_scene(dir, "scene: {offset: [1, 2, 3]}"), Catch::Contains("scene.file"));
   CHECK_THROWS_WITH(scenario_with_scene(dir, "scene: {file: none.scene}"), Catch::Contains("scene.file: cannot read"));
   CHECK_THROWS_WITH(scenario_with_scene(dir, "scene: {file: one.scene, offset: [999999.9, 0, 0]}"),
@@ -105,10 +108,12 @@ TEST_CASE("scenarios generate --robot/--scene: unknown or missing names are one 
   };
   const std::vector<Case> cases{
       {"--robot ur5 --scene shelf", "sextic: --robot: unknown name 'ur5'; one of: ur5e, panda, iiwa7\n"},
-      {"--robot panda --scene kitchen", "sextic: --scene: unknown name 'kitchen'; one of: table, shelf, bookshelf, bin, cage\n"},
+      {"--robot panda --scene kitchen",
+       "sextic: --scene: unknown name 'kitchen'; one of: table, shelf, bookshelf, bin, cage\n"},
       {"--scene shelf", "--robot: --scene needs --robot (one of: ur5e, panda, iiwa7)"},
       {"--robot iiwa7", "--scene: --robot needs --scene (one of: table, shelf, bookshelf, bin, cage)"},
-      {"--robot panda --scene shelf --library " + (dir / "nothing").string(), "--library: cannot read the shipped file"},
+      {"--robot panda --scene shelf --library " + (dir / "nothing").string(),
+       "--library: cannot read the shipped file"},
       {"--robot panda --scene shelf --count 0", "--count: must be in [1, 99]"},
       {"--robot panda --scene shelf --geometry mesh", "--geometry: 'mesh' is not one of: polyline, capsules"},
       {"--geometry capsules", "--geometry: --geometry needs --robot and --scene"},
@@ -125,8 +130,11 @@ TEST_CASE("scenarios generate --robot/--scene: unknown or missing names are one 
   fs::remove_all(dir);
 }
 
-TEST_CASE("a generated robot-scene problem keeps the rules: clear ends in the task regions, the quintic blocked, best known feasible") {
-  if (!sextic_test::has_backend("urdf") || !sextic_test::has_backend("nlopt") || !sextic_test::has_backend("ipopt")) return;  // not in this build
+TEST_CASE(
+    "a generated robot-scene problem keeps the rules: clear ends in the task regions, the quintic blocked, best known "
+    "feasible") {
+  if (!sextic_test::has_backend("urdf") || !sextic_test::has_backend("nlopt") || !sextic_test::has_backend("ipopt"))
+    return;  // not in this build
   const fs::path dir = sextic_test::temp_dir("robot_scene_generate");
   bench::RobotSceneSettings settings;
   settings.search_evaluations = 300;
@@ -171,7 +179,8 @@ TEST_CASE("a generated robot-scene problem keeps the rules: clear ends in the ta
     CHECK(one[0].name == c.robot + "-" + c.scene);
     const Scenario& s = one[0].scenario;
     // The paths in the text are relative to the output folder (the file is loaded from there below).
-    CHECK_THAT(one[0].yaml, Catch::Contains("  urdf: ../") && Catch::Contains("/configs/robots/" + c.robot + ".urdf\n"));
+    CHECK_THAT(one[0].yaml,
+               Catch::Contains("  urdf: ../") && Catch::Contains("/configs/robots/" + c.robot + ".urdf\n"));
 
     CHECK(within_limits(s, s.start));
     CHECK(within_limits(s, s.goal));
@@ -190,7 +199,8 @@ TEST_CASE("a generated robot-scene problem keeps the rules: clear ends in the ta
     // Every object of the scene, moved by the offset.
     const auto shipped = load_moveit_scene(source_dir / "configs/scenes" / (c.scene + ".scene"));
     REQUIRE(s.obstacles.size() == shipped.size());
-    for (std::size_t k = 0; k < shipped.size(); ++k) CHECK((obstacle_center(s.obstacles[k]) - obstacle_center(shipped[k]) - c.offset).norm() < 1e-9);
+    for (std::size_t k = 0; k < shipped.size(); ++k)
+      CHECK((obstacle_center(s.obstacles[k]) - obstacle_center(shipped[k]) - c.offset).norm() < 1e-9);
 
     const TrajectoryProblem problem(s);
     const std::vector<double> zero(problem.dimension(), 0.0);

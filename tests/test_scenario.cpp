@@ -67,8 +67,8 @@ TEST_CASE("configs/paper.yaml holds the paper's experiment") {
 }
 
 TEST_CASE("per-joint lists, joint limits and the standard convention parse") {
-  std::string text = edited("  velocity: 0.5               # rad/s, every joint",
-                            "  velocity: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0]");
+  std::string text =
+      edited("  velocity: 0.5               # rad/s, every joint", "  velocity: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0]");
   text = edited("convention: modified", "convention: standard");
   const Scenario s = parse_scenario(
       edited("  link_radius: 0              # the paper's straight arm, no safety margin",
@@ -77,9 +77,9 @@ TEST_CASE("per-joint lists, joint limits and the standard convention parse") {
   CHECK(s.link_radius == 25.0);
   CHECK(s.robot.joint_limits()[0]->upper == Approx(pi));
   CHECK_FALSE(s.robot.joint_limits()[2].has_value());
-  const Scenario v = parse_scenario(edited("  velocity: 0.5               # rad/s, every joint",
-                                           "  velocity: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0]"),
-                                    "ok.yaml");
+  const Scenario v = parse_scenario(
+      edited("  velocity: 0.5               # rad/s, every joint", "  velocity: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0]"),
+      "ok.yaml");
   CHECK(v.velocity_limit[5] == 1.0);
   CHECK(parse_scenario(text, "ok.yaml").robot.convention() == DhConvention::standard);
 }
@@ -92,7 +92,8 @@ TEST_CASE("bad configs name the file, line and field") {
   SECTION("a missing field") {
     const std::string text = edited("  duration: 10\n", "");
     const auto f = parse_failure(text);
-    CHECK(f.message == "bad.yaml:" + std::to_string(line_of(text, "  start:")) + ":3: motion.duration: missing required field");
+    CHECK(f.message ==
+          "bad.yaml:" + std::to_string(line_of(text, "  start:")) + ":3: motion.duration: missing required field");
   }
   SECTION("an unknown field, with a suggestion") {
     const std::string text = edited("  duration: 10", "  durration: 10");
@@ -146,9 +147,8 @@ TEST_CASE("bad configs name the file, line and field") {
     CHECK_THAT(f.message, Catch::EndsWith("robot.convention: 'craig' is not one of: modified, standard"));
   }
   SECTION("a start outside the joint limits") {
-    const auto f = parse_failure(edited(
-        "  link_radius: 0              # the paper's straight arm, no safety margin",
-        "  joint_limits: [[-1, 1], [-1, 1], [-1, 1], [-1, 1], [-1, 1], [-1, 1]]"));
+    const auto f = parse_failure(edited("  link_radius: 0              # the paper's straight arm, no safety margin",
+                                        "  joint_limits: [[-1, 1], [-1, 1], [-1, 1], [-1, 1], [-1, 1], [-1, 1]]"));
     CHECK(f.field == "motion.start[0]");
     CHECK_THAT(f.message, Catch::Contains("outside its limits"));
   }
@@ -167,12 +167,12 @@ TEST_CASE("a missing file is an InputError naming it") {
 }
 
 TEST_CASE("obstacles of every shape, rotations and collision_time parse") {
-  const std::string text = edited(
-      "  - {type: box, center: [-400, -200, 0], size: [300, 200, 500]}",
-      "  - {type: box, center: [-400, -200, 0], size: [300, 200, 500], rpy: [0, 0, pi/2]}\n"
-      "  - {type: sphere, center: [0, 300, 200], radius: 50}\n"
-      "  - {type: cylinder, center: [300, 0, 0], radius: 40, length: 600, rpy: [pi/2, 0, 0]}\n"
-      "collision_time: continuous\ncertify_tolerance: 0.25");
+  const std::string text =
+      edited("  - {type: box, center: [-400, -200, 0], size: [300, 200, 500]}",
+             "  - {type: box, center: [-400, -200, 0], size: [300, 200, 500], rpy: [0, 0, pi/2]}\n"
+             "  - {type: sphere, center: [0, 300, 200], radius: 50}\n"
+             "  - {type: cylinder, center: [300, 0, 0], radius: 40, length: 600, rpy: [pi/2, 0, 0]}\n"
+             "collision_time: continuous\ncertify_tolerance: 0.25");
   const Scenario s = parse_scenario(text, "ok.yaml");
   REQUIRE(s.obstacles.size() == 3);
   const Box& box = std::get<Box>(s.obstacles[0]);
@@ -186,10 +186,12 @@ TEST_CASE("obstacles of every shape, rotations and collision_time parse") {
 
   SECTION("bad shapes") {
     auto fail = [&](const std::string& from, const std::string& to) {
-      return parse_failure(edited("  - {type: box, center: [-400, -200, 0], size: [300, 200, 500]}", "  - " + from + to));
+      return parse_failure(
+          edited("  - {type: box, center: [-400, -200, 0], size: [300, 200, 500]}", "  - " + from + to));
     };
-    CHECK_THAT(fail("{type: cone, center: [0, 0, 0]}", "").message,
-               Catch::Contains("obstacles[0].type: 'cone' is not a known obstacle type (known: box, sphere, cylinder)"));
+    CHECK_THAT(
+        fail("{type: cone, center: [0, 0, 0]}", "").message,
+        Catch::Contains("obstacles[0].type: 'cone' is not a known obstacle type (known: box, sphere, cylinder)"));
     CHECK_THAT(fail("{type: sphere, center: [0, 0, 0], radius: -1}", "").message,
                Catch::Contains("obstacles[0].radius: must be positive"));
     CHECK_THAT(fail("{type: cylinder, center: [0, 0, 0], radius: 1}", "").message,

@@ -68,15 +68,17 @@ box
 }
 
 TEST_CASE("moveit scene: unsupported or broken content is an input error at its line") {
-  CHECK_THROWS_WITH(parse_moveit_scene("s\n* cone1\n1\ncone\n0.1 0.2\n0 0 0\n0 0 0 1\n.\n", "c.scene"),
-                    Catch::Contains("c.scene:4:1: object 'cone1'.shape[0]: shape 'cone' of object 'cone1' is not supported"));
+  CHECK_THROWS_WITH(
+      parse_moveit_scene("s\n* cone1\n1\ncone\n0.1 0.2\n0 0 0\n0 0 0 1\n.\n", "c.scene"),
+      Catch::Contains("c.scene:4:1: object 'cone1'.shape[0]: shape 'cone' of object 'cone1' is not supported"));
   CHECK_THROWS_WITH(parse_moveit_scene("s\n* b\n1\nbox\n0.1 0.2\n0 0 0\n0 0 0 1\n.\n", "d.scene"),
                     Catch::Contains("d.scene:5:1: object 'b'.shape[0].dimensions: expected 3 numbers, got 2"));
   CHECK_THROWS_WITH(parse_moveit_scene("s\n* b\n1\nbox\n0.1 x 0.2\n", "e.scene"),
                     Catch::Contains("e.scene:5:1: object 'b'.shape[0].dimensions: 'x' is not a number"));
   CHECK_THROWS_WITH(parse_moveit_scene("s\n* b\n1\nbox\n0.1 0.1 0.1\n0 0 0\n", "f.scene"),
                     Catch::Contains("f.scene:7:1: object 'b'.shape[0].orientation: the file ends here"));
-  CHECK_THROWS_WITH(parse_moveit_scene("s\nbox\n", "g.scene"), Catch::Contains("g.scene:2:1: object: expected '* name' or '.'"));
+  CHECK_THROWS_WITH(parse_moveit_scene("s\nbox\n", "g.scene"),
+                    Catch::Contains("g.scene:2:1: object: expected '* name' or '.'"));
   CHECK_THROWS_WITH(parse_moveit_scene("s\n* b\n1\nbox\n0 0.1 0.1\n0 0 0\n0 0 0 1\n.\n", "h.scene"),
                     Catch::Contains("dimensions must be positive"));
   CHECK_THROWS_WITH(parse_moveit_scene("s\n* b\n1e20\nbox\n", "i.scene"),

@@ -12,9 +12,7 @@ using namespace sextic;
 
 namespace {
 
-World one_box(double link_radius = 0.0) {
-  return World{{Box{Vec3(-400, -200, 0), Vec3(300, 200, 500)}}, link_radius};
-}
+World one_box(double link_radius = 0.0) { return World{{Box{Vec3(-400, -200, 0), Vec3(300, 200, 500)}}, link_radius}; }
 
 // The paper's test done literally: expand sum ((p(s) - c)/h)^8 - 1 into its degree-8 coefficients
 // and look for a real root on [0, 1] (or an endpoint inside).
@@ -24,7 +22,8 @@ bool literal_root_test(const Vec3& a, const Vec3& b, const Vec3& center, const V
   for (int k = 0; k < 3; ++k) {
     const double alpha = (a[k] - center[k]) / half[k];
     const double beta = (b[k] - a[k]) / half[k];
-    for (int i = 0; i <= 8; ++i) c[i] += binomial[static_cast<std::size_t>(i)] * std::pow(alpha, 8 - i) * std::pow(beta, i);
+    for (int i = 0; i <= 8; ++i)
+      c[i] += binomial[static_cast<std::size_t>(i)] * std::pow(alpha, 8 - i) * std::pow(beta, i);
   }
   c[0] -= 1.0;
   if (c[0] <= 0.0) return true;  // the start point is inside
@@ -45,10 +44,10 @@ bool literal_root_test(const Vec3& a, const Vec3& b, const Vec3& center, const V
 TEST_CASE("superquadric: simple cases") {
   const SuperquadricChecker checker(one_box());
   const auto hits = [&](Vec3 a, Vec3 b) { return checker.in_collision(std::array<Vec3, 2>{a, b}); };
-  CHECK(hits({-400, -200, -1000}, {-400, -200, 1000}));  // straight through the centre
-  CHECK(hits({-400, -200, 0}, {-400, -200, 1}));         // wholly inside
-  CHECK(hits({-400, -200, 0}, {0, 0, 1000}));            // starts inside
-  CHECK_FALSE(hits({0, 0, 0}, {0, 0, 144}));             // the base link, far away
+  CHECK(hits({-400, -200, -1000}, {-400, -200, 1000}));        // straight through the centre
+  CHECK(hits({-400, -200, 0}, {-400, -200, 1}));               // wholly inside
+  CHECK(hits({-400, -200, 0}, {0, 0, 1000}));                  // starts inside
+  CHECK_FALSE(hits({0, 0, 0}, {0, 0, 144}));                   // the base link, far away
   CHECK_FALSE(hits({-240, -200, -1000}, {-240, -200, 1000}));  // 10 mm outside the x face
   CHECK(hits({-260, -200, -1000}, {-260, -200, 1000}));        // 10 mm inside the x face
   // Near a corner the surface leaves the box: a segment 5 mm inside both faces of an edge still

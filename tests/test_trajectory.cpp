@@ -48,7 +48,8 @@ TEST_CASE("the paper's printed eq. (12) breaks its own end conditions") {
   const double a3 = 10 * D / std::pow(T, 3) - G * std::pow(T, 3);
   const double a4 = -15 * D / std::pow(T, 4) + G * T * T;
   const double a5 = 6 * D / std::pow(T, 5) - G * T;
-  const double end_velocity = 3 * a3 * T * T + 4 * a4 * std::pow(T, 3) + 5 * a5 * std::pow(T, 4) + 6 * G * std::pow(T, 5);
+  const double end_velocity =
+      3 * a3 * T * T + 4 * a4 * std::pow(T, 3) + 5 * a5 * std::pow(T, 4) + 6 * G * std::pow(T, 5);
   CHECK(end_velocity == Approx(2 * G * std::pow(T, 5)));
   CHECK(std::abs(end_velocity) > 10.0);  // 10.98 rad/s: far from the required 0
 }

@@ -116,17 +116,28 @@ TEST_CASE("urdf: the shipped robots' files match their manufacturers' DH tables"
   std::vector<Case> cases;
   // Franka (modified): rows a(i-1), alpha(i-1), d(i); the flange d = 107 mm is the 8th row's.
   cases.push_back({"panda.urdf", "panda_link0", "panda_link8",
-                   Robot({{0, 0, 333, 0}, {0, -p, 0, 0}, {0, p, 316, 0}, {82.5, p, 0, 0}, {-82.5, -p, 384, 0},
-                          {0, p, 0, 0}, {88, p, 107, 0}},
+                   Robot({{0, 0, 333, 0},
+                          {0, -p, 0, 0},
+                          {0, p, 316, 0},
+                          {82.5, p, 0, 0},
+                          {-82.5, -p, 384, 0},
+                          {0, p, 0, 0},
+                          {88, p, 107, 0}},
                          DhConvention::modified)});
   // Universal Robots (standard).
-  cases.push_back({"ur5e.urdf", "base_link", "flange",
-                   Robot({{0, p, 162.5, 0}, {-425, 0, 0, 0}, {-392.2, 0, 0, 0}, {0, p, 133.3, 0}, {0, -p, 99.7, 0},
-                          {0, 0, 99.6, 0}},
-                         DhConvention::standard)});
+  cases.push_back(
+      {"ur5e.urdf", "base_link", "flange",
+       Robot(
+           {{0, p, 162.5, 0}, {-425, 0, 0, 0}, {-392.2, 0, 0, 0}, {0, p, 133.3, 0}, {0, -p, 99.7, 0}, {0, 0, 99.6, 0}},
+           DhConvention::standard)});
   // KUKA LBR iiwa 7 R800 (standard).
   cases.push_back({"iiwa7.urdf", "iiwa_link_0", "iiwa_link_ee",
-                   Robot({{0, -p, 340, 0}, {0, p, 0, 0}, {0, p, 400, 0}, {0, -p, 0, 0}, {0, -p, 400, 0}, {0, p, 0, 0},
+                   Robot({{0, -p, 340, 0},
+                          {0, p, 0, 0},
+                          {0, p, 400, 0},
+                          {0, -p, 0, 0},
+                          {0, -p, 400, 0},
+                          {0, p, 0, 0},
                           {0, 0, 126, 0}},
                          DhConvention::standard)});
   std::mt19937 rng(11);
@@ -143,7 +154,8 @@ TEST_CASE("urdf: the shipped robots' files match their manufacturers' DH tables"
     }
   }
   // By hand at q = 0: the Panda's flange is 88 mm forward, 333 + 316 + 384 - 107 = 926 mm up.
-  const Vec3 flange = load_urdf(dir + "panda.urdf", "panda_link0", "panda_link8").end_effector(std::vector<double>(7, 0.0));
+  const Vec3 flange =
+      load_urdf(dir + "panda.urdf", "panda_link0", "panda_link8").end_effector(std::vector<double>(7, 0.0));
   CHECK((flange - Vec3(88, 0, 926)).norm() < 1e-9);
 }
 
@@ -153,13 +165,17 @@ namespace {
 // slider (off the chain: not read).
 std::string arm_with_geometry(const std::string& l2_geometry = "<sphere radius=\"0.03\"/>") {
   std::string text = kArm;
-  auto replace = [&](const std::string& from, const std::string& to) { text.replace(text.find(from), from.size(), to); };
+  auto replace = [&](const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+  };
   replace("<link name=\"l1\"/>",
-          "<link name=\"l1\"><collision><origin xyz=\"0 0 0.1\"/><geometry><cylinder radius=\"0.05\" length=\"0.2\"/></geometry></collision></link>");
+          "<link name=\"l1\"><collision><origin xyz=\"0 0 0.1\"/><geometry><cylinder radius=\"0.05\" "
+          "length=\"0.2\"/></geometry></collision></link>");
   replace("<link name=\"l2\"/>", "<link name=\"l2\"><collision><origin xyz=\"0 0 0.2\"/><geometry>" + l2_geometry +
                                      "</geometry></collision></link>");
   replace("<link name=\"tool\"/>",
-          "<link name=\"tool\"><collision><origin xyz=\"0 0 0\" rpy=\"0 0 0\"/><geometry><box size=\"0.02 0.3 0.04\"/></geometry></collision></link>");
+          "<link name=\"tool\"><collision><origin xyz=\"0 0 0\" rpy=\"0 0 0\"/><geometry><box size=\"0.02 0.3 "
+          "0.04\"/></geometry></collision></link>");
   replace("<link name=\"slider\"/>",
           "<link name=\"slider\"><collision><geometry><mesh filename=\"slider.stl\"/></geometry></collision></link>");
   return text;
@@ -216,8 +232,8 @@ TEST_CASE("urdf: a mesh on the chain needs robot.capsules for its link") {
     CHECK_THAT(e.what(), Catch::Contains("robot.urdf") && Catch::Contains("link 'l2' has mesh collision geometry"));
   }
   // Capsules given for l2 replace its mesh; the other links keep the URDF's.
-  const Scenario s =
-      parse_scenario(scenario_on(file, "  capsules:\n    - {link: l2, from: [0, 0, 0], to: [0, 0, 100], radius: 25}\n"), "u.yaml");
+  const Scenario s = parse_scenario(
+      scenario_on(file, "  capsules:\n    - {link: l2, from: [0, 0, 0], to: [0, 0, 100], radius: 25}\n"), "u.yaml");
   REQUIRE(s.capsules.size() == 3);
   CHECK(s.capsules[0].link == "l1");
   CHECK(s.capsules[1].link == "tool");

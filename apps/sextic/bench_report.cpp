@@ -37,33 +37,43 @@ nlohmann::json result_of_run(const bench::RunRecord& r, const TrajectoryProblem&
   add_evaluation_summary(j, problem.evaluate(r.params));
   nlohmann::json history = nlohmann::json::array();
   for (const auto& h : r.history)
-    history.push_back({{"evaluations", h.evaluations}, {"seconds", h.seconds}, {"best_fitness", number_or_null(h.best_fitness)}});
+    history.push_back(
+        {{"evaluations", h.evaluations}, {"seconds", h.seconds}, {"best_fitness", number_or_null(h.best_fitness)}});
   j["history"] = history;
   return j;
 }
 
 nlohmann::json group_json(const bench::GroupStats& g) {
   nlohmann::json fixed_budget = nlohmann::json::array();
-  for (const auto& [evaluations, median] : g.fixed_budget) fixed_budget.push_back({evaluations, number_or_null(median)});
+  for (const auto& [evaluations, median] : g.fixed_budget)
+    fixed_budget.push_back({evaluations, number_or_null(median)});
   nlohmann::json fixed_target = nlohmann::json::array();
   for (const auto& t : g.fixed_target)
     fixed_target.push_back({{"target", number_or_null(t.target)},
                             {"successes", t.successes},
                             {"ert_evaluations", number_or_null(t.ert_evaluations)},
                             {"ert_seconds", number_or_null(t.ert_seconds)}});
-  nlohmann::json j = {{"scenario", g.scenario},   {"solver", g.solver},
-          {"budget", g.budget},       {"runs", g.runs},
-          {"feasible", g.feasible},   {"certified", g.certified},
-          {"errors", g.errors},       {"best", number_or_null(g.best)},
-          {"q1", number_or_null(g.q1)}, {"median", number_or_null(g.median)},
-          {"q3", number_or_null(g.q3)}, {"worst", number_or_null(g.worst)},
-          {"median_evaluations", number_or_null(g.median_evaluations)},
-          {"median_seconds", number_or_null(g.median_seconds)},
-          {"fixed_budget", fixed_budget}, {"fixed_target", fixed_target}};
+  nlohmann::json j = {{"scenario", g.scenario},
+                      {"solver", g.solver},
+                      {"budget", g.budget},
+                      {"runs", g.runs},
+                      {"feasible", g.feasible},
+                      {"certified", g.certified},
+                      {"errors", g.errors},
+                      {"best", number_or_null(g.best)},
+                      {"q1", number_or_null(g.q1)},
+                      {"median", number_or_null(g.median)},
+                      {"q3", number_or_null(g.q3)},
+                      {"worst", number_or_null(g.worst)},
+                      {"median_evaluations", number_or_null(g.median_evaluations)},
+                      {"median_seconds", number_or_null(g.median_seconds)},
+                      {"fixed_budget", fixed_budget},
+                      {"fixed_target", fixed_target}};
   if (g.fronts > 0)  // multi-objective groups only
     j["pareto"] = {{"fronts", g.fronts},
-                   {"hypervolume", {number_or_null(g.hv_best), number_or_null(g.hv_q1), number_or_null(g.hv_median),
-                                    number_or_null(g.hv_q3), number_or_null(g.hv_worst)}},
+                   {"hypervolume",
+                    {number_or_null(g.hv_best), number_or_null(g.hv_q1), number_or_null(g.hv_median),
+                     number_or_null(g.hv_q3), number_or_null(g.hv_worst)}},
                    {"reference", g.hv_reference},
                    {"median_front_size", number_or_null(g.median_front_size)},
                    {"median_front_best", number_or_null(g.median_front_best)},
@@ -73,8 +83,8 @@ nlohmann::json group_json(const bench::GroupStats& g) {
 
 }  // namespace
 
-std::size_t write_bench_html(const bench::Suite& suite, const std::vector<bench::RunRecord>& runs, const bench::Report& report,
-                             const std::filesystem::path& dir) {
+std::size_t write_bench_html(const bench::Suite& suite, const std::vector<bench::RunRecord>& runs,
+                             const bench::Report& report, const std::filesystem::path& dir) {
   std::map<std::string, std::size_t> scenario_index;
   for (std::size_t i = 0; i < suite.scenarios.size(); ++i) scenario_index[suite.scenarios[i].name] = i;
 
@@ -139,20 +149,21 @@ std::size_t write_bench_html(const bench::Suite& suite, const std::vector<bench:
     nlohmann::json history = nlohmann::json::array();
     for (const auto& h : r.history) history.push_back({h.evaluations, number_or_null(h.best_fitness)});
     const auto replay = replay_of.find(r.run_id);
-    run_list.push_back({{"id", r.run_id},
-                        {"scenario", r.scenario},
-                        {"solver", r.solver},
-                        {"budget", r.budget},
-                        {"seed_index", r.seed_index},
-                        {"seed", r.seed},
-                        {"feasible", r.feasible},
-                        {"certified", r.certified},
-                        {"fitness", r.error.empty() ? number_or_null(r.fitness) : nlohmann::json(nullptr)},
-                        {"evaluations", r.evaluations},
-                        {"wall_seconds", r.wall_seconds},
-                        {"error", r.error},
-                        {"history", history},
-                        {"replay", replay == replay_of.end() ? nlohmann::json(nullptr) : nlohmann::json(replay->second)}});
+    run_list.push_back(
+        {{"id", r.run_id},
+         {"scenario", r.scenario},
+         {"solver", r.solver},
+         {"budget", r.budget},
+         {"seed_index", r.seed_index},
+         {"seed", r.seed},
+         {"feasible", r.feasible},
+         {"certified", r.certified},
+         {"fitness", r.error.empty() ? number_or_null(r.fitness) : nlohmann::json(nullptr)},
+         {"evaluations", r.evaluations},
+         {"wall_seconds", r.wall_seconds},
+         {"error", r.error},
+         {"history", history},
+         {"replay", replay == replay_of.end() ? nlohmann::json(nullptr) : nlohmann::json(replay->second)}});
   }
   data["runs"] = run_list;
   OutputSet files(dir);

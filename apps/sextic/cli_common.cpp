@@ -44,8 +44,9 @@ std::vector<double> parse_vector(const std::string& text, std::size_t expected, 
     start = comma + 1;
   }
   if (values.size() != expected)
-    throw InputError({}, flag, "expected " + std::to_string(expected) + " comma-separated values" +
-                                   (layout.empty() ? "" : " (" + layout + ")") + ", got " + std::to_string(values.size()));
+    throw InputError({}, flag,
+                     "expected " + std::to_string(expected) + " comma-separated values" +
+                         (layout.empty() ? "" : " (" + layout + ")") + ", got " + std::to_string(values.size()));
   return values;
 }
 
@@ -81,7 +82,8 @@ extern "C" void on_watchdog(int) {
     arm_watchdog(50'000);
     return;
   }
-  static const char message[] = "sextic: stopped by a signal before the current stage finished; nothing more was written\n";
+  static const char message[] =
+      "sextic: stopped by a signal before the current stage finished; nothing more was written\n";
   (void)!::write(STDERR_FILENO, message, sizeof message - 1);
   ::_exit(128 + g_signal.load());
 }
@@ -121,9 +123,11 @@ std::int64_t parse_whole(const std::string& text, const std::string& flag, std::
   } catch (const std::invalid_argument& e) {
     throw InputError({}, flag, std::string("expected a whole number: ") + e.what());
   }
-  if (value != std::floor(value) || std::abs(value) > 9.0e15) throw InputError({}, flag, "expected a whole number, got " + text);
+  if (value != std::floor(value) || std::abs(value) > 9.0e15)
+    throw InputError({}, flag, "expected a whole number, got " + text);
   if (value < static_cast<double>(minimum) || value > static_cast<double>(maximum))
-    throw InputError({}, flag, "must be in [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "], got " + text);
+    throw InputError({}, flag,
+                     "must be in [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "], got " + text);
   return static_cast<std::int64_t>(value);
 }
 

@@ -35,9 +35,12 @@ std::string duration_text(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const long s = static_cast<long>(seconds + 0.5);
   char buffer[32];
-  if (s >= 3600) std::snprintf(buffer, sizeof buffer, "%ldh%02ldm", s / 3600, (s / 60) % 60);
-  else if (s >= 60) std::snprintf(buffer, sizeof buffer, "%ldm%02lds", s / 60, s % 60);
-  else std::snprintf(buffer, sizeof buffer, "%lds", s);
+  if (s >= 3600)
+    std::snprintf(buffer, sizeof buffer, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else if (s >= 60)
+    std::snprintf(buffer, sizeof buffer, "%ldm%02lds", s / 60, s % 60);
+  else
+    std::snprintf(buffer, sizeof buffer, "%lds", s);
   return buffer;
 }
 
@@ -64,12 +67,13 @@ bench::Suite suite_of_folder(const std::filesystem::path& dir) {
   std::ifstream in(dir / "suite.json");
   if (!in) throw InputError({(dir / "suite.json").string(), 0, 0}, "", "not a bench folder (no suite.json)");
   const auto j = nlohmann::json::parse(in, nullptr, false);
-  if (!j.is_object() || !j.contains("source")) throw InputError({(dir / "suite.json").string(), 0, 0}, "", "not a suite record");
+  if (!j.is_object() || !j.contains("source"))
+    throw InputError({(dir / "suite.json").string(), 0, 0}, "", "not a suite record");
   bench::Suite suite = bench::load_suite(j["source"].get<std::string>());
   if (suite.hash != j.value("hash", ""))
     throw InputError({j["source"].get<std::string>(), 0, 0}, "",
-                     "the suite or its scenarios changed since these runs were made (hash " + suite.hash + ", runs have " +
-                         j.value("hash", "") + ")");
+                     "the suite or its scenarios changed since these runs were made (hash " + suite.hash +
+                         ", runs have " + j.value("hash", "") + ")");
   return suite;
 }
 
@@ -96,7 +100,8 @@ CommandRunner add_bench_command(CLI::App& app) {
   CLI::App* merge = sub->add_subcommand("merge", "Merge shard folders into one (rejects duplicated or foreign runs)");
   merge->add_option("dirs", args->merge_dirs, "Shard output folders")->required();
   merge->add_option("--out", args->merge_out, "Merged folder")->required();
-  CLI::App* summarize = sub->add_subcommand("summarize", "Rewrite summary.csv, summary.md and ompl/*.log from a folder's runs");
+  CLI::App* summarize =
+      sub->add_subcommand("summarize", "Rewrite summary.csv, summary.md and ompl/*.log from a folder's runs");
   summarize->add_option("dir", args->summarize_dir, "Bench output folder")->required();
 
   // Not for users: a child of the bench that runs Ipopt's runs (see sextic/bench/worker.hpp).
@@ -129,7 +134,8 @@ CommandRunner add_bench_command(CLI::App& app) {
                 << (outcome == ReportOutcome::written ? ",statistics.md,statistics.json,ioh/" : "") << "}\n";
       return outcome == ReportOutcome::written ? 0 : kExitFailure;
     }
-    if (args->suite.empty()) throw InputError({}, "suite", "name a suite file (or use 'bench merge' / 'bench summarize')");
+    if (args->suite.empty())
+      throw InputError({}, "suite", "name a suite file (or use 'bench merge' / 'bench summarize')");
     const bench::Suite suite = bench::load_suite(args->suite);
     bench::RunOptions options;
     options.threads = args->threads.empty() ? 0 : parse_threads(args->threads, "--threads");
@@ -151,11 +157,15 @@ CommandRunner add_bench_command(CLI::App& app) {
         const double eta = done > 0 ? elapsed / static_cast<double>(done) * static_cast<double>(total - done) : -1;
         if (tty) {
           const int width = 30;
-          const int filled = static_cast<int>(width * static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(1, total)));
-          std::fprintf(stderr, "\r[%s%s] %zu/%zu runs  ETA %s   ", std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                       std::string(static_cast<std::size_t>(width - filled), '-').c_str(), done, total, duration_text(eta).c_str());
+          const int filled = static_cast<int>(width * static_cast<double>(done) /
+                                              static_cast<double>(std::max<std::size_t>(1, total)));
+          std::fprintf(stderr, "\r[%s%s] %zu/%zu runs  ETA %s   ",
+                       std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                       std::string(static_cast<std::size_t>(width - filled), '-').c_str(), done, total,
+                       duration_text(eta).c_str());
           if (done == total) std::fprintf(stderr, "\n");
-        } else if (done == total || done * 20 / std::max<std::size_t>(1, total) != (done - 1) * 20 / std::max<std::size_t>(1, total)) {
+        } else if (done == total ||
+                   done * 20 / std::max<std::size_t>(1, total) != (done - 1) * 20 / std::max<std::size_t>(1, total)) {
           std::fprintf(stderr, "bench: %zu/%zu runs done, ETA %s\n", done, total, duration_text(eta).c_str());
         }
       };
@@ -173,13 +183,15 @@ CommandRunner add_bench_command(CLI::App& app) {
     const auto outcome = write_summary(suite, out);
     std::cout << "bench " << suite.name << ": " << summary.ran << " runs done now, " << summary.skipped
               << " already done, of " << summary.planned << (options.shards > 1 ? " in this shard" : "")
-              << (summary.failed ? ", " + std::to_string(summary.failed) + " failed (see their error in runs.jsonl)" : "") << "\n"
+              << (summary.failed ? ", " + std::to_string(summary.failed) + " failed (see their error in runs.jsonl)"
+                                 : "")
+              << "\n"
               << "wrote " << out << "/{runs.jsonl,manifest.json,summary.csv,summary.md,ompl/,report.html,replays/"
               << (outcome == ReportOutcome::written ? ",statistics.md,statistics.json,ioh/" : "")
               << "}; more plots: scripts/plot_bench.py " << out << "\n";
     if (summary.interrupted) {
-      std::cout << "interrupted: the finished runs are saved; continue with\n  sextic bench " << args->suite << " --out " << out
-                << " --resume" << (args->shard.empty() ? "" : " --shard " + args->shard) << "\n";
+      std::cout << "interrupted: the finished runs are saved; continue with\n  sextic bench " << args->suite
+                << " --out " << out << " --resume" << (args->shard.empty() ? "" : " --shard " + args->shard) << "\n";
       // Flushed while `writing` holds the stop signal's watchdog off: after it, the watchdog may
       // end the process before exit flushes std::cout (seen under ASan, whose exit is slow).
       std::cout.flush();

@@ -42,11 +42,11 @@ void print_report(const TrajectoryProblem& problem, const Evaluation& e) {
   auto limit_text = [](bool ok) { return ok ? "within limit" : "LIMIT EXCEEDED"; };
   std::cout << std::fixed;
   std::cout << "scenario        " << (s.name.empty() ? "(unnamed)" : s.name) << " (" << s.source << ")\n"
-            << "checker         " << problem.checker().name() << ", " << s.samples << " samples on [0, "
-            << e.duration << "] s\n"
+            << "checker         " << problem.checker().name() << ", " << s.samples << " samples on [0, " << e.duration
+            << "] s\n"
             << "G               " << format_vector(e.params) << "\n"
-            << std::setprecision(5)
-            << "fitness         " << e.fitness << (e.feasible ? "  (feasible)" : "  (infeasible)") << "\n"
+            << std::setprecision(5) << "fitness         " << e.fitness
+            << (e.feasible ? "  (feasible)" : "  (infeasible)") << "\n"
             << "f_theta         " << std::setprecision(4) << e.f_theta << " rad\n"
             << "f_c             " << std::setprecision(2) << e.f_c << " mm\n"
             << "max |velocity|  " << std::setprecision(5) << e.max_velocity << " rad/s, "
@@ -55,7 +55,8 @@ void print_report(const TrajectoryProblem& problem, const Evaluation& e) {
             << "\n";
   if (!s.jerk_limit.empty())
     std::cout << "max |jerk|      " << e.max_jerk << " rad/s^3, " << limit_text(e.within_jerk_limit) << "\n";
-  if (std::any_of(s.robot.joint_limits().begin(), s.robot.joint_limits().end(), [](const auto& l) { return l.has_value(); })) {
+  if (std::any_of(s.robot.joint_limits().begin(), s.robot.joint_limits().end(),
+                  [](const auto& l) { return l.has_value(); })) {
     // Which joints leave their limit, and by how much (over [0, T], exact on the polynomials).
     std::cout << "position        " << limit_text(e.within_position_limit);
     if (s.position_limits == PositionLimits::ends) std::cout << " (not required: limits.position is ends)";
@@ -79,8 +80,9 @@ void print_report(const TrajectoryProblem& problem, const Evaluation& e) {
   if (std::isfinite(e.min_clearance))
     std::cout << "min clearance   " << std::setprecision(2) << e.min_clearance << " mm at t = " << e.min_clearance_time
               << " s, " << describe_link(s, e.min_clearance_link)
-              << (e.min_clearance_other_link >= 0 ? " with " + describe_link(s, e.min_clearance_other_link) + " (self-collision)"
-                                                  : std::string())
+              << (e.min_clearance_other_link >= 0
+                      ? " with " + describe_link(s, e.min_clearance_other_link) + " (self-collision)"
+                      : std::string())
               << "\n";
   else
     std::cout << "min clearance   no obstacles\n";
@@ -88,19 +90,20 @@ void print_report(const TrajectoryProblem& problem, const Evaluation& e) {
   if (!c.note.empty()) {  // gave up: neither free nor a contact
     std::cout << "continuous      " << c.note << "\n";
   } else {
-  std::cout << "continuous      " << (e.certified_collision_free ? "certified free" : "CONTACT")
-            << " over [0, T] (tolerance " << std::setprecision(2) << c.tolerance << " mm, " << c.steps
-            << " checks)";
-  if (c.first_contact_time) std::cout << ", first contact at t = " << std::setprecision(3) << *c.first_contact_time << " s";
-  if (std::isfinite(c.min_clearance))
-    std::cout << "; min clearance " << std::setprecision(2) << c.min_clearance << " mm at t = " << std::setprecision(3)
-              << c.min_clearance_time << " s";
-  std::cout << "\n";
+    std::cout << "continuous      " << (e.certified_collision_free ? "certified free" : "CONTACT")
+              << " over [0, T] (tolerance " << std::setprecision(2) << c.tolerance << " mm, " << c.steps << " checks)";
+    if (c.first_contact_time)
+      std::cout << ", first contact at t = " << std::setprecision(3) << *c.first_contact_time << " s";
+    if (std::isfinite(c.min_clearance))
+      std::cout << "; min clearance " << std::setprecision(2) << c.min_clearance
+                << " mm at t = " << std::setprecision(3) << c.min_clearance_time << " s";
+    std::cout << "\n";
   }
   if (std::isfinite(e.min_distance))
     std::cout << "exact distance  " << std::setprecision(2) << e.min_distance
-              << (s.self_pairs.empty() ? " mm (links to the obstacles' true shapes, at the samples)\n"
-                                       : " mm (links to the obstacles' true shapes and to each other, at the samples)\n");
+              << (s.self_pairs.empty()
+                      ? " mm (links to the obstacles' true shapes, at the samples)\n"
+                      : " mm (links to the obstacles' true shapes and to each other, at the samples)\n");
 }
 
 }  // namespace
@@ -109,7 +112,9 @@ CommandRunner add_evaluate_command(CLI::App& app) {
   auto args = std::make_shared<EvaluateArgs>();
   CLI::App* sub = app.add_subcommand("evaluate", "Evaluate one G vector on a scenario: every metric and the fitness");
   sub->add_option("config", args->config, "Scenario file (YAML)")->required();
-  sub->add_option("--params,-p", args->params, "The decision vector, comma-separated (expressions allowed): G, one per joint, for the sextic; k coefficients per joint, joint by joint, then T with a free duration, for the families")
+  sub->add_option("--params,-p", args->params,
+                  "The decision vector, comma-separated (expressions allowed): G, one per joint, for the sextic; k "
+                  "coefficients per joint, joint by joint, then T with a free duration, for the families")
       ->required();
   sub->add_option("--collision", args->collision, "Collision checker to use instead of the config's");
   sub->add_flag("--json", args->json, "Print one JSON object instead of the report");
@@ -118,8 +123,8 @@ CommandRunner add_evaluate_command(CLI::App& app) {
       ->check(CLI::Range(1, 100000000));
   return [args]() {
     const TrajectoryProblem problem(load_with_overrides(args->config, args->collision));
-    const std::vector<double> g = parse_vector(args->params, problem.dimension(), "--params",
-                                               problem.parameterization().layout());
+    const std::vector<double> g =
+        parse_vector(args->params, problem.dimension(), "--params", problem.parameterization().layout());
     Evaluation e;
     try {
       e = problem.evaluate(g);
@@ -140,8 +145,8 @@ CommandRunner add_evaluate_command(CLI::App& app) {
     } else {
       print_report(problem, e);
       if (args->repeat > 0)
-        std::cout << "time            " << std::setprecision(3) << seconds * 1e6 << " us per fitness evaluation (median of "
-                  << args->repeat << ")\n";
+        std::cout << "time            " << std::setprecision(3) << seconds * 1e6
+                  << " us per fitness evaluation (median of " << args->repeat << ")\n";
     }
     return 0;
   };

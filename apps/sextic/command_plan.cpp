@@ -67,8 +67,8 @@ std::string arm_csv(const TrajectoryProblem& problem, std::span<const double> g)
     trajectory.positions(t, q);
     s.robot.arm_points(q, points);
     for (std::size_t i = 0; i < points.size(); ++i)
-      csv << format_number(t) << "," << i << "," << format_number(points[i].x()) << ","
-          << format_number(points[i].y()) << "," << format_number(points[i].z()) << "\n";
+      csv << format_number(t) << "," << i << "," << format_number(points[i].x()) << "," << format_number(points[i].y())
+          << "," << format_number(points[i].z()) << "\n";
   }
   return csv.str();
 }
@@ -94,8 +94,7 @@ RawOptions parse_option_flags(const std::vector<std::string>& flags) {
   RawOptions options;
   for (const auto& flag : flags) {
     const auto eq = flag.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw InputError({}, "--option", "expected NAME=VALUE, got '" + flag + "'");
+    if (eq == std::string::npos || eq == 0) throw InputError({}, "--option", "expected NAME=VALUE, got '" + flag + "'");
     // As a duplicated key is in a config: "the last one wins" would hide a typo.
     if (options.count(flag.substr(0, eq)))
       throw InputError({}, "--option", "option '" + flag.substr(0, eq) + "' is given twice");
@@ -108,7 +107,8 @@ std::string certification_status(const Scenario& s, const Evaluation& e) {
   if (s.collision_time != CollisionTime::continuous)
     return "not asked (collision_time: samples checks the " + std::to_string(s.samples) +
            " samples only; collision_time: continuous certifies [0, T])";
-  if (e.certified_collision_free) return "certified free of contact over [0, T] (tolerance " + format_number(s.certify_tolerance) + " mm)";
+  if (e.certified_collision_free)
+    return "certified free of contact over [0, T] (tolerance " + format_number(s.certify_tolerance) + " mm)";
   if (!e.certification.note.empty()) return e.certification.note;
   if (e.certification.first_contact_time)
     return "not certified: contact at t = " + format_number(*e.certification.first_contact_time) + " s";
@@ -117,21 +117,22 @@ std::string certification_status(const Scenario& s, const Evaluation& e) {
 
 void print_summary(const OptimizerResult& r, const TrajectoryProblem& problem, const std::string& out) {
   const Evaluation& e = r.evaluation;
-  std::cout << std::fixed << "optimizer       " << r.optimizer << " (seed " << r.seed << ", " << r.threads
-            << " thread" << (r.threads == 1 ? "" : "s") << ", checker " << problem.checker().name() << ")\n"
-            << "evaluations     " << r.evaluations << " in " << std::setprecision(3) << r.wall_seconds << " s, stopped by "
-            << r.stop_reason.name() << "\n"
+  std::cout << std::fixed << "optimizer       " << r.optimizer << " (seed " << r.seed << ", " << r.threads << " thread"
+            << (r.threads == 1 ? "" : "s") << ", checker " << problem.checker().name() << ")\n"
+            << "evaluations     " << r.evaluations << " in " << std::setprecision(3) << r.wall_seconds
+            << " s, stopped by " << r.stop_reason.name() << "\n"
             << "best G          " << format_vector(r.params) << "\n"
-            << "fitness         " << std::setprecision(5) << e.fitness << (e.feasible ? "  (feasible)" : "  (INFEASIBLE)")
-            << "\n"
+            << "fitness         " << std::setprecision(5) << e.fitness
+            << (e.feasible ? "  (feasible)" : "  (INFEASIBLE)") << "\n"
             << "f_theta         " << std::setprecision(4) << e.f_theta << " rad\n"
             << "f_c             " << std::setprecision(2) << e.f_c << " mm\n"
             << "max |velocity|  " << std::setprecision(5) << e.max_velocity << " rad/s\n"
             << "max |accel.|    " << e.max_acceleration << " rad/s^2\n"
-            << "min clearance   " << std::setprecision(2) << e.min_clearance << " mm (checker), "
-            << e.min_distance << " mm exact, at the samples\n"
+            << "min clearance   " << std::setprecision(2) << e.min_clearance << " mm (checker), " << e.min_distance
+            << " mm exact, at the samples\n"
             << "certification   " << certification_status(problem.scenario(), e) << "\n"
-            << "written to      " << out << "/{result.json,trajectory.csv,arm.csv,convergence.csv,generations.csv,manifest.json,view.html}\n";
+            << "written to      " << out
+            << "/{result.json,trajectory.csv,arm.csv,convergence.csv,generations.csv,manifest.json,view.html}\n";
   // The deepest point of the arm inside an obstacle's true shape over the samples, when the
   // checker passed a plan that the exact geometry does not.
   if (e.feasible && problem.scenario().collision_time != CollisionTime::continuous)
@@ -140,7 +141,8 @@ void print_summary(const OptimizerResult& r, const TrajectoryProblem& problem, c
       const char* type = shape_name(o);
       std::cout << std::setprecision(2) << "WARNING         the " << problem.checker().name()
                 << " checker passed this plan, but by the exact geometry " << describe_link(problem.scenario(), in.link)
-                << " is " << -in.distance << " mm inside obstacle " << in.obstacle << " (" << type << ") at t = " << in.time
+                << " is " << -in.distance << " mm inside obstacle " << in.obstacle << " (" << type
+                << ") at t = " << in.time
                 << " s; for a plan certified free of contact use collision: fcl with collision_time: continuous "
                    "(configs/paper-certified.yaml)\n";
     }
@@ -168,8 +170,11 @@ CommandRunner add_plan_command(CLI::App& app) {
     const std::uint64_t seed = args->seed.empty() ? 1 : parse_seed(args->seed, "--seed");
     const std::size_t threads = args->threads.empty() ? 0 : parse_threads(args->threads, "--threads");
     const std::int64_t max_evaluations =
-        args->max_evaluations.empty() ? -1 : parse_whole(args->max_evaluations, "--max-evaluations", 0, 9'000'000'000'000'000);
-    const double max_seconds = args->max_seconds.empty() ? -1.0 : parse_non_negative(args->max_seconds, "--max-seconds");
+        args->max_evaluations.empty()
+            ? -1
+            : parse_whole(args->max_evaluations, "--max-evaluations", 0, 9'000'000'000'000'000);
+    const double max_seconds =
+        args->max_seconds.empty() ? -1.0 : parse_non_negative(args->max_seconds, "--max-seconds");
     const RawOptions flag_options = parse_option_flags(args->options);
     const Scenario scenario = load_with_overrides(args->config, args->collision);
     const TrajectoryProblem problem(scenario);
@@ -187,8 +192,7 @@ CommandRunner add_plan_command(CLI::App& app) {
     settings.budget = scenario.budget;
     if (max_evaluations >= 0) settings.budget.max_evaluations = max_evaluations;
     if (max_seconds >= 0.0) settings.budget.max_seconds = max_seconds;
-    if (!args->target.empty())
-      settings.budget.target_fitness = parse_vector(args->target, 1, "--target").front();
+    if (!args->target.empty()) settings.budget.target_fitness = parse_vector(args->target, 1, "--target").front();
     settings.seed = seed;
     settings.threads = threads;
     // A start or goal pose in collision makes every trajectory collide: say so before searching.
@@ -231,11 +235,14 @@ CommandRunner add_plan_command(CLI::App& app) {
     files.add("view.html", view_html(view_data(problem, j)));
     for (const auto& [name, content] : result.files) files.add(name, content);
     files.commit();
-    if (args->json) std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
-    else print_summary(result, problem, out);
+    if (args->json)
+      std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    else
+      print_summary(result, problem, out);
     if (result.stop_reason.cause == StopCause::interrupted) {
-      std::cerr << "sextic: interrupted after " << result.evaluations << " evaluations; the best trajectory found so far is in "
-                << out << " (stop_reason \"interrupted\"); run again to search in full\n";
+      std::cerr << "sextic: interrupted after " << result.evaluations
+                << " evaluations; the best trajectory found so far is in " << out
+                << " (stop_reason \"interrupted\"); run again to search in full\n";
       return signals.exit_code();
     }
     return 0;

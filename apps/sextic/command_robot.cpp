@@ -30,8 +30,9 @@ struct PairsArgs {
 int run_pairs(const PairsArgs& args) {
   const Scenario s = load_scenario(args.config);
   if (s.capsules.empty())
-    throw InputError({args.config, 0, 0}, "robot",
-                     "has no capsules (robot.capsules or a URDF with collision geometry): there are no pairs to sample");
+    throw InputError(
+        {args.config, 0, 0}, "robot",
+        "has no capsules (robot.capsules or a URDF with collision geometry): there are no pairs to sample");
   const std::int64_t samples = parse_whole(args.samples, "--samples", 1, 100'000'000);
   Random random(parse_seed(args.seed, "--seed"));
   // Every pair the self-collision test could check: allowed pairs are ignored here.
@@ -62,11 +63,12 @@ int run_pairs(const PairsArgs& args) {
       order.push_back(links);
       worst.push_back(contacts[p]);
     } else {
-      worst[static_cast<std::size_t>(it - order.begin())] = std::max(worst[static_cast<std::size_t>(it - order.begin())], contacts[p]);
+      worst[static_cast<std::size_t>(it - order.begin())] =
+          std::max(worst[static_cast<std::size_t>(it - order.begin())], contacts[p]);
     }
   }
-  std::cout << "# " << samples << " random poses within the joint limits (seed " << args.seed << "), "
-            << pairs.size() << " capsule pairs on " << order.size() << " link pairs not adjacent\n";
+  std::cout << "# " << samples << " random poses within the joint limits (seed " << args.seed << "), " << pairs.size()
+            << " capsule pairs on " << order.size() << " link pairs not adjacent\n";
   std::cout << "# link pair: poses in contact (largest over the pairs' capsules)\n";
   for (std::size_t i = 0; i < order.size(); ++i)
     std::cout << "#   " << order[i].first << " - " << order[i].second << ": " << worst[i] << "\n";

@@ -31,8 +31,9 @@ void check_output_folder(const std::filesystem::path& out) {
   while (!existing.empty() && !std::filesystem::exists(existing, ec)) existing = existing.parent_path();
   if (existing.empty()) existing = ".";
   if (!std::filesystem::is_directory(existing, ec))
-    throw InputError({existing.string(), 0, 0}, "--out",
-                     existing == out ? "is a file, not a folder" : "is a file, so the folder " + out.string() + " cannot be made");
+    throw InputError(
+        {existing.string(), 0, 0}, "--out",
+        existing == out ? "is a file, not a folder" : "is a file, so the folder " + out.string() + " cannot be made");
   if (::access(existing.c_str(), W_OK | X_OK) != 0)
     throw InputError({existing.string(), 0, 0}, "--out", "the folder is not writable");
 }
@@ -122,9 +123,10 @@ int run_import(const ImportArgs& args) {
   files.add("invalid.jsonl", invalid);
   files.commit();
   const std::size_t total = imported.valid.size() + imported.invalid.size();
-  std::cout << "imported " << total << " problems of " << settings.set_dir.filename().string() << " for " << imported.robot
-            << " (" << imported.base_link << " to " << imported.tip_link << "): " << imported.valid.size() << " valid, "
-            << imported.invalid.size() << " invalid (invalid.jsonl says why), in " << settings.out.string() << "\n";
+  std::cout << "imported " << total << " problems of " << settings.set_dir.filename().string() << " for "
+            << imported.robot << " (" << imported.base_link << " to " << imported.tip_link
+            << "): " << imported.valid.size() << " valid, " << imported.invalid.size()
+            << " invalid (invalid.jsonl says why), in " << settings.out.string() << "\n";
   return 0;
 }
 
@@ -133,33 +135,40 @@ int run_import(const ImportArgs& args) {
 CommandRunner add_scenarios_command(CLI::App& app) {
   auto args = std::make_shared<GenerateArgs>();
   CLI::App* sub = app.add_subcommand("scenarios", "Scenario tools");
-  CLI::App* generate = sub->add_subcommand("generate", "Generate a reproducible set of harder scenarios with best-known values");
+  CLI::App* generate =
+      sub->add_subcommand("generate", "Generate a reproducible set of harder scenarios with best-known values");
   generate->add_option("--count", args->count, "How many, 1 to 999 (default 24)");
   generate->add_option("--seed", args->seed, "Seed (default 7)");
   generate->add_option("--search-evaluations", args->search_evaluations,
                        "Evaluations per best-known search, at least 100 (default 4000)");
-  generate->add_option("--threads", args->threads, "Threads for the searches (default 1; the files are the same for any count)");
+  generate->add_option("--threads", args->threads,
+                       "Threads for the searches (default 1; the files are the same for any count)");
   generate->add_option("--out", args->out,
                        "Folder for the YAML files (default configs/generated; configs/robot-scenes with --robot)");
   generate->add_option("--robot", args->robot, "A shipped robot (ur5e, panda, iiwa7): problems for it in --scene");
   generate->add_option("--scene", args->scene, "A shipped scene (table, shelf, bookshelf, bin, cage), with --robot");
-  generate->add_option("--geometry", args->geometry,
-                       "With --robot: the arm as the polyline with a link radius (polyline, the default) or as the URDF's "
-                       "collision capsules with self-collision (capsules)");
+  generate->add_option(
+      "--geometry", args->geometry,
+      "With --robot: the arm as the polyline with a link radius (polyline, the default) or as the URDF's "
+      "collision capsules with self-collision (capsules)");
   generate->add_option("--library", args->library,
                        "The folder with robots/<robot>.urdf and scenes/<scene>.scene (default configs)");
   auto import_args = std::make_shared<ImportArgs>();
   CLI::App* import = sub->add_subcommand("import", "Import problems of a benchmark as scenarios");
-  CLI::App* mbm = import->add_subcommand("motionbenchmaker", "MotionBenchMaker problems (sceneNNNN.yaml, requestNNNN.yaml)");
+  CLI::App* mbm =
+      import->add_subcommand("motionbenchmaker", "MotionBenchMaker problems (sceneNNNN.yaml, requestNNNN.yaml)");
   mbm->add_option("set_dir", import_args->set_dir, "One problem set's folder (e.g. box_panda)")->required();
   mbm->add_option("--urdf", import_args->urdf, "The robot the problems were made with")->required();
   mbm->add_option("--srdf", import_args->srdf, "Its SRDF: the group's chain and the disabled self-collision pairs");
-  mbm->add_option("--base", import_args->base, "The chain's base link (default: the SRDF's chain of the request's group)");
+  mbm->add_option("--base", import_args->base,
+                  "The chain's base link (default: the SRDF's chain of the request's group)");
   mbm->add_option("--tip", import_args->tip, "The chain's tip link (default: the SRDF's chain of the request's group)");
-  mbm->add_option("--acceleration", import_args->acceleration,
-                  "Acceleration limits a,b,... in rad/s^2, one per moving joint (default: the robot's published values, "
-                  "for robots the importer knows)");
-  mbm->add_option("--control-points", import_args->control_points, "B-spline control points per joint, 1 to 32 (default 8)");
+  mbm->add_option(
+      "--acceleration", import_args->acceleration,
+      "Acceleration limits a,b,... in rad/s^2, one per moving joint (default: the robot's published values, "
+      "for robots the importer knows)");
+  mbm->add_option("--control-points", import_args->control_points,
+                  "B-spline control points per joint, 1 to 32 (default 8)");
   mbm->add_option("--out", import_args->out, "Folder for the scenarios, their scenes and invalid.jsonl")->required();
   import->require_subcommand(1);
   sub->require_subcommand(1);
@@ -178,7 +187,8 @@ CommandRunner add_scenarios_command(CLI::App& app) {
     if (!args->threads.empty()) settings.threads = parse_threads(args->threads, "--threads");
     const std::string out = args->out.empty() ? "configs/generated" : args->out;
     check_output_folder(out);
-    const auto scenarios = bench::generate_scenarios(settings, [](const std::string& line) { std::cerr << line << "\n"; });
+    const auto scenarios =
+        bench::generate_scenarios(settings, [](const std::string& line) { std::cerr << line << "\n"; });
     OutputSet files(out);
     for (const auto& s : scenarios) files.add(s.name + ".yaml", s.yaml);
     files.commit();

@@ -9,7 +9,8 @@ namespace sextic::cli {
 
 CommandRunner add_view_command(CLI::App& app) {
   auto dir = std::make_shared<std::string>();
-  CLI::App* sub = app.add_subcommand("view", "Write DIR/view.html, the interactive 3D replay, for a 'sextic plan --out DIR' result");
+  CLI::App* sub = app.add_subcommand(
+      "view", "Write DIR/view.html, the interactive 3D replay, for a 'sextic plan --out DIR' result");
   sub->add_option("dir", *dir, "A plan's output folder (holding result.json)")->required();
   return [dir]() {
     const std::filesystem::path folder(*dir);

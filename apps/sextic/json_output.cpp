@@ -46,8 +46,9 @@ nlohmann::json to_json(const Evaluation& e, const Scenario& scenario) {
   j["certified_collision_free"] = e.certified_collision_free;
   j["continuous_min_clearance"] = number_or_null(e.certification.min_clearance);
   j["continuous_min_clearance_time"] = number_or_null(e.certification.min_clearance_time);
-  j["continuous_first_contact_time"] =
-      e.certification.first_contact_time ? nlohmann::json(*e.certification.first_contact_time) : nlohmann::json(nullptr);
+  j["continuous_first_contact_time"] = e.certification.first_contact_time
+                                           ? nlohmann::json(*e.certification.first_contact_time)
+                                           : nlohmann::json(nullptr);
   j["certification"] = {{"steps", e.certification.steps},
                         {"speed_bound", number_or_null(e.certification.speed_bound)},
                         {"tolerance", e.certification.tolerance}};
@@ -73,7 +74,8 @@ nlohmann::json to_json(const Scenario& s) {
   j["name"] = s.name;
   j["source"] = s.source;
   nlohmann::json dh = nlohmann::json::array();
-  for (const auto& row : s.robot.rows()) dh.push_back({{"a", row.a}, {"alpha", row.alpha}, {"d", row.d}, {"offset", row.offset}});
+  for (const auto& row : s.robot.rows())
+    dh.push_back({{"a", row.a}, {"alpha", row.alpha}, {"d", row.d}, {"offset", row.offset}});
   nlohmann::json limits = nlohmann::json::array();
   for (const auto& l : s.robot.joint_limits())
     limits.push_back(l ? nlohmann::json{l->lower, l->upper} : nlohmann::json(nullptr));
@@ -88,7 +90,9 @@ nlohmann::json to_json(const Scenario& s) {
     nlohmann::json joints = nlohmann::json::array();
     for (const ChainJoint& joint : s.robot.joints())
       joints.push_back({{"name", joint.name},
-                        {"type", joint.type == JointType::fixed ? "fixed" : joint.type == JointType::continuous ? "continuous" : "revolute"},
+                        {"type", joint.type == JointType::fixed        ? "fixed"
+                                 : joint.type == JointType::continuous ? "continuous"
+                                                                       : "revolute"},
                         {"child", joint.child},
                         {"xyz", v3(joint.origin.translation)},
                         {"rotation", m3(joint.origin.rotation)},
@@ -184,7 +188,9 @@ nlohmann::json to_json(const OptimizerResult& r, const TrajectoryProblem& proble
   j["evaluation"] = to_json(e, problem.scenario());
   j["scenario"] = to_json(problem.scenario());
   nlohmann::json history = nlohmann::json::array();
-  for (const auto& h : r.history) history.push_back({{"evaluations", h.evaluations}, {"seconds", h.seconds}, {"best_fitness", number_or_null(h.best_fitness)}});
+  for (const auto& h : r.history)
+    history.push_back(
+        {{"evaluations", h.evaluations}, {"seconds", h.seconds}, {"best_fitness", number_or_null(h.best_fitness)}});
   j["history"] = history;
   nlohmann::json generations = nlohmann::json::array();
   for (const auto& g : r.generations)

@@ -41,7 +41,8 @@ void OutputSet::commit() const {
     std::filesystem::rename(written[i], directory_ / files_[i].first, ec);
     if (ec) {
       discard();
-      throw InputError({(directory_ / files_[i].first).string(), 0, 0}, "--out", "cannot replace the file: " + ec.message());
+      throw InputError({(directory_ / files_[i].first).string(), 0, 0}, "--out",
+                       "cannot replace the file: " + ec.message());
     }
   }
 }

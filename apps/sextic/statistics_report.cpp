@@ -38,8 +38,10 @@ std::optional<int> run(const std::vector<std::string>& words, bool quiet) {
 
 std::optional<std::string> find_python() {
   std::vector<std::string> candidates;
-  if (const char* forced = std::getenv("SEXTIC_PYTHON"); forced && *forced) candidates = {forced};
-  else candidates = {"python3", "/usr/bin/python3"};
+  if (const char* forced = std::getenv("SEXTIC_PYTHON"); forced && *forced)
+    candidates = {forced};
+  else
+    candidates = {"python3", "/usr/bin/python3"};
   for (const auto& python : candidates)
     if (run({python, "-c", "import scipy.stats, matplotlib"}, true) == 0) return python;
   return std::nullopt;
@@ -48,7 +50,7 @@ std::optional<std::string> find_python() {
 std::optional<std::filesystem::path> find_script() {
   if (const char* forced = std::getenv("SEXTIC_BENCH_STATS"); forced && *forced) return std::filesystem::path(forced);
   for (const std::filesystem::path& p : {std::filesystem::path(SEXTIC_SOURCE_SCRIPTS) / "bench_stats.py",
-                                        std::filesystem::path(SEXTIC_INSTALLED_SCRIPTS) / "bench_stats.py"})
+                                         std::filesystem::path(SEXTIC_INSTALLED_SCRIPTS) / "bench_stats.py"})
     if (std::filesystem::exists(p)) return p;
   return std::nullopt;
 }
@@ -63,7 +65,8 @@ ReportOutcome run_statistics_report(const std::filesystem::path& dir) {
               << (!python ? "no python3 with SciPy and matplotlib found (Debian: apt-get install python3-scipy "
                             "python3-matplotlib; or set SEXTIC_PYTHON)"
                           : "scripts/bench_stats.py not found (set SEXTIC_BENCH_STATS)")
-              << ". The runs, summary.csv, summary.md and ompl/ are written; add the tests later with: sextic bench summarize "
+              << ". The runs, summary.csv, summary.md and ompl/ are written; add the tests later with: sextic bench "
+                 "summarize "
               << dir.string() << "\n";
     return ReportOutcome::python_missing;
   }

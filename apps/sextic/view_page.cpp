@@ -61,21 +61,25 @@ std::string escape_html(std::string_view text) {
   return out;
 }
 
-std::string page(std::string_view title, const nlohmann::json& data, std::string_view script, std::string_view script_src) {
+std::string page(std::string_view title, const nlohmann::json& data, std::string_view script,
+                 std::string_view script_src) {
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
        << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
        << "<title>" << escape_html(title) << "</title>\n</head>\n<body>\n"
        << "<noscript>This page needs JavaScript.</noscript>\n"
        << "<script type=\"application/json\" id=\"sextic-data\">" << escape_for_script(data.dump()) << "</script>\n";
-  if (script_src.empty()) html << "<script>" << script << "</script>\n";
-  else html << "<script src=\"" << escape_html(script_src) << "\"></script>\n";
+  if (script_src.empty())
+    html << "<script>" << script << "</script>\n";
+  else
+    html << "<script src=\"" << escape_html(script_src) << "\"></script>\n";
   html << "</body>\n</html>\n";
   return html.str();
 }
 
 const nlohmann::json& field(const nlohmann::json& j, const char* name, const std::filesystem::path& path) {
-  if (!j.is_object() || !j.contains(name)) throw InputError({path.string(), 0, 0}, name, "missing: not a plan's result.json");
+  if (!j.is_object() || !j.contains(name))
+    throw InputError({path.string(), 0, 0}, name, "missing: not a plan's result.json");
   return j[name];
 }
 
@@ -87,14 +91,17 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
   const std::size_t n = problem.joints();
   const auto g = result.at("params").get<std::vector<double>>();
   if (g.size() != problem.dimension())
-    throw InputError({}, "params", "has " + std::to_string(g.size()) + " values, expected " +
-                                       std::to_string(problem.dimension()) + " (" + problem.parameterization().layout() + ")");
+    throw InputError({}, "params",
+                     "has " + std::to_string(g.size()) + " values, expected " + std::to_string(problem.dimension()) +
+                         " (" + problem.parameterization().layout() + ")");
   // The page's closest approach and collisions come from this evaluation, so it must be the run's.
   const Evaluation e = problem.evaluate(g);
   const nlohmann::json& recorded = result.at("fitness");
-  if (recorded.is_number() && std::isfinite(e.fitness) && std::abs(recorded.get<double>() - e.fitness) > 1e-12 * (1.0 + std::abs(e.fitness)))
-    throw InputError({}, "fitness", "result.json says " + recorded.dump() + " but its parameters give " + nlohmann::json(e.fitness).dump() +
-                                        " with its config: the result or the config was changed");
+  if (recorded.is_number() && std::isfinite(e.fitness) &&
+      std::abs(recorded.get<double>() - e.fitness) > 1e-12 * (1.0 + std::abs(e.fitness)))
+    throw InputError({}, "fitness",
+                     "result.json says " + recorded.dump() + " but its parameters give " +
+                         nlohmann::json(e.fitness).dump() + " with its config: the result or the config was changed");
 
   const Trajectory trajectory = problem.trajectory(g);
   const std::vector<double> times = problem.sample_times(g);
@@ -112,7 +119,8 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
     single_of[i] = static_cast<std::size_t>(it - single_radius.begin());
     if (it != single_radius.end()) continue;
     single_radius.push_back(capsules[i].radius);
-    single.push_back(make_checker(s.collision, World{s.obstacles, capsules[i].radius}, s.collision_options, s.collision_where));
+    single.push_back(
+        make_checker(s.collision, World{s.obstacles, capsules[i].radius}, s.collision_options, s.collision_where));
   }
 
   nlohmann::json q = nlohmann::json::array(), qd = nlohmann::json::array(), qdd = nlohmann::json::array();
@@ -185,9 +193,9 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
   nlohmann::json j;
   j["format"] = "sextic-view 1";
   nlohmann::json summary;
-  for (const char* key : {"optimizer", "options", "seed", "threads", "checker", "params", "evaluations", "wall_seconds", "stop_reason",
-                          "feasible", "fitness", "f_theta", "f_c", "collision", "max_velocity", "max_acceleration", "min_clearance",
-                          "certified_collision_free", "continuous_min_clearance"})
+  for (const char* key : {"optimizer", "options", "seed", "threads", "checker", "params", "evaluations", "wall_seconds",
+                          "stop_reason", "feasible", "fitness", "f_theta", "f_c", "collision", "max_velocity",
+                          "max_acceleration", "min_clearance", "certified_collision_free", "continuous_min_clearance"})
     if (result.contains(key)) summary[key] = result[key];
   summary["min_distance"] = number_or_null(e.min_distance);
   if (result.contains("config")) summary["config_path"] = result["config"].value("path", "");
@@ -200,7 +208,8 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
   for (std::size_t i = 0; i < links; ++i) link_names.push_back(describe_link(s, static_cast<int>(i)));
   j["links"] = link_names;
   nlohmann::json joint_limits = nlohmann::json::array();
-  for (const auto& l : robot.joint_limits()) joint_limits.push_back(l ? nlohmann::json{l->lower, l->upper} : nlohmann::json(nullptr));
+  for (const auto& l : robot.joint_limits())
+    joint_limits.push_back(l ? nlohmann::json{l->lower, l->upper} : nlohmann::json(nullptr));
   j["limits"] = {{"velocity", s.velocity_limit}, {"acceleration", s.acceleration_limit}, {"position", joint_limits}};
   j["times"] = std::vector<double>(times.begin(), times.end());
   j["q"] = numbers(qs);
@@ -242,15 +251,17 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
   }
   j["first_collision"] = to_json(e, s).at("first_collision");
   j["certification"] = to_json(e, s).at("certification");
-  j["continuous_first_contact_time"] = e.certification.first_contact_time ? nlohmann::json(*e.certification.first_contact_time)
-                                                                          : nlohmann::json(nullptr);
+  j["continuous_first_contact_time"] = e.certification.first_contact_time
+                                           ? nlohmann::json(*e.certification.first_contact_time)
+                                           : nlohmann::json(nullptr);
   return j;
 }
 
 std::string view_html(const nlohmann::json& data, std::string_view script_src) {
   const std::string name = data.contains("scenario") ? data["scenario"].value("name", "") : "";
   const std::string optimizer = data.contains("summary") ? data["summary"].value("optimizer", "") : "";
-  return page("sextic view: " + name + " (" + optimizer + ")", data, script_src.empty() ? web_view_script() : "", script_src);
+  return page("sextic view: " + name + " (" + optimizer + ")", data, script_src.empty() ? web_view_script() : "",
+              script_src);
 }
 
 std::string report_html(const nlohmann::json& data) {

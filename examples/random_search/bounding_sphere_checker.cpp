@@ -38,9 +38,12 @@ class BoundingSphereChecker final : public sextic::CollisionChecker {
 };
 
 const bool registered = [] {
-  sextic::CheckerRegistry::instance().add(
-      {"bounding_spheres", "each obstacle as its bounding sphere (conservative, coarse)", {},
-       [](const sextic::World& world, const sextic::Options&) { return std::make_unique<BoundingSphereChecker>(world); }});
+  sextic::CheckerRegistry::instance().add({"bounding_spheres",
+                                           "each obstacle as its bounding sphere (conservative, coarse)",
+                                           {},
+                                           [](const sextic::World& world, const sextic::Options&) {
+                                             return std::make_unique<BoundingSphereChecker>(world);
+                                           }});
   return true;
 }();
 

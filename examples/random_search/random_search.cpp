@@ -37,7 +37,8 @@ class RandomSearch final : public sextic::Optimizer {
 const bool registered = sextic::register_optimizer({
     .name = "random_search",
     .description = "uniform random points within the bounds (out-of-tree example)",
-    .options = {{"batch", sextic::OptionType::integer, std::int64_t{64}, "points drawn and evaluated together", {}, 1, 1e6}},
+    .options =
+        {{"batch", sextic::OptionType::integer, std::int64_t{64}, "points drawn and evaluated together", {}, 1, 1e6}},
     .make = [](const sextic::Options& o) { return std::make_unique<RandomSearch>(o.integer("batch")); },
 });
 

@@ -30,7 +30,8 @@ struct Stopwatch {
 
 // (wall, CPU) seconds of each of `repeat` passes of fitness over every row, on a pool of
 // `threads`, as Problem.fitness_batch evaluates them.
-std::vector<std::pair<double, double>> time_batch(const ProblemHandle& h, const DoubleArray& points, std::size_t threads, int repeat) {
+std::vector<std::pair<double, double>> time_batch(const ProblemHandle& h, const DoubleArray& points,
+                                                  std::size_t threads, int repeat) {
   const std::size_t n = h.problem->dimension();
   if (points.ndim() != 2 || static_cast<std::size_t>(points.shape(1)) != n) throw py::value_error("points: (N, n)");
   const std::size_t count = static_cast<std::size_t>(points.shape(0));

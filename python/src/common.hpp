@@ -59,8 +59,8 @@ class PoolLease {
   struct Slot;
 
  private:
-  Slot* slot_ = nullptr;                  // the shared pool, locked; or
-  std::unique_ptr<ThreadPool> own_;       // a pool of this call's own
+  Slot* slot_ = nullptr;             // the shared pool, locked; or
+  std::unique_ptr<ThreadPool> own_;  // a pool of this call's own
   ThreadPool* pool_ = nullptr;
 };
 

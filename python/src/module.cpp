@@ -24,10 +24,10 @@ void raise_input_error(const InputError& e) {
   if (!e.field().empty()) text += e.field() + ": ";
   text += e.message();
   auto optional = [](bool known, py::object value) { return known ? value : py::none(); };
-  py::object error = (*cls)(text, optional(!where.file.empty(), py::str(where.file)),
-                            optional(where.line > 0, py::int_(where.line)),
-                            optional(where.column > 0, py::int_(where.column)),
-                            optional(!e.field().empty(), py::str(e.field())), py::str(e.message()));
+  py::object error =
+      (*cls)(text, optional(!where.file.empty(), py::str(where.file)), optional(where.line > 0, py::int_(where.line)),
+             optional(where.column > 0, py::int_(where.column)), optional(!e.field().empty(), py::str(e.field())),
+             py::str(e.message()));
   PyErr_SetObject(cls->ptr(), error.ptr());
 }
 

@@ -64,7 +64,8 @@ while C++ computes.)")
       .def_static(
           "from_dict",
           [](const py::object& config, std::optional<std::string> collision) {
-            if (!py::isinstance<py::dict>(config)) throw py::type_error("from_dict expects a dict with the config's schema");
+            if (!py::isinstance<py::dict>(config))
+              throw py::type_error("from_dict expects a dict with the config's schema");
             // JSON is YAML: the dict goes through the same reader as a file.
             const std::string text = to_json_value(config).dump(1);
             return make_problem(parse_scenario(text, kDictSource), collision, "");
@@ -77,15 +78,16 @@ while C++ computes.)")
           py::arg("collision") = py::none(), "The paper's scenario (configs/paper.yaml, compiled in).")
 
       .def_property_readonly("name", [](const ProblemHandle& h) { return get(h).scenario().name; })
-      .def_property_readonly("config_path", [](const ProblemHandle& h) -> py::object {
-        if (h.config_path.empty()) return py::none();
-        return py::str(h.config_path);
-      })
+      .def_property_readonly("config_path",
+                             [](const ProblemHandle& h) -> py::object {
+                               if (h.config_path.empty()) return py::none();
+                               return py::str(h.config_path);
+                             })
       .def_property_readonly("dimension", [](const ProblemHandle& h) { return get(h).dimension(); })
-      .def_property_readonly("lower", [](const ProblemHandle& h) { return to_array(get(h).lower()); },
-                             "Lower bounds of g.")
-      .def_property_readonly("upper", [](const ProblemHandle& h) { return to_array(get(h).upper()); },
-                             "Upper bounds of g.")
+      .def_property_readonly(
+          "lower", [](const ProblemHandle& h) { return to_array(get(h).lower()); }, "Lower bounds of g.")
+      .def_property_readonly(
+          "upper", [](const ProblemHandle& h) { return to_array(get(h).upper()); }, "Upper bounds of g.")
       .def_property_readonly(
           "bounds",
           [](const ProblemHandle& h) {
@@ -95,20 +97,24 @@ while C++ computes.)")
             return out;
           },
           "[(lower, upper)] per joint, as scipy.optimize takes them.")
-      .def_property_readonly("sample_times", [](const ProblemHandle& h) { return to_array(get(h).sample_times()); },
-                             "The time samples (s) at which collisions and path metrics are evaluated.")
+      .def_property_readonly(
+          "sample_times", [](const ProblemHandle& h) { return to_array(get(h).sample_times()); },
+          "The time samples (s) at which collisions and path metrics are evaluated.")
       .def_property_readonly("duration", [](const ProblemHandle& h) { return get(h).scenario().duration; })
       .def_property_readonly("checker", [](const ProblemHandle& h) { return std::string(get(h).checker().name()); })
-      .def_property_readonly("optimizer", [](const ProblemHandle& h) { return get(h).scenario().optimizer.name; },
-                             "The optimizer the scenario names (sextic.plan's default).")
-      .def_property_readonly("best_known", [](const ProblemHandle& h) -> py::object {
-        const auto& best = get(h).scenario().best_known;
-        if (!best) return py::none();
-        return py::float_(*best);
-      })
+      .def_property_readonly(
+          "optimizer", [](const ProblemHandle& h) { return get(h).scenario().optimizer.name; },
+          "The optimizer the scenario names (sextic.plan's default).")
+      .def_property_readonly("best_known",
+                             [](const ProblemHandle& h) -> py::object {
+                               const auto& best = get(h).scenario().best_known;
+                               if (!best) return py::none();
+                               return py::float_(*best);
+                             })
       .def_property_readonly("constraint_count", [](const ProblemHandle& h) { return get(h).constraint_count(); })
-      .def_property_readonly("evaluation_count", [](const ProblemHandle& h) { return get(h).evaluation_count(); },
-                             "Evaluations of any kind of this problem so far.")
+      .def_property_readonly(
+          "evaluation_count", [](const ProblemHandle& h) { return get(h).evaluation_count(); },
+          "Evaluations of any kind of this problem so far.")
       .def_property_readonly(
           "scenario", [](const ProblemHandle& h) { return to_python(cli::to_json(get(h).scenario())); },
           "The scenario as result.json echoes it.")
@@ -233,7 +239,9 @@ while C++ computes.)")
               for (int k = 0; k < 3; ++k) out.mutable_data()[3 * i + static_cast<std::size_t>(k)] = points[i][k];
             return out;
           },
-          py::arg("q"), "The arm's points (mm) at joint angles q: the polyline (base to end effector), then, for a robot with capsules, their ends and the spheres' centres.")
+          py::arg("q"),
+          "The arm's points (mm) at joint angles q: the polyline (base to end effector), then, for a robot with "
+          "capsules, their ends and the spheres' centres.")
 
       // The forms, each through an Objective of its own (uncounted by any run); inside a solver use
       // the objective's methods, which count.
@@ -276,8 +284,8 @@ while C++ computes.)")
           "The smoothed penalty form (docs/optimizers.md) and its exact gradient: (value, gradient), or the value "
           "alone with gradient=False.")
       .def("__repr__", [](const ProblemHandle& h) {
-        return "<sextic.Problem '" + get(h).scenario().name + "': " + std::to_string(get(h).dimension()) +
-               " joints, " + std::to_string(get(h).scenario().obstacles.size()) + " obstacles, checker " +
+        return "<sextic.Problem '" + get(h).scenario().name + "': " + std::to_string(get(h).dimension()) + " joints, " +
+               std::to_string(get(h).scenario().obstacles.size()) + " obstacles, checker " +
                std::string(get(h).checker().name()) + ">";
       });
 }

@@ -21,7 +21,8 @@ class ObjectiveHandle {
   explicit ObjectiveHandle(Objective& objective) : objective_(&objective) {}
   void release() noexcept { objective_ = nullptr; }
   Objective& get() const {
-    if (!objective_) throw std::runtime_error("this objective belongs to a finished run (used after minimize() returned)");
+    if (!objective_)
+      throw std::runtime_error("this objective belongs to a finished run (used after minimize() returned)");
     return *objective_;
   }
 
@@ -35,9 +36,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // own name, e.g. "converged", is that cause), or a (cause, detail) pair.
 StopReason stop_reason_from(const py::object& value) {
   static const std::map<std::string, StopCause> causes{{"iteration_limit", StopCause::iteration_limit},
-                                                      {"converged", StopCause::converged},
-                                                      {"failed", StopCause::failed},
-                                                      {"other", StopCause::other}};
+                                                       {"converged", StopCause::converged},
+                                                       {"failed", StopCause::failed},
+                                                       {"other", StopCause::other}};
   if (value.is_none()) return {StopCause::other, "finished"};
   if (py::isinstance<py::str>(value)) {
     const std::string detail = value.cast<std::string>();
@@ -98,11 +99,16 @@ OptionSpec option_spec(const std::string& name, const py::handle& declared) {
     value = t[0];
     spec.description = py::str(t[1]).cast<std::string>();
   }
-  if (py::isinstance<py::bool_>(value)) spec.type = OptionType::boolean, spec.default_value = value.cast<bool>();
-  else if (py::isinstance<py::int_>(value)) spec.type = OptionType::integer, spec.default_value = value.cast<std::int64_t>();
-  else if (py::isinstance<py::float_>(value)) spec.type = OptionType::real, spec.default_value = value.cast<double>();
-  else if (py::isinstance<py::str>(value)) spec.type = OptionType::text, spec.default_value = value.cast<std::string>();
-  else throw py::type_error("option '" + name + "': the default must be a bool, an int, a float or a str");
+  if (py::isinstance<py::bool_>(value))
+    spec.type = OptionType::boolean, spec.default_value = value.cast<bool>();
+  else if (py::isinstance<py::int_>(value))
+    spec.type = OptionType::integer, spec.default_value = value.cast<std::int64_t>();
+  else if (py::isinstance<py::float_>(value))
+    spec.type = OptionType::real, spec.default_value = value.cast<double>();
+  else if (py::isinstance<py::str>(value))
+    spec.type = OptionType::text, spec.default_value = value.cast<std::string>();
+  else
+    throw py::type_error("option '" + name + "': the default must be a bool, an int, a float or a str");
   return spec;
 }
 
@@ -120,7 +126,8 @@ void register_python_optimizer(const std::string& name, const py::object& factor
   if (!py::hasattr(factory, "__call__")) throw py::type_error("solver must be a class (or a callable making a solver)");
   std::vector<OptionSpec> specs;
   if (!options.is_none())
-    for (const auto& [key, declared] : options.cast<py::dict>()) specs.push_back(option_spec(py::str(key).cast<std::string>(), declared));
+    for (const auto& [key, declared] : options.cast<py::dict>())
+      specs.push_back(option_spec(py::str(key).cast<std::string>(), declared));
   auto& solvers = python_solvers();
   if (const auto it = solvers.find(name); it != solvers.end()) {
     // Registering again (a re-run notebook cell) replaces the class; the options are in the
@@ -242,13 +249,16 @@ enforces the budget, for built-in and Python solvers alike. Past the budget, eva
       .def_property_readonly("dimension", [](const ObjectiveHandle& h) { return h.get().dimension(); })
       .def_property_readonly("lower", [](const ObjectiveHandle& h) { return to_array(h.get().lower()); })
       .def_property_readonly("upper", [](const ObjectiveHandle& h) { return to_array(h.get().upper()); })
-      .def_property_readonly("bounds", [](const ObjectiveHandle& h) {
-        py::list out;
-        for (std::size_t j = 0; j < h.get().dimension(); ++j) out.append(py::make_tuple(h.get().lower()[j], h.get().upper()[j]));
-        return out;
-      })
-      .def_property_readonly("threads", [](const ObjectiveHandle& h) { return h.get().pool().size(); },
-                             "Threads evaluate_batch spreads a batch over.")
+      .def_property_readonly("bounds",
+                             [](const ObjectiveHandle& h) {
+                               py::list out;
+                               for (std::size_t j = 0; j < h.get().dimension(); ++j)
+                                 out.append(py::make_tuple(h.get().lower()[j], h.get().upper()[j]));
+                               return out;
+                             })
+      .def_property_readonly(
+          "threads", [](const ObjectiveHandle& h) { return h.get().pool().size(); },
+          "Threads evaluate_batch spreads a batch over.")
       .def(
           "__call__",
           [](ObjectiveHandle& h, const DoubleArray& x) {
@@ -297,8 +307,10 @@ enforces the budget, for built-in and Python solvers alike. Past the budget, eva
             PenaltyForm form(objective, s);
             py::array_t<double> grad(static_cast<py::ssize_t>(gradient ? n : 0));
             double value = kInf;
-            if (objective.remaining() > 0) value = form.value(point, {grad.mutable_data(), gradient ? n : 0});
-            else std::fill(grad.mutable_data(), grad.mutable_data() + (gradient ? n : 0), 0.0);
+            if (objective.remaining() > 0)
+              value = form.value(point, {grad.mutable_data(), gradient ? n : 0});
+            else
+              std::fill(grad.mutable_data(), grad.mutable_data() + (gradient ? n : 0), 0.0);
             if (!gradient) return py::float_(value);
             return py::make_tuple(value, grad);
           },
@@ -313,8 +325,9 @@ enforces the budget, for built-in and Python solvers alike. Past the budget, eva
           },
           py::arg("generation"), py::arg("fitness"),
           "For population solvers: records one generation's fitness values (result's `generations`).")
-      .def("done", [](const ObjectiveHandle& h) { return h.get().done(); },
-           "True once the budget is spent, the target reached or the run interrupted.")
+      .def(
+          "done", [](const ObjectiveHandle& h) { return h.get().done(); },
+          "True once the budget is spent, the target reached or the run interrupted.")
       .def_property_readonly("evaluations", [](const ObjectiveHandle& h) { return h.get().evaluations(); })
       .def_property_readonly(
           "remaining",

@@ -55,9 +55,12 @@ BestKnownSearch search_best_known(const TrajectoryProblem& problem, std::int64_t
     std::string description;
   };
   const std::vector<Search> searches{
-      {"ga", {{"population", {"100", {}}}, {"generations", {std::to_string(evaluations / 97), {}}}}, "ga population 100"},
+      {"ga",
+       {{"population", {"100", {}}}, {"generations", {std::to_string(evaluations / 97), {}}}},
+       "ga population 100"},
       {"crs2", {}, "crs2"},
-      {"ipopt", {{"start", {"random", {}}}, {"starts", {std::to_string(ipopt_starts), {}}}},
+      {"ipopt",
+       {{"start", {"random", {}}}, {"starts", {std::to_string(ipopt_starts), {}}}},
        "ipopt " + std::to_string(ipopt_starts) + " random starts"}};
   BestKnownSearch best;
   for (const auto& search : searches) {
@@ -71,7 +74,8 @@ BestKnownSearch search_best_known(const TrajectoryProblem& problem, std::int64_t
     if (r.evaluation.feasible && r.evaluation.fitness < best.fitness) {
       best.fitness = r.evaluation.fitness;
       best.params = r.params;
-      best.method = search.description + ", " + std::to_string(evaluations) + " evaluations, seed " + std::to_string(seed);
+      best.method =
+          search.description + ", " + std::to_string(evaluations) + " evaluations, seed " + std::to_string(seed);
     }
   }
   return best;
@@ -136,8 +140,8 @@ std::vector<GeneratedScenario> generate_scenarios(const GeneratorSettings& setti
           const Vec3 size(random.uniform(80, 250), random.uniform(80, 250), random.uniform(80, 250));
           const double yaw = random.uniform(-pi, pi), pitch = random.uniform(-0.5, 0.5);
           o = Box{point, size, rotation_from_rpy(0, pitch, yaw)};
-          text = "{type: box, center: " + list({point.x(), point.y(), point.z()}) + ", size: " +
-                 list({size.x(), size.y(), size.z()}) + ", rpy: " + list({0, pitch, yaw}) + "}";
+          text = "{type: box, center: " + list({point.x(), point.y(), point.z()}) +
+                 ", size: " + list({size.x(), size.y(), size.z()}) + ", rpy: " + list({0, pitch, yaw}) + "}";
         } else if (kind < 0.75) {
           const double r = random.uniform(50, 120);
           o = Sphere{point, r};

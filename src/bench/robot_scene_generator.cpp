@@ -25,7 +25,7 @@ using detail::num;
 
 struct RobotSpec {
   std::string name, base_link, tip_link;
-  double link_radius;  // mm
+  double link_radius;                // mm
   std::vector<double> acceleration;  // rad/s^2 per joint (URDF has none)
   std::string acceleration_note;
   std::vector<double> home;  // a pose within the limits
@@ -38,16 +38,26 @@ struct RobotSpec {
 
 const std::vector<RobotSpec>& robots() {
   static const std::vector<RobotSpec> specs{
-      {"ur5e", "base_link", "flange", 45, std::vector<double>(6, 5.0),
-       "not published by Universal Robots: an assumption (docs/robots.md)", std::vector<double>(6, 0.0),
+      {"ur5e",
+       "base_link",
+       "flange",
+       45,
+       std::vector<double>(6, 5.0),
+       "not published by Universal Robots: an assumption (docs/robots.md)",
+       std::vector<double>(6, 0.0),
        "never in contact over 20,000 random poses (`sextic robot pairs ../robots/ur5e-capsules.yaml --samples 20000`)",
        {{"base_link", "upper_arm_link"},
         {"base_link", "wrist_2_link"},
         {"shoulder_link", "wrist_2_link"},
         {"forearm_link", "wrist_2_link"},
         {"wrist_1_link", "wrist_3_link"}}},
-      {"panda", "panda_link0", "panda_link8", 50, {15, 7.5, 10, 12.5, 15, 20, 20},
-       "Franka's published values (\"Limits for Panda\")", {0, 0, 0, -1.5, 0, 1.5, 0},
+      {"panda",
+       "panda_link0",
+       "panda_link8",
+       50,
+       {15, 7.5, 10, 12.5, 15, 20, 20},
+       "Franka's published values (\"Limits for Panda\")",
+       {0, 0, 0, -1.5, 0, 1.5, 0},
        "as configs/panda_shelf_capsules.yaml: never in contact over 20,000 random poses, and the flange (link7)\n"
        "    # against the forearm (link5), whose capsules overlap near joint 6's lower limit (docs/robots.md)",
        {{"panda_link0", "panda_link2"},
@@ -63,8 +73,13 @@ const std::vector<RobotSpec>& robots() {
         {"panda_link4", "panda_link7"},
         {"panda_link4", "panda_link8"},
         {"panda_link5", "panda_link7"}}},
-      {"iiwa7", "iiwa_link_0", "iiwa_link_ee", 55, std::vector<double>(7, 5.0),
-       "not published by KUKA: an assumption (docs/robots.md)", std::vector<double>(7, 0.0),
+      {"iiwa7",
+       "iiwa_link_0",
+       "iiwa_link_ee",
+       55,
+       std::vector<double>(7, 5.0),
+       "not published by KUKA: an assumption (docs/robots.md)",
+       std::vector<double>(7, 0.0),
        "never in contact over 20,000 random poses (`sextic robot pairs ../robots/iiwa7-capsules.yaml --samples 20000`)",
        {{"iiwa_link_0", "iiwa_link_2"},
         {"iiwa_link_0", "iiwa_link_3"},
@@ -105,9 +120,9 @@ struct SceneSpec {
 const std::vector<SceneSpec>& scenes() {
   const auto box = [](std::string name, Vec3 lo, Vec3 hi) { return Region{std::move(name), lo, hi}; };
   static const std::vector<Region> compartments{
-      box("bottom left", {550, -370, -170}, {820, -30, 70}),  box("bottom right", {550, 30, -170}, {820, 370, 70}),
-      box("second row", {550, -370, 130}, {820, 370, 370}),   box("third row", {550, -370, 430}, {820, 370, 670}),
-      box("top left", {550, -370, 730}, {820, -30, 970}),     box("top right", {550, 30, 730}, {820, 370, 970})};
+      box("bottom left", {550, -370, -170}, {820, -30, 70}), box("bottom right", {550, 30, -170}, {820, 370, 70}),
+      box("second row", {550, -370, 130}, {820, 370, 370}),  box("third row", {550, -370, 430}, {820, 370, 670}),
+      box("top left", {550, -370, 730}, {820, -30, 970}),    box("top right", {550, 30, 730}, {820, 370, 970})};
   static const std::vector<Region> book_rows{box("bottom row", {550, -370, -170}, {820, 370, 70}),
                                              box("second row", {550, -370, 130}, {820, 370, 370}),
                                              box("top row", {550, -370, 430}, {820, 370, 970})};
@@ -123,9 +138,13 @@ const std::vector<SceneSpec>& scenes() {
       {"shelf", Vec3::Zero(), compartments, compartments, true, 0},
       {"bookshelf", Vec3::Zero(), book_rows, book_rows, true, 0},
       // In the bin (inside its walls by 20 mm, below its rim at z = 50), then beside it.
-      {"bin", Vec3::Zero(), {box("in the bin", {380, -220, -170}, {720, 220, 20})},
-       {box("left of the bin", {250, 350, -150}, {700, 600, 250}), box("right of the bin", {250, -600, -150}, {700, -350, 250})},
-       true, 0},
+      {"bin",
+       Vec3::Zero(),
+       {box("in the bin", {380, -220, -170}, {720, 220, 20})},
+       {box("left of the bin", {250, 350, -150}, {700, 600, 250}),
+        box("right of the bin", {250, -600, -150}, {700, -350, 250})},
+       true,
+       0},
       // The cage moved so that the robot stands in a corner, 350 mm from two sides, under a roof
       // at z = 1000: at the origin its posts (1.06 m away) and roof are out of every robot's reach.
       {"cage", Vec3(400, 400, -300), cage_walls, cage_walls, true, 0},
@@ -247,9 +266,9 @@ struct Paths {
   std::string urdf, scene;
 };
 
-std::string yaml_of(const std::string& name, const std::string& comment, const RobotSpec& robot,
-                    const SceneSpec& scene, const Paths& paths, const std::vector<double>& start,
-                    const std::vector<double>& goal, const std::string& best, bool capsules) {
+std::string yaml_of(const std::string& name, const std::string& comment, const RobotSpec& robot, const SceneSpec& scene,
+                    const Paths& paths, const std::vector<double>& start, const std::vector<double>& goal,
+                    const std::string& best, bool capsules) {
   std::ostringstream y;
   y << comment << "name: " << name << "\n\n"
     << "robot:\n  urdf: " << paths.urdf << "\n  base_link: " << robot.base_link << "\n  tip_link: " << robot.tip_link;
@@ -303,23 +322,26 @@ std::vector<GeneratedScenario> generate_robot_scene_scenarios(const RobotSceneSe
   const auto scene_file = settings.library / "scenes" / (scene.name + ".scene");
   for (const auto& file : {urdf_file, scene_file})
     if (!std::filesystem::is_regular_file(file))
-      throw InputError({}, "--library",
-                       "cannot read the shipped file " + file.string() + " (run from the repository's root, or give --library)");
+      throw InputError(
+          {}, "--library",
+          "cannot read the shipped file " + file.string() + " (run from the repository's root, or give --library)");
   // The written files name the URDF and the scene relative to their folder; the generator itself
   // reads them by absolute paths (the folder need not exist yet).
   const Paths written{relative_path(urdf_file, settings.out), relative_path(scene_file, settings.out)};
   const Paths absolute{std::filesystem::absolute(urdf_file).lexically_normal().string(),
                        std::filesystem::absolute(scene_file).lexically_normal().string()};
-  const std::uint64_t pair_seed = Random::derive(settings.seed, 100 * index_of(robots(), robot) + index_of(scenes(), scene));
+  const std::uint64_t pair_seed =
+      Random::derive(settings.seed, 100 * index_of(robots(), robot) + index_of(scenes(), scene));
   const std::string source = (settings.out / "generated.yaml").string();
 
   std::vector<GeneratedScenario> out;
   for (std::size_t i = 0; i < settings.count; ++i) {
-    const std::string name = robot.name + "-" + scene.name +
-                             (settings.count == 1 ? "" : (i < 9 ? "-0" : "-") + std::to_string(i + 1));
+    const std::string name =
+        robot.name + "-" + scene.name + (settings.count == 1 ? "" : (i < 9 ? "-0" : "-") + std::to_string(i + 1));
     Random random(Random::derive(pair_seed, i));
     // The robot and the placed scene, for drawing poses.
-    const Scenario base = parse_scenario(yaml_of(name, "", robot, scene, absolute, robot.home, robot.home, "", settings.capsules), source);
+    const Scenario base = parse_scenario(
+        yaml_of(name, "", robot, scene, absolute, robot.home, robot.home, "", settings.capsules), source);
     PoseSampler sampler(base, scene);
     bool kept = false;
     for (int attempt = 0; attempt < 200 && !kept; ++attempt) {
@@ -331,10 +353,13 @@ std::vector<GeneratedScenario> generate_robot_scene_scenarios(const RobotSceneSe
 
       const std::string comment =
           "# Generated by `sextic scenarios generate --robot " + robot.name + " --scene " + scene.name +
-          (settings.capsules ? " --geometry capsules" : "") + " --seed " + std::to_string(settings.seed) + (settings.count == 1 ? "" : " --count " + std::to_string(settings.count)) +
-          "`;\n# see docs/robots.md, \"Robot and scene problems\". Lengths mm, angles rad, time s.\n# The tool point goes from " +
+          (settings.capsules ? " --geometry capsules" : "") + " --seed " + std::to_string(settings.seed) +
+          (settings.count == 1 ? "" : " --count " + std::to_string(settings.count)) +
+          "`;\n# see docs/robots.md, \"Robot and scene problems\". Lengths mm, angles rad, time s.\n# The tool point "
+          "goes from " +
           scene.start_regions[start->region].name + " to " + scene.goal_regions[goal->region].name + ".\n";
-      const Scenario scenario = parse_scenario(yaml_of(name, comment, robot, scene, absolute, start->q, goal->q, "", settings.capsules), source);
+      const Scenario scenario = parse_scenario(
+          yaml_of(name, comment, robot, scene, absolute, start->q, goal->q, "", settings.capsules), source);
       const TrajectoryProblem problem(scenario);
       const std::vector<double> zero(problem.dimension(), 0.0);
       if (!problem.evaluate(zero).collision) continue;  // the quintic must be blocked by the scene
@@ -343,11 +368,14 @@ std::vector<GeneratedScenario> generate_robot_scene_scenarios(const RobotSceneSe
                                                      Random::derive(pair_seed, 1000 + i), settings.threads);
       if (best.params.empty()) continue;  // no feasible G found: draw again
       const std::string record = best_known_yaml(best);
-      GeneratedScenario g{name, yaml_of(name, comment, robot, scene, written, start->q, goal->q, record, settings.capsules), {}};
-      g.scenario = parse_scenario(yaml_of(name, comment, robot, scene, absolute, start->q, goal->q, record, settings.capsules), source);
+      GeneratedScenario g{
+          name, yaml_of(name, comment, robot, scene, written, start->q, goal->q, record, settings.capsules), {}};
+      g.scenario = parse_scenario(
+          yaml_of(name, comment, robot, scene, absolute, start->q, goal->q, record, settings.capsules), source);
       if (log)
         log(name + ": " + scene.start_regions[start->region].name + " -> " + scene.goal_regions[goal->region].name +
-            ", best known " + num(best.fitness) + " (" + best.method + "; attempt " + std::to_string(attempt + 1) + ")");
+            ", best known " + num(best.fitness) + " (" + best.method + "; attempt " + std::to_string(attempt + 1) +
+            ")");
       out.push_back(std::move(g));
       kept = true;
     }

@@ -19,24 +19,28 @@ namespace sextic::bench {
 namespace {
 
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-double number_from(const nlohmann::json& j) { return j.is_null() ? std::numeric_limits<double>::infinity() : j.get<double>(); }
+double number_from(const nlohmann::json& j) {
+  return j.is_null() ? std::numeric_limits<double>::infinity() : j.get<double>();
+}
 
 nlohmann::json suite_json(const Suite& suite) {
-  nlohmann::json j{{"name", suite.name},   {"source", suite.source},          {"hash", suite.hash},
-                   {"seed", suite.seed},   {"seeds", suite.seeds},            {"checkpoints", suite.checkpoints},
+  nlohmann::json j{{"name", suite.name},      {"source", suite.source}, {"hash", suite.hash},
+                   {"seed", suite.seed},      {"seeds", suite.seeds},   {"checkpoints", suite.checkpoints},
                    {"targets", suite.targets}};
   for (std::size_t i = 0; i < suite.scenarios.size(); ++i)
-    j["scenarios"].push_back({{"name", suite.scenarios[i].name},
-                              {"file", suite.scenario_files[i].string()},
-                              // The scenario's recorded best fitness (best_known.fitness), for the statistics.
-                              {"best_known", suite.scenarios[i].best_known ? nlohmann::json(*suite.scenarios[i].best_known)
-                                                                           : nlohmann::json(nullptr)}});
+    j["scenarios"].push_back(
+        {{"name", suite.scenarios[i].name},
+         {"file", suite.scenario_files[i].string()},
+         // The scenario's recorded best fitness (best_known.fitness), for the statistics.
+         {"best_known",
+          suite.scenarios[i].best_known ? nlohmann::json(*suite.scenarios[i].best_known) : nlohmann::json(nullptr)}});
   for (const auto& s : suite.solvers) {
     nlohmann::json options = nlohmann::json::object();
     for (const auto& [k, v] : s.options) options[k] = v.text;
     j["solvers"].push_back({{"label", s.label}, {"optimizer", s.optimizer}, {"options", options}});
   }
-  for (const auto& b : suite.budgets) j["budgets"].push_back({{"max_evaluations", b.max_evaluations}, {"max_seconds", b.max_seconds}});
+  for (const auto& b : suite.budgets)
+    j["budgets"].push_back({{"max_evaluations", b.max_evaluations}, {"max_seconds", b.max_seconds}});
   return j;
 }
 
@@ -68,8 +72,8 @@ std::vector<FrontPoint> front_of(const std::string& csv) {
     for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
     if (cells.size() < 4) throw std::runtime_error("pareto.csv: a row with fewer than 4 columns: " + line);
     const std::size_t n = cells.size();
-    front.push_back({std::stod(cells[n - 4]), std::stod(cells[n - 3]), std::stod(cells[n - 2]), cells[n - 1] == "certified",
-                     cells[n - 1] != "not_checked"});
+    front.push_back({std::stod(cells[n - 4]), std::stod(cells[n - 3]), std::stod(cells[n - 2]),
+                     cells[n - 1] == "certified", cells[n - 1] != "not_checked"});
   }
   return front;
 }
@@ -213,7 +217,8 @@ RunRecord run_one(const Suite& suite, const RunSpec& spec, const TrajectoryProbl
         r.hypervolume = *v;
         if (const auto ref = result.options.find("reference"); ref != result.options.end())
           if (const auto* text = std::get_if<std::string>(&ref->second)) r.hypervolume_reference = *text;
-        if (const auto csv = result.files.find("pareto.csv"); csv != result.files.end()) r.front = front_of(csv->second);
+        if (const auto csv = result.files.find("pareto.csv"); csv != result.files.end())
+          r.front = front_of(csv->second);
       }
   } catch (const std::exception& e) {
     // A failing solver is a failed run with its reason; the bench goes on.
@@ -238,7 +243,8 @@ RunSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir, c
   std::set<std::string> done;
   if (std::filesystem::exists(log_path) && std::filesystem::file_size(log_path) > 0) {
     if (!options.resume)
-      throw InputError({log_path.string(), 0, 0}, "--out", "already holds runs; pass --resume to continue them, or use another --out");
+      throw InputError({log_path.string(), 0, 0}, "--out",
+                       "already holds runs; pass --resume to continue them, or use another --out");
     for (const auto& r : read_log(log_path, true)) {
       if (r.suite_hash != suite.hash)
         throw InputError({log_path.string(), 0, 0}, "", "holds run " + r.run_id + " of a different suite");
@@ -252,8 +258,10 @@ RunSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir, c
   for (const RunSpec& spec : enumerate_runs(suite)) {
     if (spec.index % options.shards != options.shard - 1) continue;
     ++summary.planned;
-    if (done.count(spec.id)) ++summary.skipped;
-    else pending.push_back(spec);
+    if (done.count(spec.id))
+      ++summary.skipped;
+    else
+      pending.push_back(spec);
   }
   // Seed by seed rather than solver by solver, so that the solvers' runs are spread out.
   std::stable_sort(pending.begin(), pending.end(),
@@ -298,36 +306,40 @@ RunSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir, c
   };
   ThreadPool pool(options.threads);
   std::vector<std::unique_ptr<WorkerProcess>> workers(pool.size());  // one child per thread, on first use
-  pool.parallel_for(pool.size(), [&](std::size_t thread) {
-    std::unique_lock lock(mutex);
-    while (const auto next = take(lock)) {
-      const RunSpec& spec = pending[*next];
-      lock.unlock();
-      RunRecord record;
-      if (in_child[spec.solver]) {
-        if (!workers[thread]) workers[thread] = std::make_unique<WorkerProcess>(options.worker_command);
-        record = workers[thread]->run(suite, spec);
-      } else {
-        record = run_one(suite, spec, *problems[spec.scenario], options.stop);
-      }
-      const std::string line = to_json(record).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-      lock.lock();
-      if (serialized[spec.solver]) {
-        serialized_running = false;
-        freed.notify_all();
-      }
-      // A run cut short by a signal is not a result: leave it to --resume.
-      if (budget_cause(record.stop_reason) == StopCause::interrupted) continue;
-      // One whole line per run, flushed at once: a kill loses at most the runs in progress.
-      std::fwrite(line.data(), 1, line.size(), log);
-      std::fflush(log);
-      ++finished;
-      if (!record.error.empty()) ++summary.failed;
-      if (options.progress)
-        options.progress(summary.skipped + finished, summary.planned,
-                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    }
-  }, 1);
+  pool.parallel_for(
+      pool.size(),
+      [&](std::size_t thread) {
+        std::unique_lock lock(mutex);
+        while (const auto next = take(lock)) {
+          const RunSpec& spec = pending[*next];
+          lock.unlock();
+          RunRecord record;
+          if (in_child[spec.solver]) {
+            if (!workers[thread]) workers[thread] = std::make_unique<WorkerProcess>(options.worker_command);
+            record = workers[thread]->run(suite, spec);
+          } else {
+            record = run_one(suite, spec, *problems[spec.scenario], options.stop);
+          }
+          const std::string line =
+              to_json(record).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+          lock.lock();
+          if (serialized[spec.solver]) {
+            serialized_running = false;
+            freed.notify_all();
+          }
+          // A run cut short by a signal is not a result: leave it to --resume.
+          if (budget_cause(record.stop_reason) == StopCause::interrupted) continue;
+          // One whole line per run, flushed at once: a kill loses at most the runs in progress.
+          std::fwrite(line.data(), 1, line.size(), log);
+          std::fflush(log);
+          ++finished;
+          if (!record.error.empty()) ++summary.failed;
+          if (options.progress)
+            options.progress(summary.skipped + finished, summary.planned,
+                             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        }
+      },
+      1);
   workers.clear();
   std::fclose(log);
   summary.ran = finished;
@@ -342,7 +354,8 @@ std::size_t merge_logs(const std::vector<std::filesystem::path>& shard_dirs, con
   std::vector<RunRecord> all;
   for (const auto& dir : shard_dirs) {
     const auto suite_path = dir / "suite.json";
-    if (!std::filesystem::exists(suite_path)) throw InputError({suite_path.string(), 0, 0}, "", "not a bench folder (no suite.json)");
+    if (!std::filesystem::exists(suite_path))
+      throw InputError({suite_path.string(), 0, 0}, "", "not a bench folder (no suite.json)");
     const std::string text = detail::file_text(suite_path);
     const auto j = nlohmann::json::parse(text, nullptr, false);
     const std::string h = j.is_object() ? j.value("hash", "") : "";
@@ -358,7 +371,8 @@ std::size_t merge_logs(const std::vector<std::filesystem::path>& shard_dirs, con
         throw InputError({log_path.string(), 0, 0}, "", "run " + r.run_id + " belongs to a different suite");
       const auto [it, inserted] = seen.emplace(r.run_id, dir.string());
       if (!inserted)
-        throw InputError({log_path.string(), 0, 0}, "", "run " + r.run_id + " is also in " + it->second + ": duplicated");
+        throw InputError({log_path.string(), 0, 0}, "",
+                         "run " + r.run_id + " is also in " + it->second + ": duplicated");
       all.push_back(std::move(r));
     }
   }

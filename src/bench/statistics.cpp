@@ -72,8 +72,10 @@ void summarize_fronts(const std::vector<RunRecord>& group, GroupStats& g) {
   for (const auto& r : group) {
     if (!r.hypervolume) continue;
     ++g.fronts;
-    if (g.hv_reference.empty()) g.hv_reference = r.hypervolume_reference;
-    else if (g.hv_reference != r.hypervolume_reference) g.hv_reference = "mixed";
+    if (g.hv_reference.empty())
+      g.hv_reference = r.hypervolume_reference;
+    else if (g.hv_reference != r.hypervolume_reference)
+      g.hv_reference = "mixed";
   }
   if (g.fronts == 0) return;
   for (const auto& r : group) {
@@ -88,7 +90,8 @@ void summarize_fronts(const std::vector<RunRecord>& group, GroupStats& g) {
     best.push_back(b);
     // Only fronts whose points were checked say anything about certification (a failed run's empty
     // front counts as F = 0, as for the hypervolume).
-    const bool checked = r.front.empty() || std::any_of(r.front.begin(), r.front.end(), [](const FrontPoint& p) { return p.checked; });
+    const bool checked =
+        r.front.empty() || std::any_of(r.front.begin(), r.front.end(), [](const FrontPoint& p) { return p.checked; });
     if (checked) best_certified.push_back(c);
   }
   g.hv_best = *std::max_element(volumes.begin(), volumes.end());
@@ -155,7 +158,9 @@ Report summarize(const Suite& suite, const std::vector<RunRecord>& runs) {
   std::map<std::string, double> observed_best;
   for (const auto& r : runs) {
     grouped[{r.scenario, r.solver, r.budget}].push_back(r);
-    if (r.feasible) observed_best[r.scenario] = std::min(observed_best.count(r.scenario) ? observed_best[r.scenario] : 0.0, r.fitness);
+    if (r.feasible)
+      observed_best[r.scenario] =
+          std::min(observed_best.count(r.scenario) ? observed_best[r.scenario] : 0.0, r.fitness);
   }
   std::map<std::string, double> best_known;
   for (const auto& scenario : suite.scenarios) {
@@ -201,7 +206,8 @@ Report summarize(const Suite& suite, const std::vector<RunRecord>& runs) {
         summarize_fronts(group, g);
         const double f_star = best_known[scenario.name];
         if (f_star < 0.0)
-          for (double delta : suite.targets) g.fixed_target.push_back(expected_running_time(group, f_star * (1.0 - delta)));
+          for (double delta : suite.targets)
+            g.fixed_target.push_back(expected_running_time(group, f_star * (1.0 - delta)));
         report.groups.push_back(std::move(g));
       }
   // Ranks per (scenario, budget), averaged per solver.
@@ -227,8 +233,12 @@ Report summarize(const Suite& suite, const std::vector<RunRecord>& runs) {
   for (const auto& solver : suite.solvers) {
     const auto& r = rank_sum[solver.label];
     const auto& e = ert_rank_sum[solver.label];
-    if (!r.empty()) report.mean_rank.emplace_back(solver.label, std::accumulate(r.begin(), r.end(), 0.0) / static_cast<double>(r.size()));
-    if (!e.empty()) report.mean_ert_rank.emplace_back(solver.label, std::accumulate(e.begin(), e.end(), 0.0) / static_cast<double>(e.size()));
+    if (!r.empty())
+      report.mean_rank.emplace_back(solver.label,
+                                    std::accumulate(r.begin(), r.end(), 0.0) / static_cast<double>(r.size()));
+    if (!e.empty())
+      report.mean_ert_rank.emplace_back(solver.label,
+                                        std::accumulate(e.begin(), e.end(), 0.0) / static_cast<double>(e.size()));
   }
   return report;
 }
@@ -247,25 +257,28 @@ void write_report(const Suite& suite, const std::vector<RunRecord>& runs, const 
          "median_front_best_certified";
   csv << "\n";
   for (const auto& g : report.groups) {
-    csv << g.scenario << "," << g.solver << "," << suite.budgets[g.budget].label() << "," << g.runs << "," << g.feasible << ","
-        << g.certified << "," << g.errors << "," << csv_number(static_cast<double>(g.feasible) / static_cast<double>(g.runs)) << ","
-        << csv_number(static_cast<double>(g.certified) / static_cast<double>(g.runs)) << "," << csv_number(g.best) << ","
-        << csv_number(g.q1) << "," << csv_number(g.median) << "," << csv_number(g.q3) << "," << csv_number(g.worst) << ","
-        << csv_number(g.median_evaluations) << "," << csv_number(g.median_seconds);
+    csv << g.scenario << "," << g.solver << "," << suite.budgets[g.budget].label() << "," << g.runs << "," << g.feasible
+        << "," << g.certified << "," << g.errors << ","
+        << csv_number(static_cast<double>(g.feasible) / static_cast<double>(g.runs)) << ","
+        << csv_number(static_cast<double>(g.certified) / static_cast<double>(g.runs)) << "," << csv_number(g.best)
+        << "," << csv_number(g.q1) << "," << csv_number(g.median) << "," << csv_number(g.q3) << ","
+        << csv_number(g.worst) << "," << csv_number(g.median_evaluations) << "," << csv_number(g.median_seconds);
     for (std::int64_t c : suite.checkpoints) {
-      const auto it = std::find_if(g.fixed_budget.begin(), g.fixed_budget.end(), [&](const auto& p) { return p.first == c; });
+      const auto it =
+          std::find_if(g.fixed_budget.begin(), g.fixed_budget.end(), [&](const auto& p) { return p.first == c; });
       csv << "," << (it == g.fixed_budget.end() ? "" : csv_number(it->second));
     }
     for (std::size_t i = 0; i < suite.targets.size(); ++i) {
       if (i < g.fixed_target.size())
-        csv << "," << csv_number(g.fixed_target[i].ert_evaluations) << "," << csv_number(g.fixed_target[i].ert_seconds) << ","
-            << g.fixed_target[i].successes;
+        csv << "," << csv_number(g.fixed_target[i].ert_evaluations) << "," << csv_number(g.fixed_target[i].ert_seconds)
+            << "," << g.fixed_target[i].successes;
       else
         csv << ",,,";
     }
     if (g.fronts > 0)
-      csv << "," << g.fronts << "," << csv_number(g.hv_best) << "," << csv_number(g.hv_q1) << "," << csv_number(g.hv_median) << ","
-          << csv_number(g.hv_q3) << "," << csv_number(g.hv_worst) << ","
+      csv << "," << g.fronts << "," << csv_number(g.hv_best) << "," << csv_number(g.hv_q1) << ","
+          << csv_number(g.hv_median) << "," << csv_number(g.hv_q3) << "," << csv_number(g.hv_worst)
+          << ","
           // "f_theta,f_c" as two columns; both empty when the runs' references differ
           << (g.hv_reference.find(',') != std::string::npos ? g.hv_reference : std::string(",")) << ","
           << csv_number(g.median_front_size) << "," << csv_number(g.median_front_best) << ","
@@ -279,11 +292,15 @@ void write_report(const Suite& suite, const std::vector<RunRecord>& runs, const 
   // summary.md
   std::ostringstream md;
   md << "# Bench: " << suite.name << "\n\n"
-     << runs.size() << " runs of " << enumerate_runs(suite).size() << " (suite hash " << suite.hash << "). Fitness F is the paper's"
-     << " eq. (13), minimized; an infeasible run counts as F = 0. Targets are the best-known value times (1 - gap).\n\n";
+     << runs.size() << " runs of " << enumerate_runs(suite).size() << " (suite hash " << suite.hash
+     << "). Fitness F is the paper's"
+     << " eq. (13), minimized; an infeasible run counts as F = 0. Targets are the best-known value times (1 - "
+        "gap).\n\n";
   // scripts/bench_stats.py replaces this block with the significance tests and intervals.
-  md << "<!-- bench_stats:begin -->\n*Significance tests, confidence intervals and the critical-difference diagram are not"
-        " computed for this folder yet: they need python3 with SciPy (see docs/bench.md); then run `sextic bench summarize"
+  md << "<!-- bench_stats:begin -->\n*Significance tests, confidence intervals and the critical-difference diagram are "
+        "not"
+        " computed for this folder yet: they need python3 with SciPy (see docs/bench.md); then run `sextic bench "
+        "summarize"
         " DIR`.*\n<!-- bench_stats:end -->\n\n";
   md << "## Aggregate ranks\n\nMean rank over scenarios and budgets (1 = best), by median final F and by ERT to the "
      << (suite.targets.empty() ? 0.0 : suite.targets[suite.targets.size() / 2]) << " gap target.\n\n"
@@ -300,14 +317,17 @@ void write_report(const Suite& suite, const std::vector<RunRecord>& runs, const 
     md << "|\n";
     for (const auto& g : report.groups) {
       if (g.scenario != scenario) continue;
-      md << "| " << g.solver << " | " << suite.budgets[g.budget].label() << " | " << g.feasible << "/" << g.runs << " | "
-         << g.certified << "/" << g.runs << " | " << fmt(g.best) << " | " << fmt(g.q1) << " | " << fmt(g.median) << " | "
-         << fmt(g.q3) << " | " << fmt(g.worst) << " | " << fmt(g.median_evaluations, 0) << " | "
-         << fmt(1000 * g.median_seconds, 1) << " ms";
+      md << "| " << g.solver << " | " << suite.budgets[g.budget].label() << " | " << g.feasible << "/" << g.runs
+         << " | " << g.certified << "/" << g.runs << " | " << fmt(g.best) << " | " << fmt(g.q1) << " | "
+         << fmt(g.median) << " | " << fmt(g.q3) << " | " << fmt(g.worst) << " | " << fmt(g.median_evaluations, 0)
+         << " | " << fmt(1000 * g.median_seconds, 1) << " ms";
       for (std::size_t i = 0; i < suite.targets.size(); ++i) {
-        if (i >= g.fixed_target.size()) md << " | -";
-        else md << " | " << (g.fixed_target[i].successes ? fmt(g.fixed_target[i].ert_evaluations, 0) : std::string("never")) << " ("
-                << g.fixed_target[i].successes << "/" << g.runs << ")";
+        if (i >= g.fixed_target.size())
+          md << " | -";
+        else
+          md << " | "
+             << (g.fixed_target[i].successes ? fmt(g.fixed_target[i].ert_evaluations, 0) : std::string("never")) << " ("
+             << g.fixed_target[i].successes << "/" << g.runs << ")";
       }
       md << " |\n";
     }
@@ -315,16 +335,21 @@ void write_report(const Suite& suite, const std::vector<RunRecord>& runs, const 
     for (const auto& g : report.groups) {
       if (g.scenario != scenario || g.fronts == 0) continue;
       if (!fronts)
-        md << "\nMulti-objective runs, over (f_theta, f_c): the front's hypervolume (higher is better; a failed run counts as"
-              " 0) against the reference point (f_theta rad, f_c mm), the front's size, its best F and its best certified F"
+        md << "\nMulti-objective runs, over (f_theta, f_c): the front's hypervolume (higher is better; a failed run "
+              "counts as"
+              " 0) against the reference point (f_theta rad, f_c mm), the front's size, its best F and its best "
+              "certified F"
               " (0 when no point is certified), medians over the runs:\n\n"
               "| solver | budget | fronts | hypervolume: best | Q1 | median | Q3 | worst | reference | front size |"
               " best F on the front | best certified F |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
       fronts = true;
       md << "| " << g.solver << " | " << suite.budgets[g.budget].label() << " | " << g.fronts << "/" << g.runs << " | "
-         << fmt(g.hv_best, 2) << " | " << fmt(g.hv_q1, 2) << " | " << fmt(g.hv_median, 2) << " | " << fmt(g.hv_q3, 2) << " | "
-         << fmt(g.hv_worst, 2) << " | " << reference_text(g.hv_reference) << " | " << fmt(g.median_front_size, 1) << " | "
-         << fmt(g.median_front_best) << " | " << (std::isnan(g.median_front_best_certified) ? std::string("not checked") : fmt(g.median_front_best_certified)) << " |\n";
+         << fmt(g.hv_best, 2) << " | " << fmt(g.hv_q1, 2) << " | " << fmt(g.hv_median, 2) << " | " << fmt(g.hv_q3, 2)
+         << " | " << fmt(g.hv_worst, 2) << " | " << reference_text(g.hv_reference) << " | "
+         << fmt(g.median_front_size, 1) << " | " << fmt(g.median_front_best) << " | "
+         << (std::isnan(g.median_front_best_certified) ? std::string("not checked")
+                                                       : fmt(g.median_front_best_certified))
+         << " |\n";
     }
     bool header = false;
     for (const auto& g : report.groups) {
@@ -361,9 +386,11 @@ void write_report(const Suite& suite, const std::vector<RunRecord>& runs, const 
       for (std::size_t b = 0; b < suite.budgets.size(); ++b) {
         std::vector<const RunRecord*> group;
         for (const auto& r : runs)
-          if (r.scenario == scenario.name && r.solver == solver.label && r.budget == static_cast<std::int64_t>(b)) group.push_back(&r);
+          if (r.scenario == scenario.name && r.solver == solver.label && r.budget == static_cast<std::int64_t>(b))
+            group.push_back(&r);
         if (group.empty()) continue;
-        std::sort(group.begin(), group.end(), [](const auto* a, const auto* c) { return a->seed_index < c->seed_index; });
+        std::sort(group.begin(), group.end(),
+                  [](const auto* a, const auto* c) { return a->seed_index < c->seed_index; });
         ++planners;
         body << solver.label << (suite.budgets.size() > 1 ? "_b" + std::to_string(b) : "") << "\n"
              << "2 common properties\n"
@@ -374,11 +401,13 @@ void write_report(const Suite& suite, const std::vector<RunRecord>& runs, const 
              << group.size() << " runs\n";
         for (const auto* r : group)
           body << csv_number(r->wall_seconds) << "; " << (r->feasible ? 1 : 0) << "; " << csv_number(r->fitness) << "; "
-               << r->evaluations << "; " << csv_number(r->f_theta) << "; " << csv_number(r->f_c) << "; " << (r->certified ? 1 : 0)
-               << "; " << r->seed_index << "; \n";
-        body << "3 progress properties for each run\ntime REAL\nevaluations INTEGER\nbest_fitness REAL\n" << group.size() << " runs\n";
+               << r->evaluations << "; " << csv_number(r->f_theta) << "; " << csv_number(r->f_c) << "; "
+               << (r->certified ? 1 : 0) << "; " << r->seed_index << "; \n";
+        body << "3 progress properties for each run\ntime REAL\nevaluations INTEGER\nbest_fitness REAL\n"
+             << group.size() << " runs\n";
         for (const auto* r : group) {
-          for (const auto& h : r->history) body << csv_number(h.seconds) << "," << h.evaluations << "," << csv_number(h.best_fitness) << ",;";
+          for (const auto& h : r->history)
+            body << csv_number(h.seconds) << "," << h.evaluations << "," << csv_number(h.best_fitness) << ",;";
           body << "\n";
         }
         body << ".\n";
@@ -389,7 +418,8 @@ void write_report(const Suite& suite, const std::vector<RunRecord>& runs, const 
         << suite.budgets.front().max_seconds << " seconds per run\n0 MB per run\n"
         << suite.seeds << " runs per planner\n"
         << csv_number(total) << " seconds spent to collect the data\n0 enum types\n"
-        << planners << " planners\n" << body.str();
+        << planners << " planners\n"
+        << body.str();
     write_file(out_dir / "ompl" / (scenario.name + ".log"), log.str());
   }
 }

@@ -45,7 +45,8 @@ std::vector<std::filesystem::path> expand(const Reader& r, const YAML::Node& nod
   std::vector<std::filesystem::path> found;
   std::error_code ec;
   // A suite named without a folder ("suite.yaml") has its scenarios in the current one.
-  const std::filesystem::path folder = pattern.parent_path().empty() ? std::filesystem::path(".") : pattern.parent_path();
+  const std::filesystem::path folder =
+      pattern.parent_path().empty() ? std::filesystem::path(".") : pattern.parent_path();
   for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
     if (fnmatch(pattern.filename().c_str(), entry.path().filename().c_str(), 0) == 0) found.push_back(entry.path());
   if (found.empty()) r.fail(node, field, "no scenario file matches " + pattern.string());
@@ -68,8 +69,11 @@ Suite load_suite(const std::filesystem::path& path) {
   Suite suite;
   suite.source = path.string();
   suite.name = root["name"].IsDefined() ? r.text(root["name"], "name") : path.stem().string();
-  if (suite.name.empty() || suite.name == "." || suite.name == ".." || suite.name.find_first_of("/\\") != std::string::npos)
-    r.fail(root["name"], "name", "names the output folder, so it cannot be empty, '.', '..' or contain '/' or '\\', got '" + suite.name + "'");
+  if (suite.name.empty() || suite.name == "." || suite.name == ".." ||
+      suite.name.find_first_of("/\\") != std::string::npos)
+    r.fail(
+        root["name"], "name",
+        "names the output folder, so it cannot be empty, '.', '..' or contain '/' or '\\', got '" + suite.name + "'");
   if (root["seed"].IsDefined()) {
     const std::int64_t seed = r.integer(root["seed"], "seed");
     if (seed < 0) r.fail(root["seed"], "seed", "must not be negative");
@@ -89,7 +93,8 @@ Suite load_suite(const std::filesystem::path& path) {
       Scenario scenario = load_scenario(file);
       if (scenario.name.empty()) scenario.name = file.stem().string();
       if (!names.insert(scenario.name).second)
-        r.fail(scenarios[i], indexed("scenarios", i), "two scenarios are named '" + scenario.name + "' (" + file.string() + ")");
+        r.fail(scenarios[i], indexed("scenarios", i),
+               "two scenarios are named '" + scenario.name + "' (" + file.string() + ")");
       suite.scenario_files.push_back(file);
       suite.scenarios.push_back(std::move(scenario));
     }
@@ -105,25 +110,30 @@ Suite load_suite(const std::filesystem::path& path) {
     if (solver.label.find_first_of("/ \t") != std::string::npos)
       r.fail(solvers[i], field + ".label", "a label has no spaces or '/': it names files and runs");
     if (!labels.insert(solver.label).second)
-      r.fail(solvers[i], field + ".label", "label '" + solver.label + "' is used twice; give each configuration its own");
+      r.fail(solvers[i], field + ".label",
+             "label '" + solver.label + "' is used twice; give each configuration its own");
     solver.options = sextic::detail::read_options(r, solvers[i]["options"], field + ".options");
     // Check the name and options now, not an hour into the bench.
     const OptimizerEntry* entry = OptimizerRegistry::instance().find(solver.optimizer);
-    if (!entry) r.fail(solvers[i]["optimizer"], field + ".optimizer", OptimizerRegistry::instance().unknown(solver.optimizer));
+    if (!entry)
+      r.fail(solvers[i]["optimizer"], field + ".optimizer", OptimizerRegistry::instance().unknown(solver.optimizer));
     (void)entry->build(solver.options, field + ".options");
     suite.solvers.push_back(std::move(solver));
   }
   if (const YAML::Node budgets = root["budgets"]; budgets.IsDefined()) {
-    if (!budgets.IsSequence() || budgets.size() == 0) r.fail(budgets, "budgets", "expected a non-empty list of budgets");
+    if (!budgets.IsSequence() || budgets.size() == 0)
+      r.fail(budgets, "budgets", "expected a non-empty list of budgets");
     for (std::size_t i = 0; i < budgets.size(); ++i) {
       const std::string field = indexed("budgets", i);
       r.check_keys(budgets[i], field, {"max_evaluations", "max_seconds"});
       Budget b;
       if (budgets[i]["max_evaluations"].IsDefined()) {
         b.max_evaluations = r.integer(budgets[i]["max_evaluations"], field + ".max_evaluations");
-        if (b.max_evaluations < 1) r.fail(budgets[i]["max_evaluations"], field + ".max_evaluations", "must be at least 1");
+        if (b.max_evaluations < 1)
+          r.fail(budgets[i]["max_evaluations"], field + ".max_evaluations", "must be at least 1");
       }
-      if (budgets[i]["max_seconds"].IsDefined()) b.max_seconds = r.positive(budgets[i]["max_seconds"], field + ".max_seconds");
+      if (budgets[i]["max_seconds"].IsDefined())
+        b.max_seconds = r.positive(budgets[i]["max_seconds"], field + ".max_seconds");
       suite.budgets.push_back(b);
     }
   } else {
@@ -132,7 +142,8 @@ Suite load_suite(const std::filesystem::path& path) {
   if (const YAML::Node c = root["checkpoints"]; c.IsDefined()) {
     suite.checkpoints.clear();
     for (double v : r.numbers(c, "checkpoints", 0, "evaluation counts")) {
-      if (!(v >= 1) || v != std::floor(v)) r.fail(c, "checkpoints", "each checkpoint is a whole number of evaluations >= 1");
+      if (!(v >= 1) || v != std::floor(v))
+        r.fail(c, "checkpoints", "each checkpoint is a whole number of evaluations >= 1");
       suite.checkpoints.push_back(static_cast<std::int64_t>(v));
     }
   }

@@ -105,7 +105,8 @@ WorkerProcess::~WorkerProcess() { stop_child(); }
 
 void WorkerProcess::start() {
   int in[2], out[2];  // the child's standard input, and its answers
-  if (::pipe2(in, O_CLOEXEC) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+  if (::pipe2(in, O_CLOEXEC) != 0)
+    throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
   if (::pipe2(out, O_CLOEXEC) != 0) {
     ::close(in[0]);
     ::close(in[1]);
@@ -149,7 +150,8 @@ std::string WorkerProcess::stop_child(bool kill) {
   pid_ = -1;
   if (got < 0) return "the worker process could not be waited for";
   if (WIFSIGNALED(status))
-    return "the worker process was killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+    return "the worker process was killed by signal " + std::to_string(WTERMSIG(status)) + " (" +
+           strsignal(WTERMSIG(status)) + ")";
   if (WIFEXITED(status)) return "the worker process exited with status " + std::to_string(WEXITSTATUS(status));
   return "the worker process ended";
 }

@@ -48,7 +48,8 @@ struct LinkObject {
     geometry->radius = radius;
     geometry->lz = std::max((b - a).norm(), 1e-12);
     geometry->computeLocalAABB();
-    object.setTransform(pose(Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), b - a).toRotationMatrix(), 0.5 * (a + b)));
+    object.setTransform(
+        pose(Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), b - a).toRotationMatrix(), 0.5 * (a + b)));
     object.computeAABB();
   }
 };
@@ -121,7 +122,8 @@ FclChecker::~FclChecker() = default;
 namespace {
 // FCL asserts (and aborts the process) on non-finite coordinates; refuse them here instead.
 void require_finite(const Vec3& a, const Vec3& b) {
-  if (!a.allFinite() || !b.allFinite()) throw std::invalid_argument("an arm point is not finite; the fcl checker cannot test it");
+  if (!a.allFinite() || !b.allFinite())
+    throw std::invalid_argument("an arm point is not finite; the fcl checker cannot test it");
 }
 }  // namespace
 
@@ -208,7 +210,8 @@ std::size_t FclChecker::first_collision(const ArmBatch& batch) const {
         }
       }
     };
-    if (group.tree.active()) group.tree.overlapping(swept, earliest);
+    if (group.tree.active())
+      group.tree.overlapping(swept, earliest);
     else
       for (std::size_t o = 0; o < impl_->obstacles.size(); ++o) earliest(o);
   });
@@ -242,7 +245,8 @@ double FclChecker::clearance_lower_bound(std::span<const Vec3> arm) const {
       bound = std::min(bound, b);
     };
     // A node's gap is at most its members' gaps: skipped members cannot lower the minimum.
-    if (group.tree.active()) group.tree.near(Aabb{lo, hi}, kBoundsSlack, bound, lower);
+    if (group.tree.active())
+      group.tree.near(Aabb{lo, hi}, kBoundsSlack, bound, lower);
     else
       for (std::size_t o = 0; o < group.bounds.size(); ++o) lower(o);
   });
@@ -281,7 +285,8 @@ double FclChecker::distance_lower_bound(std::span<const Vec3> arm) const {
 
 CheckerEntry FclChecker::registry_entry() {
   return {"fcl",
-          "exact: each link a capsule (of the link radius, or the robot's capsules) against the true shapes with FCL/libccd "
+          "exact: each link a capsule (of the link radius, or the robot's capsules) against the true shapes with "
+          "FCL/libccd "
           "(bounding boxes first); clearance: exact distance (mm), or minus the depth of the deepest point in contact",
           {},
           [](const World& world, const Options&) { return std::make_unique<FclChecker>(world); }};

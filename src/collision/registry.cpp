@@ -65,8 +65,8 @@ CheckerRegistry& CheckerRegistry::instance() {
   return registry;
 }
 
-std::unique_ptr<CollisionChecker> make_checker(const std::string& name, const World& world,
-                                               const RawOptions& options, const SourceLocation& where) {
+std::unique_ptr<CollisionChecker> make_checker(const std::string& name, const World& world, const RawOptions& options,
+                                               const SourceLocation& where) {
   const CheckerRegistry& registry = CheckerRegistry::instance();
   const CheckerEntry* entry = registry.find(name);
   if (!entry) throw InputError(where, "collision", registry.unknown(name));

@@ -28,7 +28,8 @@ namespace {
     const double vx = bx1[k] - bx0[k], vy = by1[k] - by0[k], vz = bz1[k] - bz0[k];
     const double dx = (ax0[k] + ax1[k]) - (bx0[k] + bx1[k]), dy = (ay0[k] + ay1[k]) - (by0[k] + by1[k]),
                  dz = (az0[k] + az1[k]) - (bz0[k] + bz1[k]);
-    const double limit = std::sqrt(ux * ux + uy * uy + uz * uz) + std::sqrt(vx * vx + vy * vy + vz * vz) + 2.0 * reach + 1e-6;
+    const double limit =
+        std::sqrt(ux * ux + uy * uy + uz * uz) + std::sqrt(vx * vx + vy * vy + vz * vz) + 2.0 * reach + 1e-6;
     near[k] = dx * dx + dy * dy + dz * dz <= limit * limit * (1.0 + 1e-9) ? 1.0 : 0.0;
   }
 }
@@ -52,9 +53,7 @@ __attribute__((target("arch=x86-64-v4"))) void may_touch_avx512(const ArmBatch& 
 }
 #endif
 
-MayTouch may_touch_version() {
-  return SEXTIC_PICK_VERSION(may_touch);
-}
+MayTouch may_touch_version() { return SEXTIC_PICK_VERSION(may_touch); }
 
 }  // namespace
 
@@ -116,9 +115,9 @@ std::size_t SelfCollisionChecker::first_collision(const ArmBatch& batch) const {
     may_touch_(batch, a, b, reach, vector_lanes(first), near);
     for (std::size_t k = 0; k < first; ++k) {
       if (near[k] == 0.0) continue;
-      const double d = segment_pair_distance(batch.point(a.a, k), batch.point(a.b, k), batch.point(b.a, k),
-                                             batch.point(b.b, k))
-                           .distance;
+      const double d =
+          segment_pair_distance(batch.point(a.a, k), batch.point(a.b, k), batch.point(b.a, k), batch.point(b.b, k))
+              .distance;
       if (d - a.radius - b.radius <= 0.0) {  // self_clearance()'s expression: the same verdict
         first = k;
         break;

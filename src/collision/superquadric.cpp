@@ -121,8 +121,9 @@ SuperquadricChecker::SegmentMinimum minimize(const PhiT& phi, double stop_below)
     }
     return g;
   };
-  detail::safeguarded_newton(slope_of_phi, [&](double) { return curvature; }, 0.0, 1.0, g0, -g0 / (g1 - g0),
-                             detail::NewtonSettings{1e-13, 1e-14, 100});
+  detail::safeguarded_newton(
+      slope_of_phi, [&](double) { return curvature; }, 0.0, 1.0, g0, -g0 / (g1 - g0),
+      detail::NewtonSettings{1e-13, 1e-14, 100});
   return {best, best_s};
 }
 
@@ -199,8 +200,10 @@ SuperquadricChecker::SuperquadricChecker(const World& world, bool conservative)
       shape.to_local = rotation.transpose();
       // Every point with sum |u_k|^e_k <= 1 has |u_k| <= 1: the box of half-extents h contains the
       // superquadric (for a sphere, the sphere itself is tighter).
-      if (round) shape.bound = Sphere{shape.center, shape.half.x()};
-      else shape.bound = Box{shape.center, 2.0 * shape.half, rotation};
+      if (round)
+        shape.bound = Sphere{shape.center, shape.half.x()};
+      else
+        shape.bound = Box{shape.center, 2.0 * shape.half, rotation};
       // The local box [-h, h] rotated into the base frame: its extent on axis i is sum_j |R_ij| h_j.
       const Vec3 extent = rotation.cwiseAbs() * shape.half;
       shape.world_bounds = Aabb{shape.center - extent, shape.center + extent};
@@ -229,13 +232,14 @@ SuperquadricChecker::SuperquadricChecker(const World& world, bool conservative)
     sets_.push_back(std::move(set));
   }
   // The bounds at the largest radius hold those at every other.
-  const std::size_t widest = static_cast<std::size_t>(
-      std::max_element(links_.radii().begin(), links_.radii().end()) - links_.radii().begin());
+  const std::size_t widest =
+      static_cast<std::size_t>(std::max_element(links_.radii().begin(), links_.radii().end()) - links_.radii().begin());
   for (const Shape& shape : sets_[widest].shapes) contact_bounds_.push_back(shape.world_bounds);
 }
 
 SuperquadricChecker::SegmentMinimum SuperquadricChecker::segment_minimum(const Vec3& a, const Vec3& b,
-                                                                         std::size_t obstacle, std::size_t group) const {
+                                                                         std::size_t obstacle,
+                                                                         std::size_t group) const {
   ++obstacle_tests();
   const Shape& shape = sets_.at(group).shapes.at(obstacle);
   const Vec3 la = shape.to_local * (a - shape.center);
@@ -256,13 +260,15 @@ bool SuperquadricChecker::segment_hits(const Vec3& a, const Vec3& b, const Shape
   // The surface lies inside the box of half-extents h, so a segment whose bounding box misses
   // that box misses the surface.
   for (int axis = 0; axis < 3; ++axis)
-    if (std::min(la[axis], lb[axis]) > shape.half[axis] || std::max(la[axis], lb[axis]) < -shape.half[axis]) return false;
+    if (std::min(la[axis], lb[axis]) > shape.half[axis] || std::max(la[axis], lb[axis]) < -shape.half[axis])
+      return false;
   return segment_meets_surface(la, lb, shape);
 }
 
 bool SuperquadricChecker::segment_meets_surface(const Vec3& la, const Vec3& lb, const Shape& shape) {
   ++obstacle_tests();
-  return minimize(la.cwiseProduct(shape.inv_half), (lb - la).cwiseProduct(shape.inv_half), shape.exponent, 1.0).value <= 1.0;
+  return minimize(la.cwiseProduct(shape.inv_half), (lb - la).cwiseProduct(shape.inv_half), shape.exponent, 1.0).value <=
+         1.0;
 }
 
 namespace {
@@ -305,18 +311,20 @@ struct LocalFrame {
 }
 
 using LocalCandidates = void (*)(const ArmBatch&, std::size_t, std::size_t, const LocalFrame&, std::size_t,
-                                 double (&)[2][kBatchSamples], double (&)[2][kBatchSamples], double (&)[2][kBatchSamples],
-                                 int*);
+                                 double (&)[2][kBatchSamples], double (&)[2][kBatchSamples],
+                                 double (&)[2][kBatchSamples], int*);
 
-void local_candidates_baseline(const ArmBatch& batch, std::size_t a, std::size_t b, const LocalFrame& f, std::size_t lanes,
-                               double (&lx)[2][kBatchSamples], double (&ly)[2][kBatchSamples],
+void local_candidates_baseline(const ArmBatch& batch, std::size_t a, std::size_t b, const LocalFrame& f,
+                               std::size_t lanes, double (&lx)[2][kBatchSamples], double (&ly)[2][kBatchSamples],
                                double (&lz)[2][kBatchSamples], int* candidate) {
   local_candidates_body(batch, a, b, f, lanes, lx, ly, lz, candidate);
 }
 #if SEXTIC_VECTOR_VERSIONS
-__attribute__((target("arch=x86-64-v3"))) void local_candidates_avx2(
-    const ArmBatch& batch, std::size_t a, std::size_t b, const LocalFrame& f, std::size_t lanes,
-    double (&lx)[2][kBatchSamples], double (&ly)[2][kBatchSamples], double (&lz)[2][kBatchSamples], int* candidate) {
+__attribute__((target("arch=x86-64-v3"))) void local_candidates_avx2(const ArmBatch& batch, std::size_t a,
+                                                                     std::size_t b, const LocalFrame& f,
+                                                                     std::size_t lanes, double (&lx)[2][kBatchSamples],
+                                                                     double (&ly)[2][kBatchSamples],
+                                                                     double (&lz)[2][kBatchSamples], int* candidate) {
   local_candidates_body(batch, a, b, f, lanes, lx, ly, lz, candidate);
 }
 __attribute__((target("arch=x86-64-v4"))) void local_candidates_avx512(
@@ -326,14 +334,12 @@ __attribute__((target("arch=x86-64-v4"))) void local_candidates_avx512(
 }
 #endif
 
-LocalCandidates local_candidates_version() {
-  return SEXTIC_PICK_VERSION(local_candidates);
-}
+LocalCandidates local_candidates_version() { return SEXTIC_PICK_VERSION(local_candidates); }
 
 }  // namespace
 
-void SuperquadricChecker::first_collision_with(const ArmBatch& batch, std::size_t a, std::size_t b,
-                                               const Shape& shape, std::size_t& first) const {
+void SuperquadricChecker::first_collision_with(const ArmBatch& batch, std::size_t a, std::size_t b, const Shape& shape,
+                                               std::size_t& first) const {
   static const LocalCandidates local_candidates = local_candidates_version();
   alignas(64) double lx[2][kBatchSamples], ly[2][kBatchSamples], lz[2][kBatchSamples];
   alignas(64) int candidate[kBatchSamples];
@@ -346,7 +352,8 @@ void SuperquadricChecker::first_collision_with(const ArmBatch& batch, std::size_
   local_candidates(batch, a, b, frame, vector_lanes(first), lx, ly, lz, candidate);
   // Only samples before the earliest hit found so far can change the answer.
   for (std::size_t k = 0; k < first; ++k)
-    if (candidate[k] && segment_meets_surface(Vec3(lx[0][k], ly[0][k], lz[0][k]), Vec3(lx[1][k], ly[1][k], lz[1][k]), shape)) {
+    if (candidate[k] &&
+        segment_meets_surface(Vec3(lx[0][k], ly[0][k], lz[0][k]), Vec3(lx[1][k], ly[1][k], lz[1][k]), shape)) {
       first = k;
       break;
     }
@@ -402,9 +409,8 @@ bool SuperquadricChecker::in_collision(std::span<const Vec3> arm) const {
     const ShapeSet& set = sets_[group];
     if (set.tree.active()) {
       // A segment whose box misses a shape's cube misses the box segment_hits() tests first.
-      set.tree.overlapping(segment_box(arm[i], arm[j]), [&](std::size_t k) {
-        hit = hit || segment_hits(arm[i], arm[j], set.shapes[k]);
-      });
+      set.tree.overlapping(segment_box(arm[i], arm[j]),
+                           [&](std::size_t k) { hit = hit || segment_hits(arm[i], arm[j], set.shapes[k]); });
       return;
     }
     for (const Shape& shape : set.shapes)

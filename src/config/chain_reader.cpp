@@ -16,7 +16,8 @@ Rigid read_pose(const Reader& r, const YAML::Node& node, const std::string& fiel
     const auto v = r.numbers(xyz, field + ".xyz", 3, "coordinates (mm)");
     for (std::size_t k = 0; k < 3; ++k)
       if (std::abs(v[k]) > kWorkspaceMm)
-        r.fail(xyz[k], indexed(field + ".xyz", k), "must be within the workspace, |x| <= 1e6 mm, got " + xyz[k].Scalar());
+        r.fail(xyz[k], indexed(field + ".xyz", k),
+               "must be within the workspace, |x| <= 1e6 mm, got " + xyz[k].Scalar());
     pose.translation = Vec3(v[0], v[1], v[2]);
   }
   if (const YAML::Node rpy = node["rpy"]; rpy.IsDefined()) {
@@ -43,10 +44,14 @@ Robot read_chain_robot(const Reader& r, const YAML::Node& node) {
     joint.child = j["child"].IsDefined() ? r.text(j["child"], field + ".child") : "link" + std::to_string(i + 1);
     if (const YAML::Node t = j["type"]; t.IsDefined()) {
       const std::string type = r.text(t, field + ".type");
-      if (type == "revolute") joint.type = JointType::revolute;
-      else if (type == "continuous") joint.type = JointType::continuous;
-      else if (type == "fixed") joint.type = JointType::fixed;
-      else r.fail(t, field + ".type", "'" + type + "' is not one of: revolute, continuous, fixed");
+      if (type == "revolute")
+        joint.type = JointType::revolute;
+      else if (type == "continuous")
+        joint.type = JointType::continuous;
+      else if (type == "fixed")
+        joint.type = JointType::fixed;
+      else
+        r.fail(t, field + ".type", "'" + type + "' is not one of: revolute, continuous, fixed");
     }
     YAML::Node pose;
     if (j["xyz"].IsDefined()) pose["xyz"] = j["xyz"];
@@ -56,7 +61,8 @@ Robot read_chain_robot(const Reader& r, const YAML::Node& node) {
       const auto v = r.numbers(a, field + ".axis", 3, "components");
       joint.axis = Vec3(v[0], v[1], v[2]);
       const double norm = joint.axis.norm();
-      if (!(norm > 0.0) || !std::isfinite(norm)) r.fail(a, field + ".axis", "the axis must be a finite direction, not zero");
+      if (!(norm > 0.0) || !std::isfinite(norm))
+        r.fail(a, field + ".axis", "the axis must be a finite direction, not zero");
     }
     if (const YAML::Node l = j["limit"]; l.IsDefined() && !l.IsNull()) {
       if (joint.type != JointType::revolute) r.fail(l, field + ".limit", "only a revolute joint has position limits");

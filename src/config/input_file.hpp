@@ -24,10 +24,14 @@ inline std::pair<int, int> first_invalid_utf8(const std::string& text, unsigned 
     const auto c = static_cast<unsigned char>(text[i]);
     std::size_t length = 0;
     std::uint32_t code = 0;
-    if (c < 0x80) length = 1, code = c;
-    else if ((c & 0xE0) == 0xC0) length = 2, code = c & 0x1Fu;
-    else if ((c & 0xF0) == 0xE0) length = 3, code = c & 0x0Fu;
-    else if ((c & 0xF8) == 0xF0) length = 4, code = c & 0x07u;
+    if (c < 0x80)
+      length = 1, code = c;
+    else if ((c & 0xE0) == 0xC0)
+      length = 2, code = c & 0x1Fu;
+    else if ((c & 0xF0) == 0xE0)
+      length = 3, code = c & 0x0Fu;
+    else if ((c & 0xF8) == 0xF0)
+      length = 4, code = c & 0x07u;
     bool valid = length > 0 && i + length <= text.size();
     for (std::size_t k = 1; valid && k < length; ++k) {
       const auto next = static_cast<unsigned char>(text[i + k]);
@@ -42,8 +46,10 @@ inline std::pair<int, int> first_invalid_utf8(const std::string& text, unsigned 
       byte = c;
       return {line, column};
     }
-    if (c == '\n') ++line, column = 1;
-    else ++column;
+    if (c == '\n')
+      ++line, column = 1;
+    else
+      ++column;
     i += length;
   }
   return {0, 0};
@@ -60,8 +66,9 @@ inline std::string read_input_file(const std::filesystem::path& path, const std:
     throw InputError(file, "", "is not a regular file (a device, pipe or socket?), not a " + what);
   const auto size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxInputBytes)
-    throw InputError(file, "", "is " + std::to_string(size) + " bytes; a " + what + " is at most " +
-                                   std::to_string(kMaxInputBytes >> 20) + " MB (docs/reliability.md)");
+    throw InputError(file, "",
+                     "is " + std::to_string(size) + " bytes; a " + what + " is at most " +
+                         std::to_string(kMaxInputBytes >> 20) + " MB (docs/reliability.md)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(file, "", "cannot open the file");
   std::ostringstream text;
@@ -69,13 +76,14 @@ inline std::string read_input_file(const std::filesystem::path& path, const std:
   if (in.bad()) throw InputError(file, "", "cannot read the file");
   // The file may have grown since file_size.
   if (text.str().size() > kMaxInputBytes)
-    throw InputError(file, "", "is over " + std::to_string(kMaxInputBytes >> 20) + " MB; a " + what + " is at most that");
+    throw InputError(file, "",
+                     "is over " + std::to_string(kMaxInputBytes >> 20) + " MB; a " + what + " is at most that");
   unsigned char byte = 0;
   if (const auto [line, column] = first_invalid_utf8(text.str(), byte); line > 0) {
     static const char* hex = "0123456789ABCDEF";
-    throw InputError({path.string(), line, column}, "",
-                     std::string("invalid UTF-8 byte 0x") + hex[byte >> 4] + hex[byte & 15] + " (a " + what +
-                         " is UTF-8 text)");
+    throw InputError(
+        {path.string(), line, column}, "",
+        std::string("invalid UTF-8 byte 0x") + hex[byte >> 4] + hex[byte & 15] + " (a " + what + " is UTF-8 text)");
   }
   return text.str();
 }

@@ -82,17 +82,20 @@ Pose read_message_pose(const Reader& r, const YAML::Node& node, const std::strin
          read_tuple(r, r.require(node, "orientation", field), field + ".orientation", {"x", "y", "z", "w"})};
   const double norm = std::sqrt(p.orientation[0] * p.orientation[0] + p.orientation[1] * p.orientation[1] +
                                 p.orientation[2] * p.orientation[2] + p.orientation[3] * p.orientation[3]);
-  if (!(std::abs(norm - 1.0) < 1e-3)) r.fail(node, field + ".orientation", "is not a unit quaternion (norm " + exact(norm) + ")");
+  if (!(std::abs(norm - 1.0) < 1e-3))
+    r.fail(node, field + ".orientation", "is not a unit quaternion (norm " + exact(norm) + ")");
   return p;
 }
 
 // shape_msgs/SolidPrimitive's type: its name or its number.
 std::string primitive_type(const Reader& r, const YAML::Node& node, const std::string& field) {
   const std::string t = r.text(node, field);
-  static const std::map<std::string, std::string> numbered{{"1", "box"}, {"2", "sphere"}, {"3", "cylinder"}, {"4", "cone"}};
+  static const std::map<std::string, std::string> numbered{
+      {"1", "box"}, {"2", "sphere"}, {"3", "cylinder"}, {"4", "cone"}};
   if (const auto it = numbered.find(t); it != numbered.end()) return it->second;
   std::string lower = t;
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return lower;
 }
 
@@ -122,11 +125,13 @@ Scene read_scene(const std::filesystem::path& path, const std::string& name) {
       for (const char* unsupported : {"meshes", "planes"})
         if (const YAML::Node n = o[unsupported]; n.IsDefined() && n.IsSequence() && n.size() > 0)
           r.fail(n, field + "." + unsupported,
-                 std::string("object '") + id + "' has " + unsupported + ": only box, sphere and cylinder primitives are supported");
+                 std::string("object '") + id + "' has " + unsupported +
+                     ": only box, sphere and cylinder primitives are supported");
       const YAML::Node primitives = o["primitives"], poses = o["primitive_poses"];
       const std::size_t count = primitives.IsSequence() ? primitives.size() : 0;
       if (!poses.IsSequence() || poses.size() != count)
-        r.fail(poses.IsDefined() ? poses : o, field + ".primitive_poses", "expected one pose per primitive (" + std::to_string(count) + ")");
+        r.fail(poses.IsDefined() ? poses : o, field + ".primitive_poses",
+               "expected one pose per primitive (" + std::to_string(count) + ")");
       scene.objects.push_back(id);
       out << "* " << id << "\n";
       if (const YAML::Node pose = o["pose"]; pose.IsDefined()) {
@@ -172,7 +177,8 @@ Scene read_scene(const std::filesystem::path& path, const std::string& name) {
     const YAML::Node names = r.require(acm, "entry_names", field), values = r.require(acm, "entry_values", field);
     if (!names.IsSequence()) r.fail(names, field + ".entry_names", "expected a list");
     if (!values.IsSequence() || values.size() != names.size())
-      r.fail(values, field + ".entry_values", "expected " + std::to_string(names.size()) + " rows (one per entry name)");
+      r.fail(values, field + ".entry_values",
+             "expected " + std::to_string(names.size()) + " rows (one per entry name)");
     for (std::size_t i = 0; i < values.size(); ++i) {
       const YAML::Node row = values[i];
       if (!row.IsSequence() || row.size() != names.size())
@@ -202,12 +208,14 @@ Request read_request(const std::filesystem::path& path) {
   const Reader r(path.string());
   r.expect_map(root, "");
   Request q;
-  if (root["group_name"].IsDefined() && !root["group_name"].IsNull()) q.group = r.text(root["group_name"], "group_name");
+  if (root["group_name"].IsDefined() && !root["group_name"].IsNull())
+    q.group = r.text(root["group_name"], "group_name");
   const YAML::Node state = r.require(r.require(root, "start_state", ""), "joint_state", "start_state");
   const YAML::Node names = r.require(state, "name", "start_state.joint_state");
   const YAML::Node positions = r.require(state, "position", "start_state.joint_state");
   if (!names.IsSequence()) r.fail(names, "start_state.joint_state.name", "expected a list of joint names");
-  const std::vector<double> values = r.numbers(positions, "start_state.joint_state.position", names.size(), "positions (one per name)");
+  const std::vector<double> values =
+      r.numbers(positions, "start_state.joint_state.position", names.size(), "positions (one per name)");
   for (std::size_t i = 0; i < names.size(); ++i)
     if (!q.start.emplace(r.text(names[i], indexed("start_state.joint_state.name", i)), values[i]).second)
       r.fail(names[i], indexed("start_state.joint_state.name", i), "duplicated joint");
@@ -217,7 +225,8 @@ Request read_request(const std::filesystem::path& path) {
   const YAML::Node goal = goals[0];
   for (const char* other : {"position_constraints", "orientation_constraints", "visibility_constraints"})
     if (const YAML::Node n = goal[other]; n.IsDefined() && n.IsSequence() && n.size() > 0)
-      r.fail(n, std::string("goal_constraints[0].") + other, "only joint-space goals (joint_constraints) are supported");
+      r.fail(n, std::string("goal_constraints[0].") + other,
+             "only joint-space goals (joint_constraints) are supported");
   const YAML::Node joints = r.require(goal, "joint_constraints", "goal_constraints[0]");
   if (!joints.IsSequence()) r.fail(joints, "goal_constraints[0].joint_constraints", "expected a list");
   for (std::size_t i = 0; i < joints.size(); ++i) {
@@ -252,8 +261,9 @@ double round_up(double t, double step) { return std::ceil(t / step - 1e-9) * ste
 
 std::string describe_pair(const TrajectoryProblem& p, const ExactApproach& a, const std::vector<std::string>& objects) {
   if (a.obstacle >= 0) {
-    const std::string object = static_cast<std::size_t>(a.obstacle) < objects.size() ? objects[static_cast<std::size_t>(a.obstacle)]
-                                                                                  : "obstacle " + std::to_string(a.obstacle);
+    const std::string object = static_cast<std::size_t>(a.obstacle) < objects.size()
+                                   ? objects[static_cast<std::size_t>(a.obstacle)]
+                                   : "obstacle " + std::to_string(a.obstacle);
     return p.link_name(a.link) + " against " + object;
   }
   return p.link_name(a.link) + " against " + p.link_name(a.other_link) + " (self-collision)";
@@ -272,7 +282,7 @@ MbmImport import_motionbenchmaker(const MbmImportSettings& settings) {
   if (!fs::is_directory(settings.set_dir))
     throw std::invalid_argument("'" + settings.set_dir.string() + "' is not a folder of MotionBenchMaker problems");
   const std::string set = settings.set_dir.filename().empty() ? settings.set_dir.parent_path().filename().string()
-                                                               : settings.set_dir.filename().string();
+                                                              : settings.set_dir.filename().string();
   // The problems, in number order.
   std::vector<std::pair<std::string, fs::path>> problems;
   const std::regex scene_name(R"(scene(\d+)\.yaml)");
@@ -304,7 +314,8 @@ MbmImport import_motionbenchmaker(const MbmImportSettings& settings) {
     const std::string name = set + "-" + number;
     const fs::path request_path = settings.set_dir / ("request" + number + ".yaml");
     if (!fs::exists(request_path))
-      throw std::invalid_argument("'" + scene_path.string() + "' has no request file beside it ('" + request_path.string() + "')");
+      throw std::invalid_argument("'" + scene_path.string() + "' has no request file beside it ('" +
+                                  request_path.string() + "')");
     const Request request = read_request(request_path);
     Scene scene = read_scene(scene_path, name);
 
@@ -312,12 +323,14 @@ MbmImport import_motionbenchmaker(const MbmImportSettings& settings) {
       result.base_link = settings.base_link;
       result.tip_link = settings.tip_link;
       if (result.base_link.empty() || result.tip_link.empty()) {
-        if (!srdf) throw std::invalid_argument("give --base and --tip, or --srdf with a chain for the group '" + request.group + "'");
+        if (!srdf)
+          throw std::invalid_argument("give --base and --tip, or --srdf with a chain for the group '" + request.group +
+                                      "'");
         const auto chain = std::find_if(srdf->chains.begin(), srdf->chains.end(),
                                         [&](const Srdf::Chain& c) { return c.group == request.group; });
         if (chain == srdf->chains.end())
-          throw std::invalid_argument("SRDF '" + settings.srdf.string() + "' has no chain for the group '" + request.group +
-                                      "' of '" + request_path.string() + "'");
+          throw std::invalid_argument("SRDF '" + settings.srdf.string() + "' has no chain for the group '" +
+                                      request.group + "' of '" + request_path.string() + "'");
         if (result.base_link.empty()) result.base_link = chain->base_link;
         if (result.tip_link.empty()) result.tip_link = chain->tip_link;
       }
@@ -331,7 +344,8 @@ MbmImport import_motionbenchmaker(const MbmImportSettings& settings) {
         if (j.type != JointType::fixed) moving.push_back(j.name);
       if (!settings.acceleration.empty()) {
         if (settings.acceleration.size() != moving.size())
-          throw std::invalid_argument("--acceleration needs " + std::to_string(moving.size()) + " values (one per moving joint), got " +
+          throw std::invalid_argument("--acceleration needs " + std::to_string(moving.size()) +
+                                      " values (one per moving joint), got " +
                                       std::to_string(settings.acceleration.size()));
         acceleration = settings.acceleration;
         acceleration_note = "as given to the importer";
@@ -346,7 +360,8 @@ MbmImport import_motionbenchmaker(const MbmImportSettings& settings) {
       }
       for (const ChainJoint& j : urdf->robot.joints())
         if (j.type != JointType::fixed && !j.velocity_limit)
-          throw std::invalid_argument("URDF '" + settings.urdf.string() + "': joint '" + j.name + "' has no velocity limit");
+          throw std::invalid_argument("URDF '" + settings.urdf.string() + "': joint '" + j.name +
+                                      "' has no velocity limit");
     }
 
     // Start and goal by joint name.
@@ -354,10 +369,12 @@ MbmImport import_motionbenchmaker(const MbmImportSettings& settings) {
     for (const std::string& joint : moving) {
       const auto s = request.start.find(joint);
       if (s == request.start.end())
-        throw InputError({request_path.string(), 0, 0}, "start_state.joint_state.name", "has no joint '" + joint + "' (a joint of the chain)");
+        throw InputError({request_path.string(), 0, 0}, "start_state.joint_state.name",
+                         "has no joint '" + joint + "' (a joint of the chain)");
       const auto g = request.goal.find(joint);
       if (g == request.goal.end())
-        throw InputError({request_path.string(), 0, 0}, "goal_constraints[0].joint_constraints", "has no joint '" + joint + "'");
+        throw InputError({request_path.string(), 0, 0}, "goal_constraints[0].joint_constraints",
+                         "has no joint '" + joint + "'");
       start.push_back(s->second);
       goal.push_back(g->second);
     }
@@ -406,13 +423,14 @@ MbmImport import_motionbenchmaker(const MbmImportSettings& settings) {
     if (allowed.empty()) {
       y << "  self_collision: true\n";
     } else {
-      y << "  self_collision:\n    # Allowed: the SRDF's disabled pairs and the scene's allowed-collision matrix.\n    allowed:\n";
+      y << "  self_collision:\n    # Allowed: the SRDF's disabled pairs and the scene's allowed-collision matrix.\n    "
+           "allowed:\n";
       for (const auto& [a, b] : allowed) y << "      - [" << a << ", " << b << "]\n";
     }
     y << "\nmotion:\n  start: " << list(start) << "\n  goal: " << list(goal) << "\n  duration: {min: " << exact(t_min)
       << ", max: " << exact(t_max) << "}\n  samples: 101\n\n"
-      << "limits:\n  # Velocities from the URDF; accelerations " << acceleration_note << ".\n  acceleration: " << list(acceleration)
-      << "\n\n"
+      << "limits:\n  # Velocities from the URDF; accelerations " << acceleration_note
+      << ".\n  acceleration: " << list(acceleration) << "\n\n"
       << "trajectory:\n  type: bspline\n  control_points: " << settings.control_points << "\n\n"
       << "fitness:\n  n1: 1\n  n2: 0.005\n\n"
       << "scene: " << name << ".scene\n\n"
@@ -445,8 +463,10 @@ MbmImport import_motionbenchmaker(const MbmImportSettings& settings) {
         }
       }
     }
-    if (invalid.empty()) result.valid.push_back(std::move(imported));
-    else result.invalid.push_back({name, invalid});
+    if (invalid.empty())
+      result.valid.push_back(std::move(imported));
+    else
+      result.invalid.push_back({name, invalid});
   }
   return result;
 }

@@ -93,7 +93,8 @@ class SceneReader {
   [[noreturn]] void fail_here(const std::string& field, const std::string& message) const {
     fail(current_ + 1, column_, field, message);
   }
-  [[noreturn]] void fail(std::size_t line, std::size_t column, const std::string& field, const std::string& message) const {
+  [[noreturn]] void fail(std::size_t line, std::size_t column, const std::string& field,
+                         const std::string& message) const {
     throw InputError(SourceLocation{source_, static_cast<int>(line), static_cast<int>(column)}, field, message);
   }
 
@@ -151,15 +152,17 @@ std::vector<Obstacle> parse_moveit_scene(std::string_view text, const std::strin
       std::vector<double> d;
       if (type == "box") {
         d = r.numbers(3, shape_field + ".dimensions");
-        obstacle = Box{Vec3::Zero(),
-                       Vec3(positive(r, d[0], shape_field), positive(r, d[1], shape_field), positive(r, d[2], shape_field)),
-                       Mat3::Identity()};
+        obstacle =
+            Box{Vec3::Zero(),
+                Vec3(positive(r, d[0], shape_field), positive(r, d[1], shape_field), positive(r, d[2], shape_field)),
+                Mat3::Identity()};
       } else if (type == "sphere") {
         d = r.numbers(1, shape_field + ".dimensions");
         obstacle = Sphere{Vec3::Zero(), positive(r, d[0], shape_field)};
       } else if (type == "cylinder") {
         d = r.numbers(2, shape_field + ".dimensions");  // radius, length (MoveIt's order)
-        obstacle = Cylinder{Vec3::Zero(), positive(r, d[0], shape_field), positive(r, d[1], shape_field), Mat3::Identity()};
+        obstacle =
+            Cylinder{Vec3::Zero(), positive(r, d[0], shape_field), positive(r, d[1], shape_field), Mat3::Identity()};
       } else {
         r.fail_here(shape_field, "shape '" + type + "' of " + field +
                                      " is not supported (box, sphere and cylinder are); replace it by those");
@@ -168,10 +171,12 @@ std::vector<Obstacle> parse_moveit_scene(std::string_view text, const std::strin
       if (r.peek_count() == 4) r.numbers(4, shape_field + ".color");  // the colour, unused
       const Mat3 rotation = object.rotation * local.rotation;
       const Vec3 center = object.rotation * local.position + object.position;
-      std::visit([&](auto& shape) {
-        shape.center = center;
-        if constexpr (requires { shape.rotation; }) shape.rotation = rotation;
-      }, obstacle);
+      std::visit(
+          [&](auto& shape) {
+            shape.center = center;
+            if constexpr (requires { shape.rotation; }) shape.rotation = rotation;
+          },
+          obstacle);
       obstacles.push_back(obstacle);
     }
   }

@@ -24,8 +24,8 @@ namespace {
 
 using detail::describe;
 using detail::indexed;
-using detail::Reader;
 using detail::read_options;
+using detail::Reader;
 
 // A length or coordinate in mm, within the documented workspace (sextic/limits.hpp).
 void check_workspace(const Reader& r, const YAML::Node& node, const std::string& field, double value) {
@@ -58,19 +58,22 @@ void read_link_geometry(const Reader& r, const YAML::Node& node, const UrdfRobot
   const YAML::Node g = node["geometry"];
   if (g.IsDefined()) {
     const std::string kind = r.text(g, "robot.geometry");
-    if (kind == "polyline") polyline = true;
+    if (kind == "polyline")
+      polyline = true;
     else if (kind == "capsules") {
       polyline = false;
       capsules_asked = true;
-    } else r.fail(g, "robot.geometry", "'" + kind + "' is not one of: capsules, polyline");
+    } else
+      r.fail(g, "robot.geometry", "'" + kind + "' is not one of: capsules, polyline");
   }
   std::vector<LinkShape> given;
   const YAML::Node list = node["capsules"];
   if (list.IsDefined()) {
-    if (polyline) r.fail(list, "robot.capsules", "the geometry is the polyline (robot.geometry: polyline); capsules do not apply");
+    if (polyline)
+      r.fail(list, "robot.capsules", "the geometry is the polyline (robot.geometry: polyline); capsules do not apply");
     if (!list.IsSequence() || list.size() == 0)
-      r.fail(list, "robot.capsules", "expected a non-empty list of {link, from, to, radius} or {link, center, radius}, got " +
-                                         describe(list));
+      r.fail(list, "robot.capsules",
+             "expected a non-empty list of {link, from, to, radius} or {link, center, radius}, got " + describe(list));
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string field = indexed("robot.capsules", i);
       const YAML::Node c = list[i];
@@ -105,8 +108,10 @@ void read_link_geometry(const Reader& r, const YAML::Node& node, const UrdfRobot
     };
     for (const std::string& link : urdf.mesh_links)
       if (!named(link))
-        r.fail(node["urdf"], "robot.urdf",
-               "link '" + link + "' has mesh collision geometry: give its capsules in robot.capsules (or use robot.geometry: polyline)");
+        r.fail(
+            node["urdf"], "robot.urdf",
+            "link '" + link +
+                "' has mesh collision geometry: give its capsules in robot.capsules (or use robot.geometry: polyline)");
     for (const LinkShape& shape : urdf.shapes)
       if (!named(shape.link)) shapes.push_back(shape);
     shapes.insert(shapes.end(), given.begin(), given.end());
@@ -114,9 +119,10 @@ void read_link_geometry(const Reader& r, const YAML::Node& node, const UrdfRobot
   const YAML::Node padding = node["padding"];
   if (!shapes.empty()) {
     if (lr.IsDefined())
-      r.fail(lr, "robot.link_radius",
-             "is the polyline's radius, and the geometry here is capsules (robot.capsules, or robot.geometry: capsules); "
-             "use robot.padding to grow every capsule");
+      r.fail(
+          lr, "robot.link_radius",
+          "is the polyline's radius, and the geometry here is capsules (robot.capsules, or robot.geometry: capsules); "
+          "use robot.padding to grow every capsule");
     const double pad = padding.IsDefined() ? r.non_negative(padding, "robot.padding") : 0.0;
     if (padding.IsDefined()) check_workspace(r, padding, "robot.padding", pad);
     for (LinkShape& shape : shapes) shape.radius += pad;
@@ -128,7 +134,8 @@ void read_link_geometry(const Reader& r, const YAML::Node& node, const UrdfRobot
   } else if (capsules_asked) {
     r.fail(g, "robot.geometry", "the robot has no capsules: give robot.capsules, or a URDF with collision geometry");
   } else if (padding.IsDefined()) {
-    r.fail(padding, "robot.padding", "grows capsules, and this robot has none (its geometry is the polyline with link_radius)");
+    r.fail(padding, "robot.padding",
+           "grows capsules, and this robot has none (its geometry is the polyline with link_radius)");
   }
   const YAML::Node self = node["self_collision"];
   if (!self.IsDefined()) return;
@@ -137,23 +144,28 @@ void read_link_geometry(const Reader& r, const YAML::Node& node, const UrdfRobot
   if (self.IsMap()) {
     r.check_keys(self, "robot.self_collision", {"allowed"});
     if (const YAML::Node a = self["allowed"]; a.IsDefined()) {
-      if (!a.IsSequence()) r.fail(a, "robot.self_collision.allowed", "expected a list of [link, link] pairs, got " + describe(a));
+      if (!a.IsSequence())
+        r.fail(a, "robot.self_collision.allowed", "expected a list of [link, link] pairs, got " + describe(a));
       for (std::size_t i = 0; i < a.size(); ++i) {
         const std::string field = indexed("robot.self_collision.allowed", i);
-        if (!a[i].IsSequence() || a[i].size() != 2) r.fail(a[i], field, "expected a pair [link, link], got " + describe(a[i]));
+        if (!a[i].IsSequence() || a[i].size() != 2)
+          r.fail(a[i], field, "expected a pair [link, link], got " + describe(a[i]));
         allowed.emplace_back(r.text(a[i][0], indexed(field, 0)), r.text(a[i][1], indexed(field, 1)));
       }
     }
   } else {
     const std::string flag = r.text(self, "robot.self_collision");
-    if (flag == "false") on = false;
+    if (flag == "false")
+      on = false;
     else if (flag != "true")
-      r.fail(self, "robot.self_collision", "expected true, false or {allowed: [[link, link], ...]}, got '" + flag + "'");
+      r.fail(self, "robot.self_collision",
+             "expected true, false or {allowed: [[link, link], ...]}, got '" + flag + "'");
   }
   if (!on) return;
   if (s.capsules.empty())
-    r.fail(self, "robot.self_collision",
-           "needs capsules (robot.capsules or a URDF with collision geometry): the polyline's segments belong to no link");
+    r.fail(
+        self, "robot.self_collision",
+        "needs capsules (robot.capsules or a URDF with collision geometry): the polyline's segments belong to no link");
   try {
     s.self_pairs = self_collision_pairs(s.robot, s.capsules, allowed);
   } catch (const std::invalid_argument& e) {
@@ -197,16 +209,19 @@ Robot read_robot(const Reader& r, const YAML::Node& node, double& link_radius, U
   DhConvention convention = DhConvention::modified;
   if (const YAML::Node c = node["convention"]; c.IsDefined()) {
     const std::string name = r.text(c, "robot.convention");
-    if (name == "modified") convention = DhConvention::modified;
-    else if (name == "standard") convention = DhConvention::standard;
-    else r.fail(c, "robot.convention", "'" + name + "' is not one of: modified, standard");
+    if (name == "modified")
+      convention = DhConvention::modified;
+    else if (name == "standard")
+      convention = DhConvention::standard;
+    else
+      r.fail(c, "robot.convention", "'" + name + "' is not one of: modified, standard");
   }
   const YAML::Node dh = r.require(node, "dh", "robot");
   if (!dh.IsSequence() || dh.size() == 0)
     r.fail(dh, "robot.dh", "expected a non-empty list of DH rows, got " + describe(dh));
   if (dh.size() > kMaxJoints)
-    r.fail(dh, "robot.dh", "at most " + std::to_string(kMaxJoints) + " joints are supported, got " +
-                               std::to_string(dh.size()));
+    r.fail(dh, "robot.dh",
+           "at most " + std::to_string(kMaxJoints) + " joints are supported, got " + std::to_string(dh.size()));
   std::vector<DhRow> rows;
   for (std::size_t i = 0; i < dh.size(); ++i) {
     const std::string field = indexed("robot.dh", i);
@@ -305,8 +320,8 @@ void check_within_limits(const Reader& r, const YAML::Node& node, const std::str
     const auto& limit = robot.joint_limits()[i];
     if (limit && (q[i] < limit->lower || q[i] > limit->upper)) {
       std::ostringstream msg;
-      msg << "joint " << i + 1 << " angle " << q[i] << " is outside its limits [" << limit->lower
-          << ", " << limit->upper << "]";
+      msg << "joint " << i + 1 << " angle " << q[i] << " is outside its limits [" << limit->lower << ", "
+          << limit->upper << "]";
       r.fail(node[i], indexed(field, i), msg.str());
     }
   }
@@ -356,12 +371,14 @@ void read_trajectory(const Reader& r, const YAML::Node& root, Scenario& s) {
     upper = per_coefficient("upper");
     for (std::size_t i = 0; i < kk; ++i)
       if (!(lower[i] < upper[i]))
-        r.fail(b, "trajectory.bounds", "lower bound of coefficient " + std::to_string(i + 1) + " must be below its upper bound");
+        r.fail(b, "trajectory.bounds",
+               "lower bound of coefficient " + std::to_string(i + 1) + " must be below its upper bound");
     // Every basis function is at most 1 in size, so a coefficient adds at most its own size in rad.
     for (std::size_t i = 0; i < kk; ++i)
       if (std::max(std::abs(lower[i]), std::abs(upper[i])) > kMaxJointAngle)
-        r.fail(b, "trajectory.bounds", "the bounds of coefficient " + std::to_string(i + 1) +
-                                           " let it add more than 1e4 rad to the joint angle");
+        r.fail(
+            b, "trajectory.bounds",
+            "the bounds of coefficient " + std::to_string(i + 1) + " let it add more than 1e4 rad to the joint angle");
   }
   for (std::size_t j = 0; j < n; ++j)
     for (std::size_t i = 0; i < kk; ++i) {
@@ -379,15 +396,17 @@ void read_trajectory(const Reader& r, const YAML::Node& root, Scenario& s) {
 
 Scenario read_scenario(const Reader& r, const YAML::Node& root) {
   if (!root.IsDefined() || root.IsNull()) r.fail(root, "", "the file is empty");
-  r.check_keys(root, "", {"name", "robot", "motion", "limits", "fitness", "obstacles", "bounds", "trajectory",
-                          "collision", "collision_time", "certify_tolerance", "optimizer", "budget", "best_known", "scene"});
+  r.check_keys(root, "",
+               {"name", "robot", "motion", "limits", "fitness", "obstacles", "bounds", "trajectory", "collision",
+                "collision_time", "certify_tolerance", "optimizer", "budget", "best_known", "scene"});
   Scenario s;
   s.source = r.file();
   if (const YAML::Node n = root["name"]; n.IsDefined()) {
     s.name = r.text(n, "name");
     // The name is a folder of the default output path: it may not leave results/.
     if (s.name.empty() || s.name == "." || s.name == ".." || s.name.find_first_of("/\\") != std::string::npos)
-      r.fail(n, "name", "names the output folder, so it cannot be empty, '.', '..' or contain '/' or '\\', got '" + s.name + "'");
+      r.fail(n, "name",
+             "names the output folder, so it cannot be empty, '.', '..' or contain '/' or '\\', got '" + s.name + "'");
   }
   const YAML::Node robot_node = r.require(root, "robot", "");
   UrdfRobot urdf;
@@ -429,7 +448,8 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
   if (const YAML::Node m = motion["samples"]; m.IsDefined()) {
     const std::int64_t samples = r.integer(m, "motion.samples");
     if (samples < 2) r.fail(m, "motion.samples", "at least 2 samples are needed, got " + m.Scalar());
-    if (samples > static_cast<std::int64_t>(kMaxSamples)) r.fail(m, "motion.samples", "at most " + std::to_string(kMaxSamples) + " samples, got " + m.Scalar());
+    if (samples > static_cast<std::int64_t>(kMaxSamples))
+      r.fail(m, "motion.samples", "at most " + std::to_string(kMaxSamples) + " samples, got " + m.Scalar());
     s.samples = static_cast<std::size_t>(samples);
   }
 
@@ -454,16 +474,18 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
                              : r.per_joint(r.require(limits, "acceleration", "limits"), "limits.acceleration", n);
   for (std::size_t i = 0; i < n; ++i) {
     if (!(s.velocity_limit[i] > 0.0)) r.fail(limits["velocity"], "limits.velocity", "must be positive");
-    if (!(s.acceleration_limit[i] > 0.0))
-      r.fail(limits["acceleration"], "limits.acceleration", "must be positive");
+    if (!(s.acceleration_limit[i] > 0.0)) r.fail(limits["acceleration"], "limits.acceleration", "must be positive");
   }
   // The robot's position limits hold over the whole motion unless the file asks for the old check
   // at the start and goal only.
   if (const YAML::Node position = limits["position"]; position.IsDefined()) {
     const std::string mode = r.text(position, "limits.position");
-    if (mode == "continuous") s.position_limits = PositionLimits::continuous;
-    else if (mode == "ends") s.position_limits = PositionLimits::ends;
-    else r.fail(position, "limits.position", "'" + mode + "' is not one of: continuous, ends");
+    if (mode == "continuous")
+      s.position_limits = PositionLimits::continuous;
+    else if (mode == "ends")
+      s.position_limits = PositionLimits::ends;
+    else
+      r.fail(position, "limits.position", "'" + mode + "' is not one of: continuous, ends");
   }
   if (const YAML::Node jerk = limits["jerk"]; jerk.IsDefined() && !jerk.IsNull()) {
     s.jerk_limit = r.per_joint(jerk, "limits.jerk", n);
@@ -518,14 +540,14 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
     s.upper = r.per_joint(r.require(bounds, "upper", "bounds"), "bounds.upper", n);
     for (std::size_t i = 0; i < n; ++i)
       if (!(s.lower[i] < s.upper[i]))
-        r.fail(bounds, "bounds", "lower bound of joint " + std::to_string(i + 1) +
-                                     " must be below its upper bound");
+        r.fail(bounds, "bounds", "lower bound of joint " + std::to_string(i + 1) + " must be below its upper bound");
     // G's term in the joint angle peaks at |G| (T/2)^6: the bounds must keep it a real angle.
     const double peak = std::pow(s.duration / 2.0, 6);
     for (std::size_t i = 0; i < n; ++i)
       if (std::max(std::abs(s.lower[i]), std::abs(s.upper[i])) * peak > kMaxJointAngle) {
         std::ostringstream msg;
-        msg << "the bounds of joint " << i + 1 << " let G add up to " << std::max(std::abs(s.lower[i]), std::abs(s.upper[i])) * peak
+        msg << "the bounds of joint " << i + 1 << " let G add up to "
+            << std::max(std::abs(s.lower[i]), std::abs(s.upper[i])) * peak
             << " rad to the joint angle (|G| (T/2)^6); at most 1e4 rad";
         r.fail(bounds, "bounds", msg.str());
       }
@@ -546,12 +568,14 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
 
   if (const YAML::Node ct = root["collision_time"]; ct.IsDefined()) {
     const std::string mode = r.text(ct, "collision_time");
-    if (mode == "samples") s.collision_time = CollisionTime::samples;
-    else if (mode == "continuous") s.collision_time = CollisionTime::continuous;
-    else r.fail(ct, "collision_time", "'" + mode + "' is not one of: samples, continuous");
+    if (mode == "samples")
+      s.collision_time = CollisionTime::samples;
+    else if (mode == "continuous")
+      s.collision_time = CollisionTime::continuous;
+    else
+      r.fail(ct, "collision_time", "'" + mode + "' is not one of: samples, continuous");
   }
-  if (const YAML::Node tol = root["certify_tolerance"]; tol.IsDefined())
-  {
+  if (const YAML::Node tol = root["certify_tolerance"]; tol.IsDefined()) {
     s.certify_tolerance = r.positive(tol, "certify_tolerance");
     // Checks per motion grow as 1/tolerance: below a micrometre a paper-sized motion needs more
     // than the 2e6 checks certification allows, so it could never certify anything.
@@ -571,15 +595,17 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
     r.check_keys(bk, "best_known", {"fitness", "method", "params"});
     s.best_known = r.number(r.require(bk, "fitness", "best_known"), "best_known.fitness");
     if (bk["method"].IsDefined()) s.best_known_method = r.text(bk["method"], "best_known.method");
-    if (bk["params"].IsDefined()) (void)r.numbers(bk["params"], "best_known.params", s.lower.size(), s.trajectory.kind == FamilyKind::sextic ? "values (one per joint)" : "values (one per decision variable)");
+    if (bk["params"].IsDefined())
+      (void)r.numbers(
+          bk["params"], "best_known.params", s.lower.size(),
+          s.trajectory.kind == FamilyKind::sextic ? "values (one per joint)" : "values (one per decision variable)");
   }
 
   if (const YAML::Node b = root["budget"]; b.IsDefined()) {
     r.check_keys(b, "budget", {"max_evaluations", "max_seconds", "target_fitness"});
     if (b["max_evaluations"].IsDefined()) {
       s.budget.max_evaluations = r.integer(b["max_evaluations"], "budget.max_evaluations");
-      if (s.budget.max_evaluations < 0)
-        r.fail(b["max_evaluations"], "budget.max_evaluations", "must not be negative");
+      if (s.budget.max_evaluations < 0) r.fail(b["max_evaluations"], "budget.max_evaluations", "must not be negative");
     }
     if (b["max_seconds"].IsDefined()) s.budget.max_seconds = r.non_negative(b["max_seconds"], "budget.max_seconds");
     if (b["target_fitness"].IsDefined()) {

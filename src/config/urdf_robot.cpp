@@ -28,7 +28,8 @@ Rigid to_rigid(const urdf::Pose& pose) {
 
 }  // namespace
 
-UrdfRobot load_urdf_model(const std::filesystem::path& file, const std::string& base_link, const std::string& tip_link) {
+UrdfRobot load_urdf_model(const std::filesystem::path& file, const std::string& base_link,
+                          const std::string& tip_link) {
   // Checked like a config file (regular, at most 16 MB, UTF-8): /dev/zero is an error, not a hang.
   std::string text;
   try {
@@ -78,7 +79,8 @@ UrdfRobot load_urdf_model(const std::filesystem::path& file, const std::string& 
     link = j->parent_link_name;
   }
   std::reverse(joints.begin(), joints.end());
-  const auto moving = std::count_if(joints.begin(), joints.end(), [](const ChainJoint& j) { return j.type != JointType::fixed; });
+  const auto moving =
+      std::count_if(joints.begin(), joints.end(), [](const ChainJoint& j) { return j.type != JointType::fixed; });
   if (moving == 0)
     throw std::invalid_argument("URDF '" + file.string() + "': no moving joint between '" + base_link + "' and '" +
                                 tip_link + "'");
@@ -142,14 +144,15 @@ UrdfRobot load_urdf_model(const std::filesystem::path& file, const std::string& 
           }
           case urdf::Geometry::SPHERE: {
             const auto& g = static_cast<const urdf::Sphere&>(*c->geometry);
-            out.shapes.push_back({placement.name, pose.translation, pose.translation, length(g.radius, "sphere radius")});
+            out.shapes.push_back(
+                {placement.name, pose.translation, pose.translation, length(g.radius, "sphere radius")});
             break;
           }
           case urdf::Geometry::BOX: {
             const auto& g = static_cast<const urdf::Box&>(*c->geometry);
-            out.shapes.push_back(box_capsule(placement.name, pose,
-                                             Vec3(length(g.dim.x, "box size"), length(g.dim.y, "box size"),
-                                                  length(g.dim.z, "box size"))));
+            out.shapes.push_back(box_capsule(
+                placement.name, pose,
+                Vec3(length(g.dim.x, "box size"), length(g.dim.y, "box size"), length(g.dim.z, "box size"))));
             break;
           }
           default:

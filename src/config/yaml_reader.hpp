@@ -26,9 +26,7 @@ inline std::string describe(const YAML::Node& node) {
   }
 }
 
-inline std::string indexed(const std::string& field, std::size_t i) {
-  return field + "[" + std::to_string(i) + "]";
-}
+inline std::string indexed(const std::string& field, std::size_t i) { return field + "[" + std::to_string(i) + "]"; }
 
 // Walks the YAML tree and turns every problem into an InputError with file, line, column and the
 // dotted path of the field.
@@ -44,8 +42,7 @@ class Reader {
     return loc;
   }
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
-                         const std::string& message) const {
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& field, const std::string& message) const {
     throw InputError(where(node), field, message);
   }
 
@@ -54,8 +51,7 @@ class Reader {
   }
 
   // Rejects unknown and duplicated keys; `allowed` lists the valid ones.
-  void check_keys(const YAML::Node& map, const std::string& field,
-                  const std::vector<std::string>& allowed) const {
+  void check_keys(const YAML::Node& map, const std::string& field, const std::vector<std::string>& allowed) const {
     expect_map(map, field);
     std::set<std::string> seen;
     for (const auto& item : map) {
@@ -72,8 +68,7 @@ class Reader {
 
   YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& field) const {
     const YAML::Node node = map[key];
-    if (!node.IsDefined() || node.IsNull())
-      fail(map, join(field, key), "missing required field");
+    if (!node.IsDefined() || node.IsNull()) fail(map, join(field, key), "missing required field");
     return node;
   }
 
@@ -114,20 +109,18 @@ class Reader {
     return node.Scalar();
   }
 
-  std::vector<double> numbers(const YAML::Node& node, const std::string& field,
-                              std::size_t expected, const std::string& what) const {
+  std::vector<double> numbers(const YAML::Node& node, const std::string& field, std::size_t expected,
+                              const std::string& what) const {
     if (!node.IsSequence()) fail(node, field, "expected a list of " + what + ", got " + describe(node));
     if (expected != 0 && node.size() != expected)
-      fail(node, field, "expected " + std::to_string(expected) + " " + what + ", got " +
-                            std::to_string(node.size()));
+      fail(node, field, "expected " + std::to_string(expected) + " " + what + ", got " + std::to_string(node.size()));
     std::vector<double> values;
     for (std::size_t i = 0; i < node.size(); ++i) values.push_back(number(node[i], indexed(field, i)));
     return values;
   }
 
   // A scalar applying to every joint, or a list with one value per joint.
-  std::vector<double> per_joint(const YAML::Node& node, const std::string& field,
-                                std::size_t joints) const {
+  std::vector<double> per_joint(const YAML::Node& node, const std::string& field, std::size_t joints) const {
     if (node.IsScalar()) return std::vector<double>(joints, number(node, field));
     return numbers(node, field, joints, "values (one per joint)");
   }
@@ -163,11 +156,11 @@ inline RawOptions read_options(const Reader& r, const YAML::Node& node, const st
       continue;
     }
     if (!item.second.IsScalar())
-      r.fail(item.second, field + "." + key, "expected a single value or a list of option maps, got " + describe(item.second));
+      r.fail(item.second, field + "." + key,
+             "expected a single value or a list of option maps, got " + describe(item.second));
     options[key] = RawOption{item.second.Scalar(), r.where(item.second)};
   }
   return options;
 }
-
 
 }  // namespace sextic::detail

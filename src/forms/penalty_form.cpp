@@ -70,9 +70,7 @@ PenaltyForm::PenaltyForm(Objective& objective, PenaltySettings settings)
     throw std::invalid_argument("the penalty form needs one smoothing width per smoothed part of the cost");
 }
 
-bool PenaltyForm::available(const Problem& problem) noexcept {
-  return problem.smooth_side() != nullptr;
-}
+bool PenaltyForm::available(const Problem& problem) noexcept { return problem.smooth_side() != nullptr; }
 
 double PenaltyForm::value(std::span<const double> x, std::span<double> gradient) {
   if (objective_.refuse_non_finite(x)) {

@@ -22,7 +22,8 @@ class ConstraintSink final : public SmoothTermsSink {
       if (jacobian_.empty()) continue;
       const auto row = jacobian_.begin() + static_cast<long>(t.index * n_);
       std::fill(row, row + static_cast<long>(n_), 0.0);
-      for (std::size_t i = 0; i < t.variables.size(); ++i) row[static_cast<long>(t.variables[i])] = -t.derivatives[i] / t.limit;
+      for (std::size_t i = 0; i < t.variables.size(); ++i)
+        row[static_cast<long>(t.variables[i])] = -t.derivatives[i] / t.limit;
     }
   }
 

@@ -31,18 +31,16 @@ inline constexpr double kFastSincosRange = 1e5;
   const double sin_r =
       r + r * r2 *
               (-1.0 / 6 +
-               r2 * (1.0 / 120 +
-                     r2 * (-1.0 / 5040 +
-                           r2 * (1.0 / 362880 +
-                                 r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000)))))));
+               r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 + r2 * (-1.0 / 39916800 +
+                                                                                r2 * (1.0 / 6227020800 +
+                                                                                      r2 * (-1.0 / 1307674368000)))))));
   const double cos_r =
       1.0 - 0.5 * r2 +
       r2 * r2 *
           (1.0 / 24 +
-           r2 * (-1.0 / 720 +
-                 r2 * (1.0 / 40320 +
-                       r2 * (-1.0 / 3628800 +
-                             r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200 + r2 * (1.0 / 20922789888000)))))));
+           r2 * (-1.0 / 720 + r2 * (1.0 / 40320 + r2 * (-1.0 / 3628800 +
+                                                        r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200 +
+                                                                                      r2 * (1.0 / 20922789888000)))))));
   // Odd quadrants swap sin and cos; sin is negated in quadrants 2, 3, cos in 1, 2. Integer masks
   // rather than branches or selects, so that loops of this vectorize.
   const std::uint64_t swap = 0 - (quadrant & 1);

@@ -29,7 +29,8 @@ std::vector<LinkCapsule> attach_shapes(Robot& robot, const std::vector<LinkShape
   for (const LinkShape& shape : shapes) {
     const Robot::LinkPlacement* link = find_link(robot, shape.link);
     if (!link)
-      throw std::invalid_argument("link '" + shape.link + "' is not on the robot's chain (its links: " + link_names(robot) + ")");
+      throw std::invalid_argument("link '" + shape.link +
+                                  "' is not on the robot's chain (its links: " + link_names(robot) + ")");
     LinkCapsule capsule{first + points.size(), first + points.size(), shape.radius, shape.link};
     points.push_back({link->frame, link->offset * shape.from});
     if (shape.to != shape.from) {
@@ -47,7 +48,8 @@ std::vector<CapsulePair> self_collision_pairs(const Robot& robot, const std::vec
   for (const auto& [a, b] : allowed)
     for (const std::string* name : {&a, &b})
       if (!find_link(robot, *name))
-        throw std::invalid_argument("link '" + *name + "' is not on the robot's chain (its links: " + link_names(robot) + ")");
+        throw std::invalid_argument("link '" + *name +
+                                    "' is not on the robot's chain (its links: " + link_names(robot) + ")");
   auto frame_of = [&](const LinkCapsule& c) { return find_link(robot, c.link)->frame; };
   std::vector<CapsulePair> pairs;
   for (std::size_t i = 0; i < capsules.size(); ++i)

@@ -52,12 +52,8 @@ Aabb obstacle_bounds(const Obstacle& obstacle) {
   return std::visit(
       Overloaded{
           [&](const Box& box) { return rotated(box.center, box.half_extents(), box.rotation); },
-          [&](const Sphere& sphere) {
-            return rotated(sphere.center, Vec3::Constant(sphere.radius), Mat3::Identity());
-          },
-          [&](const Cylinder& c) {
-            return rotated(c.center, Vec3(c.radius, c.radius, 0.5 * c.length), c.rotation);
-          },
+          [&](const Sphere& sphere) { return rotated(sphere.center, Vec3::Constant(sphere.radius), Mat3::Identity()); },
+          [&](const Cylinder& c) { return rotated(c.center, Vec3(c.radius, c.radius, 0.5 * c.length), c.rotation); },
       },
       obstacle);
 }
@@ -141,7 +137,7 @@ SegmentDistanceGradient segment_distance_gradient(const Obstacle& obstacle, cons
   SegmentDistanceGradient out{closest.distance, closest.s, Vec3::Zero(), Vec3::Zero()};
   const Vec3 d = b - a;
   const double s = closest.s;
-  Vec3 g;  // gradient of the distance at the minimizing point, per unit move of that point
+  Vec3 g;                         // gradient of the distance at the minimizing point, per unit move of that point
   constexpr double kSide = 1e-6;  // in s: beyond the search's accuracy, well inside one face's piece
   if (s <= kSide || s >= 1.0 - kSide || d.norm() == 0.0) {
     g = signed_distance_gradient(obstacle, a + s * d);
@@ -152,7 +148,8 @@ SegmentDistanceGradient segment_distance_gradient(const Obstacle& obstacle, cons
     const Vec3 right = signed_distance_gradient(obstacle, a + (s + kSide) * d);
     const double slope_left = left.dot(d), slope_right = right.dot(d);
     double lambda = 0.5;
-    if (slope_right - slope_left > 1e-12 * d.norm()) lambda = std::clamp(slope_right / (slope_right - slope_left), 0.0, 1.0);
+    if (slope_right - slope_left > 1e-12 * d.norm())
+      lambda = std::clamp(slope_right / (slope_right - slope_left), 0.0, 1.0);
     g = lambda * left + (1.0 - lambda) * right;
   }
   out.d_a = (1.0 - s) * g;
@@ -182,8 +179,10 @@ SegmentDistance minimize_on_unit(F&& f, double stop) {
       double r = (x - w) * (fx - fv), q = (x - v) * (fx - fw);
       double p = (x - v) * q - (x - w) * r;
       q = 2.0 * (q - r);
-      if (q > 0.0) p = -p;
-      else q = -q;
+      if (q > 0.0)
+        p = -p;
+      else
+        q = -q;
       const double older = previous_step;
       previous_step = step;
       if (std::abs(p) < std::abs(0.5 * q * older) && p > q * (lo - x) && p < q * (hi - x)) {
@@ -315,31 +314,30 @@ SegmentDistance closest_on_segment(const Obstacle& obstacle, const Vec3& a, cons
   const Vec3 d = b - a;
   const double length = d.norm();
   if (length == 0.0) return {signed_distance(obstacle, a), 0.0};
-  return std::visit(
-      Overloaded{
-          [&](const Sphere& sphere) {
-            // Closed form: the segment's point nearest the centre.
-            const double s = std::clamp((sphere.center - a).dot(d) / (length * length), 0.0, 1.0);
-            return SegmentDistance{(a + s * d - sphere.center).norm() - sphere.radius, s};
-          },
-          // In the shape's frame once, rather than at every step.
-          [&](const Box& box) {
-            const Mat3 to_local = box.rotation.transpose();
-            // Exact in closed form, apart and touching.
-            return box_segment_distance(box.half_extents(), to_local * (a - box.center), to_local * d);
-          },
-          [&](const Cylinder& c) {
-            // The search's bracket ends shorter than tolerance/length in s, so the point is within
-            // `tolerance` mm of the minimizer and, the distance being 1-Lipschitz, so is the value.
-            const double stop = std::max(tolerance / length, 1e-16);
-            const Mat3 to_local = c.rotation.transpose();
-            const Vec3 la = to_local * (a - c.center), ld = to_local * d;
-            const double half_length = 0.5 * c.length;
-            return minimize_on_unit([&](double s) { return cylinder_distance(c.radius, half_length, la + s * ld); },
-                                    stop);
-          },
-      },
-      obstacle);
+  return std::visit(Overloaded{
+                        [&](const Sphere& sphere) {
+                          // Closed form: the segment's point nearest the centre.
+                          const double s = std::clamp((sphere.center - a).dot(d) / (length * length), 0.0, 1.0);
+                          return SegmentDistance{(a + s * d - sphere.center).norm() - sphere.radius, s};
+                        },
+                        // In the shape's frame once, rather than at every step.
+                        [&](const Box& box) {
+                          const Mat3 to_local = box.rotation.transpose();
+                          // Exact in closed form, apart and touching.
+                          return box_segment_distance(box.half_extents(), to_local * (a - box.center), to_local * d);
+                        },
+                        [&](const Cylinder& c) {
+                          // The search's bracket ends shorter than tolerance/length in s, so the point is within
+                          // `tolerance` mm of the minimizer and, the distance being 1-Lipschitz, so is the value.
+                          const double stop = std::max(tolerance / length, 1e-16);
+                          const Mat3 to_local = c.rotation.transpose();
+                          const Vec3 la = to_local * (a - c.center), ld = to_local * d;
+                          const double half_length = 0.5 * c.length;
+                          return minimize_on_unit(
+                              [&](double s) { return cylinder_distance(c.radius, half_length, la + s * ld); }, stop);
+                        },
+                    },
+                    obstacle);
 }
 
 }  // namespace sextic

@@ -29,15 +29,13 @@ Rigid trans(double x, double y, double z) {
 }
 }  // namespace
 
-Robot::Robot(std::vector<DhRow> rows, DhConvention convention,
-             std::vector<std::optional<JointLimit>> limits)
+Robot::Robot(std::vector<DhRow> rows, DhConvention convention, std::vector<std::optional<JointLimit>> limits)
     : rows_(std::move(rows)), convention_(convention), limits_(std::move(limits)) {
   if (rows_.empty()) throw std::invalid_argument("a robot needs at least one joint");
   if (rows_.size() > kMaxJoints)
     throw std::invalid_argument("at most " + std::to_string(kMaxJoints) + " joints are supported");
   if (limits_.empty()) limits_.resize(rows_.size());
-  if (limits_.size() != rows_.size())
-    throw std::invalid_argument("joint limits must have one entry per joint");
+  if (limits_.size() != rows_.size()) throw std::invalid_argument("joint limits must have one entry per joint");
   before_.reserve(rows_.size());
   after_.reserve(rows_.size());
   for (std::size_t i = 0; i < rows_.size(); ++i) {
@@ -132,8 +130,9 @@ struct PoseBlock {
 //   modified: RotX(alpha) TransX(a) RotZ(t) TransZ(d) = [RotX(alpha) RotZ(t) | (a, -d sin alpha, d cos alpha)]
 //   standard: RotZ(t) TransZ(d) TransX(a) RotX(alpha) = [RotZ(t) RotX(alpha) | (a cos t, a sin t, d)]
 template <std::size_t K, std::size_t L = K>
-[[gnu::always_inline]] inline void apply_link(PoseBlock<K>& pose, const double (&c)[K], const double (&s)[K], const DhRow& row, double ca,
-                double sa, DhConvention convention, bool first, bool need_rotation) {
+[[gnu::always_inline]] inline void apply_link(PoseBlock<K>& pose, const double (&c)[K], const double (&s)[K],
+                                              const DhRow& row, double ca, double sa, DhConvention convention,
+                                              bool first, bool need_rotation) {
   const double a = row.a, d = row.d;
   if (convention == DhConvention::modified) {
     const double ty = -d * sa, tz = d * ca;
@@ -157,13 +156,13 @@ template <std::size_t K, std::size_t L = K>
     }
     for (std::size_t k = 0; k < L; ++k) {
       const double cs = ca * s[k], ss = sa * s[k], cc = ca * c[k], sc = sa * c[k];
-#define SEXTIC_MODIFIED_ROW(i)                                                                  \
-  {                                                                                             \
+#define SEXTIC_MODIFIED_ROW(i)                                                                      \
+  {                                                                                                 \
     const double r0 = pose.r[3 * (i)][k], r1 = pose.r[3 * (i) + 1][k], r2 = pose.r[3 * (i) + 2][k]; \
-    pose.p[i][k] = r0 * a + r1 * ty + r2 * tz + pose.p[i][k];                                   \
-    pose.r[3 * (i)][k] = r0 * c[k] + r1 * cs + r2 * ss;                                         \
-    pose.r[3 * (i) + 1][k] = r1 * cc + r2 * sc - r0 * s[k];                                     \
-    pose.r[3 * (i) + 2][k] = r2 * ca - r1 * sa;                                                 \
+    pose.p[i][k] = r0 * a + r1 * ty + r2 * tz + pose.p[i][k];                                       \
+    pose.r[3 * (i)][k] = r0 * c[k] + r1 * cs + r2 * ss;                                             \
+    pose.r[3 * (i) + 1][k] = r1 * cc + r2 * sc - r0 * s[k];                                         \
+    pose.r[3 * (i) + 2][k] = r2 * ca - r1 * sa;                                                     \
   }
       SEXTIC_MODIFIED_ROW(0)
       SEXTIC_MODIFIED_ROW(1)
@@ -192,13 +191,13 @@ template <std::size_t K, std::size_t L = K>
   }
   for (std::size_t k = 0; k < L; ++k) {
     const double ac = a * c[k], as = a * s[k], cca = c[k] * ca, sca = s[k] * ca, ssa = s[k] * sa, csa = c[k] * sa;
-#define SEXTIC_STANDARD_ROW(i)                                                                  \
-  {                                                                                             \
+#define SEXTIC_STANDARD_ROW(i)                                                                      \
+  {                                                                                                 \
     const double r0 = pose.r[3 * (i)][k], r1 = pose.r[3 * (i) + 1][k], r2 = pose.r[3 * (i) + 2][k]; \
-    pose.p[i][k] = r0 * ac + r1 * as + r2 * d + pose.p[i][k];                                   \
-    pose.r[3 * (i)][k] = r0 * c[k] + r1 * s[k];                                                 \
-    pose.r[3 * (i) + 1][k] = r1 * cca + r2 * sa - r0 * sca;                                     \
-    pose.r[3 * (i) + 2][k] = r0 * ssa + r2 * ca - r1 * csa;                                     \
+    pose.p[i][k] = r0 * ac + r1 * as + r2 * d + pose.p[i][k];                                       \
+    pose.r[3 * (i)][k] = r0 * c[k] + r1 * s[k];                                                     \
+    pose.r[3 * (i) + 1][k] = r1 * cca + r2 * sa - r0 * sca;                                         \
+    pose.r[3 * (i) + 2][k] = r0 * ssa + r2 * ca - r1 * csa;                                         \
   }
     SEXTIC_STANDARD_ROW(0)
     SEXTIC_STANDARD_ROW(1)
@@ -224,8 +223,8 @@ template <std::size_t K, std::size_t L = K>
       }
     return;
   }
-  const double b00 = b(0, 0), b01 = b(0, 1), b02 = b(0, 2), b10 = b(1, 0), b11 = b(1, 1), b12 = b(1, 2),
-               b20 = b(2, 0), b21 = b(2, 1), b22 = b(2, 2), tx = t.x(), ty = t.y(), tz = t.z();
+  const double b00 = b(0, 0), b01 = b(0, 1), b02 = b(0, 2), b10 = b(1, 0), b11 = b(1, 1), b12 = b(1, 2), b20 = b(2, 0),
+               b21 = b(2, 1), b22 = b(2, 2), tx = t.x(), ty = t.y(), tz = t.z();
   if (!need_rotation) {
     for (std::size_t k = 0; k < L; ++k) {
       pose.p[0][k] = pose.r[0][k] * tx + pose.r[1][k] * ty + pose.r[2][k] * tz + pose.p[0][k];
@@ -235,15 +234,15 @@ template <std::size_t K, std::size_t L = K>
     return;
   }
   for (std::size_t k = 0; k < L; ++k) {
-#define SEXTIC_CHAIN_ROW(i)                                                                       \
-  {                                                                                               \
+#define SEXTIC_CHAIN_ROW(i)                                                                         \
+  {                                                                                                 \
     const double r0 = pose.r[3 * (i)][k], r1 = pose.r[3 * (i) + 1][k], r2 = pose.r[3 * (i) + 2][k]; \
-    pose.p[i][k] = r0 * tx + r1 * ty + r2 * tz + pose.p[i][k];                                    \
-    const double m0 = r0 * b00 + r1 * b10 + r2 * b20;                                             \
-    const double m1 = r0 * b01 + r1 * b11 + r2 * b21;                                             \
-    pose.r[3 * (i) + 2][k] = r0 * b02 + r1 * b12 + r2 * b22;                                      \
-    pose.r[3 * (i)][k] = m0 * c[k] + m1 * s[k];                                                   \
-    pose.r[3 * (i) + 1][k] = m1 * c[k] - m0 * s[k];                                               \
+    pose.p[i][k] = r0 * tx + r1 * ty + r2 * tz + pose.p[i][k];                                      \
+    const double m0 = r0 * b00 + r1 * b10 + r2 * b20;                                               \
+    const double m1 = r0 * b01 + r1 * b11 + r2 * b21;                                               \
+    pose.r[3 * (i) + 2][k] = r0 * b02 + r1 * b12 + r2 * b22;                                        \
+    pose.r[3 * (i)][k] = m0 * c[k] + m1 * s[k];                                                     \
+    pose.r[3 * (i) + 1][k] = m1 * c[k] - m0 * s[k];                                                 \
   }
     SEXTIC_CHAIN_ROW(0)
     SEXTIC_CHAIN_ROW(1)
@@ -273,8 +272,10 @@ void Robot::forward_kinematics(std::span<const double> q, std::span<Rigid> frame
     const double theta[1] = {q[i] + (dh_ ? rows_[i].offset : 0.0)};
     double c[1], s[1];
     sincos_block(theta, s, c);
-    if (dh_) apply_link(pose, c, s, rows_[i], cos_alpha_[i], sin_alpha_[i], convention_, i == 0, true);
-    else apply_chain_joint(pose, c, s, before_[i], i == 0, true);
+    if (dh_)
+      apply_link(pose, c, s, rows_[i], cos_alpha_[i], sin_alpha_[i], convention_, i == 0, true);
+    else
+      apply_chain_joint(pose, c, s, before_[i], i == 0, true);
     Rigid& frame = frames[i];
     for (int r = 0; r < 3; ++r) {
       for (int col = 0; col < 3; ++col) frame.rotation(r, col) = pose.r[3 * r + col][0];
@@ -343,17 +344,17 @@ template <std::size_t L>
 }
 
 // body<L>(args...) for L = the block's computed lanes, then the rest filled.
-#define SEXTIC_DISPATCH_LANES(body, joints, ...)                       \
-  do {                                                                 \
-    const std::size_t lanes = vector_lanes(q.samples);               \
-    static_assert(kBatchSamples == 32);                                \
-    switch (lanes) {                                                   \
-      case 8: body<8>(__VA_ARGS__); break;                             \
-      case 16: body<16>(__VA_ARGS__); break;                           \
-      case 24: body<24>(__VA_ARGS__); break;                           \
-      default: body<32>(__VA_ARGS__); break;                           \
-    }                                                                  \
-    fill_lanes(lanes, joints, out, axes);                              \
+#define SEXTIC_DISPATCH_LANES(body, joints, ...)       \
+  do {                                                 \
+    const std::size_t lanes = vector_lanes(q.samples); \
+    static_assert(kBatchSamples == 32);                \
+    switch (lanes) {                                   \
+      case 8: body<8>(__VA_ARGS__); break;             \
+      case 16: body<16>(__VA_ARGS__); break;           \
+      case 24: body<24>(__VA_ARGS__); break;           \
+      default: body<32>(__VA_ARGS__); break;           \
+    }                                                  \
+    fill_lanes(lanes, joints, out, axes);              \
   } while (false)
 
 // Capsule ends mostly lie on an axis of their frame: the one axis (0, 1, 2) whose coordinate alone
@@ -409,9 +410,9 @@ template <std::size_t K, std::size_t L>
 // Inlined into each version below, like batch_arm_points_body.
 template <std::size_t L>
 [[gnu::always_inline]] inline void batch_chain_points_body(const std::vector<Rigid>& before, const Vec3& tool,
-                                                         const std::vector<std::size_t>& arm_frames,
-                                                         const PlacedPoints& placed, const JointBatch& q,
-                                                         ArmBatch& out, AxisBatch* axes) {
+                                                           const std::vector<std::size_t>& arm_frames,
+                                                           const PlacedPoints& placed, const JointBatch& q,
+                                                           ArmBatch& out, AxisBatch* axes) {
   constexpr std::size_t K = kBatchSamples;
   const std::size_t n = before.size();
   out.samples = q.samples;
@@ -462,11 +463,11 @@ template <std::size_t L>
 // Inlined into each version below, so that its loops are vectorized for that version's target.
 template <std::size_t L>
 [[gnu::always_inline]] inline void batch_arm_points_body(const std::vector<DhRow>& rows, DhConvention convention,
-                                                      const std::vector<double>& cos_alpha,
-                                                      const std::vector<double>& sin_alpha,
-                                                      const std::vector<std::size_t>& arm_frames,
-                                                      const PlacedPoints& placed, const JointBatch& q,
-                                                      ArmBatch& out, AxisBatch* axes) {
+                                                         const std::vector<double>& cos_alpha,
+                                                         const std::vector<double>& sin_alpha,
+                                                         const std::vector<std::size_t>& arm_frames,
+                                                         const PlacedPoints& placed, const JointBatch& q, ArmBatch& out,
+                                                         AxisBatch* axes) {
   static_assert(kBatchSamples % 8 == 0);
   constexpr std::size_t K = kBatchSamples;
   const std::size_t n = rows.size();
@@ -519,67 +520,67 @@ template <std::size_t L>
 }
 
 using BatchArmPoints = void (*)(const std::vector<DhRow>&, DhConvention, const std::vector<double>&,
-                                const std::vector<double>&, const std::vector<std::size_t>&, const PlacedPoints&, const JointBatch&,
-                                ArmBatch&, AxisBatch*);
+                                const std::vector<double>&, const std::vector<std::size_t>&, const PlacedPoints&,
+                                const JointBatch&, ArmBatch&, AxisBatch*);
 
 void batch_arm_points_baseline(const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& ca,
-                               const std::vector<double>& sa, const std::vector<std::size_t>& frames, const PlacedPoints& placed, const JointBatch& q,
-                               ArmBatch& out, AxisBatch* axes) {
+                               const std::vector<double>& sa, const std::vector<std::size_t>& frames,
+                               const PlacedPoints& placed, const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
   SEXTIC_DISPATCH_LANES(batch_arm_points_body, rows.size(), rows, convention, ca, sa, frames, placed, q, out, axes);
 }
 #if SEXTIC_VECTOR_VERSIONS
 __attribute__((target("arch=x86-64-v3"))) void batch_arm_points_avx2(
-    const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& ca, const std::vector<double>& sa,
-    const std::vector<std::size_t>& frames, const PlacedPoints& placed, const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
+    const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& ca,
+    const std::vector<double>& sa, const std::vector<std::size_t>& frames, const PlacedPoints& placed,
+    const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
   SEXTIC_DISPATCH_LANES(batch_arm_points_body, rows.size(), rows, convention, ca, sa, frames, placed, q, out, axes);
 }
 __attribute__((target("arch=x86-64-v4"))) void batch_arm_points_avx512(
-    const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& ca, const std::vector<double>& sa,
-    const std::vector<std::size_t>& frames, const PlacedPoints& placed, const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
+    const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& ca,
+    const std::vector<double>& sa, const std::vector<std::size_t>& frames, const PlacedPoints& placed,
+    const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
   SEXTIC_DISPATCH_LANES(batch_arm_points_body, rows.size(), rows, convention, ca, sa, frames, placed, q, out, axes);
 }
 #endif
 
-BatchArmPoints batch_version() {
-  return SEXTIC_PICK_VERSION(batch_arm_points);
-}
+BatchArmPoints batch_version() { return SEXTIC_PICK_VERSION(batch_arm_points); }
 
 void batch_arm_points(const std::vector<DhRow>& rows, DhConvention convention, const std::vector<double>& cos_alpha,
-                      const std::vector<double>& sin_alpha, const std::vector<std::size_t>& arm_frames, const PlacedPoints& placed,
-                      const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
+                      const std::vector<double>& sin_alpha, const std::vector<std::size_t>& arm_frames,
+                      const PlacedPoints& placed, const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
   static const BatchArmPoints version = batch_version();
   version(rows, convention, cos_alpha, sin_alpha, arm_frames, placed, q, out, axes);
 }
 
-using BatchChainPoints = void (*)(const std::vector<Rigid>&, const Vec3&, const std::vector<std::size_t>&, const PlacedPoints&,
-                                  const JointBatch&, ArmBatch&, AxisBatch*);
+using BatchChainPoints = void (*)(const std::vector<Rigid>&, const Vec3&, const std::vector<std::size_t>&,
+                                  const PlacedPoints&, const JointBatch&, ArmBatch&, AxisBatch*);
 
 void batch_chain_points_baseline(const std::vector<Rigid>& before, const Vec3& tool,
-                                 const std::vector<std::size_t>& frames, const PlacedPoints& placed, const JointBatch& q, ArmBatch& out,
-                                 AxisBatch* axes) {
+                                 const std::vector<std::size_t>& frames, const PlacedPoints& placed,
+                                 const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
   SEXTIC_DISPATCH_LANES(batch_chain_points_body, before.size(), before, tool, frames, placed, q, out, axes);
 }
 #if SEXTIC_VECTOR_VERSIONS
-__attribute__((target("arch=x86-64-v3"))) void batch_chain_points_avx2(
-    const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& frames, const PlacedPoints& placed, const JointBatch& q,
-    ArmBatch& out, AxisBatch* axes) {
+__attribute__((target("arch=x86-64-v3"))) void batch_chain_points_avx2(const std::vector<Rigid>& before,
+                                                                       const Vec3& tool,
+                                                                       const std::vector<std::size_t>& frames,
+                                                                       const PlacedPoints& placed, const JointBatch& q,
+                                                                       ArmBatch& out, AxisBatch* axes) {
   SEXTIC_DISPATCH_LANES(batch_chain_points_body, before.size(), before, tool, frames, placed, q, out, axes);
 }
 __attribute__((target("arch=x86-64-v4"))) void batch_chain_points_avx512(
-    const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& frames, const PlacedPoints& placed, const JointBatch& q,
-    ArmBatch& out, AxisBatch* axes) {
+    const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& frames,
+    const PlacedPoints& placed, const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
   SEXTIC_DISPATCH_LANES(batch_chain_points_body, before.size(), before, tool, frames, placed, q, out, axes);
 }
 #endif
 
 #undef SEXTIC_DISPATCH_LANES
 
-BatchChainPoints chain_version() {
-  return SEXTIC_PICK_VERSION(batch_chain_points);
-}
+BatchChainPoints chain_version() { return SEXTIC_PICK_VERSION(batch_chain_points); }
 
-void batch_chain_points(const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& arm_frames, const PlacedPoints& placed,
-                        const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
+void batch_chain_points(const std::vector<Rigid>& before, const Vec3& tool, const std::vector<std::size_t>& arm_frames,
+                        const PlacedPoints& placed, const JointBatch& q, ArmBatch& out, AxisBatch* axes) {
   static const BatchChainPoints version = chain_version();
   version(before, tool, arm_frames, placed, q, out, axes);
 }
@@ -608,7 +609,8 @@ void Robot::arm_points(std::span<const double> q, std::span<Vec3> points) const 
       const Rigid& f = frames[n - 1];
       const Vec3& u = tool_point_;
       for (int r = 0; r < 3; ++r)
-        points[k + 1][r] = f.rotation(r, 0) * u.x() + f.rotation(r, 1) * u.y() + f.rotation(r, 2) * u.z() + f.translation[r];
+        points[k + 1][r] =
+            f.rotation(r, 0) * u.x() + f.rotation(r, 1) * u.y() + f.rotation(r, 2) * u.z() + f.translation[r];
     }
   }
   const std::size_t polyline = polyline_point_count();
@@ -622,8 +624,9 @@ void Robot::arm_points(std::span<const double> q, std::span<Vec3> points) const 
     const Vec3& u = p.local;
     const int axis = single_axis(u);
     for (int r = 0; r < 3; ++r)
-      points[polyline + e][r] = axis >= 0 ? f.rotation(r, axis) * u[axis] + f.translation[r]
-                                          : f.rotation(r, 0) * u.x() + f.rotation(r, 1) * u.y() + f.rotation(r, 2) * u.z() + f.translation[r];
+      points[polyline + e][r] =
+          axis >= 0 ? f.rotation(r, axis) * u[axis] + f.translation[r]
+                    : f.rotation(r, 0) * u.x() + f.rotation(r, 1) * u.y() + f.rotation(r, 2) * u.z() + f.translation[r];
   }
 }
 
@@ -642,7 +645,8 @@ void Robot::set_geometry_points(std::vector<FramePoint> points) {
     placed_.begin[frame] = placed_.entries.size();
     for (std::size_t e = 0; e < geometry_points_.size(); ++e)
       if (geometry_points_[e].frame == frame)
-        placed_.entries.push_back({polyline_point_count() + e, single_axis(geometry_points_[e].local), geometry_points_[e].local});
+        placed_.entries.push_back(
+            {polyline_point_count() + e, single_axis(geometry_points_[e].local), geometry_points_[e].local});
   }
   placed_.begin[dof() + 1] = placed_.entries.size();
 }
@@ -718,8 +722,7 @@ std::vector<double> Robot::frame_reach() const {
   return reach;
 }
 
-Eigen::Matrix<double, 3, Eigen::Dynamic> Robot::position_jacobian(std::span<const double> q,
-                                                                  std::size_t frame) const {
+Eigen::Matrix<double, 3, Eigen::Dynamic> Robot::position_jacobian(std::span<const double> q, std::size_t frame) const {
   if (frame < 1 || frame > dof()) throw std::out_of_range("frame index out of range");
   std::array<Rigid, kMaxJoints> frames;
   forward_kinematics(q, std::span<Rigid>(frames.data(), dof()));

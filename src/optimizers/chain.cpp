@@ -19,7 +19,8 @@ std::string point_text(const std::vector<double>& x) {
 
 bool has_option(const std::vector<OptionSpec>& specs, const std::string& name, const std::string& choice = {}) {
   for (const OptionSpec& s : specs)
-    if (s.name == name) return choice.empty() || std::find(s.choices.begin(), s.choices.end(), choice) != s.choices.end();
+    if (s.name == name)
+      return choice.empty() || std::find(s.choices.begin(), s.choices.end(), choice) != s.choices.end();
   return false;
 }
 
@@ -32,7 +33,8 @@ std::vector<ChainStage> ChainOptimizer::parse(const Options& options) {
     const std::string index_text = name.substr(0, dot);
     const bool numeric = !index_text.empty() && std::all_of(index_text.begin(), index_text.end(), ::isdigit);
     if (!numeric || dot == std::string::npos || dot + 1 == name.size())
-      throw InputError(raw.where, std::string(kField) + "." + name, "expected stages.INDEX.OPTION (e.g. stages.0.optimizer)");
+      throw InputError(raw.where, std::string(kField) + "." + name,
+                       "expected stages.INDEX.OPTION (e.g. stages.0.optimizer)");
     const std::size_t index = std::stoul(index_text);
     if (index > 1000) throw InputError(raw.where, std::string(kField) + "." + name, "at most 1000 stages");
     ChainStage& stage = by_index[index];
@@ -77,8 +79,7 @@ ChainOptimizer::ChainOptimizer(std::vector<ChainStage> stages) {
     ChainStage& s = stages[i];
     const std::string field = std::string(kField) + "." + std::to_string(i);
     const OptimizerEntry* entry = &find_optimizer(s.optimizer, s.where, field + ".optimizer");
-    if (entry->traits.runs_others)
-      throw InputError(s.where, field + ".optimizer", "a chain cannot hold a chain");
+    if (entry->traits.runs_others) throw InputError(s.where, field + ".optimizer", "a chain cannot hold a chain");
     Stage stage;
     stage.share = s.share > 0.0 ? s.share : (open > 0 ? (1.0 - given) / static_cast<double>(open) : 0.0);
     stage.specs = entry->options;
@@ -117,9 +118,9 @@ StopReason ChainOptimizer::minimize(Objective& objective, std::uint64_t seed) {
     // The last stage takes whatever is left; the others end at their cumulative share.
     const bool final_stage = i + 1 == stages_.size();
     if (limited && !final_stage)
-      objective.set_stage_limit(std::max<std::int64_t>(
-          objective.evaluations() + 1,
-          static_cast<std::int64_t>(std::llround(spent_share * static_cast<double>(total)))));
+      objective.set_stage_limit(
+          std::max<std::int64_t>(objective.evaluations() + 1,
+                                 static_cast<std::int64_t>(std::llround(spent_share * static_cast<double>(total)))));
     else
       objective.set_stage_limit(0);
     objective.begin_stage(static_cast<std::int64_t>(i));
@@ -148,7 +149,8 @@ std::vector<std::string> ChainOptimizer::stage_optimizers(const RawOptions& opti
   std::vector<std::string> names;
   for (const auto& [name, value] : options) {
     const std::size_t dot = name.find('.'), last = name.rfind('.');
-    if (name.rfind("stages.", 0) == 0 && dot != last && name.substr(last + 1) == "optimizer") names.push_back(value.text);
+    if (name.rfind("stages.", 0) == 0 && dot != last && name.substr(last + 1) == "optimizer")
+      names.push_back(value.text);
   }
   return names;
 }
@@ -156,8 +158,9 @@ std::vector<std::string> ChainOptimizer::stage_optimizers(const RawOptions& opti
 OptimizerEntry ChainOptimizer::registry_entry() {
   OptimizerEntry entry;
   entry.name = "chain";
-  entry.description = "stages run one after the other, each from the best point so far, with its own optimizer, "
-                      "options and share of the budget (stages.I.optimizer, stages.I.share, stages.I.OPTION)";
+  entry.description =
+      "stages run one after the other, each from the best point so far, with its own optimizer, "
+      "options and share of the budget (stages.I.optimizer, stages.I.share, stages.I.OPTION)";
   entry.passthrough_prefix = "stages.";
   entry.make = [](const Options& o) { return std::make_unique<ChainOptimizer>(parse(o)); };
   entry.traits.runs_others = true;

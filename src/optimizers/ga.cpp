@@ -102,8 +102,8 @@ std::vector<std::size_t> GeneticAlgorithm::select_stochastic_uniform(std::span<c
   return chosen;
 }
 
-std::vector<std::size_t> GeneticAlgorithm::select_tournament(std::span<const double> expectation,
-                                                             std::size_t count, std::size_t size, Random& random) {
+std::vector<std::size_t> GeneticAlgorithm::select_tournament(std::span<const double> expectation, std::size_t count,
+                                                             std::size_t size, Random& random) {
   std::vector<std::size_t> chosen(count);
   for (auto& c : chosen) {
     std::size_t best = random.below(expectation.size());
@@ -180,9 +180,8 @@ StopReason GeneticAlgorithm::minimize(Objective& objective, std::uint64_t seed) 
       const bool improved = best_per_generation.back() < best_per_generation[best_per_generation.size() - 2];
       step = improved ? std::min(1.0, step * 4.0) : std::max(1e-12, step / 4.0);
     }
-    const double sigma = s.mutation_scale *
-                         (1.0 - s.mutation_shrink * static_cast<double>(generation - 1) /
-                                    static_cast<double>(std::max<std::int64_t>(1, s.generations)));
+    const double sigma = s.mutation_scale * (1.0 - s.mutation_shrink * static_cast<double>(generation - 1) /
+                                                       static_cast<double>(std::max<std::int64_t>(1, s.generations)));
     std::vector<double> direction(n);
     for (std::size_t k = 0; k < comp.mutation; ++k) {
       const auto& parent = population[parents[2 * comp.crossover + k]];
@@ -228,11 +227,13 @@ StopReason GeneticAlgorithm::minimize(Objective& objective, std::uint64_t seed) 
     population.swap(next);
     scores.swap(next_scores);
     objective.record_generation(generation, scores);
-    best_per_generation.push_back(std::min(best_per_generation.back(), *std::min_element(scores.begin(), scores.end())));
+    best_per_generation.push_back(
+        std::min(best_per_generation.back(), *std::min_element(scores.begin(), scores.end())));
 
     if (s.stall_generations > 0 && generation >= s.stall_generations) {
       const double now = best_per_generation.back();
-      const double then = best_per_generation[best_per_generation.size() - 1 - static_cast<std::size_t>(s.stall_generations)];
+      const double then =
+          best_per_generation[best_per_generation.size() - 1 - static_cast<std::size_t>(s.stall_generations)];
       if (then - now <= s.function_tolerance * std::max(1.0, std::abs(now)))
         return {StopCause::converged, "stall_generations"};
     }
@@ -254,23 +255,29 @@ const SettingsTable<GaSettings>& GeneticAlgorithm::settings_table() {
                                      {"tournament", GaSelection::tournament}},
                 "parent selection")
         .integer("tournament_size", &S::tournament_size, "players per tournament", 2, 1000)
-        .choice("scaling", &S::scaling, Choices<GaScaling>{{"rank", GaScaling::rank}, {"proportional", GaScaling::proportional}},
+        .choice("scaling", &S::scaling,
+                Choices<GaScaling>{{"rank", GaScaling::rank}, {"proportional", GaScaling::proportional}},
                 "fitness scaling feeding the selection")
         .choice("crossover", &S::crossover,
                 Choices<GaCrossover>{{"scattered", GaCrossover::scattered},
                                      {"intermediate", GaCrossover::intermediate},
                                      {"arithmetic", GaCrossover::arithmetic}},
                 "crossover operator")
-        .real("intermediate_ratio", &S::intermediate_ratio, "intermediate crossover: child = a + U(0,1)*ratio*(b - a)", 0,
-              10)
+        .real("intermediate_ratio", &S::intermediate_ratio, "intermediate crossover: child = a + U(0,1)*ratio*(b - a)",
+              0, 10)
         .choice("mutation", &S::mutation,
-                Choices<GaMutation>{{"adaptive_feasible", GaMutation::adaptive_feasible}, {"gaussian", GaMutation::gaussian}},
+                Choices<GaMutation>{{"adaptive_feasible", GaMutation::adaptive_feasible},
+                                    {"gaussian", GaMutation::gaussian}},
                 "mutation operator")
-        .real("mutation_scale", &S::mutation_scale, "gaussian: initial std. dev. as a fraction of the bound range", 0, 10)
-        .real("mutation_shrink", &S::mutation_shrink, "gaussian: fraction by which the std. dev. shrinks by the end", 0, 1)
+        .real("mutation_scale", &S::mutation_scale, "gaussian: initial std. dev. as a fraction of the bound range", 0,
+              10)
+        .real("mutation_shrink", &S::mutation_shrink, "gaussian: fraction by which the std. dev. shrinks by the end", 0,
+              1)
         .integer("stall_generations", &S::stall_generations,
-                 "stop when the best improves by less than function_tolerance over this many generations (0: never)", 0, 1e7)
-        .real("function_tolerance", &S::function_tolerance, "relative improvement that counts for the stall test", 0, 1);
+                 "stop when the best improves by less than function_tolerance over this many generations (0: never)", 0,
+                 1e7)
+        .real("function_tolerance", &S::function_tolerance, "relative improvement that counts for the stall test", 0,
+              1);
     return t;
   }();
   return table;
@@ -279,13 +286,13 @@ const SettingsTable<GaSettings>& GeneticAlgorithm::settings_table() {
 OptimizerEntry GeneticAlgorithm::registry_entry() {
   OptimizerEntry entry;
   entry.name = "ga";
-  entry.description = "the paper's genetic algorithm (MATLAB ga semantics: elites, rank scaling, roulette, "
-                      "scattered crossover, adaptive feasible mutation)";
+  entry.description =
+      "the paper's genetic algorithm (MATLAB ga semantics: elites, rank scaling, roulette, "
+      "scattered crossover, adaptive feasible mutation)";
   entry.options = settings_table().specs();
   entry.make = [](const Options& o) {
-    return std::make_unique<GeneticAlgorithm>(settings_table().read(o), o.where("elite_count").file.empty()
-                                                                            ? o.where("population")
-                                                                            : o.where("elite_count"));
+    return std::make_unique<GeneticAlgorithm>(
+        settings_table().read(o), o.where("elite_count").file.empty() ? o.where("population") : o.where("elite_count"));
   };
   return entry;
 }

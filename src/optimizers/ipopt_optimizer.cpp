@@ -69,8 +69,10 @@ class SexticNlp final : public Ipopt::TNLP {
   SexticNlp(Objective& objective, const detail::UnitBox& box, bool constraints, const PenaltySettings& penalty,
             std::vector<double> start)
       : objective_(objective), box_(box), start_(std::move(start)) {
-    if (constraints) sampled_.emplace(objective, SampleConstraintSettings{penalty.margin, penalty.smoothing});
-    else penalty_.emplace(objective, penalty);
+    if (constraints)
+      sampled_.emplace(objective, SampleConstraintSettings{penalty.margin, penalty.smoothing});
+    else
+      penalty_.emplace(objective, penalty);
   }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
@@ -100,7 +102,8 @@ class SexticNlp final : public Ipopt::TNLP {
   }
   bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
     if (!compute(n, x)) return false;
-    for (Index j = 0; j < n; ++j) grad[j] = gradient_[static_cast<std::size_t>(j)] * box_.range(static_cast<std::size_t>(j));
+    for (Index j = 0; j < n; ++j)
+      grad[j] = gradient_[static_cast<std::size_t>(j)] * box_.range(static_cast<std::size_t>(j));
     return true;
   }
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
@@ -276,8 +279,9 @@ OptimizerEntry IpoptOptimizer::registry_entry() {
   entry.name = "ipopt";
   entry.traits.serialized = true;
   entry.traits.gradient_based = true;
-  entry.description = "Ipopt on the smoothed penalty form with exact gradients (penalty continuation), "
-                      "or on per-sample constraints; any Ipopt option as ipopt.NAME";
+  entry.description =
+      "Ipopt on the smoothed penalty form with exact gradients (penalty continuation), "
+      "or on per-sample constraints; any Ipopt option as ipopt.NAME";
   entry.options = settings_table().specs();
   entry.passthrough_prefix = "ipopt.";
   entry.make = [](const Options& o) { return std::make_unique<IpoptOptimizer>(o); };

@@ -27,7 +27,10 @@ std::vector<double> UnitBox::to_unit(std::span<const double> g) const {
 
 std::vector<OptionSpec> start_options() {
   return {
-      {"start", OptionType::text, std::string("quintic"), "where a local solve starts",
+      {"start",
+       OptionType::text,
+       std::string("quintic"),
+       "where a local solve starts",
        {"quintic", "center", "random", "given"}},
       {"start_point", OptionType::text, std::string(""), "with start: given, G as comma-separated values", {}},
   };
@@ -50,7 +53,8 @@ std::vector<double> start_point(const Objective& objective, const Options& optio
     }
     if (items.size() != n)
       throw InputError(options.where("start_point"), "optimizer.options.start_point",
-                       "expected " + std::to_string(n) + " comma-separated values (one per decision variable, in the problem's order), got " +
+                       "expected " + std::to_string(n) +
+                           " comma-separated values (one per decision variable, in the problem's order), got " +
                            std::to_string(items.size()));
     for (std::size_t j = 0; j < n; ++j) {
       try {
@@ -62,9 +66,12 @@ std::vector<double> start_point(const Objective& objective, const Options& optio
     }
   }
   for (std::size_t j = 0; j < n; ++j) {
-    if (start == "quintic") g[j] = 0.0;
-    else if (start == "center") g[j] = 0.5 * (lo[j] + hi[j]);
-    else if (start == "random") g[j] = random.uniform(lo[j], hi[j]);
+    if (start == "quintic")
+      g[j] = 0.0;
+    else if (start == "center")
+      g[j] = 0.5 * (lo[j] + hi[j]);
+    else if (start == "random")
+      g[j] = random.uniform(lo[j], hi[j]);
     g[j] = std::clamp(g[j], lo[j], hi[j]);
   }
   return g;

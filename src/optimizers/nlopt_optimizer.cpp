@@ -16,14 +16,13 @@
 namespace sextic {
 namespace {
 
-const std::set<std::string> kConstrained{"GN_ORIG_DIRECT", "GN_ORIG_DIRECT_L", "GN_ISRES",   "GN_AGS",
-                                         "LN_COBYLA",      "LD_MMA",           "LD_CCSAQ",   "LD_SLSQP",
-                                         "LN_AUGLAG",      "LD_AUGLAG",        "LN_AUGLAG_EQ", "LD_AUGLAG_EQ",
-                                         "AUGLAG",         "AUGLAG_EQ"};
+const std::set<std::string> kConstrained{"GN_ORIG_DIRECT", "GN_ORIG_DIRECT_L", "GN_ISRES", "GN_AGS",    "LN_COBYLA",
+                                         "LD_MMA",         "LD_CCSAQ",         "LD_SLSQP", "LN_AUGLAG", "LD_AUGLAG",
+                                         "LN_AUGLAG_EQ",   "LD_AUGLAG_EQ",     "AUGLAG",   "AUGLAG_EQ"};
 const std::set<std::string> kNeedsLocal{"G_MLSL", "G_MLSL_LDS", "AUGLAG", "AUGLAG_EQ"};
-const std::set<std::string> kAcceptsLocal{"G_MLSL",     "G_MLSL_LDS", "AUGLAG",      "AUGLAG_EQ",
-                                          "GN_MLSL",    "GD_MLSL",    "GN_MLSL_LDS", "GD_MLSL_LDS",
-                                          "LN_AUGLAG",  "LD_AUGLAG",  "LN_AUGLAG_EQ", "LD_AUGLAG_EQ"};
+const std::set<std::string> kAcceptsLocal{"G_MLSL",    "G_MLSL_LDS", "AUGLAG",       "AUGLAG_EQ",
+                                          "GN_MLSL",   "GD_MLSL",    "GN_MLSL_LDS",  "GD_MLSL_LDS",
+                                          "LN_AUGLAG", "LD_AUGLAG",  "LN_AUGLAG_EQ", "LD_AUGLAG_EQ"};
 
 bool derivative_prefix(const std::string& name) { return name.size() > 2 && name[1] == 'D' && name[2] == '_'; }
 
@@ -99,9 +98,7 @@ double objective_callback(unsigned n, const double* u, double* grad, void* data)
   try {
     if (c.stop_now()) return HUGE_VAL;
     switch (c.form) {
-      case ProblemForm::fitness:
-        c.box->to_problem(u, c.g);
-        return (*c.objective)(c.g);
+      case ProblemForm::fitness: c.box->to_problem(u, c.g); return (*c.objective)(c.g);
       case ProblemForm::constrained:
         if (c.cached_u.size() == n && std::equal(c.cached_u.begin(), c.cached_u.end(), u)) ++c.repeated_calls;
         c.compute_constrained(u);
@@ -157,8 +154,9 @@ std::vector<std::string> nlopt_algorithm_names() {
 NloptAlgorithmTraits nlopt_traits(const std::string& name) {
   const auto names = nlopt_algorithm_names();
   if (std::find(names.begin(), names.end(), name) == names.end())
-    throw InputError({}, "optimizer.options.algorithm",
-                     "unknown NLopt algorithm '" + name + "'" + did_you_mean(name, names) + "; NLopt's are: " + join(names));
+    throw InputError(
+        {}, "optimizer.options.algorithm",
+        "unknown NLopt algorithm '" + name + "'" + did_you_mean(name, names) + "; NLopt's are: " + join(names));
   NloptAlgorithmTraits t;
   t.uses_gradient = derivative_prefix(name);
   t.takes_constraints = kConstrained.count(name) > 0;
@@ -174,7 +172,8 @@ ProblemForm nlopt_form(const std::string& algorithm, const std::string& local, c
     throw InputError({}, "optimizer.options.algorithm",
                      algorithm + " ignores bounds, and G must stay within them; use LN_NEWUOA_BOUND or LN_BOBYQA");
   if (t.needs_local && local.empty())
-    throw InputError({}, "optimizer.options.local_algorithm", algorithm + " needs a local algorithm, e.g. LN_COBYLA or LD_LBFGS");
+    throw InputError({}, "optimizer.options.local_algorithm",
+                     algorithm + " needs a local algorithm, e.g. LN_COBYLA or LD_LBFGS");
   if (!local.empty() && !t.accepts_local)
     throw InputError({}, "optimizer.options.local_algorithm",
                      algorithm + " takes no local algorithm (MLSL and AUGLAG variants do)");
@@ -195,8 +194,10 @@ ProblemForm nlopt_form(const std::string& algorithm, const std::string& local, c
   }
   if (!t.takes_constraints || gradient)
     throw InputError({}, "optimizer.options.form",
-                     algorithm + " cannot take the constrained form (inequality constraints without gradients); "
-                                 "algorithms that can: " + join(constraint_capable));
+                     algorithm +
+                         " cannot take the constrained form (inequality constraints without gradients); "
+                         "algorithms that can: " +
+                         join(constraint_capable));
   return ProblemForm::constrained;
 }
 
@@ -218,7 +219,8 @@ const SettingsTable<NloptSettings>& NloptOptimizer::settings_table() {
   static const SettingsTable<NloptSettings> table = [] {
     using S = NloptSettings;
     SettingsTable<S> t;
-    t.text("algorithm", &S::algorithm, "NLopt algorithm name, e.g. GN_CRS2_LM, GN_ISRES, LN_COBYLA, LD_SLSQP, G_MLSL_LDS")
+    t.text("algorithm", &S::algorithm,
+           "NLopt algorithm name, e.g. GN_CRS2_LM, GN_ISRES, LN_COBYLA, LD_SLSQP, G_MLSL_LDS")
         .text("form", &S::form, "problem form: auto (from the algorithm), fitness, constrained, penalty",
               {"auto", "fitness", "constrained", "penalty"})
         .text("local_algorithm", &S::local_algorithm, "for MLSL and AUGLAG: the local algorithm's NLopt name")
@@ -229,8 +231,8 @@ const SettingsTable<NloptSettings>& NloptOptimizer::settings_table() {
                  1, 1e12)
         .real("xtol_rel", &S::xtol_rel, "relative tolerance on the (unit-box) variables; 0: off", 0, 1)
         .real("ftol_rel", &S::ftol_rel, "relative tolerance on the objective; 0: off", 0, 1)
-        .real("initial_step", &S::initial_step, "initial step in the unit box for derivative-free algorithms; 0: NLopt's",
-              0, 1)
+        .real("initial_step", &S::initial_step,
+              "initial step in the unit box for derivative-free algorithms; 0: NLopt's", 0, 1)
         .real("constraint_tolerance", &S::constraint_tolerance, "tolerance of the inequality constraints", 0, 1)
         .extra(detail::start_options())
         .extra(penalty_options());
@@ -288,8 +290,10 @@ StopReason NloptOptimizer::minimize(Objective& objective, std::uint64_t seed) {
     OptHandle local_handle(nullptr);
     if (!s.local_algorithm.empty()) {
       local_handle.opt = nlopt_create(algorithm_id(s.local_algorithm), n);
-      if (s.xtol_rel > 0) nlopt_set_xtol_rel(local_handle.opt, s.xtol_rel);
-      else nlopt_set_xtol_rel(local_handle.opt, 1e-6);
+      if (s.xtol_rel > 0)
+        nlopt_set_xtol_rel(local_handle.opt, s.xtol_rel);
+      else
+        nlopt_set_xtol_rel(local_handle.opt, 1e-6);
       nlopt_set_local_optimizer(opt, local_handle.opt);
     }
     std::vector<double> u = box.to_unit(x);
@@ -347,12 +351,12 @@ std::vector<OptimizerEntry> NloptOptimizer::short_entries() {
   const std::vector<std::string> global{"population", "max_evaluations", "xtol_rel", "ftol_rel"};
   std::vector<std::string> constrained = global;
   constrained.push_back("constraint_tolerance");
-  entries.push_back(short_entry("crs2", "GN_CRS2_LM",
-                                "NLopt's controlled random search with local mutation (GN_CRS2_LM) on the paper's fitness",
-                                global));
-  entries.push_back(short_entry("isres", "GN_ISRES",
-                                "NLopt's improved stochastic ranking evolution strategy (GN_ISRES) on the constrained form",
-                                constrained));
+  entries.push_back(
+      short_entry("crs2", "GN_CRS2_LM",
+                  "NLopt's controlled random search with local mutation (GN_CRS2_LM) on the paper's fitness", global));
+  entries.push_back(short_entry(
+      "isres", "GN_ISRES", "NLopt's improved stochastic ranking evolution strategy (GN_ISRES) on the constrained form",
+      constrained));
   entries.back().traits.constrained = true;
   return entries;
 }

@@ -31,7 +31,8 @@ std::optional<StopReason> Objective::budget_stop_reason() const {
   if (stop_ && stop_->load(std::memory_order_relaxed)) return StopReason{StopCause::interrupted};
   if (failure_) return failure_;
   if (budget_.target_fitness && best_fitness_ <= *budget_.target_fitness) return StopReason{StopCause::target_reached};
-  if (budget_.max_evaluations > 0 && evaluations_ >= budget_.max_evaluations) return StopReason{StopCause::max_evaluations};
+  if (budget_.max_evaluations > 0 && evaluations_ >= budget_.max_evaluations)
+    return StopReason{StopCause::max_evaluations};
   if (stage_limit_ > 0 && evaluations_ >= stage_limit_) return StopReason{StopCause::max_evaluations};
   if (budget_.max_seconds > 0.0 && elapsed_seconds() >= budget_.max_seconds) return StopReason{StopCause::max_seconds};
   return std::nullopt;
@@ -83,8 +84,8 @@ bool Objective::feasible(std::span<const double> x) {
 }
 
 std::size_t Objective::evaluate_batch(const std::vector<std::vector<double>>& points, std::span<double> fitness) {
-  std::size_t n = static_cast<std::size_t>(
-      std::min<std::int64_t>(static_cast<std::int64_t>(points.size()), remaining()));
+  std::size_t n =
+      static_cast<std::size_t>(std::min<std::int64_t>(static_cast<std::int64_t>(points.size()), remaining()));
   // Evaluated in index order up to the first point that is not finite.
   for (std::size_t i = 0; i < n; ++i)
     if (refuse_non_finite(points[i])) n = i;
@@ -95,7 +96,8 @@ std::size_t Objective::evaluate_batch(const std::vector<std::vector<double>>& po
 }
 
 void Objective::record_generation(std::int64_t generation, std::span<const double> fitness) {
-  GenerationRecord record{generation_offset_ + generation, evaluations_, std::numeric_limits<double>::infinity(), 0.0, stage_};
+  GenerationRecord record{generation_offset_ + generation, evaluations_, std::numeric_limits<double>::infinity(), 0.0,
+                          stage_};
   std::size_t finite = 0;
   for (double f : fitness) {
     if (!std::isfinite(f)) continue;

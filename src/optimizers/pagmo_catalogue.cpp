@@ -109,13 +109,15 @@ std::vector<Algorithm> make_algorithms() {
       SettingsTable<DeSettings> s;
       s.real("F", &DeSettings::F, "weight coefficient", 0, 2)
           .real("CR", &DeSettings::CR, "crossover probability", 0, 1)
-          .integer("variant", &DeSettings::variant, "mutation variant, 1..10 (pagmo's numbering; 2: rand/1/exp)", 1, 10);
+          .integer("variant", &DeSettings::variant, "mutation variant, 1..10 (pagmo's numbering; 2: rand/1/exp)", 1,
+                   10);
       return s;
     }();
-    Algorithm a = algorithm<DeSettings>("de", "differential evolution (Storn and Price)", t, Run::by_generation,
-                                        [](const DeSettings& s, const Build& b) {
-                                          return pagmo::algorithm(pagmo::de(b.gen, s.F, s.CR, detail::u32(s.variant), 0, 0, b.seed));
-                                        });
+    Algorithm a = algorithm<DeSettings>(
+        "de", "differential evolution (Storn and Price)", t, Run::by_generation,
+        [](const DeSettings& s, const Build& b) {
+          return pagmo::algorithm(pagmo::de(b.gen, s.F, s.CR, detail::u32(s.variant), 0, 0, b.seed));
+        });
     a.has_tolerances = true;
     // Variants 2, 5, 7 and 10 draw all their donors at random; the others mutate around the best
     // point, whose ties a restart breaks differently.
@@ -132,11 +134,12 @@ std::vector<Algorithm> make_algorithms() {
           .integer("variant_adptv", &SadeSettings::variant_adptv, "adaptation: 1 jDE, 2 iDE", 1, 2);
       return s;
     }();
-    Algorithm a = algorithm<SadeSettings>("sade", "self-adaptive differential evolution (jDE / iDE)", t, Run::by_generation,
-                                          [](const SadeSettings& s, const Build& b) {
-                                            return pagmo::algorithm(
-                                                pagmo::sade(b.gen, detail::u32(s.variant), detail::u32(s.variant_adptv), 0, 0, true, b.seed));
-                                          });
+    Algorithm a =
+        algorithm<SadeSettings>("sade", "self-adaptive differential evolution (jDE / iDE)", t, Run::by_generation,
+                                [](const SadeSettings& s, const Build& b) {
+                                  return pagmo::algorithm(pagmo::sade(
+                                      b.gen, detail::u32(s.variant), detail::u32(s.variant_adptv), 0, 0, true, b.seed));
+                                });
     a.has_tolerances = true;
     list.push_back(std::move(a));
   }
@@ -149,8 +152,8 @@ std::vector<Algorithm> make_algorithms() {
     Algorithm a = algorithm<De1220Settings>(
         "de1220", "pagmo's DE 1220: self-adaptive DE that also adapts the mutation variant", t, Run::by_generation,
         [](const De1220Settings& s, const Build& b) {
-          return pagmo::algorithm(pagmo::de1220(b.gen, pagmo::de1220_statics<void>::allowed_variants, detail::u32(s.variant_adptv),
-                                                0, 0, true, b.seed));
+          return pagmo::algorithm(pagmo::de1220(b.gen, pagmo::de1220_statics<void>::allowed_variants,
+                                                detail::u32(s.variant_adptv), 0, 0, true, b.seed));
         });
     a.has_tolerances = true;
     list.push_back(std::move(a));
@@ -162,21 +165,21 @@ std::vector<Algorithm> make_algorithms() {
         .real("eta2", &PsoSettings::eta2, "cognitive component", 0, 4)
         .real("max_vel", &PsoSettings::max_vel, "maximum velocity, as a fraction of the box", 0, 1)
         .integer("variant", &PsoSettings::variant, "variant 1..6 (pagmo's numbering; 5: canonical constriction)", 1, 6)
-        .integer("neighb_type", &PsoSettings::neighb_type, "swarm topology: 1 gbest, 2 lbest, 3 Von Neumann, 4 adaptive random", 1, 4)
+        .integer("neighb_type", &PsoSettings::neighb_type,
+                 "swarm topology: 1 gbest, 2 lbest, 3 Von Neumann, 4 adaptive random", 1, 4)
         .integer("neighb_param", &PsoSettings::neighb_param, "topology parameter (lbest: neighbours)", 1, 1e6);
     return s;
   }();
-  list.push_back(algorithm<PsoSettings>("pso", "particle swarm optimization", pso_table, Run::by_generation,
-                                        [](const PsoSettings& s, const Build& b) {
-                                          return pagmo::algorithm(pagmo::pso(b.gen, s.omega, s.eta1, s.eta2, s.max_vel,
-                                                                             detail::u32(s.variant), detail::u32(s.neighb_type),
-                                                                             detail::u32(s.neighb_param), true, b.seed));
-                                        }));
+  list.push_back(algorithm<PsoSettings>(
+      "pso", "particle swarm optimization", pso_table, Run::by_generation, [](const PsoSettings& s, const Build& b) {
+        return pagmo::algorithm(pagmo::pso(b.gen, s.omega, s.eta1, s.eta2, s.max_vel, detail::u32(s.variant),
+                                           detail::u32(s.neighb_type), detail::u32(s.neighb_param), true, b.seed));
+      }));
   list.push_back(algorithm<PsoSettings>(
       "pso_gen", "particle swarm optimization, generational (the whole swarm is evaluated as one batch)", pso_table,
       Run::by_generation, [](const PsoSettings& s, const Build& b) {
-        pagmo::pso_gen p(b.gen, s.omega, s.eta1, s.eta2, s.max_vel, detail::u32(s.variant), detail::u32(s.neighb_type), detail::u32(s.neighb_param),
-                         true, b.seed);
+        pagmo::pso_gen p(b.gen, s.omega, s.eta1, s.eta2, s.max_vel, detail::u32(s.variant), detail::u32(s.neighb_type),
+                         detail::u32(s.neighb_param), true, b.seed);
         if (b.batch) p.set_bfe(pagmo::bfe(pagmo::member_bfe{}));
         return pagmo::algorithm(std::move(p));
       }));
@@ -192,11 +195,12 @@ std::vector<Algorithm> make_algorithms() {
                    "clip samples into the bounds (pagmo's default false lets G leave its bounds)");
       return s;
     }();
-    Algorithm a = algorithm<CmaesSettings>("cmaes", "covariance matrix adaptation evolution strategy", t, Run::by_generation,
-                                           [](const CmaesSettings& s, const Build& b) {
-                                             return pagmo::algorithm(pagmo::cmaes(b.gen, s.cc, s.cs, s.c1, s.cmu, s.sigma0, 0,
-                                                                                  0, true, s.force_bounds, b.seed));
-                                           });
+    Algorithm a =
+        algorithm<CmaesSettings>("cmaes", "covariance matrix adaptation evolution strategy", t, Run::by_generation,
+                                 [](const CmaesSettings& s, const Build& b) {
+                                   return pagmo::algorithm(pagmo::cmaes(b.gen, s.cc, s.cs, s.c1, s.cmu, s.sigma0, 0, 0,
+                                                                        true, s.force_bounds, b.seed));
+                                 });
     a.has_tolerances = true;
     list.push_back(std::move(a));
   }
@@ -211,11 +215,12 @@ std::vector<Algorithm> make_algorithms() {
                    "clip samples into the bounds (pagmo's default false lets G leave its bounds)");
       return s;
     }();
-    Algorithm a = algorithm<XnesSettings>("xnes", "exponential natural evolution strategies", t, Run::by_generation,
-                                          [](const XnesSettings& s, const Build& b) {
-                                            return pagmo::algorithm(pagmo::xnes(b.gen, s.eta_mu, s.eta_sigma, s.eta_b, s.sigma0,
-                                                                                0, 0, true, s.force_bounds, b.seed));
-                                          });
+    Algorithm a =
+        algorithm<XnesSettings>("xnes", "exponential natural evolution strategies", t, Run::by_generation,
+                                [](const XnesSettings& s, const Build& b) {
+                                  return pagmo::algorithm(pagmo::xnes(b.gen, s.eta_mu, s.eta_sigma, s.eta_b, s.sigma0,
+                                                                      0, 0, true, s.force_bounds, b.seed));
+                                });
     a.has_tolerances = true;
     list.push_back(std::move(a));
   }
@@ -225,19 +230,18 @@ std::vector<Algorithm> make_algorithms() {
       s.integer("limit", &BeeSettings::limit, "trials without improvement before a food source is abandoned", 1, 1e6);
       return s;
     }();
-    Algorithm a = algorithm<BeeSettings>("bee_colony", "artificial bee colony (ABC)", t, Run::whole,
-                                         [](const BeeSettings& s, const Build& b) {
-                                           return pagmo::algorithm(pagmo::bee_colony(b.gen, detail::u32(s.limit), b.seed));
-                                         });
+    Algorithm a = algorithm<BeeSettings>(
+        "bee_colony", "artificial bee colony (ABC)", t, Run::whole, [](const BeeSettings& s, const Build& b) {
+          return pagmo::algorithm(pagmo::bee_colony(b.gen, detail::u32(s.limit), b.seed));
+        });
     a.per_generation = [](std::size_t np) { return 2.0 * static_cast<double>(np); };  // employed and onlooker bees
     list.push_back(std::move(a));
   }
   static const SettingsTable<NoSettings> none;
   {
-    Algorithm a = algorithm<NoSettings>("sea", "(N+1)-ES simple evolutionary algorithm: one child per generation", none,
-                                        Run::by_generation, [](const NoSettings&, const Build& b) {
-                                          return pagmo::algorithm(pagmo::sea(b.gen, b.seed));
-                                        });
+    Algorithm a = algorithm<NoSettings>(
+        "sea", "(N+1)-ES simple evolutionary algorithm: one child per generation", none, Run::by_generation,
+        [](const NoSettings&, const Build& b) { return pagmo::algorithm(pagmo::sea(b.gen, b.seed)); });
     a.per_generation = [](std::size_t) { return 1.0; };
     list.push_back(std::move(a));
   }
@@ -247,10 +251,13 @@ std::vector<Algorithm> make_algorithms() {
       s.real("cr", &SgaSettings::cr, "crossover probability", 0, 1)
           .real("eta_c", &SgaSettings::eta_c, "distribution index of sbx crossover", 1, 100)
           .real("m", &SgaSettings::m, "mutation probability", 0, 1)
-          .real("param_m", &SgaSettings::param_m, "mutation parameter (polynomial: index; gaussian: std. dev. in the box)", 0, 100)
-          .integer("param_s", &SgaSettings::param_s, "selection parameter (tournament size; truncated: survivors)", 1, 1e6)
+          .real("param_m", &SgaSettings::param_m,
+                "mutation parameter (polynomial: index; gaussian: std. dev. in the box)", 0, 100)
+          .integer("param_s", &SgaSettings::param_s, "selection parameter (tournament size; truncated: survivors)", 1,
+                   1e6)
           .choice("crossover", &SgaSettings::crossover,
-                  Choices<std::string>{{"exponential", "exponential"}, {"binomial", "binomial"}, {"single", "single"}, {"sbx", "sbx"}},
+                  Choices<std::string>{
+                      {"exponential", "exponential"}, {"binomial", "binomial"}, {"single", "single"}, {"sbx", "sbx"}},
                   "crossover operator")
           .choice("mutation", &SgaSettings::mutation,
                   Choices<std::string>{{"polynomial", "polynomial"}, {"gaussian", "gaussian"}, {"uniform", "uniform"}},
@@ -259,12 +266,11 @@ std::vector<Algorithm> make_algorithms() {
                   Choices<std::string>{{"tournament", "tournament"}, {"truncated", "truncated"}}, "selection");
       return s;
     }();
-    list.push_back(algorithm<SgaSettings>("sga", "pagmo's simple genetic algorithm", t, Run::by_generation,
-                                          [](const SgaSettings& s, const Build& b) {
-                                            return pagmo::algorithm(pagmo::sga(b.gen, s.cr, s.eta_c, s.m, s.param_m,
-                                                                               detail::u32(s.param_s), s.crossover, s.mutation,
-                                                                               s.selection, b.seed));
-                                          }));
+    list.push_back(algorithm<SgaSettings>(
+        "sga", "pagmo's simple genetic algorithm", t, Run::by_generation, [](const SgaSettings& s, const Build& b) {
+          return pagmo::algorithm(pagmo::sga(b.gen, s.cr, s.eta_c, s.m, s.param_m, detail::u32(s.param_s), s.crossover,
+                                             s.mutation, s.selection, b.seed));
+        }));
   }
   {
     static const SettingsTable<SaSettings> t = [] {
@@ -278,10 +284,12 @@ std::vector<Algorithm> make_algorithms() {
       return s;
     }();
     Algorithm a = algorithm<SaSettings>(
-        "simulated_annealing", "Corana's simulated annealing from the best initial point (its schedule fixes its length)", t,
-        Run::whole, [](const SaSettings& s, const Build& b) {
-          return pagmo::algorithm(pagmo::simulated_annealing(s.Ts, s.Tf, detail::u32(s.n_T_adj), detail::u32(s.n_range_adj),
-                                                             detail::u32(s.bin_size), s.start_range, b.seed));
+        "simulated_annealing",
+        "Corana's simulated annealing from the best initial point (its schedule fixes its length)", t, Run::whole,
+        [](const SaSettings& s, const Build& b) {
+          return pagmo::algorithm(pagmo::simulated_annealing(s.Ts, s.Tf, detail::u32(s.n_T_adj),
+                                                             detail::u32(s.n_range_adj), detail::u32(s.bin_size),
+                                                             s.start_range, b.seed));
         });
     a.own_stop = {StopCause::iteration_limit, "annealing_schedule"};
     list.push_back(std::move(a));
@@ -297,8 +305,8 @@ std::vector<Algorithm> make_algorithms() {
     Algorithm a = algorithm<CompassSettings>(
         "compass_search", "compass search from the best initial point (stops at stop_range)", t, Run::whole,
         [](const CompassSettings& s, const Build& b) {
-          return pagmo::algorithm(pagmo::compass_search(detail::u32(std::min<std::int64_t>(b.budget, 4'000'000'000)), s.start_range,
-                                                        s.stop_range, s.reduction_coeff));
+          return pagmo::algorithm(pagmo::compass_search(detail::u32(std::min<std::int64_t>(b.budget, 4'000'000'000)),
+                                                        s.start_range, s.stop_range, s.reduction_coeff));
         });
     a.own_stop = {StopCause::converged, "stop_range"};
     list.push_back(std::move(a));
@@ -313,11 +321,11 @@ std::vector<Algorithm> make_algorithms() {
           .real("bw_max", &IhsSettings::bw_max, "maximum distance bandwidth (unit box)", 1e-15, 1);
       return s;
     }();
-    Algorithm a = algorithm<IhsSettings>("ihs", "improved harmony search (one new point per generation; constrained form)",
-                                         t, Run::whole, [](const IhsSettings& s, const Build& b) {
-                                           return pagmo::algorithm(
-                                               pagmo::ihs(b.gen, s.phmcr, s.ppar_min, s.ppar_max, s.bw_min, s.bw_max, b.seed));
-                                         });
+    Algorithm a = algorithm<IhsSettings>(
+        "ihs", "improved harmony search (one new point per generation; constrained form)", t, Run::whole,
+        [](const IhsSettings& s, const Build& b) {
+          return pagmo::algorithm(pagmo::ihs(b.gen, s.phmcr, s.ppar_min, s.ppar_max, s.bw_min, s.bw_max, b.seed));
+        });
     a.takes_constraints = true;
     a.per_generation = [](std::size_t) { return 1.0; };
     list.push_back(std::move(a));
@@ -339,8 +347,9 @@ std::vector<Algorithm> make_algorithms() {
     Algorithm a = algorithm<GacoSettings>(
         "gaco", "extended ant colony optimization (constrained form; the population is evaluated as one batch)", t,
         Run::by_generation, [](const GacoSettings& s, const Build& b) {
-          pagmo::gaco g(b.gen, detail::u32(s.ker), s.q, s.oracle, s.acc, detail::u32(s.threshold), detail::u32(s.n_gen_mark), detail::u32(s.impstop),
-                        detail::u32(s.evalstop), s.focus, true, b.seed);
+          pagmo::gaco g(b.gen, detail::u32(s.ker), s.q, s.oracle, s.acc, detail::u32(s.threshold),
+                        detail::u32(s.n_gen_mark), detail::u32(s.impstop), detail::u32(s.evalstop), s.focus, true,
+                        b.seed);
           if (b.batch) g.set_bfe(pagmo::bfe(pagmo::member_bfe{}));
           return pagmo::algorithm(std::move(g));
         });
@@ -356,16 +365,16 @@ std::vector<Algorithm> make_algorithms() {
     list.push_back(std::move(a));
   }
   {
-    Algorithm a = algorithm<NoSettings>("gwo", "grey wolf optimizer", none, Run::whole,
-                                        [](const NoSettings&, const Build& b) {
-                                          return pagmo::algorithm(pagmo::gwo(b.gen, b.seed));
-                                        });
+    Algorithm a = algorithm<NoSettings>(
+        "gwo", "grey wolf optimizer", none, Run::whole,
+        [](const NoSettings&, const Build& b) { return pagmo::algorithm(pagmo::gwo(b.gen, b.seed)); });
     list.push_back(std::move(a));
   }
   {
     static const SettingsTable<MbhSettings> t = [] {
       SettingsTable<MbhSettings> s;
-      s.text("inner", &MbhSettings::inner, "the algorithm monotonic basin hopping runs from each perturbed point (any but mbh)")
+      s.text("inner", &MbhSettings::inner,
+             "the algorithm monotonic basin hopping runs from each perturbed point (any but mbh)")
           .integer("inner_generations", &MbhSettings::inner_generations,
                    "generations of the inner algorithm per hop (compass_search: evaluations)", 1, 1e9)
           .integer("stop", &MbhSettings::stop, "consecutive hops without improvement before it stops", 1, 1e9)
@@ -378,8 +387,8 @@ std::vector<Algorithm> make_algorithms() {
           const Algorithm& inner = find_algorithm(s.inner, {});
           if (inner.wraps_another) throw InputError({}, "optimizer.options.mbh.inner", "mbh cannot hop around itself");
           const Options defaults = Options::resolve(inner.specs, {}, "optimizer.options.mbh");
-          pagmo::algorithm local =
-              inner.make(defaults, Build{detail::u32(s.inner_generations), s.inner_generations, b.seed ^ 0x9e3779b9u, b.batch});
+          pagmo::algorithm local = inner.make(
+              defaults, Build{detail::u32(s.inner_generations), s.inner_generations, b.seed ^ 0x9e3779b9u, b.batch});
           return pagmo::algorithm(pagmo::mbh(std::move(local), detail::u32(s.stop), s.perturb, b.seed));
         });
     a.wraps_another = true;

@@ -34,7 +34,6 @@ using pagmo_catalogue::Run;
 // The problem pagmo sees: G scaled to the unit box (pagmo's step sizes, bandwidths and ranges are
 // then relative to the bounds whatever the scale of G, which is of order 1e-4).
 
-
 struct Evaluator {
   Objective* objective = nullptr;
   const detail::UnitBox* box = nullptr;
@@ -78,7 +77,8 @@ struct Evaluator {
     }
     std::vector<std::vector<double>> points(count);
     for (std::size_t i = 0; i < count; ++i) box->to_problem(u + i * n, points[i]);
-    const std::size_t allowed = static_cast<std::size_t>(std::min<std::int64_t>(static_cast<std::int64_t>(count), o.remaining()));
+    const std::size_t allowed =
+        static_cast<std::size_t>(std::min<std::int64_t>(static_cast<std::int64_t>(count), o.remaining()));
     if (!constrained) {
       std::vector<double> f(count);
       points.resize(allowed);
@@ -91,8 +91,10 @@ struct Evaluator {
       auto one = [&](std::size_t i) {
         out[i * w] = problem.constraints(points[i], std::span<double>(out + i * w + 1, m), {}, &fitness[i]);
       };
-      if (allowed == 1) one(0);
-      else o.pool().parallel_for(allowed, one);
+      if (allowed == 1)
+        one(0);
+      else
+        o.pool().parallel_for(allowed, one);
       for (std::size_t i = 0; i < allowed; ++i) o.record_evaluation(points[i], fitness[i]);
     }
     if (allowed < count) throw detail::BudgetSpent{};
@@ -140,37 +142,73 @@ struct CommonSettings {
 };
 
 const Choices<std::string>& unconstrain_methods() {
-  static const Choices<std::string> methods{{"death", "death penalty"}, {"kuri", "kuri"}, {"weighted", "weighted"},
-                                            {"ignore_c", "ignore_c"},   {"ignore_o", "ignore_o"}};
+  static const Choices<std::string> methods{{"death", "death penalty"},
+                                            {"kuri", "kuri"},
+                                            {"weighted", "weighted"},
+                                            {"ignore_c", "ignore_c"},
+                                            {"ignore_o", "ignore_o"}};
   return methods;
 }
 
 std::vector<OptionSpec> common_specs() {
   std::vector<OptionSpec> specs{
-      {"population", OptionType::integer, std::int64_t{20},
-       "individuals (pagmo has no default; single-point algorithms start from the best of them)", {}, 1, 1e6},
-      {"start", OptionType::text, std::string("random"),
+      {"population",
+       OptionType::integer,
+       std::int64_t{20},
+       "individuals (pagmo has no default; single-point algorithms start from the best of them)",
+       {},
+       1,
+       1e6},
+      {"start",
+       OptionType::text,
+       std::string("random"),
        "random: the initial population uniform in the box; best: the best point so far (a chain's previous stage) "
        "replaces its first member",
        {"random", "best"}},
-      {"generations", OptionType::integer, std::int64_t{0},
-       "generations at most (0: until the budget; 100 when the budget has no evaluation limit)", {}, 0, 1e9},
-      {"form", OptionType::text, std::string("auto"),
+      {"generations",
+       OptionType::integer,
+       std::int64_t{0},
+       "generations at most (0: until the budget; 100 when the budget has no evaluation limit)",
+       {},
+       0,
+       1e9},
+      {"form",
+       OptionType::text,
+       std::string("auto"),
        "problem form: auto (constrained for gaco, ihs and cstrs, else fitness), fitness, constrained, unconstrained",
        {"auto", "fitness", "constrained", "unconstrained"}},
-      {"unconstrain", OptionType::text, std::string("death"), "form unconstrained: pagmo's unconstrain method",
+      {"unconstrain",
+       OptionType::text,
+       std::string("death"),
+       "form unconstrained: pagmo's unconstrain method",
        {"death", "kuri", "weighted", "ignore_c", "ignore_o"}},
       {"penalty_weight", OptionType::real, 1.0, "unconstrain weighted: the weight of every constraint", {}, 0, 1e300},
-      {"cstrs", OptionType::boolean, false,
-       "run the algorithm inside pagmo's cstrs_self_adaptive (self-adaptive constraint handling; constrained form)", {}},
-      {"ftol", OptionType::real, 0.0,
+      {"cstrs",
+       OptionType::boolean,
+       false,
+       "run the algorithm inside pagmo's cstrs_self_adaptive (self-adaptive constraint handling; constrained form)",
+       {}},
+      {"ftol",
+       OptionType::real,
+       0.0,
        "de, sade, de1220, cmaes, xnes: stop when the population's fitness spread is below this (0: off; pagmo's 1e-6 "
        "stops runs on the infeasible plateau, where every point scores 0)",
-       {}, 0, 1e300},
-      {"xtol", OptionType::real, 0.0,
-       "de, sade, de1220, cmaes, xnes: stop when best and worst differ by less than this in the unit box (0: off)", {}, 0,
+       {},
+       0,
        1e300},
-      {"constraint_tolerance", OptionType::real, 0.0, "constrained form: tolerance of c_i <= 0 as pagmo ranks points", {}, 0,
+      {"xtol",
+       OptionType::real,
+       0.0,
+       "de, sade, de1220, cmaes, xnes: stop when best and worst differ by less than this in the unit box (0: off)",
+       {},
+       0,
+       1e300},
+      {"constraint_tolerance",
+       OptionType::real,
+       0.0,
+       "constrained form: tolerance of c_i <= 0 as pagmo ranks points",
+       {},
+       0,
        1},
   };
   return specs;
@@ -200,7 +238,6 @@ std::string join(const std::vector<std::string>& names) {
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
 }
-
 
 }  // namespace
 
@@ -235,10 +272,14 @@ PagmoOptimizer::PagmoOptimizer(Options options) : options_(std::move(options)), 
   if (cstrs && a.takes_constraints)
     throw InputError(options_.where("cstrs"), "optimizer.options.cstrs", a.name + " handles constraints itself");
   a.check(own_, options_);
-  if (requested == "auto") form_ = constrained_capable ? PagmoForm::constrained : PagmoForm::fitness;
-  else if (requested == "fitness") form_ = PagmoForm::fitness;
-  else if (requested == "unconstrained") form_ = PagmoForm::unconstrained;
-  else form_ = PagmoForm::constrained;
+  if (requested == "auto")
+    form_ = constrained_capable ? PagmoForm::constrained : PagmoForm::fitness;
+  else if (requested == "fitness")
+    form_ = PagmoForm::fitness;
+  else if (requested == "unconstrained")
+    form_ = PagmoForm::unconstrained;
+  else
+    form_ = PagmoForm::constrained;
   if (form_ == PagmoForm::constrained && !constrained_capable)
     throw InputError(options_.where("form"), "optimizer.options.form",
                      a.name + " takes no constraints; algorithms that do: " + join(capable) +
@@ -293,10 +334,14 @@ StopReason PagmoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
     std::vector<double> f(np * w);
     if (batch) evaluator.evaluate(flat.data(), np, f.data());
     for (std::size_t i = 0; i < np; ++i) {
-      const auto at = [](const std::vector<double>& v, std::size_t k) { return v.begin() + static_cast<std::ptrdiff_t>(k); };
+      const auto at = [](const std::vector<double>& v, std::size_t k) {
+        return v.begin() + static_cast<std::ptrdiff_t>(k);
+      };
       pagmo::vector_double x(at(flat, i * n), at(flat, (i + 1) * n));
-      if (batch) pop.push_back(x, pagmo::vector_double(at(f, i * w), at(f, (i + 1) * w)));
-      else pop.push_back(x);  // evaluated through unconstrain, one by one
+      if (batch)
+        pop.push_back(x, pagmo::vector_double(at(f, i * w), at(f, (i + 1) * w)));
+      else
+        pop.push_back(x);  // evaluated through unconstrain, one by one
     }
   } catch (const detail::BudgetSpent&) {
     return {};
@@ -318,8 +363,9 @@ StopReason PagmoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
       // Enough generations to spend the budget (the budget ends the run at its exact count).
       std::int64_t gen = own_limit;
       if (gen == 0)
-        gen = unlimited ? 100
-                        : static_cast<std::int64_t>(std::ceil(static_cast<double>(remaining) / a.per_generation(np))) + 1;
+        gen = unlimited
+                  ? 100
+                  : static_cast<std::int64_t>(std::ceil(static_cast<double>(remaining) / a.per_generation(np))) + 1;
       pagmo::algorithm algo = a.make(own_, Build{detail::u32(std::min<std::int64_t>(gen, 4'000'000'000)),
                                                  unlimited ? 100'000 : remaining, algorithm_seed, batch});
       pop = evolve(algo, pop);
@@ -335,9 +381,11 @@ StopReason PagmoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
     if (record && ftol == 0.0 && xtol == 0.0 && a.memoryless(own_)) {
       if (objective.done()) return {};
       const std::int64_t gen =
-          unlimited ? limit
-                    : std::min(limit, (remaining + static_cast<std::int64_t>(np) - 1) / static_cast<std::int64_t>(np) + 1);
-      pagmo::algorithm algo = a.make(own_, Build{detail::u32(std::min<std::int64_t>(gen, 4'000'000'000)), remaining, algorithm_seed, batch});
+          unlimited
+              ? limit
+              : std::min(limit, (remaining + static_cast<std::int64_t>(np) - 1) / static_cast<std::int64_t>(np) + 1);
+      pagmo::algorithm algo = a.make(
+          own_, Build{detail::u32(std::min<std::int64_t>(gen, 4'000'000'000)), remaining, algorithm_seed, batch});
       Evaluator::Generations generations{f, 0, 0};
       evaluator.generations = &generations;
       pop = evolve(algo, pop);
@@ -372,8 +420,8 @@ OptimizerEntry PagmoOptimizer::registry_entry() {
   entry.name = "pagmo";
   entry.description = "any pagmo2 algorithm by name (option algorithm: " + join(pagmo_algorithm_names()) +
                       "); an algorithm's own options are NAME.OPTION";
-  entry.options.push_back(OptionSpec{"algorithm", OptionType::text, std::string("de"), "pagmo algorithm",
-                                     pagmo_algorithm_names()});
+  entry.options.push_back(
+      OptionSpec{"algorithm", OptionType::text, std::string("de"), "pagmo algorithm", pagmo_algorithm_names()});
   for (OptionSpec& spec : common_specs()) entry.options.push_back(std::move(spec));
   for (const Algorithm& a : algorithms())
     for (OptionSpec spec : a.specs) {

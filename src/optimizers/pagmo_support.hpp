@@ -30,8 +30,10 @@ inline std::uint32_t derive_seed(std::uint64_t& state) {
 template <class Uda, class... Rest>
 pagmo::population evolve_moving(const pagmo::algorithm& algorithm, pagmo::population& pop) {
   if (const Uda* uda = algorithm.extract<Uda>()) return uda->evolve(std::move(pop));
-  if constexpr (sizeof...(Rest) > 0) return evolve_moving<Rest...>(algorithm, pop);
-  else return algorithm.evolve(pop);
+  if constexpr (sizeof...(Rest) > 0)
+    return evolve_moving<Rest...>(algorithm, pop);
+  else
+    return algorithm.evolve(pop);
 }
 
 // pagmo's settings are unsigned where Sextic's options are 64-bit integers (checked in range).

@@ -26,7 +26,6 @@
 namespace sextic {
 namespace {
 
-
 // Infeasible points score behind every feasible one (whose f_theta is a few rad and f_c a few
 // metres), yet keep their order, so the search still moves.
 constexpr double kInfeasibleTheta = 1e4, kInfeasibleC = 1e7;
@@ -59,8 +58,10 @@ struct MoEvaluator {
         p.f_c = kInfeasibleC + f[1];
       }
     };
-    if (allowed == 1) one(0);
-    else o.pool().parallel_for(allowed, one);
+    if (allowed == 1)
+      one(0);
+    else
+      o.pool().parallel_for(allowed, one);
     for (std::size_t i = 0; i < allowed; ++i) {
       o.record_evaluation(points[i].g, points[i].fitness);
       out[2 * i] = points[i].f_theta;
@@ -146,7 +147,8 @@ const std::vector<MoAlgorithm>& mo_algorithms() {
     list.back().check = [](const Options& o) {
       const std::int64_t np = o.integer("population");
       if (np % 4 != 0)
-        throw InputError(o.where("population"), "optimizer.options.population", "nsga2 needs a multiple of 4, got " + std::to_string(np));
+        throw InputError(o.where("population"), "optimizer.options.population",
+                         "nsga2 needs a multiple of 4, got " + std::to_string(np));
     };
     static const SettingsTable<MoeadSettings> moead = [] {
       SettingsTable<MoeadSettings> t;
@@ -170,14 +172,15 @@ const std::vector<MoAlgorithm>& mo_algorithms() {
                     [](const Options& o, unsigned gen, unsigned seed) {
                       const MoeadSettings s = moead.read(o);
                       return pagmo::algorithm(pagmo::moead(gen, s.weight_generation, s.decomposition,
-                                                           static_cast<pagmo::population::size_type>(s.neighbours), s.CR,
-                                                           s.F, s.eta_m, s.realb, detail::u32(s.limit), s.preserve_diversity,
-                                                           seed));
+                                                           static_cast<pagmo::population::size_type>(s.neighbours),
+                                                           s.CR, s.F, s.eta_m, s.realb, detail::u32(s.limit),
+                                                           s.preserve_diversity, seed));
                     }});
     list.back().check = [](const Options& o) {
       const std::int64_t np = o.integer("population");
       if (o.integer("neighbours") >= np)
-        throw InputError(o.where("neighbours"), "optimizer.options.neighbours", "must be below the population (" + std::to_string(np) + ")");
+        throw InputError(o.where("neighbours"), "optimizer.options.neighbours",
+                         "must be below the population (" + std::to_string(np) + ")");
     };
     static const SettingsTable<NspsoSettings> nspso = [] {
       SettingsTable<NspsoSettings> t;
@@ -188,10 +191,11 @@ const std::vector<MoAlgorithm>& mo_algorithms() {
           .real("v_coeff", &NspsoSettings::v_coeff, "velocity coefficient (fraction of the box)", 0, 1)
           .integer("leader_selection_range", &NspsoSettings::leader_selection_range,
                    "percentage of the front leaders are picked from", 1, 100)
-          .choice("diversity_mechanism", &NspsoSettings::diversity_mechanism,
-                  Choices<std::string>{{"crowding_distance", "crowding distance"}, {"niche_count", "niche count"},
-                                       {"max_min", "max min"}},
-                  "how leaders are kept diverse");
+          .choice(
+              "diversity_mechanism", &NspsoSettings::diversity_mechanism,
+              Choices<std::string>{
+                  {"crowding_distance", "crowding distance"}, {"niche_count", "niche count"}, {"max_min", "max min"}},
+              "how leaders are kept diverse");
       return t;
     }();
     list.push_back({"nspso", "pagmo's non-dominated sorting PSO", nspso.specs(), true,
@@ -215,8 +219,8 @@ const std::vector<MoAlgorithm>& mo_algorithms() {
     list.push_back({"maco", "pagmo's multi-objective hypervolume-based ant colony optimization", maco.specs(), true,
                     [](const Options& o, unsigned gen, unsigned seed) {
                       const MacoSettings s = maco.read(o);
-                      pagmo::maco a(gen, detail::u32(s.ker), s.q, detail::u32(s.threshold), detail::u32(s.n_gen_mark), detail::u32(s.evalstop), s.focus,
-                                    true, seed);
+                      pagmo::maco a(gen, detail::u32(s.ker), s.q, detail::u32(s.threshold), detail::u32(s.n_gen_mark),
+                                    detail::u32(s.evalstop), s.focus, true, seed);
                       a.set_bfe(pagmo::bfe(pagmo::member_bfe{}));
                       return pagmo::algorithm(std::move(a));
                     }});
@@ -240,11 +244,23 @@ const MoAlgorithm& find_mo(const std::string& name) {
 std::vector<OptionSpec> mo_common_specs() {
   return {
       {"population", OptionType::integer, std::int64_t{24}, "individuals (nsga2: a multiple of 4)", {}, 5, 1e6},
-      {"generations", OptionType::integer, std::int64_t{0},
-       "generations at most (0: until the budget; 100 when the budget has no evaluation limit)", {}, 0, 1e9},
-      {"reference", OptionType::text, std::string(""),
-       "hypervolume reference point 'f_theta,f_c' (rad, mm); empty: twice the quintic's (G = 0) values", {}},
-      {"certify", OptionType::boolean, true, "certify every point of the front over continuous time for pareto.csv", {}},
+      {"generations",
+       OptionType::integer,
+       std::int64_t{0},
+       "generations at most (0: until the budget; 100 when the budget has no evaluation limit)",
+       {},
+       0,
+       1e9},
+      {"reference",
+       OptionType::text,
+       std::string(""),
+       "hypervolume reference point 'f_theta,f_c' (rad, mm); empty: twice the quintic's (G = 0) values",
+       {}},
+      {"certify",
+       OptionType::boolean,
+       true,
+       "certify every point of the front over continuous time for pareto.csv",
+       {}},
   };
 }
 
@@ -253,7 +269,6 @@ std::string number(double v) {
   out << std::setprecision(17) << v;
   return out.str();
 }
-
 
 }  // namespace
 
@@ -335,19 +350,20 @@ StopReason ParetoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
     const bool unlimited = remaining == std::numeric_limits<std::int64_t>::max();
     const std::int64_t own = options_.integer("generations");
     if (!a.by_generation) {
-      const std::int64_t gen =
-          own > 0 ? own : (unlimited ? 100 : remaining / static_cast<std::int64_t>(np) + 2);
+      const std::int64_t gen = own > 0 ? own : (unlimited ? 100 : remaining / static_cast<std::int64_t>(np) + 2);
       pagmo::algorithm algo = a.make(options_, detail::u32(std::min<std::int64_t>(gen, 4'000'000'000)), algorithm_seed);
       pop = detail::evolve_moving<pagmo::nsga2, pagmo::moead, pagmo::nspso, pagmo::maco>(algo, pop);
     } else {
       pagmo::algorithm algo = a.make(options_, 1u, algorithm_seed);
       const std::int64_t limit = own > 0 ? own : (unlimited ? 100 : std::numeric_limits<std::int64_t>::max());
-      for (std::int64_t generation = 1; generation <= limit && !objective.done(); ++generation) pop = detail::evolve_moving<pagmo::nsga2, pagmo::moead, pagmo::nspso, pagmo::maco>(algo, pop);
+      for (std::int64_t generation = 1; generation <= limit && !objective.done(); ++generation)
+        pop = detail::evolve_moving<pagmo::nsga2, pagmo::moead, pagmo::nspso, pagmo::maco>(algo, pop);
     }
   } catch (const detail::BudgetSpent&) {
     reason = {};
   } catch (const std::invalid_argument& e) {
-    throw InputError({}, "optimizer.options", "pagmo's " + algorithm_ + " rejected its settings: " + detail::pagmo_message(e));
+    throw InputError({}, "optimizer.options",
+                     "pagmo's " + algorithm_ + " rejected its settings: " + detail::pagmo_message(e));
   }
   if (objective.done()) reason = {};
 

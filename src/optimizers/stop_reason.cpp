@@ -21,7 +21,8 @@ std::string StopReason::name() const {
 }
 
 std::optional<StopCause> budget_cause(const std::string& name) {
-  for (StopCause c : {StopCause::interrupted, StopCause::max_evaluations, StopCause::max_seconds, StopCause::target_reached})
+  for (StopCause c :
+       {StopCause::interrupted, StopCause::max_evaluations, StopCause::max_seconds, StopCause::target_reached})
     if (name == budget_name(c)) return c;
   return std::nullopt;
 }

@@ -8,7 +8,6 @@
 #include "support/vector_versions.hpp"
 #include "sextic/support/instruction_set.hpp"
 
-
 namespace sextic {
 namespace {
 
@@ -73,7 +72,8 @@ class Search {
   // f_degree and f_degree - 1.
   Search(int n, const double* f, const double* df, int f_degree, double floor) noexcept
       : n_(n), f_(f), df_(df), f_degree_(f_degree), best_{floor, 0.0} {
-    for (int e = 0; e + 1 < kTerms; ++e) ddf_[static_cast<std::size_t>(e)] = e + 2 <= f_degree ? (e + 1) * df[e + 1] : 0.0;
+    for (int e = 0; e + 1 < kTerms; ++e)
+      ddf_[static_cast<std::size_t>(e)] = e + 2 <= f_degree ? (e + 1) * df[e + 1] : 0.0;
   }
 
   // Candidates compare by the Bernstein value (free at every interval end) or, where the power
@@ -147,8 +147,10 @@ double Search::newton(double lo, double hi, double sign_lo, double v) const noex
   for (int iteration = 0; iteration < 100; ++iteration) {
     const double value = slope(v, second);
     if (value == 0.0) break;
-    if ((value < 0.0) == (sign_lo < 0.0)) lo = v;
-    else hi = v;
+    if ((value < 0.0) == (sign_lo < 0.0))
+      lo = v;
+    else
+      hi = v;
     double next = second != 0.0 ? v - value / second : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     const double step = std::abs(next - v);
@@ -219,7 +221,8 @@ void Search::run(double a0, double b0, const double* c0, bool root_checked, int 
     right.c[static_cast<std::size_t>(n)] = row[static_cast<std::size_t>(n)];
     for (int r = 1; r <= n; ++r) {
       for (int i = 0; i <= n - r; ++i)
-        row[static_cast<std::size_t>(i)] = 0.5 * (row[static_cast<std::size_t>(i)] + row[static_cast<std::size_t>(i + 1)]);
+        row[static_cast<std::size_t>(i)] =
+            0.5 * (row[static_cast<std::size_t>(i)] + row[static_cast<std::size_t>(i + 1)]);
       left.c[static_cast<std::size_t>(r)] = row[0];
       right.c[static_cast<std::size_t>(n - r)] = row[static_cast<std::size_t>(n - r)];
     }
@@ -307,14 +310,16 @@ std::optional<PolynomialExtremum> bernstein_max_abs_split(const double* c, const
       for (int s = 0; s < parts; ++s) {
         Coefficients local{};
         for (int e = 0; e <= n; ++e) local[static_cast<std::size_t>(e)] = c[e * parts + s];
-        const double a = s == 0 ? -1.0 : -1.0 + 2.0 * s / parts, b = s + 1 == parts ? 1.0 : -1.0 + 2.0 * (s + 1) / parts;
+        const double a = s == 0 ? -1.0 : -1.0 + 2.0 * s / parts,
+                     b = s + 1 == parts ? 1.0 : -1.0 + 2.0 * (s + 1) / parts;
         search.consider(a, local[0]);
         search.consider(b, local[static_cast<std::size_t>(n)]);
       }
       for (int s = 0; s < parts; ++s) {
         Coefficients local{};
         for (int e = 0; e <= n; ++e) local[static_cast<std::size_t>(e)] = c[e * parts + s];
-        const double a = s == 0 ? -1.0 : -1.0 + 2.0 * s / parts, b = s + 1 == parts ? 1.0 : -1.0 + 2.0 * (s + 1) / parts;
+        const double a = s == 0 ? -1.0 : -1.0 + 2.0 * s / parts,
+                     b = s + 1 == parts ? 1.0 : -1.0 + 2.0 * (s + 1) / parts;
         search.run(a, b, local.data());
       }
     }
@@ -389,7 +394,8 @@ template <int Parts, int Width>
 }
 
 template <int Width>
-[[gnu::always_inline]] inline void derivative_body(const double* c, int n, int parts, double* out, double* bound) noexcept {
+[[gnu::always_inline]] inline void derivative_body(const double* c, int n, int parts, double* out,
+                                                   double* bound) noexcept {
   if (parts == kMaxBernsteinParts) return derivative_parts<kMaxBernsteinParts, Width>(c, n, out, bound);
   if (parts == 2) return derivative_parts<2, 2>(c, n, out, bound);
   const double factor = n * (0.5 * parts);
@@ -405,7 +411,8 @@ template <int Width>
 [[gnu::always_inline]] inline void combine_body(const double* table, int entries, int rows, int parts,
                                                 const double* weight, double* out, double* bound) noexcept {
   static_assert(kMaxBernsteinParts % Width == 0);
-  if (parts == kMaxBernsteinParts) return combine_parts<kMaxBernsteinParts, Width>(table, entries, rows, weight, out, bound);
+  if (parts == kMaxBernsteinParts)
+    return combine_parts<kMaxBernsteinParts, Width>(table, entries, rows, weight, out, bound);
   if (parts == 2) return combine_parts<2, 2>(table, entries, rows, weight, out, bound);
   if (parts == 4) return combine_parts<4, (Width < 4 ? Width : 4)>(table, entries, rows, weight, out, bound);
   if (parts == 2 * kMaxBernsteinParts)
@@ -438,11 +445,10 @@ __attribute__((target("arch=x86-64-v4"))) void derivative_avx512(const double* c
 }
 #endif
 
-Derivative derivative_version() {
-  return SEXTIC_PICK_VERSION(derivative);
-}
+Derivative derivative_version() { return SEXTIC_PICK_VERSION(derivative); }
 
-void combine_baseline(const double* table, int entries, int rows, int parts, const double* weight, double* out, double* bound) noexcept {
+void combine_baseline(const double* table, int entries, int rows, int parts, const double* weight, double* out,
+                      double* bound) noexcept {
   combine_body<2>(table, entries, rows, parts, weight, out, bound);
 }
 #if SEXTIC_VECTOR_VERSIONS
@@ -451,14 +457,13 @@ __attribute__((target("arch=x86-64-v3"))) void combine_avx2(const double* table,
   combine_body<4>(table, entries, rows, parts, weight, out, bound);
 }
 __attribute__((target("arch=x86-64-v4"))) void combine_avx512(const double* table, int entries, int rows, int parts,
-                                                              const double* weight, double* out, double* bound) noexcept {
+                                                              const double* weight, double* out,
+                                                              double* bound) noexcept {
   combine_body<8>(table, entries, rows, parts, weight, out, bound);
 }
 #endif
 
-Combine combine_version() {
-  return SEXTIC_PICK_VERSION(combine);
-}
+Combine combine_version() { return SEXTIC_PICK_VERSION(combine); }
 
 }  // namespace
 

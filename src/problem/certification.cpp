@@ -22,8 +22,8 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
   for (std::size_t j = 0; j < n; ++j) {
     // The same maxima as limit_maxima(), without the accelerations' where they are separate work
     // (the sextic) and without the jerk: the bound needs the speeds only.
-    const double speed = sextic_ ? sextic_->joint(j, g).max_abs_velocity().value
-                                 : motion_->joint_maxima(g, j, false).velocity.value;
+    const double speed =
+        sextic_ ? sextic_->joint(j, g).max_abs_velocity().value : motion_->joint_maxima(g, j, false).velocity.value;
     c.speed_bound += speed * reach_[j];
   }
   c.min_clearance = std::numeric_limits<double>::infinity();

@@ -184,7 +184,8 @@ PiecewiseParameterization::PiecewiseParameterization(const TrajectoryFamily& fam
       const double center = 0.5 * (breaks_[p] + breaks_[p + 1]), half = 0.5 * (breaks_[p + 1] - breaks_[p]);
       Eigen::Matrix<double, nodes, Eigen::Dynamic> values(nodes, static_cast<Eigen::Index>(controls));
       for (int a = 0; a < nodes; ++a) {
-        const std::vector<double> n = bspline_basis(knots, kSplineDegree, center + half * v[static_cast<std::size_t>(a)]);
+        const std::vector<double> n =
+            bspline_basis(knots, kSplineDegree, center + half * v[static_cast<std::size_t>(a)]);
         for (std::size_t i = 0; i < controls; ++i) values(a, static_cast<Eigen::Index>(i)) = n[i];
       }
       const Eigen::MatrixXd coefficients = solver.solve(values);
@@ -214,7 +215,8 @@ PiecewiseParameterization::PiecewiseParameterization(const TrajectoryFamily& fam
   for (std::size_t k = 0; k < n; ++k) {
     const double u = fractions_[k];
     const std::size_t p = piece_at(u);
-    const double v = std::clamp((u - 0.5 * (breaks_[p] + breaks_[p + 1])) / (0.5 * (breaks_[p + 1] - breaks_[p])), -1.0, 1.0);
+    const double v =
+        std::clamp((u - 0.5 * (breaks_[p] + breaks_[p + 1])) / (0.5 * (breaks_[p + 1] - breaks_[p])), -1.0, 1.0);
     fixed_samples_[k] = fixed_[p](v);
     for (std::size_t i = 0; i < k_; ++i) basis_[k * k_ + i] = basis_pieces_[p][i](v);
   }
@@ -248,7 +250,8 @@ PiecewiseParameterization::PiecewiseParameterization(const TrajectoryFamily& fam
         WidePolynomial q = rows[r];
         for (int o = 0; o < order; ++o) q = q.derivative();
         for (int s = 0; s < parts; ++s) {
-          const double a = s == 0 ? -1.0 : -1.0 + 2.0 * s / parts, b = s + 1 == parts ? 1.0 : -1.0 + 2.0 * (s + 1) / parts;
+          const double a = s == 0 ? -1.0 : -1.0 + 2.0 * s / parts,
+                       b = s + 1 == parts ? 1.0 : -1.0 + 2.0 * (s + 1) / parts;
           std::array<double, kWideTerms> coefficients{};
           to_bernstein(q, std::max(degree, 0), a, b, coefficients.data());
           for (int e = 0; e <= degree; ++e)
@@ -268,7 +271,8 @@ PiecewiseParameterization::PiecewiseParameterization(const TrajectoryFamily& fam
     std::vector<double>& table = position_tables_.emplace_back(rows.size() * size, 0.0);
     for (std::size_t r = 0; r < rows.size(); ++r)
       for (int s = 0; s < parts; ++s) {
-        const double a = s == 0 ? -1.0 : -1.0 + 2.0 * s / parts, b = s + 1 == parts ? 1.0 : -1.0 + 2.0 * (s + 1) / parts;
+        const double a = s == 0 ? -1.0 : -1.0 + 2.0 * s / parts,
+                     b = s + 1 == parts ? 1.0 : -1.0 + 2.0 * (s + 1) / parts;
         std::array<double, kWideTerms> coefficients{};
         to_bernstein(rows[r], degree, a, b, coefficients.data());
         for (int e = 0; e <= degree; ++e)

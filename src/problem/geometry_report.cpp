@@ -26,7 +26,8 @@ void each_sample(const TrajectoryProblem& problem, std::span<const double> x, F&
 
 ExactClosest exact_closest(const TrajectoryProblem& problem, std::span<const double> x) {
   ExactClosest closest;
-  each_sample(problem, x, [&](std::size_t k, double t, std::span<const Vec3> arm) { problem.exact_pose(arm, k, t, closest); });
+  each_sample(problem, x,
+              [&](std::size_t k, double t, std::span<const Vec3> arm) { problem.exact_pose(arm, k, t, closest); });
   return closest;
 }
 
@@ -55,7 +56,8 @@ DistanceProfile distance_profile(const TrajectoryProblem& problem, std::span<con
   return profile;
 }
 
-ClosestPoints closest_points(const TrajectoryProblem& problem, std::span<const double> x, double t, int link, int obstacle) {
+ClosestPoints closest_points(const TrajectoryProblem& problem, std::span<const double> x, double t, int link,
+                             int obstacle) {
   const Scenario& s = problem.scenario();
   if (link < 0 || static_cast<std::size_t>(link) >= problem.capsules().size() || obstacle < 0 ||
       static_cast<std::size_t>(obstacle) >= s.obstacles.size())

@@ -14,8 +14,8 @@ std::string Parameterization::layout() const {
   std::string text = std::to_string(k) + (k == 1 ? " coefficient" : " coefficients") + " per joint for " +
                      std::to_string(joints()) + " joints, joint by joint";
   if (k > 1)
-    text += ": values 1-" + std::to_string(k) + " are joint 1's, " + std::to_string(k + 1) + "-" + std::to_string(2 * k) +
-            " joint 2's, ...";
+    text += ": values 1-" + std::to_string(k) + " are joint 1's, " + std::to_string(k + 1) + "-" +
+            std::to_string(2 * k) + " joint 2's, ...";
   if (free_duration()) text += "; then the duration T in s";
   return text;
 }
@@ -50,7 +50,8 @@ void SexticParameterization::check(std::span<const double> g) const {
     throw std::invalid_argument("expected " + std::to_string(dimension()) + " parameters, got " +
                                 std::to_string(g.size()));
   for (std::size_t j = 0; j < g.size(); ++j) {
-    if (!std::isfinite(g[j])) throw std::invalid_argument("G of joint " + std::to_string(j + 1) + " is not a finite number");
+    if (!std::isfinite(g[j]))
+      throw std::invalid_argument("G of joint " + std::to_string(j + 1) + " is not a finite number");
     // |G t^3 (t - T)^3| peaks at G (T/2)^6: past 1e4 rad (sextic/support/input_limits.hpp) the angle is no
     // physical angle, and far past it no number at all.
     if (!(std::abs(g[j] * basis_peak_) <= kMaxJointAngle))

@@ -67,8 +67,8 @@ typename BasicPolynomial<D>::Roots BasicPolynomial<D>::real_roots(double lo, dou
   Roots roots;
   if (!(lo <= hi)) return roots;
   auto add = [&roots](double x) {
-    if (roots.count > 0 && std::abs(x - roots.value[static_cast<std::size_t>(roots.count - 1)]) <=
-                               1e-14 * std::max(1.0, std::abs(x)))
+    if (roots.count > 0 &&
+        std::abs(x - roots.value[static_cast<std::size_t>(roots.count - 1)]) <= 1e-14 * std::max(1.0, std::abs(x)))
       return;
     if (roots.count < kMaxDegree) roots.value[static_cast<std::size_t>(roots.count++)] = x;
   };
@@ -92,8 +92,10 @@ typename BasicPolynomial<D>::Roots BasicPolynomial<D>::real_roots(double lo, dou
     const double a = knots[static_cast<std::size_t>(i)];
     const double b = knots[static_cast<std::size_t>(i + 1)];
     const double fb = (*this)(b);
-    if (fa == 0.0) add(a);
-    else if ((fa < 0.0) != (fb < 0.0) && fb != 0.0) add(bracketed_root(*this, dp, a, b));
+    if (fa == 0.0)
+      add(a);
+    else if ((fa < 0.0) != (fb < 0.0) && fb != 0.0)
+      add(bracketed_root(*this, dp, a, b));
     fa = fb;
   }
   if (fa == 0.0) add(knots[static_cast<std::size_t>(n - 1)]);

@@ -57,8 +57,8 @@ struct Factored {
   // zeros of qdd), by Newton steps kept inside the shrinking bracket. qdd is flat at the root, so
   // an error e in v changes the peak by O(e^2): 1e-10 in v is below rounding in the value.
   double cubic_root(double a, double b) const noexcept {
-    return detail::safeguarded_newton([this](double v) { return cubic(v); }, [this](double v) { return cubic_slope(v); },
-                                      a, b, 1e-10);
+    return detail::safeguarded_newton([this](double v) { return cubic(v); },
+                                      [this](double v) { return cubic_slope(v); }, a, b, 1e-10);
   }
 };
 
@@ -125,8 +125,8 @@ double SexticJoint::g_basis(double t, double duration) noexcept {
   return s * s * s;
 }
 
-SexticTrajectory::SexticTrajectory(std::span<const double> start, std::span<const double> goal,
-                                   double duration, std::span<const double> g)
+SexticTrajectory::SexticTrajectory(std::span<const double> start, std::span<const double> goal, double duration,
+                                   std::span<const double> g)
     : duration_(duration) {
   if (start.size() != goal.size() || start.size() != g.size())
     throw std::invalid_argument("start, goal and G must have one value per joint");

@@ -16,8 +16,7 @@ namespace {
 // The signed distance is 1-Lipschitz, so from a link's midpoint no point of the link is nearer than
 // this: far links are skipped where only near ones matter. The box of a rotated cylinder is loose;
 // its exact distance from the midpoint is a tighter bound.
-bool far_beyond(const Obstacle& obstacle, const Aabb& box, const Vec3& a, const Vec3& c, double radius,
-                double beyond) {
+bool far_beyond(const Obstacle& obstacle, const Aabb& box, const Vec3& a, const Vec3& c, double radius, double beyond) {
   const double half = 0.5 * (c - a).norm();
   const Vec3 mid = 0.5 * (a + c);
   const double outside = (mid.cwiseMax(box.lo) - mid).cwiseMax(mid - mid.cwiseMin(box.hi)).norm();
@@ -78,8 +77,10 @@ double TrajectoryProblem::smooth_terms(std::span<const double> g, const SmoothTe
     const std::size_t lane = k % kBatchSamples;
     if (lane == 0) {
       sample_block(g, k, std::min(kBatchSamples, m - k), joint_block);
-      if (need_axes) robot.arm_points(joint_block, arm_block, axis_block);
-      else robot.arm_points(joint_block, arm_block);
+      if (need_axes)
+        robot.arm_points(joint_block, arm_block, axis_block);
+      else
+        robot.arm_points(joint_block, arm_block);
     }
     const std::span<const double> b = motion_->position_derivatives(k);
     for (std::size_t j = 0; j < n; ++j) q[j] = joint_block.q[j][lane];
@@ -204,8 +205,7 @@ double TrajectoryProblem::smooth_terms(std::span<const double> g, const SmoothTe
     if (with_t) variable[kc] = dim - 1;
     const std::array<const PolynomialExtremum*, 3> extrema{&maxima.joint[j].velocity, &maxima.joint[j].acceleration,
                                                            &maxima.joint[j].jerk};
-    const std::array<double, 3> limit{s.velocity_limit[j], s.acceleration_limit[j],
-                                      kinds == 3 ? s.jerk_limit[j] : 1.0};
+    const std::array<double, 3> limit{s.velocity_limit[j], s.acceleration_limit[j], kinds == 3 ? s.jerk_limit[j] : 1.0};
     std::array<LimitTerm, 4> block;
     for (std::size_t order = 0; order < kinds; ++order) {
       const std::span<double> d(derivative.data() + order * per_term, per_term);

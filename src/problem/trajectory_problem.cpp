@@ -46,9 +46,11 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
       times_(time_samples(checked(scenario_).duration, scenario_.samples)),
       motion_(make_parameterization(scenario_, times_)) {
   // The paper's family has a fast path; make_parameterization() makes it for FamilyKind::sextic.
-  if (scenario_.trajectory.kind == FamilyKind::sextic) sextic_ = static_cast<const SexticParameterization*>(motion_.get());
+  if (scenario_.trajectory.kind == FamilyKind::sextic)
+    sextic_ = static_cast<const SexticParameterization*>(motion_.get());
   if (scenario_.lower.size() != dimension() || scenario_.upper.size() != dimension())
-    throw std::invalid_argument("the bounds must have one entry per decision variable (" + std::to_string(dimension()) + ")");
+    throw std::invalid_argument("the bounds must have one entry per decision variable (" + std::to_string(dimension()) +
+                                ")");
   capsules_ = scenario_.capsules.empty()
                   ? polyline_capsules(scenario_.robot.polyline_point_count(), scenario_.link_radius)
                   : scenario_.capsules;
@@ -127,7 +129,8 @@ LimitMaxima TrajectoryProblem::limit_maxima(std::span<const double> g, bool stop
       const PolynomialExtremum position = out.position;
       out = motion_->joint_maxima(g, j, jerk);
       out.position = position;
-      const bool within = out.velocity.value <= s.velocity_limit[j] && out.acceleration.value <= s.acceleration_limit[j] &&
+      const bool within = out.velocity.value <= s.velocity_limit[j] &&
+                          out.acceleration.value <= s.acceleration_limit[j] &&
                           (!jerk || out.jerk.value <= s.jerk_limit[j]);
       if (!within) {
         m.within = false;
@@ -294,7 +297,8 @@ void TrajectoryProblem::exact_pose(std::span<const Vec3> arm, std::size_t k, dou
     };
     // An obstacle lies in its box: its distance is at least the gap to the link's box, so the
     // boxes no nearer than the best so far are skipped (the minimum does not depend on the order).
-    if (obstacle_tree_.active()) obstacle_tree_.near(segment_box(a, b), capsule.radius, o.distance, measure);
+    if (obstacle_tree_.active())
+      obstacle_tree_.near(segment_box(a, b), capsule.radius, o.distance, measure);
     else
       for (std::size_t j = 0; j < s.obstacles.size(); ++j) measure(j);
   }
@@ -320,9 +324,9 @@ std::optional<TrajectoryProblem::Blocked> TrajectoryProblem::endpoint_collision(
     if (!checker_->in_collision(arm)) continue;
     const PoseClearance c = checker_->clearance(arm);
     const bool start = pose == &s.start;
-    const std::string what =
-        c.obstacle >= 0 ? link_name(c.link) + " with obstacle " + std::to_string(c.obstacle)
-                        : link_name(c.link) + " with " + link_name(c.other_link) + " (self-collision)";
+    const std::string what = c.obstacle >= 0
+                                 ? link_name(c.link) + " with obstacle " + std::to_string(c.obstacle)
+                                 : link_name(c.link) + " with " + link_name(c.other_link) + " (self-collision)";
     return Blocked{start ? "motion.start" : "motion.goal",
                    std::string("the ") + (start ? "start" : "goal") + " pose is already in collision (" + what + ", " +
                        checker_->name().data() + " checker): no trajectory can be collision-free"};
@@ -402,8 +406,8 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
   // The clearance may be +inf (no obstacles); nothing else may be other than finite.
   if (!std::isfinite(e.cost) || !std::isfinite(e.max_velocity) || !std::isfinite(e.max_acceleration) ||
       std::isnan(e.min_clearance)) {
-    e.error = "a metric is not finite (cost " + std::to_string(e.cost) + ", max velocity " + std::to_string(e.max_velocity) +
-              "): the scenario's scale is beyond double precision";
+    e.error = "a metric is not finite (cost " + std::to_string(e.cost) + ", max velocity " +
+              std::to_string(e.max_velocity) + "): the scenario's scale is beyond double precision";
     e.feasible = false;
   }
   e.fitness = e.feasible ? paper_fitness(e.cost) : 0.0;

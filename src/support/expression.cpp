@@ -47,20 +47,25 @@ class Parser {
   double sum() {
     double value = product();
     for (;;) {
-      if (accept('+')) value += product();
-      else if (accept('-')) value -= product();
-      else return value;
+      if (accept('+'))
+        value += product();
+      else if (accept('-'))
+        value -= product();
+      else
+        return value;
     }
   }
   double product() {
     double value = unary();
     for (;;) {
-      if (accept('*')) value *= unary();
+      if (accept('*'))
+        value *= unary();
       else if (accept('/')) {
         const double divisor = unary();
         if (divisor == 0.0) fail("division by zero");
         value /= divisor;
-      } else return value;
+      } else
+        return value;
     }
   }
   double unary() {
@@ -89,11 +94,10 @@ class Parser {
   double number() {
     // strtod wants a terminated string; copy only the number's characters.
     std::size_t end = pos_;
-    while (end < text_.size() &&
-           (std::isdigit(static_cast<unsigned char>(text_[end])) || text_[end] == '.' ||
-            text_[end] == 'e' || text_[end] == 'E' ||
-            ((text_[end] == '-' || text_[end] == '+') && end > pos_ &&
-             (text_[end - 1] == 'e' || text_[end - 1] == 'E'))))
+    while (end < text_.size() && (std::isdigit(static_cast<unsigned char>(text_[end])) || text_[end] == '.' ||
+                                  text_[end] == 'e' || text_[end] == 'E' ||
+                                  ((text_[end] == '-' || text_[end] == '+') && end > pos_ &&
+                                   (text_[end - 1] == 'e' || text_[end - 1] == 'E'))))
       ++end;
     const std::string digits(text_.substr(pos_, end - pos_));
     char* stop = nullptr;
@@ -104,8 +108,7 @@ class Parser {
   }
   double named() {
     std::size_t end = pos_;
-    while (end < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[end])) || text_[end] == '_'))
-      ++end;
+    while (end < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[end])) || text_[end] == '_')) ++end;
     const std::string name(text_.substr(pos_, end - pos_));
     pos_ = end;
     if (name == "pi") return std::numbers::pi;

@@ -49,7 +49,8 @@ InstructionSet choose_instruction_set() {
   const std::string_view all[] = {"baseline", "avx2", "avx512"};
   const bool known = std::find(std::begin(all), std::end(all), std::string_view(forced)) != std::end(all);
   throw InputError({}, std::string(variable),
-                   "'" + std::string(forced) + (known ? "' is not supported by this CPU or build" : "' is not an instruction set") +
+                   "'" + std::string(forced) +
+                       (known ? "' is not supported by this CPU or build" : "' is not an instruction set") +
                        "; choose one of " + names);
 }
 }  // namespace

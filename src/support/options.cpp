@@ -69,11 +69,9 @@ OptionValue parse_value(const OptionSpec& spec, const RawOption& raw, const std:
       return value;
     }
     case OptionType::text:
-      if (!spec.choices.empty() &&
-          std::find(spec.choices.begin(), spec.choices.end(), text) == spec.choices.end()) {
+      if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), text) == spec.choices.end()) {
         std::string hint = did_you_mean(text, spec.choices);
-        throw InputError(raw.where, field,
-                         "'" + text + "' is not one of: " + join(spec.choices) + hint);
+        throw InputError(raw.where, field, "'" + text + "' is not one of: " + join(spec.choices) + hint);
       }
       return text;
   }
@@ -96,8 +94,10 @@ std::string to_string(const OptionValue& value) {
   return std::visit(
       [](const auto& v) -> std::string {
         using V = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<V, bool>) return v ? "true" : "false";
-        else if constexpr (std::is_same_v<V, std::string>) return v;
+        if constexpr (std::is_same_v<V, bool>)
+          return v ? "true" : "false";
+        else if constexpr (std::is_same_v<V, std::string>)
+          return v;
         else {
           std::ostringstream out;
           out << v;
@@ -126,8 +126,7 @@ Options Options::resolve(const std::vector<OptionSpec>& specs, const RawOptions&
 }
 
 Options Options::resolve_with_extra(const std::vector<OptionSpec>& specs, const RawOptions& given,
-                                    const std::string& field_prefix,
-                                    const std::string& extra_prefix) {
+                                    const std::string& field_prefix, const std::string& extra_prefix) {
   Options options;
   for (const auto& spec : specs) options.values_[spec.name] = spec.default_value;
   std::vector<std::string> names;
@@ -142,8 +141,7 @@ Options Options::resolve_with_extra(const std::vector<OptionSpec>& specs, const 
     const auto spec = std::find_if(specs.begin(), specs.end(), [&](const OptionSpec& s) { return s.name == key; });
     if (spec == specs.end()) {
       const std::string valid = names.empty() ? "none" : join(names);
-      throw InputError(raw.where, field,
-                       "unknown option" + did_you_mean(name, names) + "; valid options: " + valid);
+      throw InputError(raw.where, field, "unknown option" + did_you_mean(name, names) + "; valid options: " + valid);
     }
     options.values_[name] = parse_value(*spec, raw, field);
     options.where_[name] = raw.where;
@@ -163,16 +161,12 @@ const OptionValue& Options::at(const std::string& name) const {
 }
 
 bool Options::boolean(const std::string& name) const { return std::get<bool>(at(name)); }
-std::int64_t Options::integer(const std::string& name) const {
-  return std::get<std::int64_t>(at(name));
-}
+std::int64_t Options::integer(const std::string& name) const { return std::get<std::int64_t>(at(name)); }
 double Options::real(const std::string& name) const {
   const OptionValue& v = at(name);
   if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
   return std::get<double>(v);
 }
-const std::string& Options::text(const std::string& name) const {
-  return std::get<std::string>(at(name));
-}
+const std::string& Options::text(const std::string& name) const { return std::get<std::string>(at(name)); }
 
 }  // namespace sextic

@@ -67,7 +67,8 @@ ReferenceMetrics reference_evaluate(const Scenario& s, const CollisionChecker& c
     const auto& limit = s.robot.joint_limits()[j];
     if (limit && s.position_limits == PositionLimits::continuous) {
       std::vector<double> q{s.start[j], s.goal[j]};
-      for (const double t : joints[j].velocity_polynomial().real_roots(0.0, s.duration)) q.push_back(joints[j].position(t));
+      for (const double t : joints[j].velocity_polynomial().real_roots(0.0, s.duration))
+        q.push_back(joints[j].position(t));
       for (const double angle : q)
         if (angle < limit->lower || angle > limit->upper) m.within_limits = false;
     }
@@ -76,7 +77,8 @@ ReferenceMetrics reference_evaluate(const Scenario& s, const CollisionChecker& c
   std::vector<double> q(n), previous(n);
   std::vector<Vec3> previous_points;
   for (std::size_t k = 0; k < s.samples; ++k) {
-    const double t = k + 1 == s.samples ? s.duration : s.duration * static_cast<double>(k) / static_cast<double>(s.samples - 1);
+    const double t =
+        k + 1 == s.samples ? s.duration : s.duration * static_cast<double>(k) / static_cast<double>(s.samples - 1);
     for (std::size_t j = 0; j < n; ++j) q[j] = joints[j].position(t);
     const std::vector<Vec3> points = reference_arm_points(s.robot, q);
     if (checker.in_collision(points)) m.collision = true;

@@ -35,8 +35,8 @@ struct Suite {
   std::vector<SolverConfig> solvers;
   std::vector<Budget> budgets;
   std::vector<std::int64_t> checkpoints{100, 1000, 10000};  // fixed-budget views (evaluations)
-  std::vector<double> targets{0.1, 0.01, 0.001};           // fixed-target: relative gaps to the best known
-  std::string hash;  // identifies the suite's content; every log line carries it
+  std::vector<double> targets{0.1, 0.01, 0.001};            // fixed-target: relative gaps to the best known
+  std::string hash;                                         // identifies the suite's content; every log line carries it
 };
 
 // Throws InputError (file, line, field) on any problem, including in the scenarios it names.

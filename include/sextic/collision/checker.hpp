@@ -142,7 +142,6 @@ class CheckerRegistry final : public NamedRegistry<CheckerEntry> {
 // Builds the checker `name` for `world`; throws InputError at `where` naming the valid checkers
 // when the name is unknown, or an option when it is invalid.
 std::unique_ptr<CollisionChecker> make_checker(const std::string& name, const World& world,
-                                               const RawOptions& options = {},
-                                               const SourceLocation& where = {});
+                                               const RawOptions& options = {}, const SourceLocation& where = {});
 
 }  // namespace sextic

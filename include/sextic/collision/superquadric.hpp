@@ -76,7 +76,7 @@ class SuperquadricChecker final : public CollisionChecker {
     Vec3 half;      // inflated, scaled half-extents
     Vec3 inv_half;
     std::array<int, 3> exponent;
-    Obstacle bound;  // a shape containing the superquadric, for distance lower bounds
+    Obstacle bound;     // a shape containing the superquadric, for distance lower bounds
     Aabb world_bounds;  // of `bound`, in the base frame
   };
   bool segment_hits(const Vec3& a, const Vec3& b, const Shape& shape) const;
@@ -84,7 +84,8 @@ class SuperquadricChecker final : public CollisionChecker {
   static bool segment_meets_surface(const Vec3& local_a, const Vec3& local_b, const Shape& shape);
 
   // The first collision of one link over a block with one shape (first_collision()'s body).
-  void first_collision_with(const ArmBatch& batch, std::size_t a, std::size_t b, const Shape& shape, std::size_t& first) const;
+  void first_collision_with(const ArmBatch& batch, std::size_t a, std::size_t b, const Shape& shape,
+                            std::size_t& first) const;
   // A lower bound on segment_clearance(a, b, shape): the bound clearance_below() prunes pairs with.
   static double pair_bound(const Vec3& a, const Vec3& b, const Shape& shape);
 
@@ -112,7 +113,7 @@ class SuperquadricChecker final : public CollisionChecker {
   std::string name_;
   bool conservative_ = false;
   ArmLinks links_;
-  std::vector<ShapeSet> sets_;  // one per radius group of links_
+  std::vector<ShapeSet> sets_;        // one per radius group of links_
   std::vector<Aabb> contact_bounds_;  // each shape's world_bounds at the largest radius
 };
 

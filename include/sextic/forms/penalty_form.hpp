@@ -18,15 +18,15 @@
 namespace sextic {
 
 struct PenaltySettings {
-  double weight = 1.0;         // multiplies every penalty term
-  double margin = 1.0;         // separations below this are penalized (the problem's length unit)
-  double limit_scale = 100.0;  // a limit exceeded by 1 % costs as much as a separation 1 unit short
+  double weight = 1.0;            // multiplies every penalty term
+  double margin = 1.0;            // separations below this are penalized (the problem's length unit)
+  double limit_scale = 100.0;     // a limit exceeded by 1 % costs as much as a separation 1 unit short
   std::vector<double> smoothing;  // the problem's smoothing widths (SmoothTerms::smoothing_names());
                                   // empty: the problem's defaults
 };
 
 struct ContinuationSettings {
-  double growth = 10.0;          // factor by which the weight grows per round
+  double growth = 10.0;  // factor by which the weight grows per round
   std::int64_t max_rounds = 8;
 };
 

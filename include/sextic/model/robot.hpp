@@ -74,26 +74,27 @@ struct PlacedPoints {
   };
   std::vector<Entry> entries;      // by frame, then in the given order
   std::vector<std::size_t> begin;  // frame f's entries are [begin[f], begin[f + 1])
-  std::size_t count(std::size_t frame) const noexcept { return frame + 1 < begin.size() ? begin[frame + 1] - begin[frame] : 0; }
+  std::size_t count(std::size_t frame) const noexcept {
+    return frame + 1 < begin.size() ? begin[frame + 1] - begin[frame] : 0;
+  }
 };
 
 // One joint of a general chain: the child frame is parent * origin * Rot(axis, q).
 struct ChainJoint {
   std::string name;
   JointType type = JointType::revolute;
-  Rigid origin;               // the joint frame in the parent link's frame at q = 0 (mm)
-  Vec3 axis = Vec3::UnitZ();  // in the joint frame; normalized by the Robot
-  std::string child;          // the child link's name (for geometry and messages)
-  std::optional<JointLimit> limit;            // rad; revolute joints
-  std::optional<double> velocity_limit;       // rad/s
-  std::optional<double> acceleration_limit;   // rad/s^2
+  Rigid origin;                              // the joint frame in the parent link's frame at q = 0 (mm)
+  Vec3 axis = Vec3::UnitZ();                 // in the joint frame; normalized by the Robot
+  std::string child;                         // the child link's name (for geometry and messages)
+  std::optional<JointLimit> limit;           // rad; revolute joints
+  std::optional<double> velocity_limit;      // rad/s
+  std::optional<double> acceleration_limit;  // rad/s^2
 };
 
 class Robot {
  public:
   Robot() = default;
-  Robot(std::vector<DhRow> rows, DhConvention convention,
-        std::vector<std::optional<JointLimit>> limits = {});
+  Robot(std::vector<DhRow> rows, DhConvention convention, std::vector<std::optional<JointLimit>> limits = {});
   // A general chain from the base link; `tool` places the tool point (the end effector) in the
   // last joint's child frame. `base` names the base link.
   explicit Robot(std::vector<ChainJoint> joints, Rigid tool = {}, std::string base = "base");
@@ -165,8 +166,7 @@ class Robot {
   void joint_axes(std::span<const Rigid> frames, std::span<Vec3> axis_points, std::span<Vec3> axis_directions) const;
 
   // Position Jacobian (3 x dof, mm/rad) of the origin of frame `frame` (1-based).
-  Eigen::Matrix<double, 3, Eigen::Dynamic> position_jacobian(std::span<const double> q,
-                                                             std::size_t frame) const;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> position_jacobian(std::span<const double> q, std::size_t frame) const;
 
  private:
   std::vector<DhRow> rows_;

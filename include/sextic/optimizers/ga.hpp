@@ -36,8 +36,8 @@ struct GaSettings {
   GaCrossover crossover = GaCrossover::scattered;
   double intermediate_ratio = 1.0;
   GaMutation mutation = GaMutation::adaptive_feasible;
-  double mutation_scale = 1.0;   // gaussian: initial std. dev. as a fraction of the bound range
-  double mutation_shrink = 1.0;  // gaussian: how far the std. dev. shrinks by the last generation
+  double mutation_scale = 1.0;          // gaussian: initial std. dev. as a fraction of the bound range
+  double mutation_shrink = 1.0;         // gaussian: how far the std. dev. shrinks by the last generation
   std::int64_t stall_generations = 50;  // stop when the best improves by less than tolerance over this many
   double function_tolerance = 1e-6;
 };
@@ -67,8 +67,8 @@ class GeneticAlgorithm final : public Optimizer {
   static std::vector<double> proportional_scaling(std::span<const double> scores, std::size_t parents);
   static std::vector<std::size_t> select_roulette(std::span<const double> expectation, std::size_t count,
                                                   Random& random);
-  static std::vector<std::size_t> select_stochastic_uniform(std::span<const double> expectation,
-                                                            std::size_t count, Random& random);
+  static std::vector<std::size_t> select_stochastic_uniform(std::span<const double> expectation, std::size_t count,
+                                                            Random& random);
   static std::vector<std::size_t> select_tournament(std::span<const double> expectation, std::size_t count,
                                                     std::size_t size, Random& random);
 

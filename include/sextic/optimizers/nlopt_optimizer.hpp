@@ -16,10 +16,10 @@ namespace sextic {
 enum class ProblemForm { fitness, constrained, penalty };
 
 struct NloptAlgorithmTraits {
-  bool uses_gradient = false;       // the algorithm itself (or, for MLSL/AUGLAG, its local) needs gradients
-  bool takes_constraints = false;   // nonlinear inequality constraints
-  bool needs_local = false;         // must be given local_algorithm
-  bool accepts_local = false;       // may be given local_algorithm
+  bool uses_gradient = false;      // the algorithm itself (or, for MLSL/AUGLAG, its local) needs gradients
+  bool takes_constraints = false;  // nonlinear inequality constraints
+  bool needs_local = false;        // must be given local_algorithm
+  bool accepts_local = false;      // may be given local_algorithm
   bool takes_bounds = true;
 };
 

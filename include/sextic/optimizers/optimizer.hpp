@@ -62,7 +62,9 @@ struct OptimizerEntry {
   // passthrough ones kept aside); InputError at `field` (e.g. "optimizer.options").
   Options resolve(const RawOptions& raw, const std::string& field) const;
   // The solver with these options, checked as a run would check them; InputError at `field`.
-  std::unique_ptr<Optimizer> build(const RawOptions& raw, const std::string& field) const { return make(resolve(raw, field)); }
+  std::unique_ptr<Optimizer> build(const RawOptions& raw, const std::string& field) const {
+    return make(resolve(raw, field));
+  }
 };
 
 class OptimizerRegistry final : public NamedRegistry<OptimizerEntry> {

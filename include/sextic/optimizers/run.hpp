@@ -32,7 +32,7 @@ struct OptimizerResult {
 struct RunSettings {
   std::string optimizer;  // registry name
   RawOptions options;
-  SourceLocation where;   // of the optimizer's name, for messages
+  SourceLocation where;  // of the optimizer's name, for messages
   Budget budget;
   const std::atomic<bool>* stop = nullptr;  // set by a signal: end the run as soon as possible
   std::uint64_t seed = 1;

@@ -49,6 +49,7 @@ struct ClosestPoints {
 ExactClosest exact_closest(const TrajectoryProblem& problem, std::span<const double> x);
 DistanceProfile distance_profile(const TrajectoryProblem& problem, std::span<const double> x);
 // At time t of x's motion, for capsule `link` and obstacle `obstacle`.
-ClosestPoints closest_points(const TrajectoryProblem& problem, std::span<const double> x, double t, int link, int obstacle);
+ClosestPoints closest_points(const TrajectoryProblem& problem, std::span<const double> x, double t, int link,
+                             int obstacle);
 
 }  // namespace sextic

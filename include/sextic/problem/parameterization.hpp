@@ -154,9 +154,8 @@ class SexticParameterization final : public Parameterization {
 class PiecewiseParameterization final : public Parameterization {
  public:
   // A fixed duration when duration_min == duration_max, else T is the last decision variable.
-  PiecewiseParameterization(const TrajectoryFamily& family, std::span<const double> start,
-                            std::span<const double> goal, double duration_min, double duration_max,
-                            std::size_t samples);
+  PiecewiseParameterization(const TrajectoryFamily& family, std::span<const double> start, std::span<const double> goal,
+                            double duration_min, double duration_max, std::size_t samples);
 
   std::size_t coefficients_per_joint() const noexcept override { return k_; }
   bool free_duration() const noexcept override { return duration_min_ < duration_max_; }
@@ -170,7 +169,9 @@ class PiecewiseParameterization final : public Parameterization {
   void sample_block(std::span<const double> x, std::size_t first, std::size_t count, JointBatch& q) const override;
   std::span<const double> position_derivatives(std::size_t k) const noexcept override { return {&basis_[k * k_], k_}; }
   PolynomialExtremum max_velocity(std::span<const double> x, std::size_t j) const override { return maximum(x, j, 1); }
-  PolynomialExtremum max_acceleration(std::span<const double> x, std::size_t j) const override { return maximum(x, j, 2); }
+  PolynomialExtremum max_acceleration(std::span<const double> x, std::size_t j) const override {
+    return maximum(x, j, 2);
+  }
   PolynomialExtremum max_jerk(std::span<const double> x, std::size_t j) const override { return maximum(x, j, 3); }
   // One chain of derivative roots per piece serves all three (the fast path of limit_maxima).
   JointMaxima joint_maxima(std::span<const double> x, std::size_t j, bool jerk = true) const override;
@@ -195,13 +196,13 @@ class PiecewiseParameterization final : public Parameterization {
 
   std::size_t k_;
   double duration_min_, duration_max_;
-  std::vector<double> breaks_;                 // piece boundaries in u, 0 .. 1
-  std::vector<WidePolynomial> fixed_;          // s(u) per piece, in v
+  std::vector<double> breaks_;                             // piece boundaries in u, 0 .. 1
+  std::vector<WidePolynomial> fixed_;                      // s(u) per piece, in v
   std::vector<std::vector<WidePolynomial>> basis_pieces_;  // [piece][i]: b_i per piece, in v
-  std::vector<double> fixed_samples_;          // s(u_k)
-  std::vector<double> basis_;                  // b_i(u_k), sample-major: [k * k_ + i]
-  double basis_peak_ = 1.0;                    // max |b_i| over i and u (for the overflow check)
-  int bernstein_degree_ = 0;                   // every piece's s and b_i in one degree's Bernstein basis
+  std::vector<double> fixed_samples_;                      // s(u_k)
+  std::vector<double> basis_;                              // b_i(u_k), sample-major: [k * k_ + i]
+  double basis_peak_ = 1.0;                                // max |b_i| over i and u (for the overflow check)
+  int bernstein_degree_ = 0;                               // every piece's s and b_i in one degree's Bernstein basis
   // d^o/dv^o of s and of every b_i in the Bernstein basis on each of bernstein_parts_ equal parts of
   // a piece, for o = 1, 2 (the jerk's follow by differences): table [piece * 2 + o - 1]; coefficient
   // e of row r (s, then b_0 .. b_{k-1}) on part s at (e * (k + 1) + r) * parts + s.

@@ -53,9 +53,9 @@ struct Scenario {
   std::vector<double> start;
   std::vector<double> goal;
   SourceLocation start_where, goal_where;  // of motion.start and motion.goal, for messages
-  double duration = 10.0;    // s; with a free duration, its lower end
-  double duration_max = 10.0;  // s; above `duration`: T is a decision variable in [duration, duration_max]
-  std::size_t samples = 101; // time samples on [0, T], both ends included
+  double duration = 10.0;                  // s; with a free duration, its lower end
+  double duration_max = 10.0;              // s; above `duration`: T is a decision variable in [duration, duration_max]
+  std::size_t samples = 101;               // time samples on [0, T], both ends included
   std::vector<double> velocity_limit;      // rad/s per joint
   std::vector<double> acceleration_limit;  // rad/s^2 per joint
   std::vector<double> jerk_limit;          // rad/s^3 per joint; empty: none

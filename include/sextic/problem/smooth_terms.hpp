@@ -17,9 +17,9 @@
 namespace sextic {
 
 struct LimitTerm {
-  std::size_t index = 0;  // separation_count() + position among the limits
-  double value = 0.0;     // q_i(x)
-  double limit = 1.0;     // L_i
+  std::size_t index = 0;                   // separation_count() + position among the limits
+  double value = 0.0;                      // q_i(x)
+  double limit = 1.0;                      // L_i
   std::span<const std::size_t> variables;  // the variables q_i depends on ...
   std::span<const double> derivatives;     // ... and dq_i/dx there
 };

@@ -37,12 +37,12 @@ struct CollisionEvent {
 struct Certification {
   bool collision_free = true;
   std::optional<double> first_contact_time;  // s, the first checked time in contact
-  double min_clearance = 0.0;  // the checker's clearance, smallest over the checked times (if measured)
+  double min_clearance = 0.0;                // the checker's clearance, smallest over the checked times (if measured)
   double min_clearance_time = 0.0;
-  std::size_t steps = 0;       // checked times
-  double speed_bound = 0.0;    // mm/s
-  double tolerance = 0.0;      // mm
-  std::string note;            // why a motion was not certified without a contact being found
+  std::size_t steps = 0;     // checked times
+  double speed_bound = 0.0;  // mm/s
+  double tolerance = 0.0;    // mm
+  std::string note;          // why a motion was not certified without a contact being found
 };
 
 // Every metric of one G vector. Limits are checked on the continuous polynomials; collision and
@@ -60,7 +60,7 @@ struct Evaluation {
   // Every joint within its position limit over [0, T] (true for joints without one). Reported
   // whatever limits.position says; part of `feasible` only when it is `continuous` (the default).
   bool within_position_limit = true;
-  bool feasible = false;  // no collision and every limit respected
+  bool feasible = false;          // no collision and every limit respected
   double max_velocity = 0.0;      // rad/s, largest |qd| over joints and [0, T]
   double max_acceleration = 0.0;  // rad/s^2
   std::vector<double> max_velocity_per_joint;
@@ -72,7 +72,7 @@ struct Evaluation {
   std::vector<double> max_position_per_joint;
   // 0-based joints whose angle leaves their position limit somewhere in [0, T], in joint order.
   std::vector<std::size_t> position_limit_joints;
-  double duration = 0.0;  // s, T of this motion (a decision variable with a free duration)
+  double duration = 0.0;       // s, T of this motion (a decision variable with a free duration)
   double min_clearance = 0.0;  // mm, in the checker's measure, over the samples
   double min_clearance_time = 0.0;
   int min_clearance_link = -1;
@@ -95,8 +95,8 @@ struct Evaluation {
 // |q - centre| for the joints whose position limit is checked over the motion.
 struct LimitMaxima {
   std::array<JointMaxima, kMaxJoints> joint{};
-  std::size_t joints = 0;   // joints computed (fewer when stopped at a violation)
-  bool within = true;       // every computed joint within its velocity, acceleration (jerk, position) limit
+  std::size_t joints = 0;  // joints computed (fewer when stopped at a violation)
+  bool within = true;      // every computed joint within its velocity, acceleration (jerk, position) limit
 };
 
 // A joint's position limit as the problem checks it: |q - centre| <= half over [0, T].
@@ -250,21 +250,23 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
   // n1 f_theta + n2 f_c (+ n3 T when n3 is set).
   double total_cost(const PathMetrics& path, std::span<const double> x) const noexcept;
   void sample_block(std::span<const double> x, std::size_t first, std::size_t count, JointBatch& q) const {
-    if (sextic_) sextic_->sample_block(x, first, count, q);  // the fast path, not virtual
-    else motion_->sample_block(x, first, count, q);
+    if (sextic_)
+      sextic_->sample_block(x, first, count, q);  // the fast path, not virtual
+    else
+      motion_->sample_block(x, first, count, q);
   }
 
   Scenario scenario_;
   std::unique_ptr<CollisionChecker> checker_;
   std::vector<double> times_;
   std::unique_ptr<Parameterization> motion_;
-  const SexticParameterization* sextic_ = nullptr;  // motion_ when it is the paper's family
-  std::vector<double> reach_;           // Robot::joint_reach()
-  std::vector<LinkCapsule> capsules_;   // capsules()
+  const SexticParameterization* sextic_ = nullptr;             // motion_ when it is the paper's family
+  std::vector<double> reach_;                                  // Robot::joint_reach()
+  std::vector<LinkCapsule> capsules_;                          // capsules()
   std::vector<std::optional<PositionLimit>> position_limits_;  // per joint, from the robot
-  std::size_t position_terms_ = 0;      // joints whose position limit is checked over the motion
-  std::vector<Aabb> obstacle_bounds_;   // per obstacle
-  ObstacleTree obstacle_tree_;          // over obstacle_bounds_
+  std::size_t position_terms_ = 0;                             // joints whose position limit is checked over the motion
+  std::vector<Aabb> obstacle_bounds_;                          // per obstacle
+  ObstacleTree obstacle_tree_;                                 // over obstacle_bounds_
   mutable std::atomic<std::int64_t> count_{0};
 };
 

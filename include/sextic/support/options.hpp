@@ -59,8 +59,7 @@ class Options {
 
   // Resolve, but keep names that start with `extra_prefix` (e.g. "ipopt.") unchecked in extra().
   static Options resolve_with_extra(const std::vector<OptionSpec>& specs, const RawOptions& given,
-                                    const std::string& field_prefix,
-                                    const std::string& extra_prefix);
+                                    const std::string& field_prefix, const std::string& extra_prefix);
 
  private:
   const OptionValue& at(const std::string& name) const;

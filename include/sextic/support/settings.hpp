@@ -33,13 +33,15 @@ class SettingsTable {
   SettingsTable& integer(std::string name, std::int64_t Settings::*member, std::string description, double minimum,
                          double maximum) {
     const std::string key = name;
-    OptionSpec spec{std::move(name), OptionType::integer, Settings{}.*member, std::move(description), {}, minimum, maximum};
+    OptionSpec spec{std::move(name), OptionType::integer, Settings{}.*member, std::move(description), {}, minimum,
+                    maximum};
     return add(std::move(spec), [member, n = key](const Options& o, Settings& s) { s.*member = o.integer(n); });
   }
   SettingsTable& real(std::string name, double Settings::*member, std::string description, double minimum,
                       double maximum) {
     const std::string key = name;
-    OptionSpec spec{std::move(name), OptionType::real, Settings{}.*member, std::move(description), {}, minimum, maximum};
+    OptionSpec spec{std::move(name), OptionType::real, Settings{}.*member, std::move(description), {},
+                    minimum,         maximum};
     return add(std::move(spec), [member, n = key](const Options& o, Settings& s) { s.*member = o.real(n); });
   }
   SettingsTable& boolean(std::string name, bool Settings::*member, std::string description) {
@@ -57,7 +59,8 @@ class SettingsTable {
   template <class Enum>
   SettingsTable& choice(std::string name, Enum Settings::*member, Choices<Enum> choices, std::string description) {
     const std::string key = name;
-    OptionSpec spec{std::move(name), OptionType::text, choice_name(choices, Settings{}.*member), std::move(description), {}};
+    OptionSpec spec{
+        std::move(name), OptionType::text, choice_name(choices, Settings{}.*member), std::move(description), {}};
     for (const auto& [choice, value] : choices) spec.choices.push_back(choice);
     return add(std::move(spec), [member, n = key, choices](const Options& o, Settings& s) {
       const std::string& given = o.text(n);

@@ -131,6 +131,11 @@ function(sextic_instrument target)
     # allocator; code compiled without ASan (the tests, Debian's libpagmo) frees with plain free.
     # ASan's malloc is 16-byte aligned on x86-64, as glibc's: both sides then allocate alike.
     target_compile_definitions(${target} PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+    # GCC 12 under ASan reports uninitialized reads inside the standard library (std::function in
+    # std::regex, std::variant) that cannot happen; they stay warnings here, errors in the main build.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-error=maybe-uninitialized)
+    endif()
     target_link_options(${target} PUBLIC ${SEXTIC_SANITIZER_FLAGS})
   endif()
 endfunction()

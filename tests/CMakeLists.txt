@@ -170,6 +170,8 @@ endif()
 
 # The include graph against the layer order (scripts/check_layers.py, docs/extending.md).
 add_test(NAME include_layers COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
+# docs/extending.md's files, line counts and shape visits against the code.
+add_test(NAME extending_doc COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_extending_doc.py ${PROJECT_SOURCE_DIR})
 
 # The interactive pages in a real browser: headless Debian Chromium driven by playwright-core
 # (web/test/pages.test.mjs), after the npm packages of web/package-lock.json are installed (a

@@ -7,7 +7,7 @@
 #include <charconv>
 #include <map>
 #include <optional>
-#include <regex>
+#include <cctype>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -285,11 +285,13 @@ MbmImport import_motionbenchmaker(const MbmImportSettings& settings) {
                                                               : settings.set_dir.filename().string();
   // The problems, in number order.
   std::vector<std::pair<std::string, fs::path>> problems;
-  const std::regex scene_name(R"(scene(\d+)\.yaml)");
   for (const auto& entry : fs::directory_iterator(settings.set_dir)) {
-    std::smatch m;
+    // sceneNNNN.yaml: "scene", digits, ".yaml".
     const std::string file = entry.path().filename().string();
-    if (std::regex_match(file, m, scene_name)) problems.emplace_back(m[1].str(), entry.path());
+    const std::string number = file.size() > 10 ? file.substr(5, file.size() - 10) : "";
+    if (file.starts_with("scene") && file.ends_with(".yaml") && !number.empty() &&
+        std::all_of(number.begin(), number.end(), [](unsigned char c) { return std::isdigit(c); }))
+      problems.emplace_back(number, entry.path());
   }
   std::sort(problems.begin(), problems.end());
   if (problems.empty())

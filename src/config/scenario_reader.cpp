@@ -394,13 +394,8 @@ void read_trajectory(const Reader& r, const YAML::Node& root, Scenario& s) {
   }
 }
 
-Scenario read_scenario(const Reader& r, const YAML::Node& root) {
-  if (!root.IsDefined() || root.IsNull()) r.fail(root, "", "the file is empty");
-  r.check_keys(root, "",
-               {"name", "robot", "motion", "limits", "fitness", "obstacles", "bounds", "trajectory", "collision",
-                "collision_time", "certify_tolerance", "optimizer", "budget", "best_known", "scene"});
-  Scenario s;
-  s.source = r.file();
+// name: the scenario's, and a folder of the default output path.
+void read_name(const Reader& r, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node n = root["name"]; n.IsDefined()) {
     s.name = r.text(n, "name");
     // The name is a folder of the default output path: it may not leave results/.
@@ -408,13 +403,11 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
       r.fail(n, "name",
              "names the output folder, so it cannot be empty, '.', '..' or contain '/' or '\\', got '" + s.name + "'");
   }
-  const YAML::Node robot_node = r.require(root, "robot", "");
-  UrdfRobot urdf;
-  s.robot = read_robot(r, robot_node, s.link_radius, &urdf);
-  read_link_geometry(r, robot_node, urdf, s);
-  const std::size_t n = s.robot.dof();
+}
 
-  const YAML::Node motion = r.require(root, "motion", "");
+// motion: start, goal, the duration (fixed or free) and the samples.
+void read_motion(const Reader& r, const YAML::Node& motion, Scenario& s) {
+  const std::size_t n = s.robot.dof();
   r.check_keys(motion, "motion", {"start", "goal", "duration", "samples"});
   const YAML::Node start = r.require(motion, "start", "motion");
   const YAML::Node goal = r.require(motion, "goal", "motion");
@@ -452,7 +445,11 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
       r.fail(m, "motion.samples", "at most " + std::to_string(kMaxSamples) + " samples, got " + m.Scalar());
     s.samples = static_cast<std::size_t>(samples);
   }
+}
 
+// limits: velocity, acceleration (from the robot where it has them), jerk, and how positions are checked.
+void read_limits(const Reader& r, const YAML::Node& root, Scenario& s) {
+  const std::size_t n = s.robot.dof();
   // The limits section may leave out what the robot gives for every joint.
   auto robot_limits = [&](const std::vector<std::optional<double>>& given) {
     std::vector<double> out;
@@ -492,7 +489,10 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
     for (double v : s.jerk_limit)
       if (!(v > 0.0)) r.fail(jerk, "limits.jerk", "must be positive");
   }
+}
 
+// fitness: the cost's weights.
+void read_fitness(const Reader& r, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node f = root["fitness"]; f.IsDefined()) {
     r.check_keys(f, "fitness", {"n1", "n2", "n3"});
     if (f["n1"].IsDefined()) s.weights.n1 = r.non_negative(f["n1"], "fitness.n1");
@@ -501,7 +501,10 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
     if (s.weights.n1 == 0.0 && s.weights.n2 == 0.0 && s.weights.n3 == 0.0)
       r.fail(f, "fitness", "n1, n2 and n3 cannot all be 0");
   }
+}
 
+// obstacles, then the objects of a MoveIt .scene file.
+void read_obstacles(const Reader& r, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node obstacles = root["obstacles"]; obstacles.IsDefined() && !obstacles.IsNull()) {
     if (!obstacles.IsSequence())
       r.fail(obstacles, "obstacles", "expected a list of obstacles, got " + describe(obstacles));
@@ -527,8 +530,11 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
       s.obstacles.push_back(std::move(o));
     }
   }
+}
 
-  read_trajectory(r, root, s);
+// bounds: G's, for the sextic family only.
+void read_sextic_bounds(const Reader& r, const YAML::Node& root, const YAML::Node& motion, Scenario& s) {
+  const std::size_t n = s.robot.dof();
   if (s.trajectory.kind == FamilyKind::sextic) {
     if (s.free_duration())
       r.fail(motion["duration"], "motion.duration",
@@ -554,7 +560,10 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
   } else if (const YAML::Node bounds = root["bounds"]; bounds.IsDefined()) {
     r.fail(bounds, "bounds", "bounds of G apply to the sextic trajectory only; give trajectory.bounds instead");
   }
+}
 
+// collision, collision_time and certify_tolerance.
+void read_collision(const Reader& r, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node c = root["collision"]; c.IsDefined()) {
     s.collision_where = r.where(c);
     if (c.IsMap()) {
@@ -582,7 +591,10 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
     if (s.certify_tolerance < 1e-3 || s.certify_tolerance > kWorkspaceMm)
       r.fail(tol, "certify_tolerance", "must be within [1e-3, 1e6] mm, got " + tol.Scalar());
   }
+}
 
+// optimizer: a name and its options.
+void read_optimizer(const Reader& r, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node o = root["optimizer"]; o.IsDefined()) {
     r.check_keys(o, "optimizer", {"name", "options"});
     s.optimizer.where = r.where(o);
@@ -590,7 +602,10 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
     s.optimizer.where = r.where(o["name"]);
     s.optimizer.options = read_options(r, o["options"], "optimizer.options");
   }
+}
 
+// best_known: the fitness, how it was found, and its decision vector.
+void read_best_known(const Reader& r, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node bk = root["best_known"]; bk.IsDefined()) {
     r.check_keys(bk, "best_known", {"fitness", "method", "params"});
     s.best_known = r.number(r.require(bk, "fitness", "best_known"), "best_known.fitness");
@@ -600,7 +615,10 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
           bk["params"], "best_known.params", s.lower.size(),
           s.trajectory.kind == FamilyKind::sextic ? "values (one per joint)" : "values (one per decision variable)");
   }
+}
 
+// budget: evaluations, seconds, a target.
+void read_budget(const Reader& r, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node b = root["budget"]; b.IsDefined()) {
     r.check_keys(b, "budget", {"max_evaluations", "max_seconds", "target_fitness"});
     if (b["max_evaluations"].IsDefined()) {
@@ -612,6 +630,31 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
       s.budget.target_fitness = r.number(b["target_fitness"], "budget.target_fitness");
     }
   }
+}
+
+Scenario read_scenario(const Reader& r, const YAML::Node& root) {
+  if (!root.IsDefined() || root.IsNull()) r.fail(root, "", "the file is empty");
+  r.check_keys(root, "",
+               {"name", "robot", "motion", "limits", "fitness", "obstacles", "bounds", "trajectory", "collision",
+                "collision_time", "certify_tolerance", "optimizer", "budget", "best_known", "scene"});
+  Scenario s;
+  s.source = r.file();
+  read_name(r, root, s);
+  const YAML::Node robot_node = r.require(root, "robot", "");
+  UrdfRobot urdf;
+  s.robot = read_robot(r, robot_node, s.link_radius, &urdf);
+  read_link_geometry(r, robot_node, urdf, s);
+  const YAML::Node motion = r.require(root, "motion", "");
+  read_motion(r, motion, s);
+  read_limits(r, root, s);
+  read_fitness(r, root, s);
+  read_obstacles(r, root, s);
+  read_trajectory(r, root, s);
+  read_sextic_bounds(r, root, motion, s);
+  read_collision(r, root, s);
+  read_optimizer(r, root, s);
+  read_best_known(r, root, s);
+  read_budget(r, root, s);
   return s;
 }
 

@@ -30,8 +30,9 @@ function(sextic_library name alias)
   # The hot path (the model, the checkers, the problem) compiles one file at a time, as without
   # unity builds: in a larger translation unit GCC's inlining budget runs out and small kernels
   # (the superquadric's Newton steps) become calls: 3 % more instructions per Panda fitness.
+  # Instrumented builds (sanitizers, fuzzing) are not timed: everything goes in the unity groups.
   foreach(source ${ARGN})
-    if(source MATCHES "^(model|collision|problem)/")
+    if(NOT SEXTIC_SANITIZER_FLAGS AND source MATCHES "^(model|collision|problem)/")
       set_source_files_properties(${source} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
     endif()
   endforeach()

@@ -225,13 +225,16 @@ TEST_CASE(
     CHECK(best.fitness == *written.best_known);
     CHECK(best.fitness < 0.0);
 
-    // Same seed, same text, whatever the thread count; another seed, another problem.
-    CHECK(bench::generate_robot_scene_scenarios(settings)[0].yaml == one[0].yaml);
+    // Same seed, same text, whatever the thread count; another seed, another problem (under
+    // AddressSanitizer only the 2-thread run: the other two run no other code).
+    if (!sextic_test::under_asan()) CHECK(bench::generate_robot_scene_scenarios(settings)[0].yaml == one[0].yaml);
     settings.threads = 2;
     CHECK(bench::generate_robot_scene_scenarios(settings)[0].yaml == one[0].yaml);
-    settings.seed = 8;
-    CHECK(bench::generate_robot_scene_scenarios(settings)[0].yaml != one[0].yaml);
-    settings.seed = 7;
+    if (!sextic_test::under_asan()) {
+      settings.seed = 8;
+      CHECK(bench::generate_robot_scene_scenarios(settings)[0].yaml != one[0].yaml);
+      settings.seed = 7;
+    }
   }
   fs::remove_all(dir);
 }

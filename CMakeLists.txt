@@ -12,7 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SEXTIC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(SEXTIC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
-option(SEXTIC_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SEXTIC_SANITIZE "Instrument the libraries and the tool with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SEXTIC_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 include(GNUInstallDirs)

@@ -61,6 +61,7 @@ sextic_library(sextic_core core
   problem/trajectory_problem.cpp
   problem/geometry_report.cpp
   model/robot.cpp
+  model/robot_batch.cpp
   config/scenario_reader.cpp
   config/chain_reader.cpp
   config/urdf_loader.cpp

@@ -1,7 +1,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
+#include <algorithm>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -91,19 +91,11 @@ int run_import(const ImportArgs& args) {
   if (!args.control_points.empty())
     settings.control_points = static_cast<std::size_t>(parse_whole(args.control_points, "--control-points", 1, 32));
   if (!args.acceleration.empty()) {
-    std::stringstream list(args.acceleration);
-    for (std::string item; std::getline(list, item, ',');) {
-      double v = 0.0;
-      try {
-        std::size_t used = 0;
-        v = std::stod(item, &used);
-        if (used != item.size()) throw std::invalid_argument(item);
-      } catch (const std::exception&) {
-        throw InputError({}, "--acceleration", "'" + item + "' is not a number (give a,b,c,... in rad/s^2)");
-      }
-      if (!(v > 0.0 && v < 1e6)) throw InputError({}, "--acceleration", "'" + item + "' is not in (0, 1e6) rad/s^2");
-      settings.acceleration.push_back(v);
-    }
+    // As many values as given: the importer checks the count against the robot's moving joints.
+    const auto count = static_cast<std::size_t>(std::count(args.acceleration.begin(), args.acceleration.end(), ',')) + 1;
+    settings.acceleration = parse_vector(args.acceleration, count, "--acceleration", "rad/s^2");
+    for (const double v : settings.acceleration)
+      if (!(v > 0.0 && v < 1e6)) throw InputError({}, "--acceleration", "each value must be in (0, 1e6) rad/s^2");
   }
   check_output_folder(settings.out);
   MbmImport imported;

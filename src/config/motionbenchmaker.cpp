@@ -414,41 +414,43 @@ MbmImport import_motionbenchmaker(const MbmImportSettings& settings) {
     const double t_line = std::max(0.1, straight_line_time(start, goal, velocity, acceleration));
     const double t_min = round_up(t_line, 0.1), t_max = round_up(4.0 * t_line, 0.1);
 
-    std::ostringstream y;
-    y << "# Imported by `sextic scenarios import motionbenchmaker` from " << set << "/scene" << number << ".yaml and "
-      << set << "/request" << number << ".yaml\n"
-      << "# (MotionBenchMaker, Chamzas et al., RA-L 2022, BSD-3-Clause). Lengths mm, angles rad, time s;\n"
-      << "# the duration and the limits follow docs/motionbenchmaker.md, \"Import\".\n"
-      << "name: " << name << "\n\n"
-      << "robot:\n  urdf: " << relative_path(settings.urdf, settings.out) << "\n  base_link: " << result.base_link
-      << "\n  tip_link: " << result.tip_link << "\n";
-    if (allowed.empty()) {
-      y << "  self_collision: true\n";
-    } else {
-      y << "  self_collision:\n    # Allowed: the SRDF's disabled pairs and the scene's allowed-collision matrix.\n    "
-           "allowed:\n";
-      for (const auto& [a, b] : allowed) y << "      - [" << a << ", " << b << "]\n";
-    }
-    y << "\nmotion:\n  start: " << list(start) << "\n  goal: " << list(goal) << "\n  duration: {min: " << exact(t_min)
-      << ", max: " << exact(t_max) << "}\n  samples: 101\n\n"
-      << "limits:\n  # Velocities from the URDF; accelerations " << acceleration_note
-      << ".\n  acceleration: " << list(acceleration) << "\n\n"
-      << "trajectory:\n  type: bspline\n  control_points: " << settings.control_points << "\n\n"
-      << "fitness:\n  n1: 1\n  n2: 0.005\n\n"
-      << "scene: " << name << ".scene\n\n"
-      << "collision: fcl\ncollision_time: continuous\n";
-    MbmScenario imported{name, y.str(), scene.text};
+    // The scenario as written (its URDF relative to the output folder, its scene beside it), and as
+    // the validity check reads it before that folder exists (the URDF by its absolute path, the
+    // objects added from the scene text, any checker: the exact distances do not depend on it).
+    const auto scenario_yaml = [&](const std::string& urdf_path, bool with_scene, const char* checker) {
+      std::ostringstream y;
+      y << "# Imported by `sextic scenarios import motionbenchmaker` from " << set << "/scene" << number << ".yaml and "
+        << set << "/request" << number << ".yaml\n"
+        << "# (MotionBenchMaker, Chamzas et al., RA-L 2022, BSD-3-Clause). Lengths mm, angles rad, time s;\n"
+        << "# the duration and the limits follow docs/motionbenchmaker.md, \"Import\".\n"
+        << "name: " << name << "\n\n"
+        << "robot:\n  urdf: " << urdf_path << "\n  base_link: " << result.base_link
+        << "\n  tip_link: " << result.tip_link << "\n";
+      if (allowed.empty()) {
+        y << "  self_collision: true\n";
+      } else {
+        y << "  self_collision:\n"
+          << "    # Allowed: the SRDF's disabled pairs and the scene's allowed-collision matrix.\n"
+          << "    allowed:\n";
+        for (const auto& [a, b] : allowed) y << "      - [" << a << ", " << b << "]\n";
+      }
+      y << "\nmotion:\n  start: " << list(start) << "\n  goal: " << list(goal) << "\n  duration: {min: " << exact(t_min)
+        << ", max: " << exact(t_max) << "}\n  samples: 101\n\n"
+        << "limits:\n  # Velocities from the URDF; accelerations " << acceleration_note
+        << ".\n  acceleration: " << list(acceleration) << "\n\n"
+        << "trajectory:\n  type: bspline\n  control_points: " << settings.control_points << "\n\n"
+        << "fitness:\n  n1: 1\n  n2: 0.005\n\n";
+      if (with_scene) y << "scene: " << name << ".scene\n\n";
+      y << "collision: " << checker << "\ncollision_time: continuous\n";
+      return y.str();
+    };
+    MbmScenario imported{name, scenario_yaml(relative_path(settings.urdf, settings.out), true, "fcl"), scene.text};
 
     if (invalid.empty()) {
       // In collision at the start or the goal? The exact distances of the URDF's shapes to the
       // objects' true shapes, and between the self-collision pairs, at both poses.
-      std::string text = imported.yaml;
-      text.replace(text.find("scene: " + name + ".scene\n"), ("scene: " + name + ".scene\n").size(), "");
-      text.replace(text.find("collision: fcl\n"), std::string("collision: fcl\n").size(), "collision: superquadric\n");
-      // The output folder may not exist yet: the URDF by its absolute path.
-      const std::string urdf_line = "  urdf: " + relative_path(settings.urdf, settings.out) + "\n";
-      text.replace(text.find(urdf_line), urdf_line.size(),
-                   "  urdf: " + fs::absolute(settings.urdf).lexically_normal().generic_string() + "\n");
+      const std::string text =
+          scenario_yaml(fs::absolute(settings.urdf).lexically_normal().generic_string(), false, "superquadric");
       Scenario s = parse_scenario(text, (settings.out / (name + ".yaml")).string());
       s.obstacles = parse_moveit_scene(scene.text, (settings.out / (name + ".scene")).string());
       const TrajectoryProblem problem(s);

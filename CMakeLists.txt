@@ -105,8 +105,9 @@ endfunction()
 # instantiated a few times rather than dozens (about half the compile time). The sources keep file-
 # local names apart (no two anonymous-namespace helpers of one target share a name). The floating
 # point is unchanged: no contraction, no fast-math, so inlining across files moves no bit (the
-# suites are compared bit for bit). The tests compile one file at a time.
-option(SEXTIC_UNITY_BUILD "Compile the libraries, the tool and the Python module as unity builds" ON)
+# suites are compared bit for bit). The tests' shared object library is one too (their common
+# reference values live in tests/paper_fixtures.hpp for that reason).
+option(SEXTIC_UNITY_BUILD "Compile the libraries, the tool, the Python module and the tests as unity builds" ON)
 function(sextic_unity target)
   set_target_properties(${target} PROPERTIES UNITY_BUILD ${SEXTIC_UNITY_BUILD})
 endfunction()

@@ -61,6 +61,7 @@ target_link_libraries(sextic_test_objects PUBLIC sextic::backends sextic::bench 
 target_include_directories(sextic_test_objects PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(sextic_test_objects PUBLIC SEXTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sextic_test_flags(sextic_test_objects <catch2/catch.hpp>)
+sextic_unity(sextic_test_objects)
 
 # Catch's runner (with register_backends()), compiled once for every test executable.
 add_library(sextic_catch_main OBJECT main.cpp)

@@ -6,12 +6,13 @@
 #include "cli_helpers.hpp"
 #include "sextic/optimizers/nlopt_optimizer.hpp"
 #include "sextic/optimizers/optimizer.hpp"
+#include "paper_fixtures.hpp"
 
 using namespace sextic;
 using sextic_test::run_sextic;
 
 namespace {
-const std::string kPaper = std::string(SEXTIC_SOURCE_DIR) + "/configs/paper.yaml";
+using sextic_test::kPaper;
 
 nlohmann::json plan(const std::string& args) {
   const auto dir = sextic_test::temp_dir("backend");

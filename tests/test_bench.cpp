@@ -13,6 +13,7 @@
 #include "cli_helpers.hpp"
 #include "sextic/bench/bench.hpp"
 #include "sextic/config/scenario_reader.hpp"
+#include "paper_fixtures.hpp"
 
 using namespace sextic;
 using namespace sextic::bench;
@@ -23,7 +24,7 @@ extern char** environ;
 
 namespace {
 
-const std::string kPaper = std::string(SEXTIC_SOURCE_DIR) + "/configs/paper.yaml";
+using sextic_test::kPaper;
 
 // A small suite: the paper scenario, two GA settings, `seeds` seeds; each run takes ~0.1 s.
 fs::path write_suite(const fs::path& dir, int seeds, const std::string& name = "small", int generations = 100) {

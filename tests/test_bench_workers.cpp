@@ -9,6 +9,7 @@
 #include "cli_helpers.hpp"
 #include "sextic/bench/bench.hpp"
 #include "sextic/bench/worker.hpp"
+#include "paper_fixtures.hpp"
 
 using namespace sextic;
 using namespace sextic::bench;
@@ -16,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kPaper = std::string(SEXTIC_SOURCE_DIR) + "/configs/paper.yaml";
+using sextic_test::kPaper;
 const std::string kGenerated = std::string(SEXTIC_SOURCE_DIR) + "/configs/generated/gen05.yaml";
 
 fs::path write_suite(const fs::path& dir, const std::string& solvers) {

@@ -11,12 +11,13 @@
 #include "sextic/problem/scenario.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/config/scenario_reader.hpp"
+#include "paper_fixtures.hpp"
 
 using namespace sextic;
 
 namespace {
 
-const std::vector<double> kPaperG{0.2027e-4, 0.5488e-4, -0.0171e-4, -0.3314e-4, 0.0952e-4, 0.2860e-4};
+using sextic_test::kPaperG;
 
 // `count` spheres of radius 50 mm on a grid 3 to 6 m from the base: the arm reaches under 1 m.
 Scenario with_far_spheres(Scenario s, std::size_t count) {

@@ -12,10 +12,10 @@
 #include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 namespace {
-void check_point(const Vec3& got, const Vec3& expected, double margin = 1e-9) {
+void check_point_near(const Vec3& got, const Vec3& expected, double margin = 1e-9) {
   CHECK(got.x() == Approx(expected.x()).margin(margin));
   CHECK(got.y() == Approx(expected.y()).margin(margin));
   CHECK(got.z() == Approx(expected.z()).margin(margin));
@@ -34,11 +34,11 @@ ChainJoint joint(Vec3 xyz, Vec3 rpy, Vec3 axis, JointType type = JointType::revo
 TEST_CASE("rotation_from_rpy follows URDF: RotZ(yaw) RotY(pitch) RotX(roll)") {
   // roll = 90 deg alone maps y to z; yaw = 90 deg alone maps x to y; together x -> y, y -> z.
   const Mat3 r = rotation_from_rpy(pi / 2, 0, pi / 2);
-  check_point(r * Vec3::UnitX(), Vec3::UnitY());
-  check_point(r * Vec3::UnitY(), Vec3::UnitZ());
-  check_point(r * Vec3::UnitZ(), Vec3::UnitX());
+  check_point_near(r * Vec3::UnitX(), Vec3::UnitY());
+  check_point_near(r * Vec3::UnitY(), Vec3::UnitZ());
+  check_point_near(r * Vec3::UnitZ(), Vec3::UnitX());
   // pitch = 90 deg maps z to x.
-  check_point(rotation_from_rpy(0, pi / 2, 0) * Vec3::UnitZ(), Vec3::UnitX());
+  check_point_near(rotation_from_rpy(0, pi / 2, 0) * Vec3::UnitZ(), Vec3::UnitX());
 }
 
 TEST_CASE("chain: a planar arm with x axes, a fixed joint and a tool, derived by hand") {
@@ -53,22 +53,22 @@ TEST_CASE("chain: a planar arm with x axes, a fixed joint and a tool, derived by
   REQUIRE(!robot.is_dh());
   // q = (90 deg, 90 deg): joint 1 turns y into -x; joint 2 about the (turned) x axis, which is y
   // in the base, turns the link's y into z. The tool is 300 up, then 300 along z: (0, 0, 600).
-  check_point(robot.end_effector(std::array<double, 2>{pi / 2, pi / 2}), {0, 0, 600});
+  check_point_near(robot.end_effector(std::array<double, 2>{pi / 2, pi / 2}), {0, 0, 600});
   // q = (90 deg, 0): the arm points along -x: (-300, 0, 300).
-  check_point(robot.end_effector(std::array<double, 2>{pi / 2, 0}), {-300, 0, 300});
+  check_point_near(robot.end_effector(std::array<double, 2>{pi / 2, 0}), {-300, 0, 300});
   // Polyline: base, frame 2 (300 up; frame 1 has no offset), the tool.
   REQUIRE(robot.arm_point_count() == 3);
   std::array<Vec3, 3> points;
   robot.arm_points(std::array<double, 2>{0, -pi / 2}, points);
-  check_point(points[1], {0, 0, 300});
-  check_point(points[2], {0, 0, 0});  // 300 along -z from (0, 0, 300)
+  check_point_near(points[1], {0, 0, 300});
+  check_point_near(points[2], {0, 0, 0});  // 300 along -z from (0, 0, 300)
   // The fixed joint's child link sits at frame 2 with the 200 mm offset, turned by Q^T.
   REQUIRE(robot.links().size() == 4);
   CHECK(robot.links()[3].frame == 2);
   std::array<Rigid, 2> frames;
   robot.forward_kinematics(std::array<double, 2>{0, 0}, frames);
-  check_point(robot.link_pose(frames, 3).translation, {0, 200, 300});
-  check_point(robot.link_pose(frames, 3).rotation * Vec3::UnitZ(), Vec3::UnitZ());
+  check_point_near(robot.link_pose(frames, 3).translation, {0, 200, 300});
+  check_point_near(robot.link_pose(frames, 3).rotation * Vec3::UnitZ(), Vec3::UnitZ());
   // Reach: joint 1 moves points up to 300 + 300 mm away, joint 2 up to 300 mm.
   const auto reach = robot.joint_reach();
   CHECK(reach[0] == Approx(600));
@@ -90,7 +90,7 @@ TEST_CASE("chain: DH rows written as a chain give the same end effector", "[chai
     for (int trial = 0; trial < 200; ++trial) {
       std::array<double, 6> q;
       for (double& v : q) v = angle(rng);
-      check_point(chain.end_effector(q), dh.end_effector(q), 1e-9);
+      check_point_near(chain.end_effector(q), dh.end_effector(q), 1e-9);
     }
   }
 }
@@ -134,7 +134,7 @@ TEST_CASE("chain: the batched kinematics agree with the scalar ones to the last 
       const Vec3 minus = robot.end_effector(moved);
       const Vec3 expected = (plus - minus) / (2 * h);
       const Vec3 got = axes.axis_direction(j, k).cross(scalar.back() - axes.axis_point(j, k));
-      check_point(got, expected, 1e-5);
+      check_point_near(got, expected, 1e-5);
     }
   }
 }
@@ -158,7 +158,7 @@ bounds: {lower: -1, upper: 1}
   CHECK(!s.robot.joint_limits()[1]);
   // q = 0: up 300 mm; j2's frame has its z along -y of the base (roll 90 deg), the tool's
   // (0, 300, 0) in it is 300 mm up: (0, 0, 600).
-  check_point(s.robot.end_effector(std::array<double, 2>{0, 0}), {0, 0, 600});
+  check_point_near(s.robot.end_effector(std::array<double, 2>{0, 0}), {0, 0, 600});
 }
 
 TEST_CASE("scenario: a chain's geometry is checked like DH rows, with the place of the fault") {

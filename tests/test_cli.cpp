@@ -3,13 +3,14 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_helpers.hpp"
+#include "paper_fixtures.hpp"
 
 using sextic_test::run_sextic;
 
 namespace {
 
-const std::string kPaper = std::string(SEXTIC_SOURCE_DIR) + "/configs/paper.yaml";
-const std::string kPaperG = "0.2027e-4,0.5488e-4,-0.0171e-4,-0.3314e-4,0.0952e-4,0.2860e-4";
+using sextic_test::kPaper;
+using sextic_test::kPaperGText;
 
 std::string write_config(const std::string& name, const std::string& text) {
   const auto dir = sextic_test::temp_dir("cli");
@@ -18,12 +19,12 @@ std::string write_config(const std::string& name, const std::string& text) {
   return path.string();
 }
 
-std::string edited(const std::string& from, const std::string& to) { return sextic_test::edited_paper(from, to); }
+using sextic_test::edited_paper;
 
 }  // namespace
 
 TEST_CASE("evaluate --json prints the contract fields") {
-  const auto r = run_sextic("evaluate " + kPaper + " --params " + kPaperG + " --json");
+  const auto r = run_sextic("evaluate " + kPaper + " --params " + kPaperGText + " --json");
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key :
@@ -37,16 +38,16 @@ TEST_CASE("evaluate --json prints the contract fields") {
 }
 
 TEST_CASE("evaluate --repeat N --json adds the median seconds per evaluation") {
-  const auto r = run_sextic("evaluate " + kPaper + " --params " + kPaperG + " --repeat 200 --json");
+  const auto r = run_sextic("evaluate " + kPaper + " --params " + kPaperGText + " --repeat 200 --json");
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["repeat"] == 200);
   // Microseconds on any machine this runs on; the bounds only catch a wrong unit or no timing.
   CHECK(j["seconds_per_evaluation"].get<double>() > 1e-8);
   CHECK(j["seconds_per_evaluation"].get<double>() < 1e-2);
-  CHECK_FALSE(nlohmann::json::parse(run_sextic("evaluate " + kPaper + " --params " + kPaperG + " --json").out)
+  CHECK_FALSE(nlohmann::json::parse(run_sextic("evaluate " + kPaper + " --params " + kPaperGText + " --json").out)
                   .contains("seconds_per_evaluation"));
-  const auto bad = run_sextic("evaluate " + kPaper + " --params " + kPaperG + " --repeat 0");
+  const auto bad = run_sextic("evaluate " + kPaper + " --params " + kPaperGText + " --repeat 0");
   CHECK(bad.exit_code != 0);
   CHECK(bad.err.find("--repeat") != std::string::npos);
 }
@@ -80,9 +81,9 @@ TEST_CASE("bad input exits with code 2 and one clear line") {
     CHECK_THAT(r.err, Catch::StartsWith("sextic: --params: value 3: unknown name 'x'"));
   }
   SECTION("an unknown checker") {
-    const std::string text = edited("collision: superquadric", "collision: superquadrik");
+    const std::string text = edited_paper("collision: superquadric", "collision: superquadrik");
     const std::string path = write_config("c.yaml", text);
-    const auto r = run_sextic("evaluate " + path + " --params " + kPaperG);
+    const auto r = run_sextic("evaluate " + path + " --params " + kPaperGText);
     CHECK(r.exit_code == 2);
     const std::string line = std::to_string(sextic_test::line_of(text, "superquadrik"));
     CHECK_THAT(r.err, Catch::Contains(path + ":" + line +
@@ -90,26 +91,26 @@ TEST_CASE("bad input exits with code 2 and one clear line") {
                                       "(did you mean 'superquadric'?); available: superquadric"));
   }
   SECTION("an unknown checker on the command line") {
-    const auto r = run_sextic("evaluate " + kPaper + " --params " + kPaperG + " --collision nope");
+    const auto r = run_sextic("evaluate " + kPaper + " --params " + kPaperGText + " --collision nope");
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Catch::Contains("unknown collision checker 'nope'"));
   }
   SECTION("malformed YAML") {
     const std::string path = write_config("m.yaml", "robot: [unclosed\n");
-    const auto r = run_sextic("evaluate " + path + " --params " + kPaperG);
+    const auto r = run_sextic("evaluate " + path + " --params " + kPaperGText);
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Catch::StartsWith("sextic: " + path + ":") && Catch::Contains("malformed YAML"));
   }
   SECTION("a negative duration") {
-    const std::string text = edited("  duration: 10", "  duration: -10");
+    const std::string text = edited_paper("  duration: 10", "  duration: -10");
     const std::string path = write_config("d.yaml", text);
-    const auto r = run_sextic("evaluate " + path + " --params " + kPaperG);
+    const auto r = run_sextic("evaluate " + path + " --params " + kPaperGText);
     CHECK(r.exit_code == 2);
     const std::string line = std::to_string(sextic_test::line_of(text, "duration: -10"));
     CHECK(r.err == "sextic: " + path + ":" + line + ":13: motion.duration: must be positive, got -10\n");
   }
   SECTION("a missing file") {
-    const auto r = run_sextic("evaluate /no/such.yaml --params " + kPaperG);
+    const auto r = run_sextic("evaluate /no/such.yaml --params " + kPaperGText);
     CHECK(r.exit_code == 2);
     CHECK(r.err == "sextic: /no/such.yaml: cannot open the file\n");
   }

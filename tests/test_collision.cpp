@@ -9,16 +9,16 @@
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/collision/superquadric.hpp"
 #include "sextic/config/scenario_reader.hpp"
+#include "paper_fixtures.hpp"
 
 using namespace sextic;
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 namespace {
 
 const std::vector<double> kQuintic{0, 0, 0, 0, 0, 0};
-const std::vector<double> kPaperG{0.2027e-4, 0.5488e-4, -0.0171e-4, -0.3314e-4, 0.0952e-4, 0.2860e-4};
-// Clear at all 101 samples for the superquadric, but inside its surface near t = 4.84 s.
-const std::vector<double> kBetweenSamples{0.0211e-4, 0.0, 0.1111e-4, 0.0, 0.1031e-4, 0.0};
+using sextic_test::kPaperG;
+using sextic_test::kBetweenSamples;
 
 bool hits(const CollisionChecker& checker, const Vec3& a, const Vec3& b) {
   return checker.in_collision(std::array<Vec3, 2>{a, b});

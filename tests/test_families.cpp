@@ -339,7 +339,7 @@ namespace {
 // max |g| over [-1, 1] of a polynomial (increasing powers) in long double: the ends and the
 // critical points, found where g' changes sign on a grid and bisected. Independent of the
 // library's root finders and of the Bernstein search.
-long double oracle_max_abs(const std::vector<long double>& g) {
+long double oracle_polynomial_max_abs(const std::vector<long double>& g) {
   auto eval = [](const std::vector<long double>& p, long double v) {
     long double s = 0.0L;
     for (std::size_t e = p.size(); e-- > 0;) s = s * v + p[e];
@@ -393,7 +393,7 @@ TEST_CASE("joint_maxima of the polynomial family up to degree 14 agree with a lo
           for (std::size_t e = 1; e < g.size(); ++e) next.push_back(static_cast<long double>(e) * g[e]);
           g = next;
           scale *= piece.scale;
-          const double reference = static_cast<double>(oracle_max_abs(g) * scale);
+          const double reference = static_cast<double>(oracle_polynomial_max_abs(g) * scale);
           const PolynomialExtremum& got = order == 1 ? m.velocity : order == 2 ? m.acceleration : m.jerk;
           INFO("k " << k << " trial " << trial << " joint " << j << " order " << order);
           CHECK(got.value == Approx(reference).epsilon(1e-12));

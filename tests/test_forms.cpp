@@ -9,6 +9,7 @@
 #include "sextic/forms/sample_constraints_form.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/config/scenario_reader.hpp"
+#include "paper_fixtures.hpp"
 
 using namespace sextic;
 
@@ -28,8 +29,8 @@ double sample_constraints(const TrajectoryProblem& problem, const std::vector<do
   return SampleConstraintsForm(objective, SampleConstraintSettings{}).evaluate(g, values, jacobian, cost_gradient);
 }
 
-const std::vector<double> kPaperG{0.2027e-4, 0.5488e-4, -0.0171e-4, -0.3314e-4, 0.0952e-4, 0.2860e-4};
-const std::vector<double> kBetweenSamples{0.0211e-4, 0.0, 0.1111e-4, 0.0, 0.1031e-4, 0.0};
+using sextic_test::kPaperG;
+using sextic_test::kBetweenSamples;
 
 // max over components |analytic - central difference| / |central difference| (vector norm).
 // A step of 1e-5 of the bound range: larger steps straddle the kinks where a link's deepest point

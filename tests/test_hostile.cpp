@@ -19,6 +19,7 @@
 #include "sextic/optimizers/run.hpp"
 #include "sextic/problem/scenario.hpp"
 #include "sextic/config/scenario_reader.hpp"
+#include "paper_fixtures.hpp"
 
 using namespace sextic;
 namespace fs = std::filesystem;
@@ -28,7 +29,7 @@ extern char** environ;
 
 namespace {
 
-const std::string kPaper = std::string(SEXTIC_SOURCE_DIR) + "/configs/paper.yaml";
+using sextic_test::kPaper;
 
 // The stop reasons a solver may give for ending before its budget: its own documented rules
 // (docs/optimizers.md). NLopt's "maxeval_reached" is not one: that would be a cap of its own.
@@ -91,8 +92,12 @@ TEST_CASE("every registered optimizer spends the budget it is given, or names it
   if (nlopt) expected += 4;  // nlopt, crs2, isres, and COBYLA
   if (sextic_test::has_backend("ipopt")) expected += 1;
   REQUIRE(solvers.size() >= expected);
+  // Under ASan the 12,000-evaluation runs (two thirds of this test's time there) are left to the plain
+  // build's run of this test.
+  std::vector<std::int64_t> budgets{500, 3000, 12000};
+  if (sextic_test::under_asan()) budgets.pop_back();
   for (const auto& [name, options] : solvers) {
-    for (const std::int64_t budget : {500, 3000, 12000}) {
+    for (const std::int64_t budget : budgets) {
       RunSettings settings;
       settings.optimizer = name;
       settings.options = options;

@@ -8,13 +8,14 @@
 
 #include "cli_helpers.hpp"
 #include "sextic/support/instruction_set.hpp"
+#include "paper_fixtures.hpp"
 
 using namespace sextic_test;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kPaper = std::string(SEXTIC_SOURCE_DIR) + "/configs/paper.yaml";
+using sextic_test::kPaper;
 
 // Sets an environment variable for the child processes started while it lives.
 class ScopedEnv {

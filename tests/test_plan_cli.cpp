@@ -4,12 +4,13 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_helpers.hpp"
+#include "paper_fixtures.hpp"
 
 using sextic_test::run_sextic;
 namespace fs = std::filesystem;
 
 namespace {
-const std::string kPaper = std::string(SEXTIC_SOURCE_DIR) + "/configs/paper.yaml";
+using sextic_test::kPaper;
 }
 
 TEST_CASE("plan solves the paper scenario and writes every result file") {

@@ -8,12 +8,13 @@
 #include "cli_helpers.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/config/scenario_reader.hpp"
+#include "paper_fixtures.hpp"
 
 using namespace sextic;
 
 namespace {
 const std::vector<double> kQuintic{0, 0, 0, 0, 0, 0};
-const std::vector<double> kPaperG{0.2027e-4, 0.5488e-4, -0.0171e-4, -0.3314e-4, 0.0952e-4, 0.2860e-4};
+using sextic_test::kPaperG;
 }  // namespace
 
 TEST_CASE("docs/problem.md reference table: the quintic collides") {

@@ -22,7 +22,7 @@ extern char** environ;
 
 namespace {
 
-std::string edited(const std::string& from, const std::string& to) { return sextic_test::edited_paper(from, to); }
+using sextic_test::edited_paper;
 
 std::string message_for(const std::string& text) {
   try {
@@ -39,17 +39,17 @@ TEST_CASE("hostile config values get exact messages") {
   const std::string duration = "  duration: 10";
   const int line = sextic_test::line_of(sextic_test::paper_yaml(), duration);
   const std::string at = "bad.yaml:" + std::to_string(line) + ":13: motion.duration: ";
-  CHECK(message_for(edited(duration, "  duration: nan")) ==
+  CHECK(message_for(edited_paper(duration, "  duration: nan")) ==
         at + "expected a number or expression: unknown name 'nan' (known: pi, e, deg(x)) in 'nan'");
-  CHECK(message_for(edited(duration, "  duration: .inf")) ==
+  CHECK(message_for(edited_paper(duration, "  duration: .inf")) ==
         at + "expected a number or expression: malformed number '.' in '.inf'");
-  CHECK(message_for(edited(duration, "  duration: 1e999")) ==
+  CHECK(message_for(edited_paper(duration, "  duration: 1e999")) ==
         at + "expected a number or expression: value is not finite");
-  CHECK(message_for(edited(duration, "  duration: 0")) == at + "must be positive, got 0");
-  CHECK(message_for(edited(duration, "  duration: [1, 2]")) == at + "expected a number, got a list");
-  CHECK_THAT(message_for(edited("start: [2*pi/5, pi/4, pi/2, 0, 0, 0]", "start: []")),
+  CHECK(message_for(edited_paper(duration, "  duration: 0")) == at + "must be positive, got 0");
+  CHECK(message_for(edited_paper(duration, "  duration: [1, 2]")) == at + "expected a number, got a list");
+  CHECK_THAT(message_for(edited_paper("start: [2*pi/5, pi/4, pi/2, 0, 0, 0]", "start: []")),
              Catch::EndsWith("motion.start: expected 6 joint angles (one per joint of the robot), got 0"));
-  CHECK_THAT(message_for(edited("  velocity: 0.5               # rad/s, every joint", "  velocity: 0")),
+  CHECK_THAT(message_for(edited_paper("  velocity: 0.5               # rad/s, every joint", "  velocity: 0")),
              Catch::EndsWith("limits.velocity: must be positive"));
   std::string many_rows = "  dh:\n";
   for (int i = 0; i < 40; ++i) many_rows += "    - {a: 1, alpha: 0, d: 0}\n";
@@ -57,10 +57,10 @@ TEST_CASE("hostile config values get exact messages") {
   const auto begin = text.find("  dh:\n"), end = text.find("  link_radius");
   text.replace(begin, end - begin, many_rows);
   CHECK_THAT(message_for(text), Catch::EndsWith("robot.dh: at most 16 joints are supported, got 40"));
-  CHECK_THAT(message_for(edited("  samples: 101", "  samples: 1e12")),
+  CHECK_THAT(message_for(edited_paper("  samples: 101", "  samples: 1e12")),
              Catch::EndsWith("motion.samples: at most 10000 samples, got 1e12"));
-  CHECK_THAT(message_for(edited("  n1: 1 ", "  n1: -1 ")), Catch::EndsWith("fitness.n1: must not be negative, got -1"));
-  CHECK_THAT(message_for(edited("collision: superquadric", "collison: superquadric")),
+  CHECK_THAT(message_for(edited_paper("  n1: 1 ", "  n1: -1 ")), Catch::EndsWith("fitness.n1: must not be negative, got -1"));
+  CHECK_THAT(message_for(edited_paper("collision: superquadric", "collison: superquadric")),
              Catch::Contains("collison: unknown field (did you mean 'collision'?)"));
   const auto dir = sextic_test::temp_dir("reliability_dir");
   CHECK_THROWS_WITH(load_scenario(dir), dir.string() + ": is a directory, not a config file");
@@ -127,7 +127,7 @@ TEST_CASE("G on the bounds and a very long duration evaluate to finite numbers")
 }
 
 TEST_CASE("a start pose in collision is reported before any optimization") {
-  const std::string text = edited("  - {type: box, center: [-400, -200, 0], size: [300, 200, 500]}",
+  const std::string text = edited_paper("  - {type: box, center: [-400, -200, 0], size: [300, 200, 500]}",
                                   "  - {type: box, center: [-400, -200, 0], size: [300, 200, 500]}\n"
                                   "  - {type: sphere, center: [0, 0, 100], radius: 30}");
   const auto dir = sextic_test::temp_dir("start_collision");

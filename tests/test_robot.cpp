@@ -9,7 +9,7 @@
 #include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 namespace {
 void check_point(const Vec3& got, const Vec3& expected) {

@@ -8,11 +8,11 @@
 #include "sextic/config/scenario_reader.hpp"
 
 using namespace sextic;
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 namespace {
 
-std::string edited(const std::string& from, const std::string& to) { return sextic_test::edited_paper(from, to); }
+using sextic_test::edited_paper;
 
 using sextic_test::line_of;
 
@@ -68,17 +68,17 @@ TEST_CASE("configs/paper.yaml holds the paper's experiment") {
 
 TEST_CASE("per-joint lists, joint limits and the standard convention parse") {
   std::string text =
-      edited("  velocity: 0.5               # rad/s, every joint", "  velocity: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0]");
-  text = edited("convention: modified", "convention: standard");
+      edited_paper("  velocity: 0.5               # rad/s, every joint", "  velocity: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0]");
+  text = edited_paper("convention: modified", "convention: standard");
   const Scenario s = parse_scenario(
-      edited("  link_radius: 0              # the paper's straight arm, no safety margin",
+      edited_paper("  link_radius: 0              # the paper's straight arm, no safety margin",
              "  link_radius: 25\n  joint_limits: [[-pi, pi], [-pi, pi], ~, [-pi, pi], [-pi, pi], [-pi, pi]]"),
       "ok.yaml");
   CHECK(s.link_radius == 25.0);
   CHECK(s.robot.joint_limits()[0]->upper == Approx(pi));
   CHECK_FALSE(s.robot.joint_limits()[2].has_value());
   const Scenario v = parse_scenario(
-      edited("  velocity: 0.5               # rad/s, every joint", "  velocity: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0]"),
+      edited_paper("  velocity: 0.5               # rad/s, every joint", "  velocity: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0]"),
       "ok.yaml");
   CHECK(v.velocity_limit[5] == 1.0);
   CHECK(parse_scenario(text, "ok.yaml").robot.convention() == DhConvention::standard);
@@ -86,74 +86,74 @@ TEST_CASE("per-joint lists, joint limits and the standard convention parse") {
 
 TEST_CASE("bad configs name the file, line and field") {
   SECTION("malformed YAML") {
-    const auto f = parse_failure(edited("  duration: 10", "  duration: [10"));
+    const auto f = parse_failure(edited_paper("  duration: 10", "  duration: [10"));
     CHECK_THAT(f.message, Catch::StartsWith("bad.yaml:") && Catch::Contains("malformed YAML"));
   }
   SECTION("a missing field") {
-    const std::string text = edited("  duration: 10\n", "");
+    const std::string text = edited_paper("  duration: 10\n", "");
     const auto f = parse_failure(text);
     CHECK(f.message ==
           "bad.yaml:" + std::to_string(line_of(text, "  start:")) + ":3: motion.duration: missing required field");
   }
   SECTION("an unknown field, with a suggestion") {
-    const std::string text = edited("  duration: 10", "  durration: 10");
+    const std::string text = edited_paper("  duration: 10", "  durration: 10");
     const auto f = parse_failure(text);
     CHECK(f.line == line_of(text, "durration"));
     CHECK(f.field == "motion.durration");
     CHECK_THAT(f.message, Catch::Contains("unknown field (did you mean 'duration'?)"));
   }
   SECTION("the wrong number of angles for the robot") {
-    const std::string text = edited("start: [2*pi/5, pi/4, pi/2, 0, 0, 0]", "start: [2*pi/5, pi/4, pi/2, 0, 0]");
+    const std::string text = edited_paper("start: [2*pi/5, pi/4, pi/2, 0, 0, 0]", "start: [2*pi/5, pi/4, pi/2, 0, 0]");
     const auto f = parse_failure(text);
     CHECK(f.message == "bad.yaml:" + std::to_string(line_of(text, "start:")) +
                            ":10: motion.start: expected 6 joint angles (one per joint of the robot), got 5");
   }
   SECTION("a non-number") {
-    const std::string text = edited("  duration: 10", "  duration: ten");
+    const std::string text = edited_paper("  duration: 10", "  duration: ten");
     const auto f = parse_failure(text);
     CHECK(f.line == line_of(text, "duration: ten"));
     CHECK(f.field == "motion.duration");
     CHECK_THAT(f.message, Catch::Contains("expected a number or expression: unknown name 'ten'"));
   }
   SECTION("a non-number inside a list") {
-    const std::string text = edited("center: [-400, -200, 0]", "center: [-400, oops, 0]");
+    const std::string text = edited_paper("center: [-400, -200, 0]", "center: [-400, oops, 0]");
     const auto f = parse_failure(text);
     CHECK(f.field == "obstacles[0].center[1]");
     CHECK(f.line == line_of(text, "oops"));
   }
   SECTION("a negative duration") {
-    const auto f = parse_failure(edited("  duration: 10", "  duration: -1"));
+    const auto f = parse_failure(edited_paper("  duration: 10", "  duration: -1"));
     CHECK(f.field == "motion.duration");
     CHECK_THAT(f.message, Catch::EndsWith("must be positive, got -1"));
   }
   SECTION("fewer than 2 samples") {
-    const auto f = parse_failure(edited("  samples: 101", "  samples: 1"));
+    const auto f = parse_failure(edited_paper("  samples: 101", "  samples: 1"));
     CHECK_THAT(f.message, Catch::EndsWith("motion.samples: at least 2 samples are needed, got 1"));
   }
   SECTION("a fractional sample count") {
-    const auto f = parse_failure(edited("  samples: 101", "  samples: 10.5"));
+    const auto f = parse_failure(edited_paper("  samples: 101", "  samples: 10.5"));
     CHECK_THAT(f.message, Catch::EndsWith("motion.samples: expected a whole number, got 10.5"));
   }
   SECTION("a zero side length") {
-    const auto f = parse_failure(edited("size: [300, 200, 500]", "size: [300, 0, 500]"));
+    const auto f = parse_failure(edited_paper("size: [300, 200, 500]", "size: [300, 0, 500]"));
     CHECK(f.field == "obstacles[0].size[1]");
   }
   SECTION("bounds with lower above upper") {
-    const auto f = parse_failure(edited("  lower: -12e-5", "  lower: 13e-5"));
+    const auto f = parse_failure(edited_paper("  lower: -12e-5", "  lower: 13e-5"));
     CHECK_THAT(f.message, Catch::Contains("lower bound of joint 1 must be below its upper bound"));
   }
   SECTION("an unknown convention") {
-    const auto f = parse_failure(edited("convention: modified", "convention: craig"));
+    const auto f = parse_failure(edited_paper("convention: modified", "convention: craig"));
     CHECK_THAT(f.message, Catch::EndsWith("robot.convention: 'craig' is not one of: modified, standard"));
   }
   SECTION("a start outside the joint limits") {
-    const auto f = parse_failure(edited("  link_radius: 0              # the paper's straight arm, no safety margin",
+    const auto f = parse_failure(edited_paper("  link_radius: 0              # the paper's straight arm, no safety margin",
                                         "  joint_limits: [[-1, 1], [-1, 1], [-1, 1], [-1, 1], [-1, 1], [-1, 1]]"));
     CHECK(f.field == "motion.start[0]");
     CHECK_THAT(f.message, Catch::Contains("outside its limits"));
   }
   SECTION("a duplicated key") {
-    const auto f = parse_failure(edited("  samples: 101", "  samples: 101\n  samples: 50"));
+    const auto f = parse_failure(edited_paper("  samples: 101", "  samples: 101\n  samples: 50"));
     CHECK_THAT(f.message, Catch::EndsWith("motion.samples: duplicated key"));
   }
   SECTION("an empty file") {
@@ -168,7 +168,7 @@ TEST_CASE("a missing file is an InputError naming it") {
 
 TEST_CASE("obstacles of every shape, rotations and collision_time parse") {
   const std::string text =
-      edited("  - {type: box, center: [-400, -200, 0], size: [300, 200, 500]}",
+      edited_paper("  - {type: box, center: [-400, -200, 0], size: [300, 200, 500]}",
              "  - {type: box, center: [-400, -200, 0], size: [300, 200, 500], rpy: [0, 0, pi/2]}\n"
              "  - {type: sphere, center: [0, 300, 200], radius: 50}\n"
              "  - {type: cylinder, center: [300, 0, 0], radius: 40, length: 600, rpy: [pi/2, 0, 0]}\n"
@@ -187,7 +187,7 @@ TEST_CASE("obstacles of every shape, rotations and collision_time parse") {
   SECTION("bad shapes") {
     auto fail = [&](const std::string& from, const std::string& to) {
       return parse_failure(
-          edited("  - {type: box, center: [-400, -200, 0], size: [300, 200, 500]}", "  - " + from + to));
+          edited_paper("  - {type: box, center: [-400, -200, 0], size: [300, 200, 500]}", "  - " + from + to));
     };
     CHECK_THAT(
         fail("{type: cone, center: [0, 0, 0]}", "").message,
@@ -202,7 +202,7 @@ TEST_CASE("obstacles of every shape, rotations and collision_time parse") {
                Catch::Contains("obstacles[0].size: unknown field"));
   }
   SECTION("bad collision_time") {
-    const auto f = parse_failure(edited("collision: superquadric", "collision: superquadric\ncollision_time: always"));
+    const auto f = parse_failure(edited_paper("collision: superquadric", "collision: superquadric\ncollision_time: always"));
     CHECK_THAT(f.message, Catch::EndsWith("collision_time: 'always' is not one of: samples, continuous"));
   }
 }

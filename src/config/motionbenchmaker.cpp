@@ -312,10 +312,10 @@ MbmImport import_motionbenchmaker(const MbmImportSettings& settings) {
   std::vector<std::string> moving;  // the chain's moving joints
   std::vector<double> acceleration;
   std::string acceleration_note;
-  for (const auto& problem : problems) {
-    // Named copies, not structured bindings: clang 14 cannot capture a binding in the lambdas below.
-    const std::string& number = problem.first;
-    const fs::path& scene_path = problem.second;
+  for (const auto& listed : problems) {
+    // Named references, not structured bindings: clang 14 cannot capture a binding in the lambdas below.
+    const std::string& number = listed.first;
+    const fs::path& scene_path = listed.second;
     const std::string name = set + "-" + number;
     const fs::path request_path = settings.set_dir / ("request" + number + ".yaml");
     if (!fs::exists(request_path))

@@ -43,6 +43,7 @@ nlohmann::json to_json(const Evaluation& e, const Scenario& scenario) {
   j["min_clearance_obstacle"] = e.min_clearance_obstacle;
   if (e.min_clearance_other_link >= 0) j["min_clearance_other_link"] = e.min_clearance_other_link;
   j["min_distance"] = number_or_null(e.min_distance);
+  j["violation"] = number_or_null(e.violation);
   j["certified_collision_free"] = e.certified_collision_free;
   j["continuous_min_clearance"] = number_or_null(e.certification.min_clearance);
   j["continuous_min_clearance_time"] = number_or_null(e.certification.min_clearance_time);
@@ -123,6 +124,7 @@ nlohmann::json to_json(const Scenario& s) {
     j["limits"]["position"] = s.position_limits == PositionLimits::continuous ? "continuous" : "ends";
   j["fitness"] = {{"n1", s.weights.n1}, {"n2", s.weights.n2}};
   if (s.weights.n3 != 0.0) j["fitness"]["n3"] = s.weights.n3;
+  if (s.infeasible == InfeasibleScore::graded) j["fitness"]["infeasible"] = "graded";
   if (const FamilyInfo& family = family_info(s.trajectory.kind); !family.count_key.empty())
     j["trajectory"] = {{"type", family.name}, {family.count_key, s.trajectory.coefficients}};
   nlohmann::json obstacles = nlohmann::json::array();

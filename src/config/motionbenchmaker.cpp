@@ -442,7 +442,8 @@ MbmImport import_motionbenchmaker(const MbmImportSettings& settings) {
         << "limits:\n  # Velocities from the URDF; accelerations " << acceleration_note
         << ".\n  acceleration: " << list(acceleration) << "\n\n"
         << "trajectory:\n  type: bspline\n  control_points: " << settings.control_points << "\n\n"
-        << "fitness:\n  n1: 1\n  n2: 0.005\n\n";
+        << "fitness:\n  n1: 1\n  n2: 0.005\n  # Infeasible points ranked by how far they are from feasible (docs/problem.md).\n"
+        << "  infeasible: graded\n\n";
       if (with_scene) y << "scene: " << name << ".scene\n\n";
       y << "collision: " << checker << "\ncollision_time: continuous\n";
       return y.str();

@@ -494,12 +494,21 @@ void read_limits(const Reader& r, const YAML::Node& root, Scenario& s) {
 // fitness: the cost's weights.
 void read_fitness(const Reader& r, const YAML::Node& root, Scenario& s) {
   if (const YAML::Node f = root["fitness"]; f.IsDefined()) {
-    r.check_keys(f, "fitness", {"n1", "n2", "n3"});
+    r.check_keys(f, "fitness", {"n1", "n2", "n3", "infeasible"});
     if (f["n1"].IsDefined()) s.weights.n1 = r.non_negative(f["n1"], "fitness.n1");
     if (f["n2"].IsDefined()) s.weights.n2 = r.non_negative(f["n2"], "fitness.n2");
     if (f["n3"].IsDefined()) s.weights.n3 = r.non_negative(f["n3"], "fitness.n3");
     if (s.weights.n1 == 0.0 && s.weights.n2 == 0.0 && s.weights.n3 == 0.0)
       r.fail(f, "fitness", "n1, n2 and n3 cannot all be 0");
+    if (const YAML::Node mode = f["infeasible"]; mode.IsDefined()) {
+      const std::string text = r.text(mode, "fitness.infeasible");
+      if (text == "zero")
+        s.infeasible = InfeasibleScore::zero;
+      else if (text == "graded")
+        s.infeasible = InfeasibleScore::graded;
+      else
+        r.fail(mode, "fitness.infeasible", "'" + text + "' is not one of: zero, graded");
+    }
   }
 }
 

@@ -50,15 +50,21 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
   // close at up to twice the speed of one point, so with self-collision the least step is half the
   // tolerance: no contact deeper than the tolerance falls between two checks either way.
   const double floor = s.self_pairs.empty() ? c.tolerance : 0.5 * c.tolerance;
+  // Measuring through a contact, the step is also a tenth of the depth (kContactDepthStep): the arm
+  // point's depth changes by at most the step's travel, so the deepest contact is reported within
+  // 10 % (or the floor) of the true one, without stepping through a deep contact at the tolerance
+  // (thousands of steps).
   auto advance = [&](double from, double to) {
     for (double t = from;;) {
       pose_at(t);
+      double depth = 0.0;
       if (measure_clearance) {
         const PoseClearance pc = checker_->clearance(arm_view);
         if (pc.clearance < c.min_clearance) {
           c.min_clearance = pc.clearance;
           c.min_clearance_time = t;
         }
+        depth = std::max(0.0, -pc.clearance);
       }
       if (checker_->in_collision(arm_view)) {
         if (!c.first_contact_time) c.first_contact_time = t;
@@ -71,7 +77,7 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
         continue;
       }
       const double clearance = checker_->distance_lower_bound(arm_view);
-      t = std::min(to, t + std::max(clearance, floor) / c.speed_bound);
+      t = std::min(to, t + std::max({clearance, floor, kContactDepthStep * depth}) / c.speed_bound);
     }
   };
   const std::span<const Aabb> boxes = checker_->contact_bounds();

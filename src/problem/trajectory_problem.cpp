@@ -18,6 +18,12 @@ namespace {
 constexpr double kCostFloor = 1e-12;
 
 double paper_fitness(double cost) { return -1.0 / std::max(cost, kCostFloor); }
+// Relative excess weighs like penetration: 1 % over a limit counts as 1 mm inside an obstacle (the
+// smoothed penalty form's 100 · relu(ratio − 1) scale).
+constexpr double kLimitExcessScale = 100.0;
+// A graded score that cannot be measured (not finite) is worse than any that can.
+constexpr double kUnmeasuredScore = 1e30;
+double graded_score(double violation) { return std::isfinite(violation) ? 1.0 + violation : kUnmeasuredScore; }
 
 std::vector<double> time_samples(double duration, std::size_t samples) {
   std::vector<double> times(samples);
@@ -191,18 +197,70 @@ double TrajectoryProblem::fitness(std::span<const double> g) const {
   motion_->check(g);
   const Scenario& s = scenario_;
   // Limits first: a trajectory that breaks one scores 0 without any collision test (the paper).
-  if (!within_limits(g)) return 0.0;
+  if (!within_limits(g)) return infeasible_score(g);
   PathMetrics path;
   if (!walk_blocks(g, path, [&](std::size_t, const ArmBatch& arm) { return checker_->first_collision(arm); }))
-    return 0.0;
-  if (s.collision_time == CollisionTime::continuous && !certify(g).collision_free) return 0.0;
+    return infeasible_score(g);
+  if (s.collision_time == CollisionTime::continuous && !certify(g).collision_free) return infeasible_score(g);
   const double cost = total_cost(path, g);
-  if (!std::isfinite(cost)) return 0.0;  // cannot be judged: infeasible (evaluate() reports why)
+  if (!std::isfinite(cost)) return infeasible_score(g);  // cannot be judged: infeasible (evaluate() reports why)
   return paper_fitness(cost);
 }
 
+double TrajectoryProblem::infeasible_score(std::span<const double> g) const {
+  return scenario_.infeasible == InfeasibleScore::zero ? 0.0 : graded_score(violation(g));
+}
+
+double TrajectoryProblem::violation(std::span<const double> g) const {
+  motion_->check(g);
+  const Scenario& s = scenario_;
+  const std::size_t n = joints();
+  const LimitMaxima maxima = limit_maxima(g);
+  auto excess = [](double value, double limit) { return std::max(0.0, value / limit - 1.0); };
+  double over = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    over += excess(maxima.joint[j].velocity.value, s.velocity_limit[j]);
+    over += excess(maxima.joint[j].acceleration.value, s.acceleration_limit[j]);
+    if (!s.jerk_limit.empty()) over += excess(maxima.joint[j].jerk.value, s.jerk_limit[j]);
+    if (checks_positions())
+      if (const auto& l = position_limits_[j]) over += excess(position_value(g, j, maxima.joint[j].position), l->half);
+  }
+  double depth = 0.0;
+  bool contact = false;
+  PathMetrics path;
+  walk_samples(g, path, [&](std::size_t, std::span<const Vec3> arm) {
+    if (checker_->in_collision(arm)) {
+      contact = true;
+      depth += std::max(0.0, -checker_->clearance_below(arm, 0.0).clearance);  // <= 0 here: exact
+    }
+    return true;
+  });
+  if (!contact && s.collision_time == CollisionTime::continuous) {
+    // Between the samples: the deepest point of the first contact certification finds, followed
+    // through that contact with steps of a tenth of its depth (at least the tolerance), as
+    // evaluate() measures it: within 10 %.
+    const Certification c = certify(g);
+    if (c.first_contact_time && c.speed_bound > 0.0) {
+      const Trajectory motion = motion_->trajectory(g);
+      std::array<double, kMaxJoints> q{};
+      std::array<Vec3, kMaxArmPoints> arm;
+      const std::size_t points = s.robot.arm_point_count();
+      const std::span<const Vec3> arm_view(arm.data(), points);
+      for (double t = *c.first_contact_time; t <= motion.duration();) {
+        for (std::size_t j = 0; j < n; ++j) q[j] = motion.position(j, t);
+        s.robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
+        const double clearance = checker_->clearance(arm_view).clearance;
+        if (clearance > 0.0) break;
+        depth = std::max(depth, -clearance);
+        t += std::max(s.certify_tolerance, kContactDepthStep * -clearance) / c.speed_bound;
+      }
+    }
+  }
+  return kLimitExcessScale * over + depth;
+}
+
 bool TrajectoryProblem::feasible(std::span<const double> g) const {
-  // The fitness is negative exactly for the feasible points (and 0 for the rest).
+  // The fitness is negative exactly for the feasible points (0, or at least 1 when graded, for the rest).
   return fitness(g) < 0.0;
 }
 
@@ -281,7 +339,7 @@ double TrajectoryProblem::constraints(std::span<const double> g, std::span<doubl
   // With no obstacles the clearance constraint is slack by a fixed amount.
   c[0] = std::isfinite(min_clearance) ? -min_clearance : -1.0;
   const double cost = total_cost(path, g);
-  if (fitness) *fitness = within_limits && !collision && std::isfinite(cost) ? paper_fitness(cost) : 0.0;
+  if (fitness) *fitness = within_limits && !collision && std::isfinite(cost) ? paper_fitness(cost) : infeasible_score(g);
   return cost;
 }
 
@@ -410,7 +468,12 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
               std::to_string(e.max_velocity) + "): the scenario's scale is beyond double precision";
     e.feasible = false;
   }
-  e.fitness = e.feasible ? paper_fitness(e.cost) : 0.0;
+  if (e.feasible) {
+    e.fitness = paper_fitness(e.cost);
+  } else {
+    e.violation = violation(g);
+    e.fitness = s.infeasible == InfeasibleScore::zero ? 0.0 : graded_score(e.violation);
+  }
   return e;
 }
 

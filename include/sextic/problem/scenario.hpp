@@ -24,6 +24,12 @@ struct FitnessWeights {
   double n3 = 0.0;    // weight of the duration T (s): the time-optimal trade-off
 };
 
+// What an infeasible point scores (fitness.infeasible): 0, as in the paper, or 1 + its violation
+// (TrajectoryProblem::violation), so that every feasible point (fitness < 0) beats every infeasible one
+// and infeasible points are ranked by how far they are from feasible (Deb's feasibility rules, in the
+// one number every solver minimizes).
+enum class InfeasibleScore { zero, graded };
+
 struct OptimizerChoice {
   std::string name = "ga";
   RawOptions options;
@@ -62,6 +68,7 @@ struct Scenario {
   PositionLimits position_limits = PositionLimits::continuous;  // of the robot's joint limits
   TrajectoryFamily trajectory;
   FitnessWeights weights;
+  InfeasibleScore infeasible = InfeasibleScore::zero;
   std::vector<Obstacle> obstacles;
   // Bounds of the decision vector: one per joint (G) for the sextic; else joint-major per
   // coefficient, then the duration's range when it is free.

@@ -82,6 +82,8 @@ struct Evaluation {
   // the obstacles' true shapes, and between the self-collision pairs, over the samples, whatever the
   // checker; +inf without obstacles or pairs.
   double min_distance = 0.0;
+  // TrajectoryProblem::violation(): 0 when feasible.
+  double violation = 0.0;
   std::optional<CollisionEvent> first_collision;
   // Over continuous time (see Certification): free of contact deeper than the tolerance?
   bool certified_collision_free = false;
@@ -148,6 +150,13 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
                      double* fitness) const override;
   // Within the limits and collision-free (over continuous time with collision_time: continuous).
   bool feasible(std::span<const double> g) const override;
+  // How far g is from feasible (docs/problem.md, "Graded infeasibility"): 100 times the summed
+  // relative excess over every velocity, acceleration, jerk and checked position limit, plus the
+  // penetration (mm, in the checker's measure) summed over the samples in collision; when no sample
+  // is, but the motion is not certified, the deepest penetration (within 10 %) of the first contact
+  // certification finds. 0 for a feasible point, >= 0 for any. With fitness.infeasible: graded, an
+  // infeasible point's fitness is 1 + violation(g).
+  double violation(std::span<const double> g) const;
 
   // Its two objectives, f_theta (rad) and f_c (mm), over the samples: cost = n1 f_theta + n2 f_c (+ n3 T).
   std::size_t objective_count() const noexcept override { return 2; }
@@ -245,6 +254,11 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
   // The smallest checker clearance over the samples, exactly; fills the path metrics.
   double min_sample_clearance(std::span<const double> g, PathMetrics& path) const;
   void count() const noexcept { count_.fetch_add(1, std::memory_order_relaxed); }
+  // Through a contact, reports step by this fraction of its depth (at least the tolerance), so the
+  // deepest point is found within that fraction (certify() with clearances, violation()).
+  static constexpr double kContactDepthStep = 0.1;
+  // The fitness of a point found infeasible: 0, or 1 + violation(g) with fitness.infeasible: graded.
+  double infeasible_score(std::span<const double> g) const;
   // Velocity and acceleration, plus jerk when limited.
   std::size_t limit_kinds() const noexcept { return scenario_.jerk_limit.empty() ? 2 : 3; }
   // n1 f_theta + n2 f_c (+ n3 T when n3 is set).

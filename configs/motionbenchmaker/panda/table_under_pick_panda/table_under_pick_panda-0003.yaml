@@ -51,6 +51,8 @@ trajectory:
 fitness:
   n1: 1
   n2: 0.005
+  # Infeasible points ranked by how far they are from feasible (docs/problem.md).
+  infeasible: graded
 
 scene: table_under_pick_panda-0003.scene
 

@@ -98,3 +98,17 @@ TEST_CASE("moveit scene: the shipped scenes load, the shelf has 10 boxes") {
   CHECK(left.size.isApprox(Vec3(350, 20, 1200)));
   CHECK(left.center.isApprox(Vec3(675, -400, 400)));
 }
+
+TEST_CASE("moveit scene: anything after the final '.' is an error at its line, not dropped objects") {
+  // A '.' after each object: the second object would have been lost, and with it its collisions.
+  const std::string two = "s\n* a\n1\nsphere\n0.1\n0 0 0\n0 0 0 1\n.\n* b\n1\nsphere\n0.1\n1 0 0\n0 0 0 1\n.\n";
+  CHECK_THROWS_WITH(parse_moveit_scene(two, "dots.scene"),
+                    Catch::Contains("dots.scene:9:1: end: the scene ended with '.' on an earlier line") &&
+                        Catch::Contains("one '.', after the last object"));
+  CHECK_THROWS_WITH(parse_moveit_scene("s\n* a\n1\nsphere\n0.1\n0 0 0\n0 0 0 1\n.\n\n  garbage here !!!\n", "g.scene"),
+                    Catch::Contains("g.scene:10:3: end:"));
+  // Blank lines after it are fine, and the same objects without the inner '.' load, both of them.
+  CHECK(parse_moveit_scene("s\n* a\n1\nsphere\n0.1\n0 0 0\n0 0 0 1\n.\n\n \n", "ok.scene").size() == 1);
+  const std::string fixed = "s\n* a\n1\nsphere\n0.1\n0 0 0\n0 0 0 1\n* b\n1\nsphere\n0.1\n1 0 0\n0 0 0 1\n.\n";
+  CHECK(parse_moveit_scene(fixed, "fixed.scene").size() == 2);
+}

@@ -133,7 +133,16 @@ std::vector<Obstacle> parse_moveit_scene(std::string_view text, const std::strin
   r.line("the scene name");
   while (!r.at_end()) {
     const std::string header = r.line("an object ('* name') or '.'");
-    if (header == ".") break;
+    if (header == ".") {
+      // One end marker, at the end of the file: objects written after it (a '.' after each object)
+      // would be dropped without a word, so anything but blank lines there is an error.
+      if (!r.at_end()) {
+        r.line("the end of the file");
+        r.fail_here("end", "the scene ended with '.' on an earlier line, but the file goes on; the format has "
+                           "one '.', after the last object");
+      }
+      break;
+    }
     if (header.rfind("*", 0) != 0) r.fail_here("object", "expected '* name' or '.', got '" + header + "'");
     std::string name = header.substr(1);
     name.erase(0, name.find_first_not_of(" \t"));

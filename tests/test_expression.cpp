@@ -32,3 +32,13 @@ TEST_CASE("malformed expressions are rejected with a reason") {
   CHECK_THROWS_WITH(evaluate_expression("1e999"), Catch::Contains("not finite"));
   CHECK_THROWS_WITH(evaluate_expression("1.2.3"), Catch::Contains("malformed number"));
 }
+
+TEST_CASE("a non-ASCII character is quoted whole, and a Unicode minus says to write '-'") {
+  // U+2212 MINUS SIGN, as a word processor writes it: before, only its first byte was quoted.
+  CHECK_THROWS_WITH(evaluate_expression("\xE2\x88\x92" "0.2e-4"),
+                    Catch::Contains("unexpected '\xE2\x88\x92' (a Unicode dash: write the ASCII minus '-')"));
+  CHECK_THROWS_WITH(evaluate_expression("1 \xE2\x80\x93 2"), Catch::Contains("'\xE2\x80\x93' (a Unicode dash"));
+  CHECK_THROWS_WITH(evaluate_expression("2\xC2\xB0"), Catch::Contains("unexpected '\xC2\xB0' (not an ASCII character)"));
+  // A truncated sequence at the end is quoted as far as it goes, never past the text.
+  CHECK_THROWS_WITH(evaluate_expression("1 \xE2\x88"), Catch::Contains("'\xE2\x88' (not an ASCII character)"));
+}

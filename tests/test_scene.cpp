@@ -112,3 +112,13 @@ TEST_CASE("moveit scene: anything after the final '.' is an error at its line, n
   const std::string fixed = "s\n* a\n1\nsphere\n0.1\n0 0 0\n0 0 0 1\n* b\n1\nsphere\n0.1\n1 0 0\n0 0 0 1\n.\n";
   CHECK(parse_moveit_scene(fixed, "fixed.scene").size() == 2);
 }
+
+TEST_CASE("moveit scene: fewer shapes than the object's count is reported as the count, at its line") {
+  CHECK_THROWS_WITH(parse_moveit_scene("s\n* a\n2\nsphere\n0.1\n0 0 0\n0 0 0 1\n.\n", "few.scene"),
+                    Catch::Contains("few.scene:8:1: object 'a'.shapes: object 'a' says it has 2 shapes, but the "
+                                    "scene ends after 1"));
+  CHECK_THROWS_WITH(
+      parse_moveit_scene("s\n* a\n3\nsphere\n0.1\n0 0 0\n0 0 0 1\n* b\n1\nsphere\n0.1\n0 0 0\n0 0 0 1\n.\n", "f2.scene"),
+      Catch::Contains("f2.scene:8:1: object 'a'.shapes: object 'a' says it has 3 shapes, but the next object begins "
+                      "after 1"));
+}

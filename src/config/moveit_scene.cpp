@@ -157,6 +157,12 @@ std::vector<Obstacle> parse_moveit_scene(std::string_view text, const std::strin
     for (std::size_t s = 0; s < shapes; ++s) {
       const std::string shape_field = field + ".shape[" + std::to_string(s) + "]";
       const std::string type = r.line(shape_field + " type");
+      // The next object or the end marker where a shape should be: the count is wrong, not the shape.
+      if (type == "." || type.rfind("*", 0) == 0)
+        r.fail_here(field + ".shapes", field + " says it has " + std::to_string(shapes) + " shape" +
+                                           (shapes == 1 ? "" : "s") + ", but " +
+                                           (type == "." ? "the scene ends" : "the next object begins") +
+                                           " after " + std::to_string(s));
       Obstacle obstacle;
       std::vector<double> d;
       if (type == "box") {

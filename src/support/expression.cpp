@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <algorithm>
 #include <cstdlib>
 #include <numbers>
 #include <stdexcept>
@@ -24,7 +25,7 @@ class Parser {
     if (pos_ == text_.size()) throw std::invalid_argument("empty value");
     const double value = sum();
     skip_space();
-    if (pos_ != text_.size()) fail("unexpected '" + std::string(1, text_[pos_]) + "'");
+    if (pos_ != text_.size()) fail("unexpected " + character_at(pos_));
     if (!std::isfinite(value)) throw std::invalid_argument("value is not finite");
     return value;
   }
@@ -89,7 +90,18 @@ class Parser {
     const char c = text_[pos_];
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') return number();
     if (std::isalpha(static_cast<unsigned char>(c))) return named();
-    fail("unexpected '" + std::string(1, c) + "'");
+    fail("unexpected " + character_at(pos_));
+  }
+  // The character at `at`, quoted: a whole UTF-8 sequence rather than its first byte, with a hint
+  // for the look-alikes of '-' that word processors and web pages write.
+  std::string character_at(std::size_t at) const {
+    const auto lead = static_cast<unsigned char>(text_[at]);
+    if (lead < 0x80) return "'" + std::string(1, text_[at]) + "'";
+    const std::size_t length = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC0 ? 2 : 1;
+    const std::string character(text_.substr(at, std::min(length, text_.size() - at)));
+    if (character == "\u2212" || character == "\u2013" || character == "\u2014")
+      return "'" + character + "' (a Unicode dash: write the ASCII minus '-')";
+    return "'" + character + "' (not an ASCII character)";
   }
   double number() {
     // strtod wants a terminated string; copy only the number's characters.

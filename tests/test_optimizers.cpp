@@ -250,3 +250,22 @@ TEST_CASE("chain: generations count on across the stages, each row with its stag
     CHECK(alone.generations[i].stage == 0);
   }
 }
+
+TEST_CASE("chain: a share of 0 is an error, not an equal part of the rest") {
+  const OptimizerEntry* entry = OptimizerRegistry::instance().find("chain");
+  REQUIRE(entry != nullptr);
+  const RawOptions raw{{"stages.0.optimizer", RawOption{"ga", {}}},
+                       {"stages.0.share", RawOption{"0", {"chain.yaml", 7, 12}}},
+                       {"stages.1.optimizer", RawOption{"ga", {}}}};
+  CHECK_THROWS_WITH(
+      ChainOptimizer::parse(Options::resolve_with_extra(entry->options, raw, "optimizer.options", "stages.")),
+      Catch::Contains("chain.yaml:7:12") && Catch::Contains("stages.0.share: a share must be above 0"));
+  const RawOptions half{{"stages.0.optimizer", RawOption{"ga", {}}},
+                        {"stages.0.share", RawOption{"0.25", {}}},
+                        {"stages.1.optimizer", RawOption{"ga", {}}}};
+  const auto stages =
+      ChainOptimizer::parse(Options::resolve_with_extra(entry->options, half, "optimizer.options", "stages."));
+  REQUIRE(stages.size() == 2);
+  CHECK(stages[0].share == 0.25);
+  CHECK(stages[1].share == 0.0);  // unset: the rest
+}

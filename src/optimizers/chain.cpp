@@ -46,6 +46,10 @@ std::vector<ChainStage> ChainOptimizer::parse(const Options& options) {
       const Options share = Options::resolve({{"share", OptionType::real, 0.0, "", {}, 0, 1}}, {{"share", raw}},
                                              std::string(kField) + "." + index_text);
       stage.share = share.real("share");
+      // 0 is how an unset share is kept; given, it would silently become an equal part of the rest.
+      if (stage.share == 0.0)
+        throw InputError(raw.where, std::string(kField) + "." + name,
+                         "a share must be above 0 (leave it out for an equal part of what the other stages leave)");
     } else {
       stage.options[key] = raw;
     }

@@ -327,3 +327,13 @@ TEST_CASE("suite errors name the file, line and field") {
              Catch::Contains("budgets[0].max_evaluations: must be at least 1"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("a suite that lists itself as a scenario is an error that says it is a suite") {
+  const auto dir = sextic_test::temp_dir("suite_self");
+  const auto suite = dir / "self.yaml";
+  std::ofstream(suite) << "name: self\nseeds: 1\nscenarios:\n  - self.yaml\nsolvers:\n  - {label: ga, optimizer: ga}\n";
+  const auto r = run_sextic("bench " + suite.string() + " --quiet --out " + (dir / "out").string());
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("self.yaml:1:1") && Catch::Contains("this is a bench suite"));
+  CHECK_FALSE(std::filesystem::exists(dir / "out" / "runs.jsonl"));
+}

@@ -206,3 +206,10 @@ TEST_CASE("obstacles of every shape, rotations and collision_time parse") {
     CHECK_THAT(f.message, Catch::EndsWith("collision_time: 'always' is not one of: samples, continuous"));
   }
 }
+
+TEST_CASE("a suite where a scenario is expected says so, not 'unknown field'") {
+  const std::string suite = "name: s\nseeds: 2\nscenarios:\n  - s.yaml\nsolvers:\n  - {label: ga, optimizer: ga}\n";
+  CHECK_THROWS_WITH(parse_scenario(suite, "s.yaml"),
+                    Catch::Contains("s.yaml:1:1") && Catch::Contains("this is a bench suite") &&
+                        !Catch::Contains("unknown field"));
+}

@@ -643,6 +643,11 @@ void read_budget(const Reader& r, const YAML::Node& root, Scenario& s) {
 
 Scenario read_scenario(const Reader& r, const YAML::Node& root) {
   if (!root.IsDefined() || root.IsNull()) r.fail(root, "", "the file is empty");
+  // A suite where a scenario is expected (a suite listing itself, `plan SUITE`): say so, rather
+  // than report its first key as an unknown field.
+  if (root.IsMap() && root["solvers"].IsDefined() && root["scenarios"].IsDefined())
+    r.fail(root, "", "this is a bench suite (it has `scenarios` and `solvers`), not a scenario: give a scenario "
+                     "file here, and run a suite with `sextic bench`");
   r.check_keys(root, "",
                {"name", "robot", "motion", "limits", "fitness", "obstacles", "bounds", "trajectory", "collision",
                 "collision_time", "certify_tolerance", "optimizer", "budget", "best_known", "scene"});

@@ -226,3 +226,20 @@ TEST_CASE("a solver that throws or feeds NaN is a failed run with its reason, an
   CHECK(log.find("NaN") == std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("a symlink loop as a scenario or a scene is an input error naming the file and the field") {
+  const fs::path dir = sextic_test::temp_dir("symlink_loop");
+  fs::create_symlink("b.yaml", dir / "a.yaml");
+  fs::create_symlink("a.yaml", dir / "b.yaml");
+  fs::create_symlink("y.scene", dir / "x.scene");
+  fs::create_symlink("x.scene", dir / "y.scene");
+  const auto scenario = run_sextic("evaluate " + (dir / "a.yaml").string() + " --params 0,0,0,0,0,0");
+  CHECK(scenario.exit_code == 2);
+  CHECK_THAT(scenario.err, Catch::Contains("a.yaml: cannot open the file: Too many levels of symbolic links"));
+  std::ofstream(dir / "p.yaml") << edited_paper("collision: superquadric", "scene: x.scene\ncollision: superquadric");
+  const auto scene = run_sextic("evaluate " + (dir / "p.yaml").string() + " --params 0,0,0,0,0,0");
+  CHECK(scene.exit_code == 2);
+  CHECK_THAT(scene.err, Catch::Contains("p.yaml:37:8: scene: cannot read") &&
+                            Catch::Contains("x.scene': Too many levels of symbolic links"));
+  CHECK_THAT(scene.err, !Catch::Contains("filesystem error"));
+}

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <yaml-cpp/eventhandler.h>
@@ -60,6 +61,9 @@ inline std::string read_input_file(const std::filesystem::path& path, const std:
   const SourceLocation file{path.string(), 0, 0};
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
+  // A missing file keeps the plain message; any other refusal (a symlink loop, a permission) says why.
+  if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
+    throw InputError(file, "", "cannot open the file: " + ec.message());
   if (ec || !std::filesystem::exists(status)) throw InputError(file, "", "cannot open the file");
   if (std::filesystem::is_directory(status)) throw InputError(file, "", "is a directory, not a " + what);
   if (!std::filesystem::is_regular_file(status))

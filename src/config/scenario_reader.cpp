@@ -530,7 +530,10 @@ void read_obstacles(const Reader& r, const YAML::Node& root, Scenario& s) {
     const char* field = placed ? "scene.file" : "scene";
     std::filesystem::path path = r.text(file, field);
     if (path.is_relative()) path = std::filesystem::path(r.file()).parent_path() / path;
-    if (!std::filesystem::is_regular_file(path)) r.fail(file, field, "cannot read '" + path.string() + "'");
+    std::error_code ec;  // a symlink loop, a permission: said with the field, not thrown unlabelled
+    const bool regular = std::filesystem::is_regular_file(path, ec);
+    if (ec) r.fail(file, field, "cannot read '" + path.string() + "': " + ec.message());
+    if (!regular) r.fail(file, field, "cannot read '" + path.string() + "'");
     const Vec3 offset = placed && scene["offset"].IsDefined() ? read_point(r, scene, "offset", "scene") : Vec3::Zero();
     for (Obstacle& o : load_moveit_scene(path)) {
       std::visit([&](auto& shape) { shape.center += offset; }, o);

@@ -208,13 +208,8 @@ Robot read_robot(const Reader& r, const YAML::Node& node, double& link_radius, U
   r.check_keys(node, "robot", robot_keys({"name", "convention", "dh", "joint_limits", "joints"}));
   DhConvention convention = DhConvention::modified;
   if (const YAML::Node c = node["convention"]; c.IsDefined()) {
-    const std::string name = r.text(c, "robot.convention");
-    if (name == "modified")
-      convention = DhConvention::modified;
-    else if (name == "standard")
-      convention = DhConvention::standard;
-    else
-      r.fail(c, "robot.convention", "'" + name + "' is not one of: modified, standard");
+    convention = r.choice<DhConvention>(c, "robot.convention",
+                                        {{"modified", DhConvention::modified}, {"standard", DhConvention::standard}});
   }
   const YAML::Node dh = r.require(node, "dh", "robot");
   if (!dh.IsSequence() || dh.size() == 0)
@@ -476,13 +471,8 @@ void read_limits(const Reader& r, const YAML::Node& root, Scenario& s) {
   // The robot's position limits hold over the whole motion unless the file asks for the old check
   // at the start and goal only.
   if (const YAML::Node position = limits["position"]; position.IsDefined()) {
-    const std::string mode = r.text(position, "limits.position");
-    if (mode == "continuous")
-      s.position_limits = PositionLimits::continuous;
-    else if (mode == "ends")
-      s.position_limits = PositionLimits::ends;
-    else
-      r.fail(position, "limits.position", "'" + mode + "' is not one of: continuous, ends");
+    s.position_limits = r.choice<PositionLimits>(
+        position, "limits.position", {{"continuous", PositionLimits::continuous}, {"ends", PositionLimits::ends}});
   }
   if (const YAML::Node jerk = limits["jerk"]; jerk.IsDefined() && !jerk.IsNull()) {
     s.jerk_limit = r.per_joint(jerk, "limits.jerk", n);
@@ -500,15 +490,9 @@ void read_fitness(const Reader& r, const YAML::Node& root, Scenario& s) {
     if (f["n3"].IsDefined()) s.weights.n3 = r.non_negative(f["n3"], "fitness.n3");
     if (s.weights.n1 == 0.0 && s.weights.n2 == 0.0 && s.weights.n3 == 0.0)
       r.fail(f, "fitness", "n1, n2 and n3 cannot all be 0");
-    if (const YAML::Node mode = f["infeasible"]; mode.IsDefined()) {
-      const std::string text = r.text(mode, "fitness.infeasible");
-      if (text == "zero")
-        s.infeasible = InfeasibleScore::zero;
-      else if (text == "graded")
-        s.infeasible = InfeasibleScore::graded;
-      else
-        r.fail(mode, "fitness.infeasible", "'" + text + "' is not one of: zero, graded");
-    }
+    if (const YAML::Node mode = f["infeasible"]; mode.IsDefined())
+      s.infeasible = r.choice<InfeasibleScore>(mode, "fitness.infeasible",
+                                               {{"zero", InfeasibleScore::zero}, {"graded", InfeasibleScore::graded}});
   }
 }
 
@@ -588,13 +572,8 @@ void read_collision(const Reader& r, const YAML::Node& root, Scenario& s) {
   }
 
   if (const YAML::Node ct = root["collision_time"]; ct.IsDefined()) {
-    const std::string mode = r.text(ct, "collision_time");
-    if (mode == "samples")
-      s.collision_time = CollisionTime::samples;
-    else if (mode == "continuous")
-      s.collision_time = CollisionTime::continuous;
-    else
-      r.fail(ct, "collision_time", "'" + mode + "' is not one of: samples, continuous");
+    s.collision_time = r.choice<CollisionTime>(
+        ct, "collision_time", {{"samples", CollisionTime::samples}, {"continuous", CollisionTime::continuous}});
   }
   if (const YAML::Node tol = root["certify_tolerance"]; tol.IsDefined()) {
     s.certify_tolerance = r.positive(tol, "certify_tolerance");
@@ -649,8 +628,9 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
   // A suite where a scenario is expected (a suite listing itself, `plan SUITE`): say so, rather
   // than report its first key as an unknown field.
   if (root.IsMap() && root["solvers"].IsDefined() && root["scenarios"].IsDefined())
-    r.fail(root, "", "this is a bench suite (it has `scenarios` and `solvers`), not a scenario: give a scenario "
-                     "file here, and run a suite with `sextic bench`");
+    r.fail(root, "",
+           "this is a bench suite (it has `scenarios` and `solvers`), not a scenario: give a scenario "
+           "file here, and run a suite with `sextic bench`");
   r.check_keys(root, "",
                {"name", "robot", "motion", "limits", "fitness", "obstacles", "bounds", "trajectory", "collision",
                 "collision_time", "certify_tolerance", "optimizer", "budget", "best_known", "scene"});

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -107,6 +109,19 @@ class Reader {
   std::string text(const YAML::Node& node, const std::string& field) const {
     if (!node.IsScalar()) fail(node, field, "expected a name, got " + describe(node));
     return node.Scalar();
+  }
+
+  // A name from a fixed list, as its value; anything else fails with the list, in the given order.
+  template <class T>
+  T choice(const YAML::Node& node, const std::string& field,
+           std::initializer_list<std::pair<const char*, T>> choices) const {
+    const std::string name = text(node, field);
+    std::string names;
+    for (const auto& [key, value] : choices) {
+      if (name == key) return value;
+      names += (names.empty() ? "" : ", ") + std::string(key);
+    }
+    fail(node, field, "'" + name + "' is not one of: " + names);
   }
 
   std::vector<double> numbers(const YAML::Node& node, const std::string& field, std::size_t expected,

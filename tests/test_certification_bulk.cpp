@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <random>
+#include <vector>
 
 #include "cli_helpers.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
@@ -140,4 +142,106 @@ TEST_CASE("certification in bulk agrees with the step-by-step check on the paper
   }
   CHECK(free > 10);
   CHECK(contact > 10);
+}
+
+namespace {
+
+// MotionBenchMaker problems shipped in the repository: the spherized Panda (59 spheres on 9 links,
+// self-collision pairs) and the scene's boxes, a B-spline with 8 control points and free T.
+Scenario panda_problem(const std::string& name) {
+  const std::string set = name.substr(0, name.rfind('-'));
+  return load_scenario(std::filesystem::path(SEXTIC_SOURCE_DIR) / "configs/motionbenchmaker/panda" / set /
+                       (name + ".yaml"));
+}
+
+}  // namespace
+
+TEST_CASE("point reach bounds how fast each joint moves each arm point") {
+  // |d p_i / d q_j| = |axis_j x (p_i - o_j)| <= |p_i - o_j|: the bound must hold at every pose,
+  // be 0 for the joints that do not move the point, and never exceed the whole arm's reach.
+  if (!sextic_test::has_backend("fcl")) return;  // the MotionBenchMaker problem checks with fcl
+  for (const Scenario& s : {paper_scenario(), panda_problem("box_panda-0002")}) {
+    const Robot& robot = s.robot;
+    const std::size_t n = robot.dof(), points = robot.arm_point_count();
+    const std::vector<double> reach = robot.point_reach(), whole = robot.joint_reach();
+    REQUIRE(reach.size() == points * n);
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> angle(-3.0, 3.0);
+    double tightest = 0.0;  // the largest speed / bound seen: the bound is not vacuous
+    for (int trial = 0; trial < 40; ++trial) {
+      std::vector<double> q(n);
+      for (double& v : q) v = angle(rng);
+      std::vector<Vec3> p0(points), p1(points);
+      robot.arm_points(q, p0);
+      for (std::size_t j = 0; j < n; ++j) {
+        std::vector<double> dq = q;
+        const double h = 1e-7;
+        dq[j] += h;
+        robot.arm_points(dq, p1);
+        for (std::size_t i = 0; i < points; ++i) {
+          const double speed = (p1[i] - p0[i]).norm() / h, bound = reach[i * n + j];
+          INFO("robot with " << n << " joints, point " << i << " joint " << j);
+          CHECK(speed <= bound * (1.0 + 1e-5) + 1e-4);
+          CHECK(bound <= whole[j] + 1e-9);
+          if (j >= robot.moving_joints(i)) CHECK(bound == 0.0);
+          if (bound > 1.0) tightest = std::max(tightest, speed / bound);
+        }
+      }
+    }
+    CHECK(tightest > 0.9);
+  }
+}
+
+TEST_CASE("certification with self-collision pairs agrees with a dense sampling of the motion") {
+  // Random motions of the spherized Panda around a table problem's S-curve (free by 12 mm), near it
+  // and far from it, with the scene's obstacles and without them (the links against each other
+  // only), with 101 samples (the bulk test clears most intervals) and with 11 (nearly every
+  // interval is stepped through). A contact deeper than the tolerance anywhere in the dense
+  // sampling must not be certified; a motion that clears everything by more than the dense
+  // sampling's resolution must be.
+  if (!sextic_test::has_backend("fcl")) return;
+  const Scenario base = panda_problem("table_pick_panda-0001");
+  std::mt19937_64 rng(17);
+  int contacts = 0, self_contacts = 0, free = 0;
+  for (const auto& [samples, obstacles] :
+       std::vector<std::pair<std::size_t, bool>>{{101, true}, {11, true}, {101, false}, {11, false}}) {
+    Scenario s = base;
+    s.samples = samples;
+    if (!obstacles) s.obstacles.clear();  // the links against each other only
+    const TrajectoryProblem problem(s);
+    const std::size_t dense = 2500, points = s.robot.arm_point_count(), n = s.robot.dof();
+    for (int trial = 0; trial < 6; ++trial) {
+      std::normal_distribution<double> offset(0.0, trial % 2 ? (obstacles ? 0.8 : 2.0) : 0.02);
+      std::vector<double> x(problem.dimension());
+      for (std::size_t i = 0; i + 1 < x.size(); ++i) x[i] = offset(rng);
+      x.back() = 4.0;
+      const Trajectory motion = problem.trajectory(x);
+      const Certification c = problem.certify(x);
+      double closest = std::numeric_limits<double>::infinity();
+      bool self = false;
+      std::vector<double> q(n);
+      std::vector<Vec3> arm(points);
+      for (std::size_t i = 0; i <= dense; ++i) {
+        motion.positions(motion.duration() * static_cast<double>(i) / dense, q);
+        s.robot.arm_points(q, arm);
+        const PoseClearance pc = problem.checker().clearance(arm);
+        if (pc.clearance < closest) closest = pc.clearance, self = pc.other_link >= 0;
+      }
+      // Between two dense samples no point moves more than speed_bound * T / dense.
+      const double resolution = c.speed_bound * motion.duration() / dense;
+      INFO("samples " << samples << " trial " << trial << " dense minimum " << closest << " resolution "
+                      << resolution << " certified " << c.collision_free << " checks " << c.steps);
+      if (closest < -s.certify_tolerance) {
+        CHECK_FALSE(c.collision_free);
+        ++contacts;
+        self_contacts += self;
+      } else if (closest > resolution) {
+        CHECK(c.collision_free);
+        ++free;
+      }
+    }
+  }
+  CHECK(contacts >= 3);
+  CHECK(self_contacts >= 1);
+  CHECK(free >= 3);
 }

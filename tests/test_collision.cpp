@@ -157,10 +157,28 @@ TEST_CASE("the certified check catches a collision between samples") {
   CHECK(e.certification.min_clearance < 0.0);
   CHECK(e.certification.min_clearance_time == Approx(4.84).margin(0.05));
   if (sextic_test::has_backend("fcl")) {
-    // The paper's G is certified free, by the same ~86 mm with FCL.
-    const Evaluation paper = paper_with("fcl").evaluate(kPaperG);
+    // The paper's G is certified free, by the same ~86 mm with FCL: the smallest clearance at the
+    // checked times is never below the motion's (a dense sampling's, within its resolution) and,
+    // on this motion, within 0.5 mm of it.
+    const TrajectoryProblem fcl = paper_with("fcl");
+    const Evaluation paper = fcl.evaluate(kPaperG);
     CHECK(paper.certified_collision_free);
-    CHECK(paper.certification.min_clearance == Approx(86.05).margin(0.05));
+    const Trajectory motion = fcl.trajectory(kPaperG);
+    const Scenario& scenario = fcl.scenario();
+    double dense = std::numeric_limits<double>::infinity();
+    std::array<double, 6> q;
+    std::array<Vec3, 8> arm;
+    const std::span<Vec3> points(arm.data(), scenario.robot.arm_point_count());
+    for (int k = 0; k <= 20000; ++k) {
+      motion.positions(motion.duration() * k / 20000.0, q);
+      scenario.robot.arm_points(q, points);
+      dense = std::min(dense, fcl.checker().clearance(points).clearance);
+    }
+    // Between two of the 20,001 times no point moves more than V T / 20000.
+    const double resolution = paper.certification.speed_bound * motion.duration() / 20000.0;
+    CHECK(dense == Approx(85.67).margin(0.01));
+    CHECK(paper.certification.min_clearance >= dense - resolution);
+    CHECK(paper.certification.min_clearance <= dense + 0.5);
   }
   // With collision_time: continuous the fitness uses the certified check.
   Scenario continuous = paper_scenario();

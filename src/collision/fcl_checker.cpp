@@ -283,6 +283,35 @@ double FclChecker::distance_lower_bound(std::span<const Vec3> arm) const {
   return clearance(arm).clearance - 1e-3;
 }
 
+double FclChecker::time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const {
+  double best = std::numeric_limits<double>::infinity();
+  impl_->links.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t g) {
+    const double speed = link < speeds.link.size() ? speeds.link[link] : speeds.any_point;
+    if (!(speed > 0.0)) return;  // a link at rest: its distance holds until the next check
+    const Impl::Group& group = impl_->groups[g];
+    const Vec3 &a = arm[i], &b = arm[j];
+    // segment_distance()'s search from the distance the link covers in `best`: obstacles farther
+    // than that cannot lower it.
+    const double reach = speed * best;
+    double d = reach;
+    auto measure = [&](std::size_t o) {
+      d = std::min(d, closest_on_segment(impl_->shapes[o], a, b, 1e-9).distance - group.radius);
+    };
+    if (group.tree.active())
+      group.tree.near(segment_box(a, b), group.radius, d, measure);
+    else
+      for (std::size_t o = 0; o < impl_->shapes.size(); ++o) measure(o);
+    // As distance_lower_bound(): a margin for the cylinders' search tolerance.
+    if (d < reach) best = std::min(best, time_to_cover(d - 1e-3, speed));
+  });
+  return best;
+}
+
+double FclChecker::link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const {
+  // As distance_lower_bound(), for one link.
+  return segment_distance(a, b, nullptr, impl_->links.group_of(link)) - 1e-3;
+}
+
 CheckerEntry FclChecker::registry_entry() {
   return {"fcl",
           "exact: each link a capsule (of the link radius, or the robot's capsules) against the true shapes with "

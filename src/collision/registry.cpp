@@ -19,6 +19,10 @@ std::size_t CollisionChecker::first_collision(const ArmBatch& batch) const {
   return batch.samples;
 }
 
+double CollisionChecker::time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const {
+  return time_to_cover(distance_lower_bound(arm), speeds.any_point);
+}
+
 ArmLinks::ArmLinks(const World& world) : capsules_(world.capsules) {
   if (capsules_.empty()) {
     radii_.push_back(world.link_radius);

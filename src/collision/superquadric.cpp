@@ -544,6 +544,42 @@ PoseClearance SuperquadricChecker::clearance_below(std::span<const Vec3> arm, do
   return best;
 }
 
+double SuperquadricChecker::time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const {
+  double best = std::numeric_limits<double>::infinity();
+  links_.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t group) {
+    const double speed = link < speeds.link.size() ? speeds.link[link] : speeds.any_point;
+    if (!(speed > 0.0)) return;  // a link at rest: its distance holds until the next check
+    const ShapeSet& set = sets_[group];
+    // distance_lower_bound()'s search for this link alone, from the distance it covers in `best`.
+    const double reach = speed * best;
+    double bound = reach;
+    if (set.tree.active()) {
+      set.tree.near(segment_box(arm[i], arm[j]), 1e-3, bound, [&](std::size_t k) {
+        bound = std::min(bound, segment_signed_distance(set.shapes[k].bound, arm[i], arm[j], 1e-3) - 1e-3);
+      });
+    } else {
+      for (const Shape& shape : set.shapes)
+        bound = std::min(bound, segment_signed_distance(shape.bound, arm[i], arm[j], 1e-3) - 1e-3);
+    }
+    if (bound < reach) best = std::min(best, time_to_cover(bound, speed));
+  });
+  return best;
+}
+
+double SuperquadricChecker::link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const {
+  // distance_lower_bound()'s search for one link.
+  const ShapeSet& set = sets_[links_.group_of(link)];
+  double bound = std::numeric_limits<double>::infinity();
+  if (set.tree.active()) {
+    set.tree.near(segment_box(a, b), 1e-3, bound, [&](std::size_t k) {
+      bound = std::min(bound, segment_signed_distance(set.shapes[k].bound, a, b, 1e-3) - 1e-3);
+    });
+    return bound;
+  }
+  for (const Shape& shape : set.shapes) bound = std::min(bound, segment_signed_distance(shape.bound, a, b, 1e-3) - 1e-3);
+  return bound;
+}
+
 double SuperquadricChecker::distance_lower_bound(std::span<const Vec3> arm) const {
   double bound = std::numeric_limits<double>::infinity();
   links_.each(arm.size(), [&](std::size_t, std::size_t i, std::size_t j, std::size_t group) {

@@ -243,6 +243,36 @@ std::vector<double> Robot::joint_reach() const {
   return reach;
 }
 
+std::vector<double> Robot::point_reach() const {
+  const std::size_t n = dof();
+  // to_frame[j * (n + 1) + f], j < f: from joint j's axis to frame f's origin, by the sums of
+  // frame_reach() stopped at frame f (rows j..f-1 for DH; the frame offsets j+1..f-1 of a chain).
+  std::vector<double> to_frame((n + 1) * (n + 1), 0.0);
+  for (std::size_t j = 0; j < n; ++j) {
+    double sum = 0.0;
+    for (std::size_t f = j + 1; f <= n; ++f) {
+      if (dh_)
+        sum += std::abs(rows_[f - 1].a) + std::abs(rows_[f - 1].d);
+      else if (f - 1 > j)
+        sum += before_[f - 1].translation.norm();
+      to_frame[j * (n + 1) + f] = sum;
+    }
+  }
+  std::vector<double> reach(arm_point_count() * n, 0.0);
+  auto place = [&](std::size_t point, std::size_t frame, double offset) {
+    for (std::size_t j = 0; j < frame && j < n; ++j) reach[point * n + j] = to_frame[j * (n + 1) + frame] + offset;
+  };
+  for (std::size_t k = 0; k < arm_frames_.size(); ++k) {
+    if (arm_frames_[k] <= n)
+      place(k + 1, arm_frames_[k], 0.0);
+    else  // the tool point, in frame n
+      place(k + 1, n, tool_point_.norm());
+  }
+  for (std::size_t e = 0; e < geometry_points_.size(); ++e)
+    place(polyline_point_count() + e, geometry_points_[e].frame, geometry_points_[e].local.norm());
+  return reach;
+}
+
 std::vector<double> Robot::frame_reach() const {
   // Every arm point is a convex combination of frame origins; frame k's origin is reached from
   // joint j's axis through the a and d offsets of rows j..k, in either convention.

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
+#include <vector>
 
 #include "sextic/model/detail/arm_batch.hpp"
+#include "sextic/model/segment_distance.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 
 namespace sextic {
@@ -19,12 +22,19 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
   const double duration = motion.duration();
   Certification c;
   c.tolerance = s.certify_tolerance;
+  // Per joint, max |qd| over [0, T], for the global speed bound, and max |qdd|, for the local ones
+  // (below; the sextic's only when they are needed).
+  std::array<double, kMaxJoints> top_speed{}, top_acceleration{};
+  bool accelerations = !sextic_;
   for (std::size_t j = 0; j < n; ++j) {
-    // The same maxima as limit_maxima(), without the accelerations' where they are separate work
-    // (the sextic) and without the jerk: the bound needs the speeds only.
-    const double speed =
-        sextic_ ? sextic_->joint(j, g).max_abs_velocity().value : motion_->joint_maxima(g, j, false).velocity.value;
-    c.speed_bound += speed * reach_[j];
+    if (sextic_) {
+      top_speed[j] = sextic_->joint(j, g).max_abs_velocity().value;
+    } else {
+      const JointMaxima m = motion_->joint_maxima(g, j, false);
+      top_speed[j] = m.velocity.value;
+      top_acceleration[j] = m.acceleration.value;
+    }
+    c.speed_bound += top_speed[j] * reach_[j];
   }
   c.min_clearance = std::numeric_limits<double>::infinity();
   std::array<double, kMaxJoints> q{};
@@ -45,61 +55,208 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
     s.robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
     ++c.steps;
   };
-  // Conservative advancement over [from, to]: from each checked time the arm may move by its
-  // distance lower bound (at least the tolerance) before the next. False at a contact. Two links
-  // close at up to twice the speed of one point, so with self-collision the least step is half the
-  // tolerance: no contact deeper than the tolerance falls between two checks either way.
-  const double floor = s.self_pairs.empty() ? c.tolerance : 0.5 * c.tolerance;
-  // Measuring through a contact, the step is also a tenth of the depth (kContactDepthStep): the arm
-  // point's depth changes by at most the step's travel, so the deepest contact is reported within
-  // 10 % (or the floor) of the true one, without stepping through a deep contact at the tolerance
-  // (thousands of steps).
-  auto advance = [&](double from, double to) {
-    for (double t = from;;) {
-      pose_at(t);
-      double depth = 0.0;
-      if (measure_clearance) {
-        const PoseClearance pc = checker_->clearance(arm_view);
-        if (pc.clearance < c.min_clearance) {
-          c.min_clearance = pc.clearance;
-          c.min_clearance_time = t;
-        }
-        depth = std::max(0.0, -pc.clearance);
-      }
-      if (checker_->in_collision(arm_view)) {
-        if (!c.first_contact_time) c.first_contact_time = t;
-        c.collision_free = false;
-        if (!measure_clearance) return false;
-      }
-      if (t >= to) return c.collision_free;
-      if (c.speed_bound <= 0.0) {  // the arm does not move: the first pose is every pose
-        t = to;
-        continue;
-      }
-      const double clearance = checker_->distance_lower_bound(arm_view);
-      t = std::min(to, t + std::max({clearance, floor, kContactDepthStep * depth}) / c.speed_bound);
+
+  // Local speeds over [a, b]: |qd_j(t)| <= |qd_j(a)| + A_j (t - a) and <= |qd_j(b)| + A_j (b - t),
+  // so over the interval it is at most their crossing, (|qd_j(a)| + |qd_j(b)| + A_j (b - a)) / 2
+  // (A_j = max |qdd_j|), and never above max |qd_j|. Each link's points then move at most
+  // sum_j speed_j link_reach_[c][j] (its own distances to the joints that move it), and the gap of
+  // a self-collision pair shrinks at most sum_j speed_j pair_reach_[p][j] (joints that move both
+  // links turn them as one body and do not change it).
+  std::array<double, kMaxJoints> local{};
+  std::vector<double> link_speed, pair_speed;
+  auto local_speeds = [&](double a, double b) {
+    if (!accelerations) {
+      for (std::size_t j = 0; j < n; ++j) top_acceleration[j] = sextic_->joint(j, g).max_abs_acceleration().value;
+      accelerations = true;
     }
+    for (std::size_t j = 0; j < n; ++j)
+      local[j] = std::min(top_speed[j], 0.5 * (std::abs(motion.velocity(j, a)) + std::abs(motion.velocity(j, b)) +
+                                               top_acceleration[j] * (b - a)));
   };
+  auto any_point_speed = [&] {
+    double v = 0.0;
+    for (std::size_t j = 0; j < n; ++j) v += local[j] * reach_[j];
+    return v;
+  };
+  // The speeds of every link and pair over [a, b], and the fastest of them.
+  auto link_speeds = [&](double a, double b, LinkSpeeds& speeds) {
+    if (a == 0.0 && b == duration)  // the whole motion: the maxima themselves
+      local = top_speed;
+    else
+      local_speeds(a, b);
+    link_speed.resize(capsules_.size());
+    pair_speed.resize(s.self_pairs.size());
+    double fastest = 0.0;
+    for (std::size_t l = 0; l < capsules_.size(); ++l) {
+      double v = 0.0;
+      for (std::size_t j = 0; j < n; ++j) v += local[j] * link_reach_[l * n + j];
+      link_speed[l] = v;
+      fastest = std::max(fastest, v);
+    }
+    for (std::size_t p = 0; p < pair_speed.size(); ++p) {
+      double v = 0.0;
+      for (std::size_t j = 0; j < n; ++j) v += local[j] * pair_reach_[p * n + j];
+      pair_speed[p] = v;
+      fastest = std::max(fastest, v);
+    }
+    speeds = {link_speed, pair_speed, any_point_speed()};
+    return fastest;
+  };
+
+  // Conservative advancement over [from, to]: from each checked time no link can reach contact
+  // within the checker's time bound for the interval's speeds (at least tolerance / the fastest
+  // link or pair), so no contact deeper than the tolerance falls between two checks. False at a
+  // contact. `from` is checked unless it was the last time checked.
+  double last_checked = -1.0, last_depth = 0.0;
+  auto check = [&](double t) {
+    pose_at(t);
+    last_checked = t;
+    double& depth = last_depth;
+    depth = 0.0;
+    if (measure_clearance) {
+      const PoseClearance pc = checker_->clearance(arm_view);
+      if (pc.clearance < c.min_clearance) {
+        c.min_clearance = pc.clearance;
+        c.min_clearance_time = t;
+      }
+      depth = std::max(0.0, -pc.clearance);
+    }
+    if (checker_->in_collision(arm_view)) {
+      if (!c.first_contact_time) c.first_contact_time = t;
+      c.collision_free = false;
+    }
+    return depth;
+  };
+  auto advance = [&](double from, double to) {
+    LinkSpeeds speeds;
+    const double fastest = link_speeds(from, to, speeds);
+    double t = from;
+    double depth = last_checked == from ? last_depth : check(from);
+    while (t < to) {
+      if (!c.collision_free && !measure_clearance) return false;
+      if (!(fastest > 0.0)) {  // nothing moves over the interval: the first pose is every pose
+        t = to;
+      } else {
+        // Measuring through a contact, the step is also a tenth of the depth (kContactDepthStep):
+        // a point's depth changes by at most the step's travel, so the deepest contact is reported
+        // within 10 % (or the tolerance) of the true one, without stepping through a deep contact
+        // at the tolerance (thousands of steps).
+        const double floor = std::max(c.tolerance, kContactDepthStep * depth) / fastest;
+        t = std::min(to, t + std::max(checker_->time_lower_bound(arm_view, speeds), floor));
+      }
+      depth = check(t);
+    }
+    return c.collision_free;
+  };
+
+  const std::span<const double> times = sample_times();
+  const std::size_t m = times.size();
+  auto time_at = [&](std::size_t k) { return motion_->sample_time(k, g); };
+  // With no obstacles there are no boxes, and the links' gaps stay infinite.
   const std::span<const Aabb> boxes = checker_->contact_bounds();
-  if (measure_clearance || boxes.empty() || c.speed_bound <= 0.0) {
-    advance(0.0, duration);
+  if (measure_clearance || (boxes.empty() && !s.obstacles.empty()) || c.speed_bound <= 0.0) {
+    if (c.speed_bound <= 0.0) {  // the arm does not move: the first pose is every pose
+      check(0.0);
+      if (c.collision_free || measure_clearance) check(duration);
+      return c;
+    }
+    // Measuring, over the whole motion at once, each link with its speed over [0, T]: a report
+    // checks every time it steps to, and per-interval speeds would add a check at every sample
+    // (more than they save on most motions).
+    if (m < 2 || measure_clearance) {
+      advance(0.0, duration);
+      return c;
+    }
+    // Else interval by interval between the samples, each with its own speeds.
+    for (std::size_t k = 1; k < m; ++k)
+      if (!advance(time_at(k - 1), time_at(k)) && !measure_clearance) return c;
     return c;
   }
 
-  // In bulk: at every time sample, G_k = the smallest gap between a link segment's bounding box and
-  // a contact box (grown by the largest link radius) (a lower bound on how far any link is from contact). Between samples k-1 and k no
-  // point moves faster than the speed bound V, so at time t a link is at least
-  // max(G_(k-1) - V (t - t_(k-1)), G_k - V (t_k - t)) from contact, which stays positive over the
-  // whole interval when G_(k-1) + G_k > V (t_k - t_(k-1)). Only the intervals that fail this are
-  // advanced through step by step, with the guarantee of the sequential check.
+  // In bulk. At every time sample, G = the smallest gap between a link segment's bounding box and
+  // a contact box (a lower bound on how far any link is from an obstacle), and P = the smallest
+  // gap two self-collision pairs' midpoints allow (exact for two spheres, a lower bound for
+  // capsules). Between samples k-1 and k no point moves faster than a speed bound V and no pair's
+  // gap shrinks faster than R, so at time t a link is at least
+  // max(G_(k-1) - V (t - t_(k-1)), G_k - V (t_k - t)) from an obstacle, which stays positive over
+  // the whole interval when G_(k-1) + G_k > V (t_k - t_(k-1)); the same for P with R. V and R are
+  // first the bounds over [0, T], then the interval's own (local_speeds()); then the same test is
+  // made link by link and pair by pair, each with its own speed, with its box gap and then with its
+  // exact distance. Only the intervals that fail all of these are advanced through step by step,
+  // with the guarantee of the sequential check.
   constexpr double kMargin = 1e-6;  // mm: far above the rounding of the gaps and of V h
-  // The sample times follow T with a free duration.
-  const std::size_t m = sample_times().size();
-  auto time_at = [&](std::size_t k) { return motion_->sample_time(k, g); };
+  const std::size_t links = capsules_.size(), pairs = s.self_pairs.size();
+  double top_rate = 0.0;  // the fastest pair over [0, T]
+  for (std::size_t p = 0; p < pairs; ++p) {
+    double v = 0.0;
+    for (std::size_t j = 0; j < n; ++j) v += top_speed[j] * pair_reach_[p * n + j];
+    top_rate = std::max(top_rate, v);
+  }
   JointBatch qb;
   ArmBatch ab;
-  alignas(64) double gap[kBatchSamples];
-  double previous_gap = 0.0;
+  alignas(64) double gap[kBatchSamples], pair_gap[kBatchSamples];
+  double previous_gap = 0.0, previous_pair_gap = 0.0;
+  std::array<Vec3, kMaxArmPoints> previous_arm;  // the last sample of the block before
+  auto point = [&](std::size_t index, std::size_t lane, bool earlier) {
+    return earlier && lane == 0 ? previous_arm[index] : ab.point(index, earlier ? lane - 1 : lane);
+  };
+  // Link by link and pair by pair, at sample i (in entries[i % 2], so that an interval's later
+  // sample serves as the next one's earlier): each entry's box or midpoint gap, and its exact
+  // distance (computed when needed).
+  struct Entry {
+    std::size_t sample = SIZE_MAX;
+    double gap = 0.0;
+    double exact = std::numeric_limits<double>::quiet_NaN();
+  };
+  std::array<std::vector<Entry>, 2> entries;
+  auto entry = [&](std::size_t e, std::size_t i, std::size_t lane, bool earlier) -> Entry& {
+    Entry& x = entries[i % 2][e];
+    if (x.sample == i) return x;
+    x = {i, 0.0, std::numeric_limits<double>::quiet_NaN()};
+    if (e < links) {
+      const LinkCapsule& link = capsules_[e];
+      const Vec3 a = point(link.a, lane, earlier), b = point(link.b, lane, earlier);
+      const Aabb box = segment_box(a, b);
+      double g2 = std::numeric_limits<double>::infinity();
+      for (const Aabb& contact : boxes)
+        g2 = std::min(g2, (contact.lo - box.hi).cwiseMax(box.lo - contact.hi).cwiseMax(0.0).squaredNorm());
+      x.gap = std::sqrt(g2);
+    } else {
+      const CapsulePair& pair = s.self_pairs[e - links];
+      const LinkCapsule &u = capsules_[pair[0]], &v = capsules_[pair[1]];
+      const Vec3 u0 = point(u.a, lane, earlier), u1 = point(u.b, lane, earlier);
+      const Vec3 v0 = point(v.a, lane, earlier), v1 = point(v.b, lane, earlier);
+      x.gap = 0.5 * (((u0 + u1) - (v0 + v1)).norm() - (u1 - u0).norm() - (v1 - v0).norm()) - u.radius - v.radius;
+    }
+    return x;
+  };
+  auto exact = [&](std::size_t e, std::size_t lane, bool earlier, Entry& x) {
+    if (!std::isnan(x.exact)) return x.exact;
+    if (e < links) {
+      const LinkCapsule& link = capsules_[e];
+      x.exact = checker_->link_distance_lower_bound(e, point(link.a, lane, earlier), point(link.b, lane, earlier));
+    } else {
+      const CapsulePair& pair = s.self_pairs[e - links];
+      const LinkCapsule &u = capsules_[pair[0]], &v = capsules_[pair[1]];
+      x.exact = segment_pair_distance(point(u.a, lane, earlier), point(u.b, lane, earlier),
+                                      point(v.a, lane, earlier), point(v.b, lane, earlier))
+                    .distance -
+                u.radius - v.radius;
+    }
+    return x.exact;
+  };
+  // Does every link and pair stay clear over [t_(i-1), t_i] (lane k of the block) at the speeds
+  // link_speeds() left?
+  auto each_clear = [&](std::size_t i, std::size_t k, double h) {
+    if (entries[0].empty()) entries = {std::vector<Entry>(links + pairs), std::vector<Entry>(links + pairs)};
+    for (std::size_t e = 0; e < links + pairs; ++e) {
+      const double v = e < links ? link_speed[e] : pair_speed[e - links];
+      Entry &x0 = entry(e, i - 1, k, true), &x1 = entry(e, i, k, false);
+      if (x0.gap + x1.gap - kMargin > v * h) continue;
+      if (!(exact(e, k, true, x0) + exact(e, k, false, x1) - kMargin > v * h)) return false;
+    }
+    return true;
+  };
   for (std::size_t first = 0; first < m; first += kBatchSamples) {
     const std::size_t count = std::min(kBatchSamples, m - first);
     sample_block(g, first, count, qb);
@@ -120,13 +277,43 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
         }
       }
     for (std::size_t k = 0; k < count; ++k) gap[k] = std::sqrt(gap[k]);
+    // The smallest midpoint gap over the pairs: every point of a segment is within half its length
+    // of its midpoint.
+    for (std::size_t k = 0; k < kBatchSamples; ++k) pair_gap[k] = std::numeric_limits<double>::infinity();
+    for (const CapsulePair& pair : s.self_pairs) {
+      const LinkCapsule &u = capsules_[pair[0]], &v = capsules_[pair[1]];
+      const double *ux0 = ab.x[u.a], *uy0 = ab.y[u.a], *uz0 = ab.z[u.a], *ux1 = ab.x[u.b], *uy1 = ab.y[u.b],
+                   *uz1 = ab.z[u.b];
+      const double *vx0 = ab.x[v.a], *vy0 = ab.y[v.a], *vz0 = ab.z[v.a], *vx1 = ab.x[v.b], *vy1 = ab.y[v.b],
+                   *vz1 = ab.z[v.b];
+      const double radii = u.radius + v.radius;
+      for (std::size_t k = 0; k < kBatchSamples; ++k) {
+        const double dx = (ux0[k] + ux1[k]) - (vx0[k] + vx1[k]), dy = (uy0[k] + uy1[k]) - (vy0[k] + vy1[k]),
+                     dz = (uz0[k] + uz1[k]) - (vz0[k] + vz1[k]);
+        const double ex = ux1[k] - ux0[k], ey = uy1[k] - uy0[k], ez = uz1[k] - uz0[k];
+        const double fx = vx1[k] - vx0[k], fy = vy1[k] - vy0[k], fz = vz1[k] - vz0[k];
+        const double apart = std::sqrt(dx * dx + dy * dy + dz * dz) - std::sqrt(ex * ex + ey * ey + ez * ez) -
+                             std::sqrt(fx * fx + fy * fy + fz * fz);
+        pair_gap[k] = std::min(pair_gap[k], 0.5 * apart - radii);
+      }
+    }
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t i = first + k;
-      if (i > 0 && !(previous_gap + gap[k] - kMargin > c.speed_bound * (time_at(i) - time_at(i - 1))) &&
-          !advance(time_at(i - 1), time_at(i)))
-        return c;
+      if (i > 0) {
+        const double a = time_at(i - 1), b = time_at(i), h = b - a;
+        const double links_clear = previous_gap + gap[k] - kMargin, pairs_clear = previous_pair_gap + pair_gap[k] - kMargin;
+        if (!(links_clear > c.speed_bound * h) || (pairs > 0 && !(pairs_clear > top_rate * h))) {
+          LinkSpeeds speeds;
+          const double fastest = link_speeds(a, b, speeds);
+          const bool clear = (links_clear > speeds.any_point * h && (pairs == 0 || pairs_clear > fastest * h)) ||
+                             each_clear(i, k, h);
+          if (!clear && !advance(a, b)) return c;
+        }
+      }
       previous_gap = gap[k];
+      previous_pair_gap = pair_gap[k];
     }
+    for (std::size_t p = 0; p < points; ++p) previous_arm[p] = ab.point(p, count - 1);
   }
   return c;
 }

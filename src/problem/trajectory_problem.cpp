@@ -73,6 +73,17 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
                             World{scenario_.obstacles, scenario_.link_radius, capsules_, scenario_.self_pairs},
                             scenario_.collision_options, scenario_.collision_where);
   reach_ = scenario_.robot.joint_reach();
+  const std::size_t n = joints();
+  const std::vector<double> point_reach = scenario_.robot.point_reach();
+  for (const LinkCapsule& c : capsules_)
+    for (std::size_t j = 0; j < n; ++j) link_reach_.push_back(std::max(point_reach[c.a * n + j], point_reach[c.b * n + j]));
+  for (const CapsulePair& p : scenario_.self_pairs) {
+    const LinkCapsule &u = capsules_.at(p[0]), &v = capsules_.at(p[1]);
+    const std::size_t common = std::min({scenario_.robot.moving_joints(u.a), scenario_.robot.moving_joints(u.b),
+                                         scenario_.robot.moving_joints(v.a), scenario_.robot.moving_joints(v.b)});
+    for (std::size_t j = 0; j < n; ++j)
+      pair_reach_.push_back(j < common ? 0.0 : link_reach_[p[0] * n + j] + link_reach_[p[1] * n + j]);
+  }
   const auto& limits = scenario_.robot.joint_limits();
   position_limits_.assign(joints(), std::nullopt);
   for (std::size_t j = 0; j < joints() && j < limits.size(); ++j)

@@ -55,6 +55,8 @@ class ArmLinks {
     }
     for (std::size_t k = 0; k < capsules_.size(); ++k) f(k, capsules_[k].a, capsules_[k].b, group_[k]);
   }
+  // The group of link `link`.
+  std::size_t group_of(std::size_t link) const noexcept { return capsules_.empty() ? 0 : group_[link]; }
   // The radius of each group (one group, link_radius, for the polyline).
   const std::vector<double>& radii() const noexcept { return radii_; }
   double max_radius() const noexcept;
@@ -63,6 +65,16 @@ class ArmLinks {
   std::vector<LinkCapsule> capsules_;
   std::vector<std::size_t> group_;
   std::vector<double> radii_;
+};
+
+// How fast the arm may move over a stretch of time, for certification's steps: link[c] (mm/s)
+// bounds the speed of every point of link c (ArmLinks order), pair[p] how fast the gap of
+// self-collision pair p (World::self_pairs order) can shrink, and any_point the speed of any point
+// of the arm (at least every link's).
+struct LinkSpeeds {
+  std::span<const double> link;
+  std::span<const double> pair;
+  double any_point = 0.0;
 };
 
 // What a checker's clearance measures against the obstacles' true shapes (docs/collision.md).
@@ -107,9 +119,26 @@ class CollisionChecker {
   // certification advances in time by this distance over a bound on the arm's speed.
   virtual double distance_lower_bound(std::span<const Vec3> arm) const = 0;
 
-  // Boxes (base frame) outside of which no link segment is ever in collision: in_collision() is
-  // false for a segment that meets none of them. Certification clears whole intervals between
-  // samples with them. Empty (the default): certification checks time step by time step.
+  // A lower bound (s) on how long the arm, moving within `speeds` from this pose, stays out of
+  // contact with the checker's collision geometry: each link's distance over its own speed (and
+  // each pair's gap over its rate), at most 0 when it may touch; +inf when nothing that could touch
+  // moves. The default is distance_lower_bound() over speeds.any_point; checkers override it so
+  // that a slow link near an obstacle does not slow the steps of the whole arm.
+  virtual double time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const;
+
+  // distance_lower_bound() for link `link` alone (ArmLinks order), its segment's ends at a and b;
+  // -inf (the default) when the checker cannot tell one link's distance apart: certification then
+  // checks the interval step by step.
+  virtual double link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const {
+    (void)link, (void)a, (void)b;
+    return -std::numeric_limits<double>::infinity();
+  }
+
+  // Boxes (base frame) outside of which no link segment touches an obstacle: a link that meets
+  // none of them is in contact with no obstacle (self-collision pairs, World::self_pairs, are not
+  // bounded by them). Certification clears whole intervals between samples with them, and the
+  // pairs with their own gaps. Empty with obstacles (the default): certification checks time
+  // step by time step.
   virtual std::span<const Aabb> contact_bounds() const { return {}; }
 
   // The first sample of the block at which in_collision() would be true, or batch.samples when
@@ -117,6 +146,13 @@ class CollisionChecker {
   // checkers override it to reject a link over the whole block, or over vectors of samples, first.
   virtual std::size_t first_collision(const ArmBatch& batch) const;
 };
+
+// The time (s) to close `distance` (mm) at `speed` (mm/s): 0 when already within reach, +inf when
+// nothing moves.
+inline double time_to_cover(double distance, double speed) noexcept {
+  if (!(distance > 0.0)) return 0.0;
+  return speed > 0.0 ? distance / speed : std::numeric_limits<double>::infinity();
+}
 
 // A radius around obstacle_center() that contains the obstacle.
 double bounding_radius(const Obstacle& obstacle);

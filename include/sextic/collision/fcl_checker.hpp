@@ -28,6 +28,9 @@ class FclChecker final : public CollisionChecker {
   PoseClearance clearance(std::span<const Vec3> arm) const override;
   PoseClearance clearance_below(std::span<const Vec3> arm, double cutoff) const override;
   double distance_lower_bound(std::span<const Vec3> arm) const override;
+  // Each link's distance bound over its own speed.
+  double time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const override;
+  double link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const override;
   std::span<const Aabb> contact_bounds() const override { return contact_bounds_; }
 
   // Signed distance (mm) between one link segment (with the radius of radius group `group`, see

@@ -26,8 +26,15 @@ class SelfCollisionChecker final : public CollisionChecker {
   // Two links close at up to twice the speed of one arm point, so the gap between them counts
   // half: certification's step (distance over the arm's speed bound) stays safe.
   double distance_lower_bound(std::span<const Vec3> arm) const override;
-  // None: two links may touch anywhere.
-  std::span<const Aabb> contact_bounds() const override { return {}; }
+  // The obstacles' time and each pair's gap over its own rate (LinkSpeeds::pair).
+  double time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const override;
+  double link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const override {
+    return inner_->link_distance_lower_bound(link, a, b);
+  }
+  // The obstacles' boxes: they bound the links' contacts with the obstacles only; the pairs'
+  // contacts are anywhere, and callers that clear intervals with the boxes bound them themselves
+  // (certification does, with the pairs' own gaps).
+  std::span<const Aabb> contact_bounds() const override { return inner_->contact_bounds(); }
   std::size_t first_collision(const ArmBatch& batch) const override;
 
   // The least gap between the listed pairs (mm, less both radii; negative when they overlap),

@@ -160,6 +160,11 @@ class Robot {
   // tool point's), plus the farthest geometry point's offset from its frame. So no arm point moves
   // faster than sum_j |qd_j| reach[j].
   std::vector<double> joint_reach() const;
+  // The same per arm point: element [point * dof() + j] bounds the distance from joint j's axis to
+  // arm point `point` (0 where joint j does not move it): the offsets from joint j to the point's
+  // frame, plus the point's offset in it. Continuous-time certification bounds each link's speed
+  // with it (docs/collision.md).
+  std::vector<double> point_reach() const;
 
   // Joint j turns about axis_directions[j] through axis_points[j] (base frame), and moves every
   // frame after it: d(frame k origin)/dq_j = dir_j x (origin_k - point_j) for j < k.

@@ -276,6 +276,11 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
   std::unique_ptr<Parameterization> motion_;
   const SexticParameterization* sextic_ = nullptr;             // motion_ when it is the paper's family
   std::vector<double> reach_;                                  // Robot::joint_reach()
+  // [c * joints() + j]: the largest Robot::point_reach() of capsule c's two ends for joint j.
+  std::vector<double> link_reach_;
+  // [p * joints() + j]: for self-collision pair p, both capsules' link_reach_ for the joints that do
+  // not move all four ends, 0 for those that do (they turn both links as one body).
+  std::vector<double> pair_reach_;
   std::vector<LinkCapsule> capsules_;                          // capsules()
   std::vector<std::optional<PositionLimit>> position_limits_;  // per joint, from the robot
   std::size_t position_terms_ = 0;                             // joints whose position limit is checked over the motion

@@ -23,4 +23,14 @@ class ShiftedSphere : public sextic::Problem {
   std::vector<double> lo_{-5, -5, -5}, hi_{5, 5, 5}, c_{1.0, -2.0, 0.5};
 };
 
+// The same, remembering every point it is asked for, in order (one thread only).
+class LoggedSphere final : public ShiftedSphere {
+ public:
+  double fitness(std::span<const double> x) const override {
+    seen.emplace_back(x.begin(), x.end());
+    return ShiftedSphere::fitness(x);
+  }
+  mutable std::vector<std::vector<double>> seen;
+};
+
 }  // namespace sextic_test

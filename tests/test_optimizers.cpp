@@ -269,3 +269,32 @@ TEST_CASE("chain: a share of 0 is an error, not an equal part of the rest") {
   CHECK(stages[0].share == 0.25);
   CHECK(stages[1].share == 0.0);  // unset: the rest
 }
+
+TEST_CASE("GA start: quintic puts x = 0 first in the initial population and leaves the rest as drawn") {
+  // ShiftedSphere at 0: 1 + 4 + 0.25 = 5.25 by hand. The initial population is evaluated in order
+  // on one thread, so member i is the i-th point asked for.
+  auto initial = [](GaStart start) {
+    sextic_test::LoggedSphere sphere;
+    GaSettings s;
+    s.generations = 0;
+    s.start = start;
+    GeneticAlgorithm ga(s);
+    ThreadPool pool(1);
+    Objective objective(sphere, Budget{}, pool);
+    ga.minimize(objective, 5);
+    return std::make_pair(sphere.seen, objective.best_fitness());
+  };
+  const auto [random, random_best] = initial(GaStart::random);
+  const auto [quintic, quintic_best] = initial(GaStart::quintic);
+  REQUIRE(random.size() == 50);
+  REQUIRE(quintic.size() == 50);
+  CHECK(quintic[0] == std::vector<double>{0.0, 0.0, 0.0});
+  CHECK(random[0] != quintic[0]);
+  for (std::size_t i = 1; i < 50; ++i) CHECK(quintic[i] == random[i]);
+  CHECK(quintic_best <= 5.25);
+  // The option by name.
+  CHECK(GeneticAlgorithm::settings_table().read(
+                                             Options::resolve(GeneticAlgorithm::settings_table().specs(),
+                                                              RawOptions{{"start", RawOption{"quintic", {}}}}, "o"))
+            .start == GaStart::quintic);
+}

@@ -648,3 +648,18 @@ TEST_CASE("pagmo: de's generation records are those of pagmo's own population, g
     CHECK(ties > 8);  // the plateau was reached, so equal fitnesses were judged
   }
 }
+
+TEST_CASE("pagmo: start quintic puts x = 0 first in the initial population") {
+  // One thread: the initial population is evaluated in order. The sphere at 0: 5.25 by hand.
+  for (const char* name : {"sade", "cmaes"}) {
+    INFO(name);
+    sextic_test::LoggedSphere random_start, quintic_start;
+    run(random_start, "pagmo", with(name), 200, 1);
+    const Outcome b = run(quintic_start, "pagmo", with(name, {{"start", RawOption{"quintic", {}}}}), 200, 1);
+    REQUIRE(quintic_start.seen.size() >= 20);
+    CHECK(quintic_start.seen[0] == std::vector<double>{0.0, 0.0, 0.0});
+    CHECK(random_start.seen[0] != quintic_start.seen[0]);
+    for (std::size_t i = 1; i < 20; ++i) CHECK(quintic_start.seen[i] == random_start.seen[i]);
+    CHECK(b.best <= 5.25);
+  }
+}

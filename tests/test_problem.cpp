@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -144,4 +145,21 @@ TEST_CASE("the constrained form's smallest clearance is evaluate()'s, with boxes
       }
     }
   }
+}
+
+TEST_CASE("the joint-space path length of a straight joint-space motion is the distance from start to goal") {
+  // G = 0 moves every joint by the same quintic s(t) from q0 to qf: q(t) = q0 + s(t) (qf - q0), a
+  // straight line in joint space, so the samples' Euclidean steps add up to |qf - q0| (s is
+  // monotone). Any other G is longer or equal.
+  const Scenario s = paper_scenario();
+  const TrajectoryProblem problem(s);
+  double straight = 0.0;
+  for (std::size_t j = 0; j < s.start.size(); ++j) straight += (s.goal[j] - s.start[j]) * (s.goal[j] - s.start[j]);
+  straight = std::sqrt(straight);
+  const Evaluation line = problem.evaluate(std::vector<double>(6, 0.0));
+  CHECK(line.joint_path_length == Approx(straight).epsilon(1e-12));
+  CHECK(line.joint_path_length <= line.f_theta + 1e-12);  // the L2 step is at most the L1 step
+  const Evaluation paper = problem.evaluate(kPaperG);
+  CHECK(paper.joint_path_length > straight);
+  CHECK(paper.joint_path_length <= paper.f_theta);
 }

@@ -25,6 +25,7 @@ nlohmann::json to_json(const Evaluation& e, const Scenario& scenario) {
   j["cost"] = number_or_null(e.cost);
   j["f_theta"] = number_or_null(e.f_theta);
   j["f_c"] = number_or_null(e.f_c);
+  j["joint_path_length"] = number_or_null(e.joint_path_length);
   j["max_velocity"] = number_or_null(e.max_velocity);
   j["max_acceleration"] = number_or_null(e.max_acceleration);
   j["max_velocity_per_joint"] = e.max_velocity_per_joint;

@@ -1,8 +1,6 @@
-# A quick look at the MotionBenchMaker Panda problems (docs/motionbenchmaker.md, "Status"): the
-# first problem of each of the 7 sets, one seed, four derivative-free solvers on the imported
-# scenarios' graded fitness. 3,000 evaluations, and at most 60 s per run: certification of the
-# near-misses an optimizer produces can take minutes today, and a run stopped by the clock says so
-# (stop_reason max_seconds), which makes those runs depend on the machine.
+# A quick look at the MotionBenchMaker Panda problems (docs/motionbenchmaker.md): the first problem
+# of each of the 7 sets, one seed, on the imported scenarios' graded fitness, 3,000 evaluations per
+# run (about 4 min on 2 cores).
 name: motionbenchmaker-panda-quick
 seed: 2024
 seeds: 1
@@ -15,12 +13,23 @@ scenarios:
   - ../motionbenchmaker/panda/table_pick_panda/table_pick_panda-0001.yaml
   - ../motionbenchmaker/panda/table_under_pick_panda/table_under_pick_panda-0001.yaml
 solvers:
-  - {label: cmaes, optimizer: cmaes}
-  # 62 generations of 47 children after the 50 of generation 0: 2,964 evaluations, the budget's whole
-  # generations (its default of 20 would stop it at 990).
-  - {label: ga, optimizer: ga, options: {generations: 62}}
-  - {label: sade, optimizer: sade}
+  # The recommended configuration first: CMA-ES from the straight joint-space line (x = 0, the
+  # B-spline's S-curve from start to goal; its population's first member).
+  - {label: cmaes, optimizer: cmaes, options: {start: quintic}}
+  # SADE from the same line for 70 % of the budget, then SLSQP from its best point.
+  - label: sade-slsqp
+    optimizer: chain
+    options:
+      stages:
+        - {optimizer: sade, share: 0.7, start: quintic}
+        - {optimizer: nlopt, algorithm: LD_SLSQP}
+  # The paper's GA with the line in its initial population, and 62 generations of 47 children after
+  # the 50 of generation 0: 2,964 evaluations, the budget's whole generations (its default of 20 would
+  # stop it at 990).
+  - {label: ga, optimizer: ga, options: {generations: 62, start: quintic}}
+  - {label: sade, optimizer: sade, options: {start: quintic}}
+  # CRS2 has no start point: its population is random in the bounds.
   - {label: crs2, optimizer: crs2}
 budgets:
-  - {max_evaluations: 3000, max_seconds: 60}
+  - {max_evaluations: 3000}
 checkpoints: [300, 3000]

@@ -56,7 +56,9 @@ def load(directory):
                 "seed_index": r["seed_index"], "seed": r["seed"], "feasible": r["feasible"],
                 "certified_collision_free": r["certified_collision_free"],
                 "fitness": _number(r["fitness"]), "f_theta": _number(r["f_theta"]),
-                "f_c": _number(r["f_c"]), "min_distance": _number(r["min_distance"]),
+                "f_c": _number(r["f_c"]), "joint_path_length": (_number(r["joint_path_length"]) if "joint_path_length" in r
+                                      else _math.nan),  # logs written before it
+                "min_distance": _number(r["min_distance"]),
                 "evaluations": r["evaluations"], "wall_seconds": r["wall_seconds"],
                 "stop_reason": r["stop_reason"], "error": r.get("error", ""),
                 "params": np.array(r["params"], dtype=float),
@@ -64,7 +66,7 @@ def load(directory):
             })
     columns = ["run_id", "scenario", "solver", "optimizer", "budget", "max_evaluations", "max_seconds",
                "seed_index", "seed", "feasible", "certified_collision_free", "fitness", "f_theta", "f_c",
-               "min_distance", "evaluations", "wall_seconds", "stop_reason", "error", "params", "history"]
+               "joint_path_length", "min_distance", "evaluations", "wall_seconds", "stop_reason", "error", "params", "history"]
     return pd.DataFrame(rows, columns=columns)
 
 

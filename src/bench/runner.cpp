@@ -3,6 +3,7 @@
 #include <optional>
 #include <condition_variable>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -96,6 +97,7 @@ nlohmann::json to_json(const RunRecord& r) {
                    {"fitness", number_or_null(r.fitness)},
                    {"f_theta", number_or_null(r.f_theta)},
                    {"f_c", number_or_null(r.f_c)},
+                   {"joint_path_length", number_or_null(r.joint_path_length)},
                    {"min_distance", number_or_null(r.min_distance)},
                    {"evaluations", r.evaluations},
                    {"wall_seconds", r.wall_seconds},
@@ -131,6 +133,8 @@ RunRecord record_from_json(const nlohmann::json& j) {
     r.fitness = number_from(j.at("fitness"));
     r.f_theta = number_from(j.at("f_theta"));
     r.f_c = number_from(j.at("f_c"));
+    r.joint_path_length = j.contains("joint_path_length") ? number_from(j.at("joint_path_length"))
+                                                          : std::numeric_limits<double>::quiet_NaN();
     r.min_distance = number_from(j.at("min_distance"));
     r.evaluations = j.at("evaluations").get<std::int64_t>();
     r.wall_seconds = j.at("wall_seconds").get<double>();
@@ -206,6 +210,7 @@ RunRecord run_one(const Suite& suite, const RunSpec& spec, const TrajectoryProbl
     r.fitness = e.fitness;
     r.f_theta = e.f_theta;
     r.f_c = e.f_c;
+    r.joint_path_length = e.joint_path_length;
     r.min_distance = e.min_distance;
     r.evaluations = result.evaluations;
     r.wall_seconds = result.wall_seconds;

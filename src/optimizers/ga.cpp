@@ -128,6 +128,9 @@ StopReason GeneticAlgorithm::minimize(Objective& objective, std::uint64_t seed) 
   std::vector<std::vector<double>> population(size, std::vector<double>(n));
   for (auto& x : population)
     for (std::size_t j = 0; j < n; ++j) x[j] = random.uniform(lo[j], hi[j]);
+  // Drawn like the others, then replaced, so that the rest of the population does not change.
+  if (s.start == GaStart::quintic)
+    for (std::size_t j = 0; j < n; ++j) population[0][j] = std::clamp(0.0, lo[j], hi[j]);
   std::vector<double> scores(size);
   objective.evaluate_batch(population, scores);
   objective.record_generation(0, scores);
@@ -277,7 +280,10 @@ const SettingsTable<GaSettings>& GeneticAlgorithm::settings_table() {
                  "stop when the best improves by less than function_tolerance over this many generations (0: never)", 0,
                  1e7)
         .real("function_tolerance", &S::function_tolerance, "relative improvement that counts for the stall test", 0,
-              1);
+              1)
+        .choice("start", &S::start, Choices<GaStart>{{"random", GaStart::random}, {"quintic", GaStart::quintic}},
+                "initial population: uniform in the bounds, or its first member at x = 0 (G = 0; a B-spline's "
+                "S-curve on the straight joint-space line), clamped to the bounds");
     return t;
   }();
   return table;

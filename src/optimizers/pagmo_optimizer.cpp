@@ -163,8 +163,9 @@ std::vector<OptionSpec> common_specs() {
        OptionType::text,
        std::string("random"),
        "random: the initial population uniform in the box; best: the best point so far (a chain's previous stage) "
-       "replaces its first member",
-       {"random", "best"}},
+       "replaces its first member; quintic: x = 0 (G = 0; a B-spline's S-curve on the straight joint-space line), "
+       "clamped to the box, does",
+       {"random", "best", "quintic"}},
       {"generations",
        OptionType::integer,
        std::int64_t{0},
@@ -324,6 +325,11 @@ StopReason PagmoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
   if (options_.text("start") == "best" && !objective.best_point().empty()) {
     const std::vector<double> best = box.to_unit(objective.best_point());
     std::copy(best.begin(), best.end(), flat.begin());
+  } else if (options_.text("start") == "quintic") {
+    std::vector<double> zero(n);
+    for (std::size_t j = 0; j < n; ++j) zero[j] = std::clamp(0.0, objective.lower()[j], objective.upper()[j]);
+    const std::vector<double> unit = box.to_unit(zero);
+    std::copy(unit.begin(), unit.end(), flat.begin());
   }
   pagmo::population pop(problem, 0u, population_seed);
   const bool batch = form_ != PagmoForm::unconstrained;

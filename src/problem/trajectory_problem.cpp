@@ -460,6 +460,18 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
     return true;
   });
   e.min_distance = exact.distance();
+  {
+    std::array<double, kMaxJoints> previous{}, q{};
+    for (std::size_t k = 0; k < sample_times().size(); ++k) {
+      motion.positions(time_of(k), std::span<double>(q.data(), n));
+      if (k > 0) {
+        double step = 0.0;
+        for (std::size_t j = 0; j < n; ++j) step += (q[j] - previous[j]) * (q[j] - previous[j]);
+        e.joint_path_length += std::sqrt(step);
+      }
+      previous = q;
+    }
+  }
   e.f_theta = path.f_theta;
   e.f_c = path.f_c;
   e.collision = e.first_collision.has_value();

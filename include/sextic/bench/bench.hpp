@@ -67,6 +67,7 @@ struct RunRecord {
   std::uint64_t seed = 0;
   bool feasible = false, certified = false;
   double fitness = 0.0, f_theta = 0.0, f_c = 0.0, min_distance = 0.0;
+  double joint_path_length = 0.0;  // rad (Evaluation::joint_path_length); NaN in logs written before it
   std::int64_t evaluations = 0;
   double wall_seconds = 0.0;
   std::string stop_reason, error;  // error: the run failed (a solver threw); it counts as infeasible

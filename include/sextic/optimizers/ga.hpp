@@ -23,6 +23,9 @@ enum class GaSelection { roulette, stochastic_uniform, tournament };
 enum class GaScaling { rank, proportional };
 enum class GaCrossover { scattered, intermediate, arithmetic };
 enum class GaMutation { adaptive_feasible, gaussian };
+// The initial population: uniform in the bounds (the paper's), or with its first member at the
+// family's zero point (G = 0, the quintic; a B-spline's S-curve along the straight joint-space line).
+enum class GaStart { random, quintic };
 
 // The defaults are the paper's (MATLAB's) settings; settings_table() declares each option once.
 struct GaSettings {
@@ -40,6 +43,7 @@ struct GaSettings {
   double mutation_shrink = 1.0;         // gaussian: how far the std. dev. shrinks by the last generation
   std::int64_t stall_generations = 50;  // stop when the best improves by less than tolerance over this many
   double function_tolerance = 1e-6;
+  GaStart start = GaStart::random;
 };
 
 class GeneticAlgorithm final : public Optimizer {

@@ -53,6 +53,9 @@ struct Evaluation {
   double cost = 0.0;     // n1 f_theta + n2 f_c + n3 T
   double f_theta = 0.0;  // rad, summed |joint increments| over the samples
   double f_c = 0.0;      // mm, end-effector path length over the samples
+  // rad, the joint-space path's length over the samples, sum_k |q(t_k) - q(t_(k-1))| (Euclidean;
+  // MotionBenchMaker's and VAMP's path cost; a report, in no fitness).
+  double joint_path_length = 0.0;
   bool collision = false;
   bool within_velocity_limit = true;
   bool within_acceleration_limit = true;

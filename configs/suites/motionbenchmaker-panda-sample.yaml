@@ -1,0 +1,34 @@
+# Three problems of each MotionBenchMaker Panda set (0001-0003; docs/motionbenchmaker.md), the full
+# suite's solvers and budget: 105 runs, about 15 min on 2 cores.
+name: motionbenchmaker-panda-sample
+seed: 2024
+seeds: 1
+scenarios:
+  - ../motionbenchmaker/panda/bookshelf_small_panda/bookshelf_small_panda-000[1-3].yaml
+  - ../motionbenchmaker/panda/bookshelf_tall_panda/bookshelf_tall_panda-000[1-3].yaml
+  - ../motionbenchmaker/panda/bookshelf_thin_panda/bookshelf_thin_panda-000[1-3].yaml
+  - ../motionbenchmaker/panda/box_panda/box_panda-000[1-3].yaml
+  - ../motionbenchmaker/panda/cage_panda/cage_panda-000[1-3].yaml
+  - ../motionbenchmaker/panda/table_pick_panda/table_pick_panda-000[1-3].yaml
+  - ../motionbenchmaker/panda/table_under_pick_panda/table_under_pick_panda-000[1-3].yaml
+solvers:
+  # The recommended configuration first: CMA-ES from the straight joint-space line (x = 0, the
+  # B-spline's S-curve from start to goal; its population's first member).
+  - {label: cmaes, optimizer: cmaes, options: {start: quintic}}
+  # SADE from the same line for 70 % of the budget, then SLSQP from its best point.
+  - label: sade-slsqp
+    optimizer: chain
+    options:
+      stages:
+        - {optimizer: sade, share: 0.7, start: quintic}
+        - {optimizer: nlopt, algorithm: LD_SLSQP}
+  # The paper's GA with the line in its initial population, and 62 generations of 47 children after
+  # the 50 of generation 0: 2,964 evaluations, the budget's whole generations (its default of 20 would
+  # stop it at 990).
+  - {label: ga, optimizer: ga, options: {generations: 62, start: quintic}}
+  - {label: sade, optimizer: sade, options: {start: quintic}}
+  # CRS2 has no start point: its population is random in the bounds.
+  - {label: crs2, optimizer: crs2}
+budgets:
+  - {max_evaluations: 3000}
+checkpoints: [300, 3000]

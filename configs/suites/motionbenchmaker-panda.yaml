@@ -1,0 +1,37 @@
+# The MotionBenchMaker Panda benchmark (docs/motionbenchmaker.md): every problem imported as valid
+# (349 of the 350 in configs/motionbenchmaker/panda, the spherized Panda), one seed, on the imported
+# scenarios' graded fitness, 3,000 evaluations per run. At today's cost of the evaluations this is
+# hours of CPU (docs/motionbenchmaker.md gives the measured figure per run); the sample suite
+# (motionbenchmaker-panda-sample.yaml) runs three problems per set.
+name: motionbenchmaker-panda
+seed: 2024
+seeds: 1
+scenarios:
+  - ../motionbenchmaker/panda/bookshelf_small_panda/bookshelf_small_panda-*.yaml
+  - ../motionbenchmaker/panda/bookshelf_tall_panda/bookshelf_tall_panda-*.yaml
+  - ../motionbenchmaker/panda/bookshelf_thin_panda/bookshelf_thin_panda-*.yaml
+  - ../motionbenchmaker/panda/box_panda/box_panda-*.yaml
+  - ../motionbenchmaker/panda/cage_panda/cage_panda-*.yaml
+  - ../motionbenchmaker/panda/table_pick_panda/table_pick_panda-*.yaml
+  - ../motionbenchmaker/panda/table_under_pick_panda/table_under_pick_panda-*.yaml
+solvers:
+  # The recommended configuration first: CMA-ES from the straight joint-space line (x = 0, the
+  # B-spline's S-curve from start to goal; its population's first member).
+  - {label: cmaes, optimizer: cmaes, options: {start: quintic}}
+  # SADE from the same line for 70 % of the budget, then SLSQP from its best point.
+  - label: sade-slsqp
+    optimizer: chain
+    options:
+      stages:
+        - {optimizer: sade, share: 0.7, start: quintic}
+        - {optimizer: nlopt, algorithm: LD_SLSQP}
+  # The paper's GA with the line in its initial population, and 62 generations of 47 children after
+  # the 50 of generation 0: 2,964 evaluations, the budget's whole generations (its default of 20 would
+  # stop it at 990).
+  - {label: ga, optimizer: ga, options: {generations: 62, start: quintic}}
+  - {label: sade, optimizer: sade, options: {start: quintic}}
+  # CRS2 has no start point: its population is random in the bounds.
+  - {label: crs2, optimizer: crs2}
+budgets:
+  - {max_evaluations: 3000}
+checkpoints: [300, 3000]

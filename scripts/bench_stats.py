@@ -381,6 +381,20 @@ def findings(suite, result):
     for entry in result["across"]:
         b = entry["budget"]
         prefix = f"Budget {b} ({budget_label(suite, b)}): " if multi else ""
+        # How many runs each configuration ended feasible and certified collision-free over continuous
+        # time, beside feasible at the samples: a run that grazes an obstacle between samples can have
+        # the better F without being a solution.
+        counts = []
+        for solver in suite["solvers"]:
+            label = solver["label"]
+            groups = [g for g in result["groups"] if g["budget"] == b and g["solver"] == label]
+            if groups:
+                runs = sum(g["runs"] for g in groups)
+                counts.append(f"{label} {sum(g['certified'] for g in groups)} of {runs} "
+                              f"({sum(g['feasible'] for g in groups)} feasible at the samples)")
+        if counts:
+            lines += [f"{prefix}Runs feasible and certified collision-free over continuous time: " + "; ".join(counts) + ".",
+                      ""]
         n = entry["scenarios"]
         pairs = entry.get("pairs", [])
         if not pairs:

@@ -3,8 +3,9 @@
 
     scripts/mbm_table.py RESULTS_DIR [--problems configs/motionbenchmaker/panda]
 
-Per problem set and solver: problems solved (feasible and certified collision-free over continuous
-time) of those run, with a 95 % Wilson interval; the invalid problems of the set, which are not run;
+Per problem set and solver: the set's valid and total problems (the invalid ones are not run);
+problems solved (feasible and certified collision-free over continuous time) of those run, with a
+95 % Wilson interval;
 the median wall time of a run (every run, solved or not: the time from the loaded problem to its
 evaluated result); and, among solved runs, the median joint-space path length (L2, rad; VAMP's cost),
 its median ratio to the straight joint-space line from start to goal, and the median fitness F.
@@ -51,28 +52,39 @@ def main():
         path = problems / problem_set / f"{name}.yaml"
         motion = yaml.safe_load(open(path))["motion"]
         straight[name] = math.dist(motion["start"], motion["goal"])
-    invalid = {}
+    valid, total = {}, {}
     for folder in sorted(problems.iterdir()):
+        if not folder.is_dir():
+            continue
         log = folder / "invalid.jsonl"
-        if log.exists():
-            invalid[folder.name] = sum(1 for line in open(log) if line.strip())
-    solvers = list(dict.fromkeys(run["solver"] for run in runs))
+        invalid = sum(1 for line in open(log) if line.strip()) if log.exists() else 0
+        valid[folder.name] = len(list(folder.glob("*.yaml")))
+        total[folder.name] = valid[folder.name] + invalid
+    suite = pathlib.Path(args.results) / "suite.json"
+    labels = [solver["label"] for solver in json.load(open(suite))["solvers"]] if suite.exists() else []
+    solvers = [label for label in labels if any(r["solver"] == label for r in runs)]
+    solvers += [name for name in dict.fromkeys(r["solver"] for r in runs) if name not in solvers]
     sets = sorted({run["scenario"].rsplit("-", 1)[0] for run in runs})
-    print("| set | solver | solved / run (95 % interval) | invalid in set | median time (s) | median L2 path (rad), solved | × straight line | median F, solved |")
+
+    def number(value, digits):
+        return "—" if math.isnan(value) else f"{value:.{digits}f}"
+
+    print("| set | valid / total in the set | solver | solved / run (95 % interval) | median time (s) "
+          "| median L2 path (rad), solved | × straight line | median F, solved |")
     print("|---|---|---|---|---|---|---|---|")
-    totals = {solver: [0, 0] for solver in solvers}
     for problem_set in sets + ["all"]:
+        in_set = sets if problem_set == "all" else [problem_set]
+        counts = f"{sum(valid.get(x, 0) for x in in_set)} / {sum(total.get(x, 0) for x in in_set)}"
         for solver in solvers:
-            group = [r for r in runs if r["solver"] == solver and (problem_set == "all" or r["scenario"].rsplit("-", 1)[0] == problem_set)]
+            group = [r for r in runs if r["solver"] == solver and r["scenario"].rsplit("-", 1)[0] in in_set]
             solved = [r for r in group if r["feasible"] and r["certified_collision_free"]]
             low, high = wilson(len(solved), len(group))
-            lengths = [r["joint_path_length"] for r in solved if r.get("joint_path_length") is not None]
-            ratios = [r["joint_path_length"] / straight[r["scenario"]] for r in solved if r.get("joint_path_length") is not None]
-            invalid_count = sum(invalid.values()) if problem_set == "all" else invalid.get(problem_set, 0)
-            print(f"| {problem_set} | {solver} | {len(solved)} / {len(group)} ({100 * low:.0f}–{100 * high:.0f} %) | {invalid_count} "
-                  f"| {median([r['wall_seconds'] for r in group]):.1f} | {median(lengths):.2f} | {median(ratios):.3f} "
-                  f"| {median([r['fitness'] for r in solved]):.4f} |")
-
+            known = [r for r in solved if r.get("joint_path_length") is not None]
+            lengths = [r["joint_path_length"] for r in known]
+            ratios = [r["joint_path_length"] / straight[r["scenario"]] for r in known]
+            print(f"| {problem_set} | {counts} | {solver} | {len(solved)} / {len(group)} ({100 * low:.0f}–{100 * high:.0f} %) "
+                  f"| {number(median([r['wall_seconds'] for r in group]), 1)} | {number(median(lengths), 2)} "
+                  f"| {number(median(ratios), 2)} | {number(median([r['fitness'] for r in solved]), 4)} |")
 
 if __name__ == "__main__":
     main()

@@ -421,3 +421,26 @@ TEST_CASE("a name used in output paths cannot leave the results folder") {
                     "'\\', got '../../../x'");
   CHECK_NOTHROW(parse_scenario(sextic_test::edited_paper("name: paper", "name: paper-2.b"), "s.yaml"));
 }
+
+TEST_CASE("a name holding <!--<script cannot break out of the view's embedded data") {
+  // "<!--" followed by "<script" switches an HTML parser into its script-data escape states, which
+  // swallowed the page's app; the embedded JSON now holds no '<' at all (\u003c inside strings).
+  const std::string name = "x<!--<script>y";
+  const auto dir = sextic_test::temp_dir("hostile_script_name");
+  {
+    std::ofstream config(dir / "hostile.yaml");
+    config << sextic_test::edited_paper("name: paper", "name: \"" + name + "\"");
+  }
+  const auto r = run_sextic("plan " + (dir / "hostile.yaml").string() + " --threads 1 --out " + (dir / "out").string());
+  REQUIRE(r.exit_code == 0);
+  const std::string html = sextic_test::read_file(dir / "out" / "view.html");
+  const std::string open = "<script type=\"application/json\" id=\"sextic-data\">";
+  const auto begin = html.find(open);
+  REQUIRE(begin != std::string::npos);
+  const auto end = html.find("</script>", begin);
+  REQUIRE(end != std::string::npos);
+  const std::string data = html.substr(begin + open.size(), end - begin - open.size());
+  CHECK(data.find('<') == std::string::npos);
+  CHECK(nlohmann::json::parse(data).dump().find(name) != std::string::npos);  // the same name, decoded
+  std::filesystem::remove_all(dir);
+}

@@ -37,12 +37,16 @@ nlohmann::json superquadrics(const Scenario& s, const CollisionChecker& checker)
 }
 
 std::string escape_for_script(std::string text) {
-  // Inside <script>, "</" could end the element; "<\/" is the same JSON string.
+  // Inside <script>, "</" could end the element and "<!--" (with "<script") switch the parser into
+  // its script-data escape states, which swallow the rest of the page. JSON has '<' only inside
+  // strings, where "\u003c" is the same character: none is left.
   std::string out;
   out.reserve(text.size());
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    out += text[i];
-    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') out += '\\';
+  for (const char c : text) {
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
   }
   return out;
 }

@@ -1,6 +1,6 @@
 # A quick look at the MotionBenchMaker Panda problems (docs/motionbenchmaker.md): the first problem
 # of each of the 7 sets, one seed, on the imported scenarios' graded fitness, 3,000 evaluations per
-# run (about 4 min on 2 cores).
+# run (about 3 min on 2 cores).
 name: motionbenchmaker-panda-quick
 seed: 2024
 seeds: 1

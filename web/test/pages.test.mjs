@@ -293,6 +293,21 @@ try {
     assert.deepEqual(replayProblems, []);
     await replay.close();
   });
+
+  await check('a scenario named x<!--<script>y: its view.html still runs its app', async () => {
+    const config = path.join(workDir, 'hostile.yaml');
+    const paper = fs.readFileSync(path.join(sourceDir, 'configs/paper.yaml'), 'utf8');
+    fs.writeFileSync(config, paper.replace('name: paper', 'name: "x<!--<script>y"'));
+    const dir = path.join(workDir, 'hostile');
+    sextic('plan', config, '--out', dir, '--threads', '1');
+    const hostileProblems = [];
+    const hostile = await open(browser.context, path.join(dir, 'view.html'), hostileProblems);
+    await hostile.waitForFunction(() => window.sexticView && window.sexticView.frames() > 0, null, { timeout: 30000 });
+    const D = await hostile.evaluate(() => window.sexticView.data);
+    assert.equal(D.scenario.name, 'x<!--<script>y');
+    assert.deepEqual(hostileProblems, []);
+    await hostile.close();
+  });
 } finally {
   await browser.close();
 }

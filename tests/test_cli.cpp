@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "cli_helpers.hpp"
@@ -123,4 +125,32 @@ TEST_CASE("bad input exits with code 2 and one clear line") {
     CHECK(r.exit_code == 0);
     CHECK_THAT(r.out, Catch::Contains("--params"));
   }
+}
+
+TEST_CASE("sextic fk prints the tool point, the frames and the links at a pose") {
+  // The Panda at q = 0 by Franka's published kinematics: the flange (panda_link8) at (88, 0, 926) mm
+  // (333 + 316 + 384 - 107 up, 82.5 - 82.5 + 88 forward), panda_link4 at (82.5, 0, 649), panda_link5
+  // at (0, 0, 1033).
+  const std::string config = std::string(SEXTIC_SOURCE_DIR) + "/configs/panda_shelf.yaml";
+  const auto r = sextic_test::run_sextic("fk " + config + " --q 0,0,0,0,0,0,0 --json");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto near = [](const nlohmann::json& v, double x, double y, double z) {
+    return std::abs(v[0].get<double>() - x) < 1e-9 && std::abs(v[1].get<double>() - y) < 1e-9 &&
+           std::abs(v[2].get<double>() - z) < 1e-9;
+  };
+  CHECK(near(j["tool"], 88.0, 0.0, 926.0));
+  REQUIRE(j["frames"].size() == 7);
+  std::map<std::string, nlohmann::json> links;
+  for (const auto& link : j["links"]) links[link["name"].get<std::string>()] = link;
+  CHECK(near(links.at("panda_link4")["origin"], 82.5, 0.0, 649.0));
+  CHECK(near(links.at("panda_link5")["origin"], 0.0, 0.0, 1033.0));
+  CHECK(near(links.at("panda_link8")["origin"], 88.0, 0.0, 926.0));
+  // Without --q: the scenario's start; a wrong count is an input error naming the flag.
+  const auto start = sextic_test::run_sextic("fk " + config);
+  CHECK(start.exit_code == 0);
+  CHECK_THAT(start.out, Catch::Contains("(motion.start)"));
+  const auto bad = sextic_test::run_sextic("fk " + config + " --q 0,0");
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("--q"));
 }

@@ -1,6 +1,8 @@
 // `sextic robot pairs CONFIG`: how often each self-collision pair of a robot's capsules is in
 // contact over random poses within the joint limits, and the pairs that never are (the role of
 // MoveIt Setup Assistant's "never in collision" sampling): candidates for robot.self_collision.allowed.
+// `sextic fk CONFIG --q ...`: the tool point, every frame and every link of the robot at a pose, for
+// placing obstacles and checking a model.
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +11,8 @@
 #include <numbers>
 #include <set>
 #include <utility>
+
+#include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -80,7 +84,73 @@ int run_pairs(const PairsArgs& args) {
   return 0;
 }
 
+struct FkArgs {
+  std::string config;
+  std::string q;
+  bool json = false;
+};
+
+nlohmann::json pose_json(const Rigid& pose) {
+  nlohmann::json rotation = nlohmann::json::array();
+  for (int r = 0; r < 3; ++r) rotation.push_back({pose.rotation(r, 0), pose.rotation(r, 1), pose.rotation(r, 2)});
+  return {{"origin", {pose.translation.x(), pose.translation.y(), pose.translation.z()}}, {"rotation", rotation}};
+}
+
+// Roll, pitch, yaw (rad) of R = Rz(yaw) Ry(pitch) Rx(roll), as URDF's rpy.
+Vec3 rpy(const Mat3& r) {
+  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+  if (std::abs(r(2, 0)) > 1.0 - 1e-12) return {0.0, pitch, std::atan2(-r(0, 1), r(1, 1))};  // gimbal lock
+  return {std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))};
+}
+
+int run_fk(const FkArgs& args) {
+  const Scenario s = load_scenario(args.config);
+  const Robot& robot = s.robot;
+  const std::size_t n = robot.dof();
+  const std::vector<double> q =
+      args.q.empty() ? s.start : parse_vector(args.q, n, "--q", "one angle per joint, in rad, in the robot's order");
+  std::vector<Rigid> frames(n);
+  robot.forward_kinematics(q, frames);
+  const Vec3 tool = robot.end_effector(q);
+  if (args.json) {
+    nlohmann::json out{{"q", q}, {"tool", {tool.x(), tool.y(), tool.z()}}};
+    nlohmann::json fj = nlohmann::json::array(), lj = nlohmann::json::array();
+    for (std::size_t f = 0; f < n; ++f) fj.push_back(pose_json(frames[f]));
+    for (std::size_t i = 0; i < robot.links().size(); ++i) {
+      nlohmann::json link = pose_json(robot.link_pose(frames, i));
+      link["name"] = robot.links()[i].name;
+      link["frame"] = robot.links()[i].frame;
+      lj.push_back(link);
+    }
+    out["frames"] = fj;
+    out["links"] = lj;
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  auto xyz = [](const Vec3& v) { return format_vector({v.x(), v.y(), v.z()}); };
+  std::cout << "q            " << format_vector(q) << " rad" << (args.q.empty() ? " (motion.start)" : "") << "\n";
+  std::cout << "tool point   " << xyz(tool) << " mm (base frame)\n";
+  for (std::size_t f = 0; f < n; ++f)
+    std::cout << "frame " << f + 1 << "      origin " << xyz(frames[f].translation) << " mm, rpy "
+              << xyz(rpy(frames[f].rotation)) << " rad\n";
+  for (std::size_t i = 0; i < robot.links().size(); ++i) {
+    const Rigid pose = robot.link_pose(frames, i);
+    std::cout << "link " << robot.links()[i].name << " (frame " << robot.links()[i].frame << ")  origin "
+              << xyz(pose.translation) << " mm, rpy " << xyz(rpy(pose.rotation)) << " rad\n";
+  }
+  return 0;
+}
+
 }  // namespace
+
+CommandRunner add_fk_command(CLI::App& app) {
+  auto args = std::make_shared<FkArgs>();
+  CLI::App* sub = app.add_subcommand("fk", "The tool point, every frame and every link of a scenario's robot at a pose");
+  sub->add_option("config", args->config, "Scenario YAML")->required();
+  sub->add_option("--q", args->q, "Joint angles, comma-separated (expressions allowed), rad; default motion.start");
+  sub->add_flag("--json", args->json, "Print one JSON object: q, tool, frames[] and links[] with origin (mm) and rotation");
+  return [args]() { return run_fk(*args); };
+}
 
 CommandRunner add_robot_command(CLI::App& app) {
   auto args = std::make_shared<PairsArgs>();

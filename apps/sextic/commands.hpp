@@ -17,5 +17,6 @@ CommandRunner add_bench_command(CLI::App& app);
 CommandRunner add_scenarios_command(CLI::App& app);
 CommandRunner add_view_command(CLI::App& app);
 CommandRunner add_robot_command(CLI::App& app);
+CommandRunner add_fk_command(CLI::App& app);
 
 }  // namespace sextic::cli

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   add(add_scenarios_command(app));
   add(add_view_command(app));
   add(add_robot_command(app));
+  add(add_fk_command(app));
   add(add_list_command(app));
 
   try {

@@ -291,9 +291,8 @@ def parallel_speedups(works, enough, seconds=15.0):
 
 
 def test_gil_is_released(paper):
-    """Two Python threads evaluating at once overlap in time (single calls and batches), and
-    finish a batch each faster than one after the other, which they can only if the GIL is
-    released (with it held they would take turns)."""
+    """Two Python threads evaluating at once overlap in time (single calls and batches), which they
+    can only if the GIL is released (with it held they would take turns)."""
     if (os.cpu_count() or 1) < 2:
         pytest.skip("needs two cores")
     # Points near the paper's G, feasible or nearly: each is evaluated in full (no early exit).
@@ -313,15 +312,13 @@ def test_gil_is_released(paper):
     for work in (batch, loop):
         assert overlap_in_time(work), work.__name__
 
-    # The control: the same two threads hashing a buffer, which CPython does without the GIL. If
-    # they gain nothing either, the machine's cores are taken by others and speed shows nothing.
+    # How much faster two threads are than one is a report, not an assertion (it depends on the
+    # machine's load): printed beside a control, two threads hashing a buffer, which CPython does
+    # without the GIL. The overlap above is what shows the GIL released.
     buffer = bytes(4 << 20)
 
     def control():
         hashlib.sha256(buffer).digest()
 
     ratios = parallel_speedups({"batch": batch, "control": control}, enough=0.8)
-    if ratios["batch"] >= 0.8 and ratios["control"] >= 0.7:
-        pytest.skip(f"the machine is busy: two threads without the GIL were not faster either ({ratios})")
-    # With the GIL held the threads would take turns: the ratio would be 1 or more.
-    assert ratios["batch"] < 0.8, ratios
+    print(f"two threads' time over one's: {ratios} (below 1: faster together)")

@@ -44,7 +44,16 @@ END = "<!-- bench_stats:end -->"
 
 def load(bench):
     suite = json.loads((bench / "suite.json").read_text())
-    runs = [json.loads(line) for line in (bench / "runs.jsonl").read_text().splitlines() if line.strip()]
+    runs, lines = [], {}
+    for number, line in enumerate((bench / "runs.jsonl").read_text().splitlines(), start=1):
+        if not line.strip():
+            continue
+        run = json.loads(line)
+        if run["run_id"] in lines:  # a run counted twice would inflate every count (sextic refuses it too)
+            sys.exit(f"{bench / 'runs.jsonl'}:{number}: run_id: run {run['run_id']} is already on line "
+                     f"{lines[run['run_id']]}: a run may appear once; remove the extra line")
+        lines[run["run_id"]] = number
+        runs.append(run)
     return suite, runs
 
 

@@ -337,3 +337,41 @@ TEST_CASE("a suite that lists itself as a scenario is an error that says it is a
   CHECK_THAT(r.err, Catch::Contains("self.yaml:1:1") && Catch::Contains("this is a bench suite"));
   CHECK_FALSE(std::filesystem::exists(dir / "out" / "runs.jsonl"));
 }
+
+TEST_CASE("a results folder is written by one bench at a time, and no reader counts a run twice") {
+  const auto dir = sextic_test::temp_dir("bench_lock");
+  const fs::path suite = write_suite(dir, 2, "small", 5);
+  const fs::path out = dir / "out";
+  // A lock held by a live process (this test's) on this host: the second bench is refused.
+  fs::create_directories(out);
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  std::ofstream(out / "bench.lock") << host << " " << getpid() << "\n";
+  const auto refused = run_sextic("bench " + suite.string() + " --quiet --out " + out.string());
+  CHECK(refused.exit_code == 2);
+  CHECK_THAT(refused.err, Catch::Contains("bench.lock") && Catch::Contains("being written by another bench") &&
+                              Catch::Contains("pid " + std::to_string(getpid())));
+  CHECK_FALSE(fs::exists(out / "runs.jsonl"));
+  // Its holder gone (a pid no process has), the lock is stale: taken over, and removed at the end.
+  std::ofstream(out / "bench.lock") << host << " " << 0x3fffffff << "\n";
+  REQUIRE(run_sextic("bench " + suite.string() + " --quiet --out " + out.string()).exit_code == 0);
+  CHECK_FALSE(fs::exists(out / "bench.lock"));
+  REQUIRE(read_log(out / "runs.jsonl").size() == 4);
+  // A line copied (as two benches on one folder wrote them): summarize and resume refuse, naming both lines.
+  {
+    std::ifstream in(out / "runs.jsonl");
+    std::string first;
+    std::getline(in, first);
+    std::ofstream(out / "runs.jsonl", std::ios::app) << first << "\n";
+  }
+  const std::vector<std::string> readers{"bench summarize " + out.string(),
+                                         "bench " + suite.string() + " --resume --quiet --out " + out.string()};
+  for (const std::string& command : readers) {
+    const auto r = run_sextic(command);
+    INFO(command);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("runs.jsonl:5") && Catch::Contains("is already on line 1"));
+  }
+  CHECK_THROWS_WITH(read_log(out / "runs.jsonl"), Catch::Contains("is already on line 1"));
+  fs::remove_all(dir);
+}

@@ -29,7 +29,7 @@ def load(directory):
 
     Columns: run_id, scenario, solver, optimizer, budget (index into the suite's budgets),
     max_evaluations, max_seconds, seed_index, seed, feasible, certified_collision_free, fitness,
-    f_theta, f_c, min_distance, evaluations, wall_seconds, stop_reason, error, params (arrays),
+    f_theta, f_c, joint_path_length (NaN in logs written before it), min_distance, evaluations, wall_seconds, stop_reason, error, params (arrays),
     history (lists of [evaluations, seconds, best_fitness]). Non-finite numbers (null in the
     file) are inf.
     """
@@ -41,13 +41,19 @@ def load(directory):
         suite = _json.load(f)
     budgets = suite.get("budgets", [])
     rows = []
-    with open(_os.path.join(directory, "runs.jsonl"), encoding="utf-8") as f:
-        for line in f:
+    lines = {}
+    path = _os.path.join(directory, "runs.jsonl")
+    with open(path, encoding="utf-8") as f:
+        for number, line in enumerate(f, start=1):
             if not line.endswith("\n"):
                 break  # cut short by a kill, as the C++ reader treats it
             if not line.strip():
                 continue
             r = _json.loads(line)
+            if r["run_id"] in lines:  # as the C++ reader: a run counted twice would inflate every count
+                raise ValueError(f"{path}:{number}: run_id: run {r['run_id']} is already on line "
+                                 f"{lines[r['run_id']]}: a run may appear once; remove the extra line")
+            lines[r["run_id"]] = number
             b = budgets[r["budget"]] if r["budget"] < len(budgets) else {}
             rows.append({
                 "run_id": r["run_id"], "scenario": r["scenario"], "solver": r["solver"],

@@ -8,6 +8,9 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <cerrno>
+#include <csignal>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include "bench/file_text.hpp"
@@ -78,6 +81,52 @@ std::vector<FrontPoint> front_of(const std::string& csv) {
   }
   return front;
 }
+
+// A results folder is written by one bench at a time: `bench.lock` holds the writer's host and pid
+// from start to end. A second bench on the same folder (started, or --resume'd, while the first
+// runs) would append the same runs again. A lock left by a bench that died (its pid gone from this
+// host) is taken over.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::filesystem::path& dir) : path_(dir / "bench.lock") {
+    char host[256] = {};
+    ::gethostname(host, sizeof host - 1);
+    const std::string mine = std::string(host) + " " + std::to_string(::getpid()) + "\n";
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+      if (fd >= 0) {
+        const bool written = ::write(fd, mine.data(), mine.size()) == static_cast<ssize_t>(mine.size());
+        ::close(fd);
+        if (!written) break;
+        held_ = true;
+        return;
+      }
+      if (errno != EEXIST) break;
+      std::istringstream holder(detail::file_text(path_));
+      std::string their_host;
+      long pid = 0;
+      holder >> their_host >> pid;
+      const bool alive = their_host != host || pid <= 0 || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+      if (alive)
+        throw InputError({path_.string(), 0, 0}, "--out",
+                         "this folder is being written by another bench (" + their_host + ", pid " +
+                             std::to_string(pid) + "): wait for it to end or use another --out (if no bench is " +
+                             "running, remove the lock file)");
+      std::filesystem::remove(path_);  // its bench is gone: a stale lock
+    }
+    throw InputError({path_.string(), 0, 0}, "--out", "cannot create the folder's lock file");
+  }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+  ~FolderLock() {
+    std::error_code ec;
+    if (held_) std::filesystem::remove(path_, ec);
+  }
+
+ private:
+  std::filesystem::path path_;
+  bool held_ = false;
+};
 
 }  // namespace
 
@@ -157,6 +206,7 @@ RunRecord record_from_json(const nlohmann::json& j) {
 
 std::vector<RunRecord> read_log(const std::filesystem::path& path, bool repair) {
   std::vector<RunRecord> records;
+  std::map<std::string, std::size_t> first_line;  // run id -> its line
   if (!std::filesystem::exists(path)) return records;
   const std::string text = detail::file_text(path);
   std::size_t start = 0, line = 0, good_end = 0;
@@ -175,6 +225,13 @@ std::vector<RunRecord> read_log(const std::filesystem::path& path, bool repair) 
       } catch (const std::exception& e) {
         throw InputError({path.string(), static_cast<int>(line), 0}, "", std::string("bad run record: ") + e.what());
       }
+      // A run counted twice would inflate every count and rate: refused, with both lines.
+      const auto [it, inserted] = first_line.emplace(records.back().run_id, line);
+      if (!inserted)
+        throw InputError({path.string(), static_cast<int>(line), 0}, "run_id",
+                         "run " + records.back().run_id + " is already on line " + std::to_string(it->second) +
+                             ": a run may appear once (two benches wrote this folder at once, or a line was "
+                             "copied); remove the extra line");
     }
     start = end + 1;
     good_end = start;
@@ -237,6 +294,7 @@ RunSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir, c
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw InputError({out_dir.string(), 0, 0}, "--out", "cannot create the folder: " + ec.message());
+  const FolderLock folder_lock(out_dir);
   const auto log_path = out_dir / "runs.jsonl";
   const auto suite_path = out_dir / "suite.json";
   if (std::filesystem::exists(suite_path)) {

@@ -98,3 +98,20 @@ TEST_CASE("list names every optimizer and checker with options") {
                         Catch::Contains("population (int, default 50)") && Catch::Contains("collision checkers:") &&
                         Catch::Contains("  superquadric"));
 }
+
+TEST_CASE("plan prints a family's many coefficients as a summary that points to result.json") {
+  // 8 control points x 7 joints + T: 57 values, which the summary does not print one by one.
+  const std::string config =
+      std::string(SEXTIC_SOURCE_DIR) + "/configs/motionbenchmaker/panda/table_pick_panda/table_pick_panda-0001.yaml";
+  const auto dir = sextic_test::temp_dir("plan_family_summary");
+  const auto r = sextic_test::run_sextic("plan " + config + " --optimizer cmaes --max-evaluations 20 --threads 1 --out " +
+                                         (dir / "out").string());
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("best x          57 values in [") && Catch::Contains("/result.json (params)"));
+  CHECK_THAT(r.out, !Catch::Contains("best G"));
+  // The paper's six G stay on their line.
+  const auto paper = sextic_test::run_sextic("plan " + sextic_test::kPaper + " --max-evaluations 100 --threads 1 --out " +
+                                             (dir / "paper").string());
+  CHECK_THAT(paper.out, Catch::Contains("best G          ["));
+  std::filesystem::remove_all(dir);
+}

@@ -250,3 +250,38 @@ TEST_CASE("urdf: the shipped robots' capsules load, and no self-collision pair t
   const TrajectoryProblem problem(s);
   CHECK_FALSE(problem.endpoint_collision().has_value());
 }
+
+TEST_CASE("urdf: a DOCTYPE, a closed loop and a moving mimic joint are refused with the reason (issue 28)") {
+  const std::string arm = kArm;
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string text = arm;
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    return text.replace(at, from.size(), to);
+  };
+  // A DTD: refused by name, at its line (urdfdom would only say there is no robot element).
+  CHECK_THROWS_WITH(load_urdf(write("doctype.urdf", with("<robot name=\"arm\">",
+                                                          "<!DOCTYPE robot [<!ENTITY x \"y\">]>\n<robot name=\"arm\">")),
+                              "base", "tool"),
+                    Catch::Contains("line 2: a <!DOCTYPE> declaration is refused"));
+  // A second parent for l2 (the loop base -> l1 -> l2 <- base).
+  CHECK_THROWS_WITH(load_urdf(write("loop.urdf", with("<joint name=\"j3\"", "<joint name=\"j0\" type=\"fixed\">"
+                                                                           "<parent link=\"base\"/><child link=\"l2\"/></joint>\n"
+                                                                           "  <joint name=\"j3\"")),
+                              "base", "tool"),
+                    Catch::Contains("link 'l2' is the child of two joints") && Catch::Contains("'j0'") &&
+                        Catch::Contains("'j2'"));
+  // j2 mimicking j1: not an independent variable.
+  CHECK_THROWS_WITH(load_urdf(write("mimic.urdf", with("<limit velocity=\"2.5\" effort=\"10\"/></joint>",
+                                                       "<limit velocity=\"2.5\" effort=\"10\"/><mimic joint=\"j1\"/></joint>")),
+                              "base", "tool"),
+                    Catch::Contains("joint 'j2' mimics joint 'j1'"));
+  // A fixed joint carrying <mimic> moves nothing and stays fine.
+  CHECK(load_urdf(write("fixed_mimic.urdf", with("<origin xyz=\"0 0 0.1\"/></joint>",
+                                                 "<origin xyz=\"0 0 0.1\"/><mimic joint=\"j1\"/></joint>")),
+                  "base", "tool")
+            .dof() == 2);
+  // urdfdom's own reason is in the message, and nothing of it on the console.
+  CHECK_THROWS_WITH(load_urdf(write("orphan.urdf", with("<child link=\"l1\"/>", "<child link=\"nowhere\"/>")), "base", "tool"),
+                    Catch::Contains("is not a valid URDF file (urdfdom: "));
+}

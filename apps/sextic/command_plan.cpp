@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -115,13 +116,26 @@ std::string certification_status(const Scenario& s, const Evaluation& e) {
   return "not certified";
 }
 
+// The best point on one line when it is short (the sextic's G, one per joint); a family's dozens of
+// coefficients are summarized, with where to find them.
+std::string best_point_line(const std::vector<double>& params, double duration, const std::string& out) {
+  constexpr std::size_t kShown = 16;
+  if (params.size() <= kShown) return "best G          " + format_vector(params);
+  const auto [low, high] = std::minmax_element(params.begin(), params.end());
+  std::ostringstream line;
+  line << std::setprecision(6) << "best x          " << params.size() << " values in [" << *low << ", " << *high
+       << "], T = " << duration << " s; all in "
+       << (out.empty() ? std::string("the --json output's params") : out + "/result.json (params)");
+  return line.str();
+}
+
 void print_summary(const OptimizerResult& r, const TrajectoryProblem& problem, const std::string& out) {
   const Evaluation& e = r.evaluation;
   std::cout << std::fixed << "optimizer       " << r.optimizer << " (seed " << r.seed << ", " << r.threads << " thread"
             << (r.threads == 1 ? "" : "s") << ", checker " << problem.checker().name() << ")\n"
             << "evaluations     " << r.evaluations << " in " << std::setprecision(3) << r.wall_seconds
             << " s, stopped by " << r.stop_reason.name() << "\n"
-            << "best G          " << format_vector(r.params) << "\n"
+            << best_point_line(r.params, e.duration, out) << "\n"
             << "fitness         " << std::setprecision(5) << e.fitness
             << (e.feasible ? "  (feasible)" : "  (INFEASIBLE)") << "\n"
             << "f_theta         " << std::setprecision(4) << e.f_theta << " rad\n"

@@ -3,11 +3,15 @@
 #include "sextic/config/urdf.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "config/input_file.hpp"
@@ -26,6 +30,42 @@ Rigid to_rigid(const urdf::Pose& pose) {
   return r;
 }
 
+// urdfdom says why a file is not a URDF through console_bridge, on the console, in lines of its own
+// before Sextic's message: collected instead, and the first error put into that message.
+class CollectedLog final : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+  }
+  std::string first_error;
+};
+
+urdf::ModelInterfaceSharedPtr parse_quietly(const std::string& text, std::string& error) {
+  static std::mutex mutex;  // the output handler is global
+  const std::lock_guard<std::mutex> guard(mutex);
+  CollectedLog log;
+  console_bridge::useOutputHandler(&log);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(text);
+  } catch (...) {
+    console_bridge::restorePreviousOutputHandler();
+    throw;
+  }
+  console_bridge::restorePreviousOutputHandler();
+  error = log.first_error;
+  return model;
+}
+
+// The 1-based line of the first "<!DOCTYPE" (any case), or 0.
+int doctype_line(const std::string& text) {
+  std::string lower(text.size(), ' ');
+  std::transform(text.begin(), text.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  const auto at = lower.find("<!doctype");
+  if (at == std::string::npos) return 0;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+}
+
 }  // namespace
 
 UrdfRobot load_urdf_model(const std::filesystem::path& file, const std::string& base_link,
@@ -37,8 +77,27 @@ UrdfRobot load_urdf_model(const std::filesystem::path& file, const std::string& 
   } catch (const InputError& e) {
     throw std::invalid_argument(e.what());
   }
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
-  if (!model) throw std::invalid_argument("'" + file.string() + "' is not a valid URDF file");
+  // A DTD could declare entities; none is read, but the file is refused with the reason rather than
+  // with urdfdom's "no robot element".
+  if (const int line = doctype_line(text))
+    throw std::invalid_argument("URDF '" + file.string() + "' line " + std::to_string(line) +
+                                ": a <!DOCTYPE> declaration is refused (no DTD or entity is read from a URDF); "
+                                "remove it");
+  std::string parse_error;
+  const urdf::ModelInterfaceSharedPtr model = parse_quietly(text, parse_error);
+  if (!model)
+    throw std::invalid_argument("'" + file.string() + "' is not a valid URDF file" +
+                                (parse_error.empty() ? std::string() : " (urdfdom: " + parse_error + ")"));
+  // A link with two parents closes a loop: the chain to the tip would depend on which joint urdfdom
+  // kept. Refused, naming both joints.
+  std::map<std::string, std::string> parent_joint;
+  for (const auto& [name, joint] : model->joints_) {
+    const auto [it, inserted] = parent_joint.emplace(joint->child_link_name, name);
+    if (!inserted)
+      throw std::invalid_argument("URDF '" + file.string() + "': link '" + joint->child_link_name +
+                                  "' is the child of two joints ('" + it->second + "' and '" + name +
+                                  "'): a closed loop, which a serial chain cannot have");
+  }
   if (!model->getLink(base_link))
     throw std::invalid_argument("URDF '" + file.string() + "' has no link '" + base_link + "'");
   if (!model->getLink(tip_link))
@@ -68,6 +127,13 @@ UrdfRobot load_urdf_model(const std::filesystem::path& file, const std::string& 
         throw std::invalid_argument("URDF '" + file.string() + "': joint '" + j->name +
                                     "' is not revolute, continuous or fixed (only those are supported)");
     }
+    // A moving joint that mimics another is not a decision variable of its own; Sextic would make it
+    // one. Refused (a fixed joint carrying <mimic>, as the Panda's fingers in some models, moves nothing).
+    if (j->mimic && joint.type != JointType::fixed)
+      throw std::invalid_argument("URDF '" + file.string() + "': joint '" + j->name + "' mimics joint '" +
+                                  j->mimic->joint_name +
+                                  "': mimic joints are not supported on the planned chain (make it fixed or "
+                                  "remove <mimic>)");
     if (j->limits && joint.type == JointType::revolute) {
       if (!(j->limits->lower < j->limits->upper))
         throw std::invalid_argument("URDF '" + file.string() + "': joint '" + j->name + "' has lower limit >= upper");

@@ -1,9 +1,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numeric>
 #include <vector>
 
+#include "cli_helpers.hpp"
 #include "shifted_sphere.hpp"
 #include "sextic/optimizers/ga.hpp"
 #include "sextic/config/scenario_reader.hpp"
@@ -297,4 +300,28 @@ TEST_CASE("GA start: quintic puts x = 0 first in the initial population and leav
                                              Options::resolve(GeneticAlgorithm::settings_table().specs(),
                                                               RawOptions{{"start", RawOption{"quintic", {}}}}, "o"))
             .start == GaStart::quintic);
+}
+
+TEST_CASE("chain in YAML: an empty stage list, a stage without optimizer and a chain in a chain say where") {
+  // Each error names its line and column in the config (they had none, or the wrong words).
+  const std::string base = sextic_test::paper_yaml();
+  const auto at = base.find("optimizer:\n");
+  REQUIRE(at != std::string::npos);
+  const auto end = base.find("\n\n", at);
+  const std::string rest = end == std::string::npos ? std::string() : base.substr(end);
+  const auto dir = sextic_test::temp_dir("chain_yaml_errors");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"stages: []", ":42:13: optimizer.options.stages: is an empty list"},
+      {"stages: [{share: 0.5}]", ":42:22: optimizer.options.stages.0.optimizer: every stage needs an optimizer"},
+      {"stages: [{optimizer: ga}, {optimizer: chain, stages: [{optimizer: ga}]}]",
+       ":42:58: optimizer.options.stages.1.stages: a chain cannot hold a chain"}};
+  for (const auto& [stages, message] : cases) {
+    INFO(stages);
+    const auto path = dir / "chain.yaml";
+    std::ofstream(path) << base.substr(0, at) << "optimizer:\n  name: chain\n  options:\n    " << stages << "\n" << rest;
+    const auto r = sextic_test::run_sextic("plan " + path.string() + " --max-evaluations 10 --out " + (dir / "out").string());
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("chain.yaml" + message));
+  }
+  std::filesystem::remove_all(dir);
 }

@@ -156,12 +156,17 @@ inline RawOptions read_options(const Reader& r, const YAML::Node& node, const st
     if (!seen.insert(key).second) r.fail(item.first, field + "." + key, "duplicated key");
     if (item.second.IsSequence()) {
       // A list of option groups (a chain's stages): KEY.INDEX.OPTION for each.
+      if (item.second.size() == 0)
+        r.fail(item.second, field + "." + key,
+               "is an empty list: give at least one map of options (a chain's stages, each with its optimizer)");
       for (std::size_t i = 0; i < item.second.size(); ++i) {
         const YAML::Node group = item.second[i];
         const std::string prefix = key + "." + std::to_string(i);
         r.expect_map(group, field + "." + prefix);
         for (const auto& sub : group) {
           const std::string name = prefix + "." + sub.first.as<std::string>();
+          if (sub.second.IsSequence() && sub.first.as<std::string>() == key)
+            r.fail(sub.second, field + "." + name, "a chain cannot hold a chain (a stage has no " + key + " of its own)");
           if (!sub.second.IsScalar())
             r.fail(sub.second, field + "." + name, "expected a single value, got " + describe(sub.second));
           if (!options.emplace(name, RawOption{sub.second.Scalar(), r.where(sub.second)}).second)

@@ -39,6 +39,7 @@ std::vector<ChainStage> ChainOptimizer::parse(const Options& options) {
     if (index > 1000) throw InputError(raw.where, std::string(kField) + "." + name, "at most 1000 stages");
     ChainStage& stage = by_index[index];
     const std::string key = name.substr(dot + 1);
+    if (stage.where.file.empty()) stage.where = raw.where;  // the stage's first option, until its optimizer
     if (key == "optimizer") {
       stage.optimizer = raw.text;
       stage.where = raw.where;
@@ -58,8 +59,7 @@ std::vector<ChainStage> ChainOptimizer::parse(const Options& options) {
   std::size_t expected = 0;
   for (auto& [index, stage] : by_index) {
     const std::string field = std::string(kField) + "." + std::to_string(index);
-    SourceLocation where = stage.where;
-    if (where.file.empty() && !stage.options.empty()) where = stage.options.begin()->second.where;
+    const SourceLocation where = stage.where;
     if (index != expected) throw InputError(where, field, "stages are numbered 0, 1, 2, ... without gaps");
     if (stage.optimizer.empty()) throw InputError(where, field + ".optimizer", "every stage needs an optimizer");
     ++expected;

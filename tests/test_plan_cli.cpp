@@ -115,3 +115,33 @@ TEST_CASE("plan prints a family's many coefficients as a summary that points to 
   CHECK_THAT(paper.out, Catch::Contains("best G          ["));
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("a result folder can be viewed from any directory: config.path is absolute") {
+  // A config naming a scene file beside it, planned by a relative path from its own folder, then
+  // viewed from another folder (it failed: 'cannot read' the scene, relative to where plan ran).
+  const auto dir = sextic_test::temp_dir("relocatable_result");
+  std::filesystem::create_directories(dir / "configs");
+  std::filesystem::create_directories(dir / "elsewhere");
+  std::filesystem::copy_file(std::string(SEXTIC_SOURCE_DIR) + "/configs/scenes/table.scene",
+                             dir / "configs" / "many.scene");
+  std::string config = sextic_test::paper_yaml();
+  const auto at = config.find("obstacles:");
+  REQUIRE(at != std::string::npos);
+  const auto end = config.find("\n\n", at);
+  config.replace(at, end == std::string::npos ? std::string::npos : end - at, "scene: many.scene");
+  std::ofstream(dir / "configs" / "many.yaml") << config;
+  const std::string binary = sextic_test::sextic_binary();
+  const std::string plan = "cd " + (dir / "configs").string() + " && " + binary +
+                           " plan many.yaml --max-evaluations 100 --threads 1 --out ../result > /dev/null 2>&1";
+  REQUIRE(std::system(plan.c_str()) == 0);
+  const auto result = nlohmann::json::parse(sextic_test::read_file(dir / "result" / "result.json"));
+  CHECK(result["config"]["given"] == "many.yaml");
+  CHECK(std::filesystem::path(result["config"]["path"].get<std::string>()).is_absolute());
+  std::filesystem::remove(dir / "result" / "view.html");
+  const std::string view = "cd " + (dir / "elsewhere").string() + " && " + binary + " view ../result > /dev/null 2>" +
+                           (dir / "view.err").string();
+  CHECK(std::system(view.c_str()) == 0);
+  CHECK(sextic_test::read_file(dir / "view.err").empty());
+  CHECK(std::filesystem::exists(dir / "result" / "view.html"));
+  std::filesystem::remove_all(dir);
+}

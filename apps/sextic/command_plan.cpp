@@ -237,7 +237,11 @@ CommandRunner add_plan_command(CLI::App& app) {
       std::ifstream in(args->config);
       std::ostringstream text;
       text << in.rdbuf();
-      j["config"] = {{"path", args->config}, {"text", text.str()}};
+      // Absolute, so that `sextic view` finds the files the config names (its scene, its URDF) from
+      // any directory, wherever the result folder is moved.
+      std::error_code ec;
+      const std::filesystem::path absolute = std::filesystem::absolute(args->config, ec).lexically_normal();
+      j["config"] = {{"path", ec ? args->config : absolute.string()}, {"given", args->config}, {"text", text.str()}};
     }
     OutputSet files(out);
     files.add("result.json", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");

@@ -287,6 +287,8 @@ Scenario scenario_of_result(const nlohmann::json& result, const std::filesystem:
     throw InputError({path.string(), 0, 0}, "config.text", "missing: the result does not record its config");
   const std::string source = config.value("path", path.string());
   Scenario scenario = parse_scenario(config["text"].get<std::string>(), source);
+  // The files it names are found from the absolute path; it is named as plan was given it.
+  if (config.contains("given") && config["given"].is_string()) scenario.source = config["given"].get<std::string>();
   // A --collision override at plan time is recorded in the scenario echo.
   const std::string checker = result["scenario"].value("collision", scenario.collision);
   if (checker != scenario.collision) {

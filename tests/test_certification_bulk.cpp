@@ -159,7 +159,8 @@ Scenario panda_problem(const std::string& name) {
 TEST_CASE("point reach bounds how fast each joint moves each arm point") {
   // |d p_i / d q_j| = |axis_j x (p_i - o_j)| <= |p_i - o_j|: the bound must hold at every pose,
   // be 0 for the joints that do not move the point, and never exceed the whole arm's reach.
-  if (!sextic_test::has_backend("fcl")) return;  // the MotionBenchMaker problem checks with fcl
+  // The MotionBenchMaker problem is a URDF robot checked with fcl.
+  if (!sextic_test::has_backend("fcl") || !sextic_test::has_backend("urdf")) return;
   for (const Scenario& s : {paper_scenario(), panda_problem("box_panda-0002")}) {
     const Robot& robot = s.robot;
     const std::size_t n = robot.dof(), points = robot.arm_point_count();
@@ -199,7 +200,7 @@ TEST_CASE("certification with self-collision pairs agrees with a dense sampling 
   // interval is stepped through). A contact deeper than the tolerance anywhere in the dense
   // sampling must not be certified; a motion that clears everything by more than the dense
   // sampling's resolution must be.
-  if (!sextic_test::has_backend("fcl")) return;
+  if (!sextic_test::has_backend("fcl") || !sextic_test::has_backend("urdf")) return;
   const Scenario base = panda_problem("table_pick_panda-0001");
   std::mt19937_64 rng(17);
   int contacts = 0, self_contacts = 0, free = 0;

@@ -131,6 +131,7 @@ TEST_CASE("sextic fk prints the tool point, the frames and the links at a pose")
   // The Panda at q = 0 by Franka's published kinematics: the flange (panda_link8) at (88, 0, 926) mm
   // (333 + 316 + 384 - 107 up, 82.5 - 82.5 + 88 forward), panda_link4 at (82.5, 0, 649), panda_link5
   // at (0, 0, 1033).
+  if (!sextic_test::has_backend("urdf")) return;  // the Panda is a URDF robot
   const std::string config = std::string(SEXTIC_SOURCE_DIR) + "/configs/panda_shelf.yaml";
   const auto r = sextic_test::run_sextic("fk " + config + " --q 0,0,0,0,0,0,0 --json");
   REQUIRE(r.exit_code == 0);

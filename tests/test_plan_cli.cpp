@@ -101,6 +101,8 @@ TEST_CASE("list names every optimizer and checker with options") {
 
 TEST_CASE("plan prints a family's many coefficients as a summary that points to result.json") {
   // 8 control points x 7 joints + T: 57 values, which the summary does not print one by one.
+  for (const char* backend : {"urdf", "fcl", "pagmo"})
+    if (!sextic_test::has_backend(backend)) return;  // the MotionBenchMaker problem and CMA-ES need them
   const std::string config =
       std::string(SEXTIC_SOURCE_DIR) + "/configs/motionbenchmaker/panda/table_pick_panda/table_pick_panda-0001.yaml";
   const auto dir = sextic_test::temp_dir("plan_family_summary");

@@ -16,6 +16,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "sextic/model/segment_distance.hpp"
 #include "sextic/support/random.hpp"
 #include "sextic/problem/scenario.hpp"
@@ -91,9 +92,7 @@ struct FkArgs {
 };
 
 nlohmann::json pose_json(const Rigid& pose) {
-  nlohmann::json rotation = nlohmann::json::array();
-  for (int r = 0; r < 3; ++r) rotation.push_back({pose.rotation(r, 0), pose.rotation(r, 1), pose.rotation(r, 2)});
-  return {{"origin", {pose.translation.x(), pose.translation.y(), pose.translation.z()}}, {"rotation", rotation}};
+  return {{"origin", json_of(pose.translation)}, {"rotation", json_of(pose.rotation)}};
 }
 
 // Roll, pitch, yaw (rad) of R = Rz(yaw) Ry(pitch) Rx(roll), as URDF's rpy.
@@ -113,7 +112,7 @@ int run_fk(const FkArgs& args) {
   robot.forward_kinematics(q, frames);
   const Vec3 tool = robot.end_effector(q);
   if (args.json) {
-    nlohmann::json out{{"q", q}, {"tool", {tool.x(), tool.y(), tool.z()}}};
+    nlohmann::json out{{"q", q}, {"tool", json_of(tool)}};
     nlohmann::json fj = nlohmann::json::array(), lj = nlohmann::json::array();
     for (std::size_t f = 0; f < n; ++f) fj.push_back(pose_json(frames[f]));
     for (std::size_t i = 0; i < robot.links().size(); ++i) {

@@ -13,6 +13,12 @@ nlohmann::json number_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
+nlohmann::json json_of(const Vec3& v) { return nlohmann::json{v.x(), v.y(), v.z()}; }
+
+nlohmann::json json_of(const Mat3& m) {
+  return nlohmann::json{json_of(Vec3(m.row(0))), json_of(Vec3(m.row(1))), json_of(Vec3(m.row(2)))};
+}
+
 nlohmann::json to_json(const Evaluation& e, const Scenario& scenario) {
   nlohmann::json j;
   j["params"] = e.params;
@@ -87,8 +93,6 @@ nlohmann::json to_json(const Scenario& s) {
                   {"joint_limits", limits},
                   {"link_radius", s.link_radius}};
   } else {  // a general chain (robot.joints or URDF): each joint's origin, axis and type
-    auto v3 = [](const Vec3& v) { return nlohmann::json{v.x(), v.y(), v.z()}; };
-    auto m3 = [&](const Mat3& m) { return nlohmann::json{v3(m.row(0)), v3(m.row(1)), v3(m.row(2))}; };
     nlohmann::json joints = nlohmann::json::array();
     for (const ChainJoint& joint : s.robot.joints())
       joints.push_back({{"name", joint.name},
@@ -96,12 +100,12 @@ nlohmann::json to_json(const Scenario& s) {
                                  : joint.type == JointType::continuous ? "continuous"
                                                                        : "revolute"},
                         {"child", joint.child},
-                        {"xyz", v3(joint.origin.translation)},
-                        {"rotation", m3(joint.origin.rotation)},
-                        {"axis", v3(joint.axis)}});
+                        {"xyz", json_of(joint.origin.translation)},
+                        {"rotation", json_of(joint.origin.rotation)},
+                        {"axis", json_of(joint.axis)}});
     j["robot"] = {{"base", s.robot.links().front().name},
                   {"joints", joints},
-                  {"tool", {{"xyz", v3(s.robot.tool().translation)}, {"rotation", m3(s.robot.tool().rotation)}}},
+                  {"tool", {{"xyz", json_of(s.robot.tool().translation)}, {"rotation", json_of(s.robot.tool().rotation)}}},
                   {"joint_limits", limits},
                   {"link_radius", s.link_radius}};
   }
@@ -129,20 +133,18 @@ nlohmann::json to_json(const Scenario& s) {
   if (const FamilyInfo& family = family_info(s.trajectory.kind); !family.count_key.empty())
     j["trajectory"] = {{"type", family.name}, {family.count_key, s.trajectory.coefficients}};
   nlohmann::json obstacles = nlohmann::json::array();
-  auto vec = [](const Vec3& v) { return nlohmann::json{v.x(), v.y(), v.z()}; };
-  auto mat = [&](const Mat3& m) { return nlohmann::json{vec(m.row(0)), vec(m.row(1)), vec(m.row(2))}; };
   for (const auto& o : s.obstacles) {
-    nlohmann::json item{{"type", shape_name(o)}, {"center", vec(obstacle_center(o))}};
+    nlohmann::json item{{"type", shape_name(o)}, {"center", json_of(obstacle_center(o))}};
     std::visit(Overloaded{
                    [&](const Box& box) {
-                     item["size"] = vec(box.size);
-                     item["rotation"] = mat(box.rotation);
+                     item["size"] = json_of(box.size);
+                     item["rotation"] = json_of(box.rotation);
                    },
                    [&](const Sphere& sphere) { item["radius"] = sphere.radius; },
                    [&](const Cylinder& c) {
                      item["radius"] = c.radius;
                      item["length"] = c.length;
-                     item["rotation"] = mat(c.rotation);
+                     item["rotation"] = json_of(c.rotation);
                    },
                },
                o);

@@ -9,6 +9,9 @@
 namespace sextic::cli {
 
 nlohmann::json number_or_null(double value);
+// [x, y, z], and a rotation as three rows of three.
+nlohmann::json json_of(const Vec3& v);
+nlohmann::json json_of(const Mat3& m);
 nlohmann::json to_json(const Evaluation& evaluation, const Scenario& scenario);
 nlohmann::json to_json(const Scenario& scenario);
 nlohmann::json to_json(const OptionValue& value);

@@ -20,8 +20,6 @@ namespace {
 // Positions are rounded to 0.1 um: far below anything visible, and it halves the page's size.
 double round_mm(double x) { return std::round(x * 1e4) / 1e4; }
 
-nlohmann::json vec(const Vec3& v) { return nlohmann::json{v.x(), v.y(), v.z()}; }
-
 // The checker's superquadric of each obstacle, for drawing (SuperquadricChecker::surface): the
 // conservative variant's scaled one when the checker is conservative. For a robot with capsules the
 // checker keeps one copy per capsule radius: the one drawn is not inflated (link_radius is 0
@@ -31,7 +29,7 @@ nlohmann::json superquadrics(const Scenario& s, const CollisionChecker& checker)
   const bool conservative = checker.measure() == ClearanceMeasure::conservative;
   for (const Obstacle& o : s.obstacles) {
     const SuperquadricChecker::Surface surface = SuperquadricChecker::surface(o, s.link_radius, conservative);
-    out.push_back({{"half", vec(surface.half)}, {"exponent", surface.exponent}});
+    out.push_back({{"half", json_of(surface.half)}, {"exponent", surface.exponent}});
   }
   return out;
 }
@@ -185,7 +183,7 @@ nlohmann::json view_data(const TrajectoryProblem& problem, const nlohmann::json&
   auto closest_pair = [&](std::size_t k, int link, int obstacle) -> nlohmann::json {
     if (link < 0 || obstacle < 0) return nullptr;
     const ClosestPoints pair = closest_points(problem, g, times[k], link, obstacle);
-    return {{"link_point", vec(pair.link_point)}, {"obstacle_point", vec(pair.obstacle_point)}};
+    return {{"link_point", json_of(pair.link_point)}, {"obstacle_point", json_of(pair.obstacle_point)}};
   };
   auto sample_of = [&](double time) {
     std::size_t best = 0;

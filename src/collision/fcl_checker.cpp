@@ -127,8 +127,9 @@ void require_finite(const Vec3& a, const Vec3& b) {
 }
 }  // namespace
 
-double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle, std::size_t group_index) const {
-  if (impl_->obstacles.empty()) return std::numeric_limits<double>::infinity();
+double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle, std::size_t group_index,
+                                   double cutoff) const {
+  if (impl_->obstacles.empty()) return cutoff;
   const Impl::Group& group = impl_->groups.at(group_index);
   require_finite(a, b);
   // The exact signed distance from the shapes' distance functions (closest_on_segment: closed
@@ -136,7 +137,7 @@ double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle,
   // agrees with it to GJK's tolerance, about 1e-6 mm (tests/test_collision.cpp), at several times
   // the cost; in contact it is minus the depth of the link's deepest point, which FCL 0.7 cannot
   // give safely (its EPA can fail an assertion and abort the process). FCL still decides contact.
-  double best = std::numeric_limits<double>::infinity();
+  double best = cutoff;
   if (group.tree.active()) {
     // A shape lies in its box: its distance is at least the gap to the link's box. Of equal
     // distances the lowest index is kept, as the loop below keeps it.
@@ -288,19 +289,9 @@ double FclChecker::time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds&
   impl_->links.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t g) {
     const double speed = link < speeds.link.size() ? speeds.link[link] : speeds.any_point;
     if (!(speed > 0.0)) return;  // a link at rest: its distance holds until the next check
-    const Impl::Group& group = impl_->groups[g];
-    const Vec3 &a = arm[i], &b = arm[j];
-    // segment_distance()'s search from the distance the link covers in `best`: obstacles farther
-    // than that cannot lower it.
+    // Obstacles farther than the link covers in `best` cannot lower it.
     const double reach = speed * best;
-    double d = reach;
-    auto measure = [&](std::size_t o) {
-      d = std::min(d, closest_on_segment(impl_->shapes[o], a, b, 1e-9).distance - group.radius);
-    };
-    if (group.tree.active())
-      group.tree.near(segment_box(a, b), group.radius, d, measure);
-    else
-      for (std::size_t o = 0; o < impl_->shapes.size(); ++o) measure(o);
+    const double d = segment_distance(arm[i], arm[j], nullptr, g, reach);
     // As distance_lower_bound(): a margin for the cylinders' search tolerance.
     if (d < reach) best = std::min(best, time_to_cover(d - 1e-3, speed));
   });

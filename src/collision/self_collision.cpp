@@ -109,10 +109,10 @@ double SelfCollisionChecker::time_lower_bound(std::span<const Vec3> arm, const L
     const LinkCapsule& a = capsules_[pairs_[p][0]];
     const LinkCapsule& b = capsules_[pairs_[p][1]];
     const Vec3 &a0 = arm[a.a], &a1 = arm[a.b], &b0 = arm[b.a], &b1 = arm[b.b];
-    // Every point of a segment is within half its length of its midpoint: a pair whose midpoints
-    // are too far apart to come within reach before `best` needs no exact distance.
+    // A pair whose midpoints are too far apart to come within reach before `best` needs no exact
+    // distance.
     const double reach = rate * best + a.radius + b.radius;
-    if (0.5 * ((a0 + a1) - (b0 + b1)).norm() - 0.5 * ((a1 - a0).norm() + (b1 - b0).norm()) > reach + 1e-6) continue;
+    if (segment_pair_distance_lower_bound(a0, a1, b0, b1) > reach + 1e-6) continue;
     // The segment distance is exact to rounding; the margin keeps it a bound.
     const double gap = segment_pair_distance(a0, a1, b0, b1).distance - a.radius - b.radius - 1e-6;
     best = std::min(best, time_to_cover(gap, rate));

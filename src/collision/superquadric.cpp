@@ -544,33 +544,11 @@ PoseClearance SuperquadricChecker::clearance_below(std::span<const Vec3> arm, do
   return best;
 }
 
-double SuperquadricChecker::time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const {
-  double best = std::numeric_limits<double>::infinity();
-  links_.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t group) {
-    const double speed = link < speeds.link.size() ? speeds.link[link] : speeds.any_point;
-    if (!(speed > 0.0)) return;  // a link at rest: its distance holds until the next check
-    const ShapeSet& set = sets_[group];
-    // distance_lower_bound()'s search for this link alone, from the distance it covers in `best`.
-    const double reach = speed * best;
-    double bound = reach;
-    if (set.tree.active()) {
-      set.tree.near(segment_box(arm[i], arm[j]), 1e-3, bound, [&](std::size_t k) {
-        bound = std::min(bound, segment_signed_distance(set.shapes[k].bound, arm[i], arm[j], 1e-3) - 1e-3);
-      });
-    } else {
-      for (const Shape& shape : set.shapes)
-        bound = std::min(bound, segment_signed_distance(shape.bound, arm[i], arm[j], 1e-3) - 1e-3);
-    }
-    if (bound < reach) best = std::min(best, time_to_cover(bound, speed));
-  });
-  return best;
-}
-
-double SuperquadricChecker::link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const {
-  // distance_lower_bound()'s search for one link.
-  const ShapeSet& set = sets_[links_.group_of(link)];
-  double bound = std::numeric_limits<double>::infinity();
+double SuperquadricChecker::link_distance_bound(const Vec3& a, const Vec3& b, const ShapeSet& set,
+                                                double cutoff) const {
+  double bound = cutoff;
   if (set.tree.active()) {
+    // The distance to `bound` is at least the gap between the segment's box and the cube.
     set.tree.near(segment_box(a, b), 1e-3, bound, [&](std::size_t k) {
       bound = std::min(bound, segment_signed_distance(set.shapes[k].bound, a, b, 1e-3) - 1e-3);
     });
@@ -580,19 +558,27 @@ double SuperquadricChecker::link_distance_lower_bound(std::size_t link, const Ve
   return bound;
 }
 
+double SuperquadricChecker::time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const {
+  double best = std::numeric_limits<double>::infinity();
+  links_.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t group) {
+    const double speed = link < speeds.link.size() ? speeds.link[link] : speeds.any_point;
+    if (!(speed > 0.0)) return;  // a link at rest: its distance holds until the next check
+    // Shapes farther than the link covers in `best` cannot lower it.
+    const double reach = speed * best;
+    const double bound = link_distance_bound(arm[i], arm[j], sets_[group], reach);
+    if (bound < reach) best = std::min(best, time_to_cover(bound, speed));
+  });
+  return best;
+}
+
+double SuperquadricChecker::link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const {
+  return link_distance_bound(a, b, sets_[links_.group_of(link)], std::numeric_limits<double>::infinity());
+}
+
 double SuperquadricChecker::distance_lower_bound(std::span<const Vec3> arm) const {
   double bound = std::numeric_limits<double>::infinity();
   links_.each(arm.size(), [&](std::size_t, std::size_t i, std::size_t j, std::size_t group) {
-    const ShapeSet& set = sets_[group];
-    if (set.tree.active()) {
-      // The distance to `bound` is at least the gap between the segment's box and the cube.
-      set.tree.near(segment_box(arm[i], arm[j]), 1e-3, bound, [&](std::size_t k) {
-        bound = std::min(bound, segment_signed_distance(set.shapes[k].bound, arm[i], arm[j], 1e-3) - 1e-3);
-      });
-      return;
-    }
-    for (const Shape& shape : set.shapes)
-      bound = std::min(bound, segment_signed_distance(shape.bound, arm[i], arm[j], 1e-3) - 1e-3);
+    bound = link_distance_bound(arm[i], arm[j], sets_[group], bound);
   });
   return bound;
 }

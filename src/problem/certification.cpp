@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sextic/model/detail/arm_batch.hpp"
+#include "sextic/model/obstacle_tree.hpp"
 #include "sextic/model/segment_distance.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 
@@ -215,18 +216,15 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
     x = {i, 0.0, std::numeric_limits<double>::quiet_NaN()};
     if (e < links) {
       const LinkCapsule& link = capsules_[e];
-      const Vec3 a = point(link.a, lane, earlier), b = point(link.b, lane, earlier);
-      const Aabb box = segment_box(a, b);
-      double g2 = std::numeric_limits<double>::infinity();
-      for (const Aabb& contact : boxes)
-        g2 = std::min(g2, (contact.lo - box.hi).cwiseMax(box.lo - contact.hi).cwiseMax(0.0).squaredNorm());
-      x.gap = std::sqrt(g2);
+      const Aabb box = segment_box(point(link.a, lane, earlier), point(link.b, lane, earlier));
+      x.gap = std::numeric_limits<double>::infinity();
+      for (const Aabb& contact : boxes) x.gap = std::min(x.gap, ObstacleTree::gap(contact, box));
     } else {
       const CapsulePair& pair = s.self_pairs[e - links];
       const LinkCapsule &u = capsules_[pair[0]], &v = capsules_[pair[1]];
-      const Vec3 u0 = point(u.a, lane, earlier), u1 = point(u.b, lane, earlier);
-      const Vec3 v0 = point(v.a, lane, earlier), v1 = point(v.b, lane, earlier);
-      x.gap = 0.5 * (((u0 + u1) - (v0 + v1)).norm() - (u1 - u0).norm() - (v1 - v0).norm()) - u.radius - v.radius;
+      x.gap = segment_pair_distance_lower_bound(point(u.a, lane, earlier), point(u.b, lane, earlier),
+                                                point(v.a, lane, earlier), point(v.b, lane, earlier)) -
+              u.radius - v.radius;
     }
     return x;
   };

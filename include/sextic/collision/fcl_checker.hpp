@@ -35,7 +35,10 @@ class FclChecker final : public CollisionChecker {
 
   // Signed distance (mm) between one link segment (with the radius of radius group `group`, see
   // ArmLinks; the link radius for the polyline) and all obstacles.
-  double segment_distance(const Vec3& a, const Vec3& b, int* obstacle = nullptr, std::size_t group = 0) const;
+  // The link's exact distance to the nearest obstacle, or `cutoff` when none is nearer (then
+  // `obstacle` is left as it was).
+  double segment_distance(const Vec3& a, const Vec3& b, int* obstacle = nullptr, std::size_t group = 0,
+                          double cutoff = std::numeric_limits<double>::infinity()) const;
 
   // Its entry for the checker registry (added by register_backends()).
   static CheckerEntry registry_entry();

@@ -110,6 +110,9 @@ class SuperquadricChecker final : public CollisionChecker {
   // The clearance loops of clearance(), clearance_lower_bound() and clearance_below() for one link.
   void link_clearance(const Vec3& a, const Vec3& b, std::size_t link, std::size_t group, PoseClearance& best) const;
   double link_lower_bound(const Vec3& a, const Vec3& b, const ShapeSet& set, double bound) const;
+  // distance_lower_bound()'s search for one link: the least distance to a shape's box below
+  // `cutoff` (less 1e-3 mm), or `cutoff`.
+  double link_distance_bound(const Vec3& a, const Vec3& b, const ShapeSet& set, double cutoff) const;
   void link_clearance_below(const Vec3& a, const Vec3& b, std::size_t link, std::size_t group, double cutoff,
                             PoseClearance& best, std::vector<std::size_t>& near) const;
 

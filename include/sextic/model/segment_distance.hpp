@@ -9,6 +9,12 @@
 
 namespace sextic {
 
+// A lower bound on the distance between segments [a0, a1] and [b0, b1], from their midpoints: every
+// point of a segment is within half its length of its midpoint (exact for two points).
+inline double segment_pair_distance_lower_bound(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1) {
+  return 0.5 * (((a0 + a1) - (b0 + b1)).norm() - (a1 - a0).norm() - (b1 - b0).norm());
+}
+
 // The closest points of segments [a0, a1] and [b0, b1]: a0 + s (a1 - a0) and b0 + t (b1 - b0).
 struct SegmentPairDistance {
   double distance = 0.0;

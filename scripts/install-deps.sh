@@ -10,6 +10,7 @@ packages=(
   libbenchmark-dev valgrind python3 python3-matplotlib python3-numpy
   python3-dev pybind11-dev python3-scipy python3-pandas python3-pytest
   liborocos-kdl-dev libkdl-parser-dev
+  libompl-dev ompl-demos
   clang libclang-rt-14-dev
   chromium
   parallel munge slurmctld slurmd slurm-client

@@ -4,6 +4,7 @@
 #   sextic_ipopt     Ipopt back end                                (SEXTIC_WITH_IPOPT)
 #   sextic_fcl       FCL collision checker                         (SEXTIC_WITH_FCL)
 #   sextic_pagmo     pagmo2 back end and the solver chain          (SEXTIC_WITH_PAGMO)
+#   sextic_ompl      OMPL planners                                 (SEXTIC_WITH_OMPL)
 #   sextic_backends  register_backends(): puts the built back ends in the registries
 #   sextic_bench     suites, runs, statistics, scenario generator
 
@@ -59,6 +60,7 @@ sextic_library(sextic_core core
   problem/problem.cpp
   problem/smooth_terms.cpp
   problem/trajectory_problem.cpp
+  problem/joint_space.cpp
   problem/geometry_report.cpp
   model/robot.cpp
   model/robot_batch.cpp
@@ -104,13 +106,19 @@ if(SEXTIC_WITH_FCL)
   sextic_library(sextic_fcl fcl collision/fcl_checker.cpp)
   target_link_libraries(sextic_fcl PUBLIC sextic_core PRIVATE fcl)
 endif()
+if(SEXTIC_WITH_OMPL)
+  sextic_library(sextic_ompl ompl optimizers/ompl_optimizer.cpp)
+  # OMPL 1.5's package gives include directories and library paths, not an imported target.
+  target_include_directories(sextic_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(sextic_ompl PUBLIC sextic_core PRIVATE ${OMPL_LIBRARIES})
+endif()
 if(SEXTIC_WITH_URDF)
   sextic_library(sextic_urdf urdf config/urdf_robot.cpp config/srdf_reader.cpp)
   target_link_libraries(sextic_urdf PUBLIC sextic_core PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
 endif()
 
 set(SEXTIC_BACKEND_TARGETS "")
-foreach(backend nlopt ipopt fcl pagmo urdf)
+foreach(backend nlopt ipopt fcl pagmo urdf ompl)
   if(TARGET sextic_${backend})
     list(APPEND SEXTIC_BACKEND_TARGETS sextic_${backend})
   endif()
@@ -129,11 +137,11 @@ sextic_library(sextic_bench bench
 )
 target_link_libraries(sextic_bench PUBLIC sextic_core PRIVATE yaml-cpp)
 
-# Installable package: find_package(sextic COMPONENTS core nlopt ipopt fcl pagmo backends bench); each
+# Installable package: find_package(sextic COMPONENTS core nlopt ipopt fcl pagmo urdf ompl backends bench); each
 # component has its own export set, so a consumer finds only the dependencies of what it asks for.
 include(CMakePackageConfigHelpers)
 set(SEXTIC_COMPONENTS core backends bench)
-foreach(backend nlopt ipopt fcl pagmo urdf)
+foreach(backend nlopt ipopt fcl pagmo urdf ompl)
   string(TOUPPER ${backend} upper)
   if(SEXTIC_WITH_${upper})
     list(APPEND SEXTIC_COMPONENTS ${backend})

@@ -17,6 +17,9 @@
 #if SEXTIC_WITH_FCL
 #include "sextic/collision/fcl_checker.hpp"
 #endif
+#if SEXTIC_WITH_OMPL
+#include "sextic/optimizers/ompl_optimizer.hpp"
+#endif
 #if SEXTIC_WITH_URDF
 #include "sextic/config/motionbenchmaker.hpp"
 #include "sextic/config/urdf.hpp"
@@ -44,6 +47,9 @@ void register_backends() {
     for (OptimizerEntry& entry : PagmoOptimizer::short_entries()) optimizers.add(std::move(entry));
     for (OptimizerEntry& entry : ParetoOptimizer::registry_entries()) optimizers.add(std::move(entry));
 #endif
+#if SEXTIC_WITH_OMPL
+    optimizers.add(OmplOptimizer::registry_entry());
+#endif
 #if SEXTIC_WITH_FCL
     checkers.add(FclChecker::registry_entry());
 #endif
@@ -67,6 +73,9 @@ std::vector<std::string> built_backends() {
 #endif
 #if SEXTIC_WITH_FCL
   names.emplace_back("fcl");
+#endif
+#if SEXTIC_WITH_OMPL
+  names.emplace_back("ompl");
 #endif
 #if SEXTIC_WITH_URDF
   names.emplace_back("urdf");

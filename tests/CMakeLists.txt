@@ -55,6 +55,7 @@ add_library(sextic_test_objects OBJECT
   test_position_limits.cpp
   test_extending.cpp
   test_motionbenchmaker.cpp
+  test_ompl.cpp
   test_violation.cpp
 )
 target_link_libraries(sextic_test_objects PUBLIC sextic::backends sextic::bench sextic_oracles Catch2::Catch2

@@ -11,7 +11,7 @@ namespace sextic {
 // Idempotent and thread-safe.
 void register_backends();
 
-// The back ends built in: any of "nlopt", "ipopt", "fcl".
+// The back ends built in: any of "nlopt", "ipopt", "pagmo", "fcl", "ompl", "urdf".
 std::vector<std::string> built_backends();
 
 }  // namespace sextic

@@ -38,6 +38,13 @@ std::optional<StopReason> Objective::budget_stop_reason() const {
   return std::nullopt;
 }
 
+void Objective::record_pose_checks(std::uint64_t poses, std::uint64_t per_evaluation) noexcept {
+  pose_checks_ += poses;
+  const std::uint64_t whole = pose_checks_ / std::max<std::uint64_t>(1, per_evaluation);
+  evaluations_ += static_cast<std::int64_t>(whole - pose_evaluations_);
+  pose_evaluations_ = whole;
+}
+
 bool Objective::done() const { return budget_stop_reason().has_value(); }
 
 void Objective::record(std::span<const double> x, double fitness) {

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -91,6 +92,12 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
       if (!(l->lower < l->upper)) throw std::invalid_argument("a joint's lower position limit must be below its upper");
       position_limits_[j] = PositionLimit{l->lower, l->upper, 0.5 * (l->lower + l->upper), 0.5 * (l->upper - l->lower)};
     }
+  // The joint space's range: each joint's limit, or a turn around its start and goal without one.
+  for (std::size_t j = 0; j < joints(); ++j) {
+    const std::optional<PositionLimit>& l = position_limits_[j];
+    range_lower_.push_back(l ? l->lower : std::min(scenario_.start[j], scenario_.goal[j]) - std::numbers::pi);
+    range_upper_.push_back(l ? l->upper : std::max(scenario_.start[j], scenario_.goal[j]) + std::numbers::pi);
+  }
   if (scenario_.position_limits == PositionLimits::continuous)
     position_terms_ = static_cast<std::size_t>(
         std::count_if(position_limits_.begin(), position_limits_.end(), [](const auto& l) { return l.has_value(); }));

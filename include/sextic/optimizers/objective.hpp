@@ -70,6 +70,13 @@ class Objective {
   // computed, and records it like any other.
   void record_evaluation(std::span<const double> x, double fitness) { record(x, fitness); }
 
+  // For planners that check poses rather than evaluate points (OMPL): `poses` more pose checks,
+  // counted toward the evaluation budget at `per_evaluation` poses to one evaluation (the poses one
+  // fitness evaluation checks, JointSpace::poses_per_evaluation()), so that a budget means the same
+  // work for a planner as for a GA. Whole evaluations only; the remainder carries to the next call.
+  void record_pose_checks(std::uint64_t poses, std::uint64_t per_evaluation) noexcept;
+  std::uint64_t pose_checks() const noexcept { return pose_checks_; }
+
   // True once the evaluation or time budget is spent or the target reached.
   bool done() const;
   // Evaluations left (max of int64 when unlimited), within the stage limit when one is set.
@@ -117,6 +124,7 @@ class Objective {
   std::chrono::steady_clock::time_point start_;
   double waiting_ = 0.0;
   std::int64_t evaluations_ = 0;
+  std::uint64_t pose_checks_ = 0, pose_evaluations_ = 0;  // record_pose_checks(): poses, and the evaluations they made
   std::int64_t stage_limit_ = 0;
   std::int64_t stage_ = 0, generation_offset_ = 0;
   double best_fitness_ = std::numeric_limits<double>::infinity();

@@ -14,10 +14,11 @@
 namespace sextic {
 
 class SmoothTerms;
+class JointSpace;
 
 // Capabilities are declared, as pagmo's problems declare get_nobj() and has_gradient(): a solver
 // or form asks the problem what it offers (objective_count(), constraint_count() and
-// has_constraint_jacobian(), smooth_side(), certified()) and never inspects its type.
+// has_constraint_jacobian(), smooth_side(), joint_space(), certified()) and never inspects its type.
 class Problem {
  public:
   virtual ~Problem() = default;
@@ -55,6 +56,10 @@ class Problem {
   // The smooth side of the problem (its smoothed cost and smooth constraint terms with gradients),
   // for gradient-based forms; nullptr when it has none.
   virtual const SmoothTerms* smooth_side() const noexcept { return nullptr; }
+
+  // Its joint space (poses, edges and the fit of a path back to a decision vector), for
+  // sampling-based planners; nullptr when it has none (sextic/problem/joint_space.hpp).
+  virtual const JointSpace* joint_space() const noexcept { return nullptr; }
 
   // Whether x is certified free of collision over the whole motion (continuous time), when the
   // problem can certify; nothing otherwise.

@@ -14,6 +14,7 @@
 
 #include "sextic/collision/checker.hpp"
 #include "sextic/problem/geometry_report.hpp"
+#include "sextic/problem/joint_space.hpp"
 #include "sextic/model/obstacle_tree.hpp"
 #include "sextic/problem/parameterization.hpp"
 #include "sextic/problem/problem.hpp"
@@ -110,7 +111,7 @@ struct PositionLimit {
   double centre = 0.0, half = 0.0;  // (lower + upper) / 2, (upper - lower) / 2
 };
 
-class TrajectoryProblem final : public Problem, public SmoothTerms {
+class TrajectoryProblem final : public Problem, public SmoothTerms, public JointSpace {
  public:
   // Uses the checker named in the scenario unless one is given.
   explicit TrajectoryProblem(Scenario scenario, std::unique_ptr<CollisionChecker> checker = nullptr);
@@ -166,6 +167,19 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
   std::vector<std::string> objective_names() const override { return {"f_theta (rad)", "f_c (mm)"}; }
   void objectives(std::span<const double> g, std::span<double> out) const override;
   const SmoothTerms* smooth_side() const noexcept override { return this; }
+  const JointSpace* joint_space() const noexcept override { return this; }
+
+  // Its joint space (sextic/problem/joint_space.hpp; src/problem/joint_space.cpp), for planners.
+  std::size_t joint_count() const noexcept override { return joints(); }
+  std::span<const double> position_lower() const noexcept override { return range_lower_; }
+  std::span<const double> position_upper() const noexcept override { return range_upper_; }
+  std::span<const double> start_pose() const noexcept override { return scenario_.start; }
+  std::span<const double> goal_pose() const noexcept override { return scenario_.goal; }
+  std::size_t poses_per_evaluation() const noexcept override { return scenario_.samples; }
+  bool pose_free(std::span<const double> q) const override;
+  EdgeCheck edge_free(std::span<const double> a, std::span<const double> b) const override;
+  PathFit fit_path(const JointPath& path, std::span<const std::pair<double, double>> emphasis = {}) const override;
+  double first_contact(std::span<const double> x) const override;
   // certify(g).collision_free.
   std::optional<bool> certified(std::span<const double> g) const override { return certify(g).collision_free; }
 
@@ -286,6 +300,7 @@ class TrajectoryProblem final : public Problem, public SmoothTerms {
   std::vector<double> pair_reach_;
   std::vector<LinkCapsule> capsules_;                          // capsules()
   std::vector<std::optional<PositionLimit>> position_limits_;  // per joint, from the robot
+  std::vector<double> range_lower_, range_upper_;             // position_lower(), position_upper()
   std::size_t position_terms_ = 0;                             // joints whose position limit is checked over the motion
   std::vector<Aabb> obstacle_bounds_;                          // per obstacle
   ObstacleTree obstacle_tree_;                                 // over obstacle_bounds_

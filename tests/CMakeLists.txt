@@ -173,6 +173,16 @@ endif()
 
 # The include graph against the layer order (scripts/check_layers.py, docs/extending.md).
 add_test(NAME include_layers COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
+# The bench's OMPL benchmark logs read back by OMPL's ompl_benchmark_statistics into a Planner
+# Arena database (skipped, exit 77, where ompl-demos is not installed).
+set(SEXTIC_ARENA_ARGS "")
+if(SEXTIC_WITH_OMPL)
+  set(SEXTIC_ARENA_ARGS --with-ompl)
+endif()
+add_test(NAME planner_arena_database
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_planner_arena.py $<TARGET_FILE:sextic_cli> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/planner_arena ${SEXTIC_ARENA_ARGS})
+set_tests_properties(planner_arena_database PROPERTIES SKIP_RETURN_CODE 77)
 # docs/extending.md's files, line counts and shape visits against the code.
 add_test(NAME extending_doc COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_extending_doc.py ${PROJECT_SOURCE_DIR})
 

@@ -12,8 +12,12 @@ scenarios:
   - ../motionbenchmaker/panda/table_pick_panda/table_pick_panda-000[1-3].yaml
   - ../motionbenchmaker/panda/table_under_pick_panda/table_under_pick_panda-000[1-3].yaml
 solvers:
-  # The recommended configuration first: CMA-ES from the straight joint-space line (x = 0, the
-  # B-spline's S-curve from start to goal; its population's first member).
+  # The recommended configuration first: OMPL's RRTConnect in joint space (edges certified in
+  # continuous time), its path shortcut, fitted to the B-spline and timed within the limits, refitted
+  # where the fit touches (docs/ompl.md); its pose checks count as evaluations, 101 to one.
+  - {label: ompl-rrtconnect, optimizer: ompl, options: {planner: RRTConnect}}
+  # CMA-ES from the straight joint-space line (x = 0, the B-spline's S-curve from start to goal; its
+  # population's first member).
   - {label: cmaes, optimizer: cmaes, options: {start: quintic}}
   # SADE from the same line for 70 % of the budget, then SLSQP from its best point.
   - label: sade-slsqp

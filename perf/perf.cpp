@@ -155,6 +155,68 @@ void BM_Fitness_PandaShelfCapsules(benchmark::State& state) {
 BENCHMARK(BM_Fitness_PandaShelfCapsules)->DenseRange(0, 2);
 #endif
 
+#if SEXTIC_WITH_URDF
+// A sampling planner's checks (JointSpace, docs/ompl.md) on a MotionBenchMaker problem: the
+// 59-sphere Panda with self-collision against box_panda-0001's 7 objects (fcl). 256 poses drawn
+// uniformly in the joint range, some free and some not (the label says how many are free).
+const sextic::TrajectoryProblem& mbm_box() {
+  static const sextic::TrajectoryProblem problem(
+      sextic::load_scenario(SEXTIC_SOURCE_DIR "/configs/motionbenchmaker/panda/box_panda/box_panda-0001.yaml"));
+  return problem;
+}
+std::vector<std::vector<double>> random_poses(const sextic::JointSpace& js, std::size_t count) {
+  sextic::Random random(1);
+  std::vector<std::vector<double>> poses(count, std::vector<double>(js.joint_count()));
+  for (auto& q : poses)
+    for (std::size_t j = 0; j < q.size(); ++j) q[j] = random.uniform(js.position_lower()[j], js.position_upper()[j]);
+  return poses;
+}
+
+void BM_PoseFree_MotionBenchMaker(benchmark::State& state) {
+  const sextic::JointSpace& js = *mbm_box().joint_space();
+  const auto poses = random_poses(js, 256);
+  std::size_t i = 0, free = 0;
+  for (const auto& q : poses) free += js.pose_free(q) ? 1 : 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(js.pose_free(poses[i]));
+    i = (i + 1) % poses.size();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  state.SetLabel("59 spheres, fcl, " + std::to_string(free) + " of 256 poses free");
+}
+BENCHMARK(BM_PoseFree_MotionBenchMaker);
+
+// Edges of 0.3 rad (L2, about RRTConnect's default range here) from the start pose toward each
+// random pose, certified in continuous time at 0.5 mm; the label gives the poses checked per edge.
+void BM_EdgeFree_MotionBenchMaker(benchmark::State& state) {
+  const sextic::JointSpace& js = *mbm_box().joint_space();
+  const auto targets = random_poses(js, 64);
+  std::vector<std::vector<double>> ends;
+  const std::span<const double> a = js.start_pose();
+  for (const auto& t : targets) {
+    double length = 0.0;
+    for (std::size_t j = 0; j < t.size(); ++j) length += (t[j] - a[j]) * (t[j] - a[j]);
+    length = std::sqrt(length);
+    std::vector<double> b(t.size());
+    for (std::size_t j = 0; j < t.size(); ++j) b[j] = a[j] + 0.3 / length * (t[j] - a[j]);
+    ends.push_back(b);
+  }
+  std::uint64_t poses = 0, edges = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const sextic::EdgeCheck e = js.edge_free(a, ends[i]);
+    poses += e.poses;
+    ++edges;
+    i = (i + 1) % ends.size();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(poses));
+  state.SetLabel("0.3 rad edges from the start, " +
+                 std::to_string(static_cast<double>(poses) / static_cast<double>(std::max<std::uint64_t>(1, edges))) +
+                 " poses per edge (items: poses)");
+}
+BENCHMARK(BM_EdgeFree_MotionBenchMaker);
+#endif
+
 void BM_Fitness_Reference(benchmark::State& state) {
   const char* checker = kCheckers[state.range(0)];
   const auto& problem = paper(checker);

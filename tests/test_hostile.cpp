@@ -36,7 +36,9 @@ using sextic_test::kPaper;
 bool own_convergence_rule(const std::string& reason) {
   static const std::regex rule(
       "generations|stall_generations|xtol_reached|ftol_reached|roundoff_limited|"
-      "stalled: .* \\(converged\\)|non_finite_point: .*|(feasible|infeasible) after [0-9]+ round\\(s\\): .*");
+      "stalled: .* \\(converged\\)|non_finite_point: .*|(feasible|infeasible) after [0-9]+ round\\(s\\): .*|"
+      // OMPL's (docs/ompl.md): RRTConnect stops at its first path; the planner's own time; the attempts.
+      "path found|no path within the planner's time|invalid (start|goal)|path found, but no fit of it is feasible after [0-9]+ attempt\\(s\\)");
   return std::regex_match(reason, rule);
 }
 

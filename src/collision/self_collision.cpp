@@ -4,7 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <string>
+
+#include "sextic/model/obstacle_tree.hpp"
 
 namespace sextic {
 
@@ -62,6 +66,31 @@ SelfCollisionChecker::SelfCollisionChecker(std::unique_ptr<CollisionChecker> inn
   for (const CapsulePair& p : pairs_)
     if (p[0] >= capsules_.size() || p[1] >= capsules_.size() || p[0] == p[1])
       throw std::invalid_argument("a self-collision pair names no capsule of the arm");
+  std::vector<std::string> names;
+  for (const LinkCapsule& c : capsules_) {
+    auto it = std::find(names.begin(), names.end(), c.link);
+    group_of_.push_back(static_cast<std::size_t>(it - names.begin()));
+    if (it == names.end()) names.push_back(c.link);
+  }
+  groups_ = names.size();
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const std::size_t g0 = std::min(group_of_[pairs_[p][0]], group_of_[pairs_[p][1]]);
+    const std::size_t g1 = std::max(group_of_[pairs_[p][0]], group_of_[pairs_[p][1]]);
+    auto it = std::find_if(blocks_.begin(), blocks_.end(), [&](const Block& b) { return b.g0 == g0 && b.g1 == g1; });
+    if (it == blocks_.end()) it = blocks_.insert(blocks_.end(), Block{g0, g1, {}});
+    it->pairs.push_back(p);
+  }
+}
+
+void SelfCollisionChecker::group_boxes(std::span<const Vec3> arm, std::vector<Aabb>& boxes) const {
+  const double inf = std::numeric_limits<double>::infinity();
+  boxes.assign(groups_, Aabb{Vec3::Constant(inf), Vec3::Constant(-inf)});
+  for (std::size_t c = 0; c < capsules_.size(); ++c) {
+    const LinkCapsule& k = capsules_[c];
+    Aabb& box = boxes[group_of_[c]];
+    box.lo = box.lo.cwiseMin((arm[k.a].cwiseMin(arm[k.b]).array() - k.radius).matrix());
+    box.hi = box.hi.cwiseMax((arm[k.a].cwiseMax(arm[k.b]).array() + k.radius).matrix());
+  }
 }
 
 PoseClearance SelfCollisionChecker::self_clearance(std::span<const Vec3> arm) const {
@@ -76,7 +105,26 @@ PoseClearance SelfCollisionChecker::self_clearance(std::span<const Vec3> arm) co
 }
 
 bool SelfCollisionChecker::in_collision(std::span<const Vec3> arm) const {
-  return inner_->in_collision(arm) || self_clearance(arm).clearance <= 0.0;
+  if (inner_->in_collision(arm)) return true;
+  // self_clearance(arm).clearance <= 0, block by block up to the first contact: two links whose
+  // boxes (grown by the radii) are apart hold no pair in contact; within a block, a pair whose
+  // midpoint bound (a lower bound on the segments' distance, to rounding) leaves room for both
+  // radii cannot be in contact either. The rest get the exact distance: the verdict is the exact
+  // test's.
+  thread_local std::vector<Aabb> boxes;
+  group_boxes(arm, boxes);
+  for (const Block& block : blocks_) {
+    if (ObstacleTree::gap(boxes[block.g0], boxes[block.g1]) > 1e-6) continue;
+    for (const std::size_t index : block.pairs) {
+      const CapsulePair& p = pairs_[index];
+      const LinkCapsule& a = capsules_[p[0]];
+      const LinkCapsule& b = capsules_[p[1]];
+      const Vec3 &a0 = arm[a.a], &a1 = arm[a.b], &b0 = arm[b.a], &b1 = arm[b.b];
+      if (segment_pair_distance_lower_bound(a0, a1, b0, b1) - a.radius - b.radius > 1e-6) continue;
+      if (segment_pair_distance(a0, a1, b0, b1).distance - a.radius - b.radius <= 0.0) return true;
+    }
+  }
+  return false;
 }
 
 PoseClearance SelfCollisionChecker::clearance(std::span<const Vec3> arm) const {
@@ -103,19 +151,31 @@ double SelfCollisionChecker::distance_lower_bound(std::span<const Vec3> arm) con
 
 double SelfCollisionChecker::time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const {
   double best = inner_->time_lower_bound(arm, speeds);
-  for (std::size_t p = 0; p < pairs_.size(); ++p) {
-    const double rate = p < speeds.pair.size() ? speeds.pair[p] : 2.0 * speeds.any_point;
-    if (!(rate > 0.0)) continue;  // the two links move as one body: their gap does not change
-    const LinkCapsule& a = capsules_[pairs_[p][0]];
-    const LinkCapsule& b = capsules_[pairs_[p][1]];
-    const Vec3 &a0 = arm[a.a], &a1 = arm[a.b], &b0 = arm[b.a], &b1 = arm[b.b];
-    // A pair whose midpoints are too far apart to come within reach before `best` needs no exact
-    // distance.
-    const double reach = rate * best + a.radius + b.radius;
-    if (segment_pair_distance_lower_bound(a0, a1, b0, b1) > reach + 1e-6) continue;
-    // The segment distance is exact to rounding; the margin keeps it a bound.
-    const double gap = segment_pair_distance(a0, a1, b0, b1).distance - a.radius - b.radius - 1e-6;
-    best = std::min(best, time_to_cover(gap, rate));
+  // The least time over the pairs, whatever their order (a minimum), so block by block: two links
+  // whose boxes (grown by the radii) are farther apart than their fastest pair covers before `best`
+  // hold no pair that could lower it.
+  thread_local std::vector<Aabb> boxes;
+  group_boxes(arm, boxes);
+  auto rate_of = [&](std::size_t p) { return p < speeds.pair.size() ? speeds.pair[p] : 2.0 * speeds.any_point; };
+  for (const Block& block : blocks_) {
+    double fastest = 0.0;
+    for (const std::size_t p : block.pairs) fastest = std::max(fastest, rate_of(p));
+    if (!(fastest > 0.0)) continue;
+    if (ObstacleTree::gap(boxes[block.g0], boxes[block.g1]) > fastest * best + 1e-6) continue;
+    for (const std::size_t p : block.pairs) {
+      const double rate = rate_of(p);
+      if (!(rate > 0.0)) continue;  // the two links move as one body: their gap does not change
+      const LinkCapsule& a = capsules_[pairs_[p][0]];
+      const LinkCapsule& b = capsules_[pairs_[p][1]];
+      const Vec3 &a0 = arm[a.a], &a1 = arm[a.b], &b0 = arm[b.a], &b1 = arm[b.b];
+      // A pair whose midpoints are too far apart to come within reach before `best` needs no exact
+      // distance.
+      const double reach = rate * best + a.radius + b.radius;
+      if (segment_pair_distance_lower_bound(a0, a1, b0, b1) > reach + 1e-6) continue;
+      // The segment distance is exact to rounding; the margin keeps it a bound.
+      const double gap = segment_pair_distance(a0, a1, b0, b1).distance - a.radius - b.radius - 1e-6;
+      best = std::min(best, time_to_cover(gap, rate));
+    }
   }
   return best;
 }

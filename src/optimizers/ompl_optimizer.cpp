@@ -489,10 +489,12 @@ StopReason OmplOptimizer::minimize(Objective& objective, std::uint64_t seed) {
   };
 
   // Another attempt only while the budget lasts (a plan the budget ended is not tried again).
-  for (std::int64_t i = 0; i < s.attempts && !objective.done() && !out_of_budget(); ++i)
-    if (attempt(i)) break;
+  std::int64_t attempts = 0;
+  while (attempts < s.attempts && !objective.done() && !out_of_budget())
+    if (attempt(attempts++)) break;
   if (reason.detail == "path found" && !objective.best_point().empty() && !problem.feasible(objective.best_point()))
-    reason = {StopCause::failed, "path found, but no fit of it is feasible"};
+    reason = {StopCause::failed, "path found, but no fit of it is feasible after " + std::to_string(attempts) +
+                                     " attempt(s)"};
   report["pose_checks"] = counter.poses.load();
   report["state_checks"] = counter.states.load();
   report["edge_checks"] = counter.edges.load();

@@ -4,6 +4,7 @@
 // segments, less both radii) whatever the checker, so the measure is the same for every checker.
 
 #include <memory>
+#include <vector>
 
 #include "sextic/collision/checker.hpp"
 #include "sextic/model/segment_distance.hpp"
@@ -46,6 +47,18 @@ class SelfCollisionChecker final : public CollisionChecker {
   std::unique_ptr<CollisionChecker> inner_;
   std::vector<LinkCapsule> capsules_;
   std::vector<CapsulePair> pairs_;
+  // The capsules by the link they belong to (LinkCapsule::link), and the pairs by the two links
+  // they join: a pose's per-link boxes clear a whole block of pairs at once (in_collision(),
+  // time_lower_bound()), as for the spherized Panda's 59 spheres on 10 links.
+  std::vector<std::size_t> group_of_;  // per capsule
+  std::size_t groups_ = 0;
+  struct Block {
+    std::size_t g0 = 0, g1 = 0;
+    std::vector<std::size_t> pairs;  // indices into pairs_
+  };
+  std::vector<Block> blocks_;
+  // Per group, the box of its capsules' ends grown by their radii, at `arm`.
+  void group_boxes(std::span<const Vec3> arm, std::vector<Aabb>& boxes) const;
   // Which lanes of a block may hold a contact of two capsules (vector loops, in the instruction
   // set instruction_set() picks).
   void (*may_touch_)(const ArmBatch&, const LinkCapsule&, const LinkCapsule&, double, std::size_t, double*);

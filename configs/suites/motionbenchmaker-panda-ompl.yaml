@@ -1,0 +1,20 @@
+# OMPL's RRTConnect on every valid MotionBenchMaker Panda problem (349 of 350, the spherized Panda;
+# docs/ompl.md, docs/motionbenchmaker.md): the planner's path fitted to each scenario's B-spline and
+# judged by the same exact evaluation as every solver's, one seed, 3,000 evaluations per run (pose
+# checks at 101 to one evaluation). Minutes, where the optimizers' full suite takes hours.
+name: motionbenchmaker-panda-ompl
+seed: 2024
+seeds: 1
+scenarios:
+  - ../motionbenchmaker/panda/bookshelf_small_panda/bookshelf_small_panda-*.yaml
+  - ../motionbenchmaker/panda/bookshelf_tall_panda/bookshelf_tall_panda-*.yaml
+  - ../motionbenchmaker/panda/bookshelf_thin_panda/bookshelf_thin_panda-*.yaml
+  - ../motionbenchmaker/panda/box_panda/box_panda-*.yaml
+  - ../motionbenchmaker/panda/cage_panda/cage_panda-*.yaml
+  - ../motionbenchmaker/panda/table_pick_panda/table_pick_panda-*.yaml
+  - ../motionbenchmaker/panda/table_under_pick_panda/table_under_pick_panda-*.yaml
+solvers:
+  - {label: ompl-rrtconnect, optimizer: ompl, options: {planner: RRTConnect}}
+budgets:
+  - {max_evaluations: 3000}
+checkpoints: [300, 3000]

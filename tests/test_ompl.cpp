@@ -244,3 +244,31 @@ TEST_CASE("ompl: other planners solve an open table problem, reproducibly where 
       CHECK(a.evaluation.feasible);
   }
 }
+
+TEST_CASE("ompl as a chain's first stage: the next stage (the GA, SADE) starts from its fitted point") {
+  if (!has_mbm_backends() || !sextic_test::has_backend("ompl")) return;
+  const TrajectoryProblem problem(load_scenario(kMbm / "bookshelf_thin_panda/bookshelf_thin_panda-0002.yaml"));
+  // The chain's first stage runs with the seed the chain derives for it (chain.cpp) and 80 % of the
+  // budget: the same run as this one.
+  const OptimizerResult alone = plan(problem, "ompl", {}, 320, 1 + 0x9e3779b97f4a7c15ULL);
+  REQUIRE(alone.evaluation.feasible);
+  std::vector<std::string> next_stages{"ga"};
+  if (sextic_test::has_backend("pagmo")) next_stages.emplace_back("sade");
+  for (const std::string& next : next_stages) {
+    INFO(next);
+    RawOptions stages =
+        raw({{"stages.0.optimizer", "ompl"}, {"stages.0.share", "0.8"}, {"stages.1.optimizer", next.c_str()}});
+    stages["stages.1.generations"] = RawOption{"1", {}};
+    const OptimizerResult chained = plan(problem, "chain", stages, 400);
+    // The next stage starts at the OMPL stage's point: the chain can only be as good or better, and
+    // stays feasible.
+    CHECK(chained.evaluation.feasible);
+    CHECK(chained.evaluation.fitness <= alone.evaluation.fitness);
+    CHECK(chained.evaluations > alone.evaluations);
+    // The next stage's initial population holds the fitted point: its generation 0 (the first
+    // generation recorded; OMPL records none) is already as good (random members are infeasible here).
+    REQUIRE_FALSE(chained.generations.empty());
+    CHECK(chained.generations.front().best_fitness <= alone.evaluation.fitness);
+    CHECK(alone.evaluation.fitness < 0.0);
+  }
+}

@@ -131,6 +131,8 @@ StopReason GeneticAlgorithm::minimize(Objective& objective, std::uint64_t seed) 
   // Drawn like the others, then replaced, so that the rest of the population does not change.
   if (s.start == GaStart::quintic)
     for (std::size_t j = 0; j < n; ++j) population[0][j] = std::clamp(0.0, lo[j], hi[j]);
+  if (s.start == GaStart::best && objective.best_point().size() == n)
+    for (std::size_t j = 0; j < n; ++j) population[0][j] = std::clamp(objective.best_point()[j], lo[j], hi[j]);
   std::vector<double> scores(size);
   objective.evaluate_batch(population, scores);
   objective.record_generation(0, scores);
@@ -281,9 +283,11 @@ const SettingsTable<GaSettings>& GeneticAlgorithm::settings_table() {
                  1e7)
         .real("function_tolerance", &S::function_tolerance, "relative improvement that counts for the stall test", 0,
               1)
-        .choice("start", &S::start, Choices<GaStart>{{"random", GaStart::random}, {"quintic", GaStart::quintic}},
+        .choice("start", &S::start,
+                Choices<GaStart>{{"random", GaStart::random}, {"quintic", GaStart::quintic}, {"best", GaStart::best}},
                 "initial population: uniform in the bounds, or its first member at x = 0 (G = 0; a B-spline's "
-                "S-curve on the straight joint-space line), clamped to the bounds");
+                "S-curve on the straight joint-space line), or at the best point so far (a chain's earlier stage; a "
+                "chain sets it for a later GA stage), clamped to the bounds");
     return t;
   }();
   return table;

@@ -24,8 +24,9 @@ enum class GaScaling { rank, proportional };
 enum class GaCrossover { scattered, intermediate, arithmetic };
 enum class GaMutation { adaptive_feasible, gaussian };
 // The initial population: uniform in the bounds (the paper's), or with its first member at the
-// family's zero point (G = 0, the quintic; a B-spline's S-curve along the straight joint-space line).
-enum class GaStart { random, quintic };
+// family's zero point (G = 0, the quintic; a B-spline's S-curve along the straight joint-space line),
+// or at the best point so far (a chain's earlier stage, e.g. OMPL's fitted path; uniform when none).
+enum class GaStart { random, quintic, best };
 
 // The defaults are the paper's (MATLAB's) settings; settings_table() declares each option once.
 struct GaSettings {

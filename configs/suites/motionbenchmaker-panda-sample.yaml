@@ -1,5 +1,5 @@
 # Three problems of each MotionBenchMaker Panda set (0001-0003; docs/motionbenchmaker.md), the full
-# suite's solvers and budget: 105 runs, about 8 min on 2 cores.
+# suite's solvers and budget: 126 runs, about 8 min on 2 cores.
 name: motionbenchmaker-panda-sample
 seed: 2024
 seeds: 1

@@ -385,13 +385,18 @@ StopReason OmplOptimizer::minimize(Objective& objective, std::uint64_t seed) {
 
   // The budget: the run's evaluations left, less a reserve for the fitted points' evaluations, at
   // JointSpace::poses_per_evaluation() pose checks to one evaluation; and the run's time.
+  // Set again at each attempt, from what the earlier attempts' checks and fits have left.
   const std::uint64_t per_evaluation = js.poses_per_evaluation();
-  const std::int64_t left = objective.remaining();
-  const std::int64_t reserve = std::min<std::int64_t>(1 + s.refits, std::max<std::int64_t>(1, left / 4));
-  const bool limited = left < std::numeric_limits<std::int64_t>::max();
-  const std::uint64_t pose_budget =
-      limited ? static_cast<std::uint64_t>(std::max<std::int64_t>(0, left - reserve)) * per_evaluation : 0;
-  if (limited) counter.cap = pose_budget;
+  const bool limited = objective.remaining() < std::numeric_limits<std::int64_t>::max();
+  std::uint64_t pose_budget = 0;
+  auto set_cap = [&] {
+    if (!limited) return;
+    const std::int64_t left = objective.remaining();
+    const std::int64_t reserve = std::min<std::int64_t>(1 + s.refits, std::max<std::int64_t>(1, left / 4));
+    pose_budget = counter.poses.load() + static_cast<std::uint64_t>(std::max<std::int64_t>(0, left - reserve)) * per_evaluation;
+    counter.cap = pose_budget;
+  };
+  set_cap();
   auto out_of_budget = [&] {
     return objective.done() || (limited && counter.poses.load(std::memory_order_relaxed) >= pose_budget);
   };
@@ -407,6 +412,7 @@ StopReason OmplOptimizer::minimize(Objective& objective, std::uint64_t seed) {
 
   // One attempt: plan, simplify, fit, judge, refit where the fit touches. True when the point is feasible.
   auto attempt = [&](std::int64_t index) {
+    set_cap();
     const auto planning = std::chrono::steady_clock::now();
     const std::uint64_t poses_before = counter.poses.load();
     ob::PlannerPtr planner = info.make(si, mixed_seed(seed, 1000 * static_cast<std::uint64_t>(index) + 1));
@@ -459,11 +465,13 @@ StopReason OmplOptimizer::minimize(Objective& objective, std::uint64_t seed) {
 
     // The fit, judged by the exact evaluation and counted like any solver's point; where its motion
     // touches an obstacle (the family cannot follow the path exactly), refit with more weight there.
+    // Feasible points have a negative fitness (-1/cost, docs/problem.md) and infeasible ones 0 or
+    // more, so only a negative one is asked again (the evaluation's own verdict, not counted).
+    auto judged_feasible = [&](const PathFit& f) { return objective(f.x) < 0.0 && problem.feasible(f.x); };
     PathFit fit = js.fit_path(path);
-    (void)objective(fit.x);
+    bool feasible = judged_feasible(fit);
     std::vector<std::pair<double, double>> emphasis;
     std::int64_t refits = 0;
-    bool feasible = problem.feasible(fit.x);  // the evaluation's own verdict, not counted again
     for (; solved && !feasible && refits < s.refits && !objective.done(); ++refits) {
       const double contact = js.first_contact(fit.x);
       if (contact < 0.0) break;  // certified free, infeasible for another reason (a limit): no weight helps
@@ -475,8 +483,7 @@ StopReason OmplOptimizer::minimize(Objective& objective, std::uint64_t seed) {
       else
         emphasis.emplace_back(contact, kFirstWeight);
       fit = js.fit_path(path, emphasis);
-      (void)objective(fit.x);
-      feasible = problem.feasible(fit.x);
+      feasible = judged_feasible(fit);
     }
     a["fit"] = {{"max_deviation_rad", fit.max_deviation},
                 {"duration", fit.duration},
@@ -508,12 +515,18 @@ OptimizerEntry OmplOptimizer::registry_entry() {
   configure_ompl_once();
   OptimizerEntry entry;
   entry.name = "ompl";
+  // Each planner with the parameters it takes (as planner.NAME), as OMPL declares them.
   std::string names;
-  for (const PlannerInfo& p : planners()) names += (names.empty() ? "" : ", ") + p.name + (p.reproducible ? "" : "*");
+  for (const PlannerInfo& p : planners()) {
+    std::string parameters;
+    for (const std::string& name : planner_parameters(p.name)) parameters += (parameters.empty() ? "" : " ") + name;
+    names += (names.empty() ? "" : "; ") + p.name + (p.reproducible ? "" : "*") + " (" + parameters + ")";
+  }
   entry.description =
       "OMPL's geometric planners in the joint space (edges certified in continuous time), the path simplified, "
-      "fitted to the trajectory family and timed within the limits; planners: " +
-      names + " (*: not reproducible from the seed); their parameters as planner.NAME";
+      "fitted to the trajectory family and timed within the limits; planners, with their parameters as "
+      "planner.NAME: " +
+      names + " (*: not reproducible from the seed)";
   entry.options = settings_table().specs();
   entry.passthrough_prefix = "planner.";
   entry.make = [](const Options& o) { return std::make_unique<OmplOptimizer>(o); };

@@ -23,7 +23,7 @@ struct OmplSettings {
   PathSimplification simplify = PathSimplification::full;
   double simplify_time = 1.0;  // s, the simplifier's own limit (0: none)
   std::int64_t refits = 30;    // weighted refits where the fitted motion is in contact (one evaluation each)
-  std::int64_t attempts = 3;   // plans (each from its own stream of the seed) until a fit is feasible
+  std::int64_t attempts = 8;   // plans (each from its own stream of the seed) until a fit is feasible
   bool smooth = false;         // OMPL's B-spline smoothing after the simplification (each change certified)
 };
 

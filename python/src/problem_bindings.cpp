@@ -210,7 +210,7 @@ while C++ computes.)")
           "end_effector",
           [](const ProblemHandle& h, const DoubleArray& q) -> py::object {
             const Robot& robot = get(h).scenario().robot;
-            const std::size_t n = get(h).dimension();
+            const std::size_t n = robot.dof();  // joint angles, not the decision vector
             auto tip = [&](const double* row, double* out) {
               const Vec3 p = robot.end_effector({row, n});
               out[0] = p.x(), out[1] = p.y(), out[2] = p.z();
@@ -231,7 +231,7 @@ while C++ computes.)")
           "arm_points",
           [](const ProblemHandle& h, const DoubleArray& q) {
             const Robot& robot = get(h).scenario().robot;
-            const auto x = as_vector(q, get(h).dimension(), "q");
+            const auto x = as_vector(q, robot.dof(), "q");
             std::vector<Vec3> points(robot.arm_point_count());
             robot.arm_points(x, points);
             auto out = matrix(points.size(), 3);
@@ -242,6 +242,42 @@ while C++ computes.)")
           py::arg("q"),
           "The arm's points (mm) at joint angles q: the polyline (base to end effector), then, for a robot with "
           "capsules, their ends and the spheres' centres.")
+      .def(
+          "fk",
+          [](const ProblemHandle& h, const DoubleArray& q) {
+            // As `sextic fk CONFIG --q ... --json`: the tool point, every moving joint's frame and
+            // every link's pose (origin mm, rotation 3x3), in the base frame.
+            const Robot& robot = get(h).scenario().robot;
+            const std::size_t n = robot.dof();
+            const auto x = as_vector(q, n, "q");
+            std::vector<Rigid> frames(n);
+            robot.forward_kinematics(x, frames);
+            auto point = [](const Vec3& v) {
+              py::array_t<double> out(3);
+              for (int k = 0; k < 3; ++k) out.mutable_data()[k] = v[k];
+              return out;
+            };
+            auto rotation = [](const Mat3& r) {
+              auto out = matrix(3, 3);
+              for (int i = 0; i < 3; ++i)
+                for (int k = 0; k < 3; ++k) out.mutable_data()[3 * i + k] = r(i, k);
+              return out;
+            };
+            py::list frame_list, link_list;
+            for (const Rigid& f : frames)
+              frame_list.append(py::dict(py::arg("origin") = point(f.translation), py::arg("rotation") = rotation(f.rotation)));
+            for (std::size_t i = 0; i < robot.links().size(); ++i) {
+              const Rigid pose = robot.link_pose(frames, i);
+              link_list.append(py::dict(py::arg("name") = robot.links()[i].name, py::arg("frame") = robot.links()[i].frame,
+                                        py::arg("origin") = point(pose.translation),
+                                        py::arg("rotation") = rotation(pose.rotation)));
+            }
+            return py::dict(py::arg("tool") = point(robot.end_effector(x)), py::arg("frames") = frame_list,
+                            py::arg("links") = link_list);
+          },
+          py::arg("q"),
+          "Forward kinematics at joint angles q (n,), as `sextic fk --json`: {'tool': (3,) mm, 'frames': [{'origin', "
+          "'rotation'}] per moving joint, 'links': [{'name', 'frame', 'origin', 'rotation'}]}, in the base frame.")
 
       // The forms, each through an Objective of its own (uncounted by any run); inside a solver use
       // the objective's methods, which count.

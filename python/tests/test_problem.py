@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import sextic
-from conftest import PAPER, PAPER_G, run_cli
+from conftest import PAPER, PAPER_G, cli_json, run_cli
 
 # The paper scenario written out as a dict with the config's schema (configs/paper.yaml).
 PAPER_DICT = {
@@ -183,6 +183,43 @@ def test_end_effector_path_length_is_f_c(paper, paper_g):
     arm = paper.arm_points(q[0])
     np.testing.assert_allclose(arm[-1], tips[0], atol=1e-9)
     np.testing.assert_allclose(arm[0], [0, 0, 0], atol=1e-12)
+
+
+def test_fk_matches_the_cli_and_the_end_effector(paper, paper_g):
+    # Python's fk is the CLI's `sextic fk --json`, and its tool point is end_effector's.
+    q = [0.3, 0.7, 1.1, -0.4, 0.2, 0.5]
+    fk = paper.fk(q)
+    np.testing.assert_array_equal(fk["tool"], paper.end_effector(q))
+    assert len(fk["frames"]) == 6
+    cli = cli_json("fk", PAPER, "--q", ",".join(map(str, q)), "--json")
+    np.testing.assert_allclose(fk["tool"], cli["tool"], rtol=0, atol=1e-12)
+    for mine, theirs in zip(fk["frames"], cli["frames"]):
+        np.testing.assert_allclose(mine["origin"], theirs["origin"], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(mine["rotation"], theirs["rotation"], rtol=0, atol=1e-12)
+    assert [l["name"] for l in fk["links"]] == [l["name"] for l in cli["links"]]
+    # The paper arm's first joint (modified DH, d = 144 mm, about z): frame 1's origin is (0, 0, 144)
+    # and its rotation turns x by q1 about z, by hand.
+    np.testing.assert_allclose(fk["frames"][0]["origin"], [0, 0, 144], atol=1e-12)
+    c, s = math.cos(q[0]), math.sin(q[0])
+    np.testing.assert_allclose(fk["frames"][0]["rotation"], [[c, -s, 0], [s, c, 0], [0, 0, 1]], atol=1e-12)
+    with pytest.raises(ValueError):
+        paper.fk([0.0] * 5)
+
+
+def test_kinematics_take_joint_angles_not_the_decision_vector():
+    # A B-spline problem with a free duration has 57 decision variables for 7 joints: the
+    # kinematics take the 7 angles.
+    if not {"urdf", "fcl"} <= set(sextic.built_backends()):
+        pytest.skip("needs the URDF and FCL back ends")
+    problem = sextic.Problem.from_yaml(
+        PAPER.parent / "motionbenchmaker/panda/box_panda/box_panda-0001.yaml")
+    assert problem.dimension == 57
+    start = [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
+    tip = problem.end_effector(start)
+    assert tip.shape == (3,)
+    np.testing.assert_array_equal(problem.fk(start)["tool"], tip)
+    assert problem.arm_points(start).shape[1] == 3
+    assert problem.end_effector(np.array([start, start])).shape == (2, 3)
 
 
 def test_constrained_form(paper, paper_g):

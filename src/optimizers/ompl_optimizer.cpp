@@ -241,16 +241,6 @@ JointPath joint_path(const og::PathGeometric& path, std::size_t n) {
   return out;
 }
 
-double path_length(const JointPath& path) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    double d2 = 0.0;
-    for (std::size_t j = 0; j < path[i].size(); ++j) d2 += (path[i][j] - path[i - 1][j]) * (path[i][j] - path[i - 1][j]);
-    length += std::sqrt(d2);
-  }
-  return length;
-}
-
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -430,7 +420,7 @@ StopReason OmplOptimizer::minimize(Objective& objective, std::uint64_t seed) {
       auto& geometric = *pdef->getSolutionPath()->as<og::PathGeometric>();
       const JointPath raw = joint_path(geometric, n);
       a["raw_vertices"] = raw.size();
-      a["raw_length"] = path_length(raw);
+      a["raw_length"] = cumulative_lengths(raw).back();
       const auto simplifying = std::chrono::steady_clock::now();
       SeededSimplifier simplifier(si, mixed_seed(seed, 1000 * static_cast<std::uint64_t>(index) + 2));
       if (s.simplify == PathSimplification::shortcut && !out_of_budget()) {
@@ -443,7 +433,7 @@ StopReason OmplOptimizer::minimize(Objective& objective, std::uint64_t seed) {
       path = joint_path(geometric, n);
       a["simplify_seconds"] = seconds_since(simplifying);
       a["vertices"] = path.size();
-      a["length"] = path_length(path);
+      a["length"] = cumulative_lengths(path).back();
       reason = {StopCause::converged, "path found"};
     } else {
       // No path: the run's point is the straight line's, judged like any other (infeasible).

@@ -14,6 +14,16 @@
 
 namespace sextic {
 
+std::vector<double> cumulative_lengths(const JointPath& path) {
+  std::vector<double> cumulative(path.size(), 0.0);
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    double d2 = 0.0;
+    for (std::size_t j = 0; j < path[i].size(); ++j) d2 += (path[i][j] - path[i - 1][j]) * (path[i][j] - path[i - 1][j]);
+    cumulative[i] = cumulative[i - 1] + std::sqrt(d2);
+  }
+  return cumulative;
+}
+
 bool TrajectoryProblem::pose_free(std::span<const double> q) const {
   const std::size_t n = joints();
   if (q.size() != n) throw std::invalid_argument("a pose needs one angle per joint");
@@ -128,12 +138,7 @@ PathFit TrajectoryProblem::fit_path(const JointPath& path, std::span<const std::
     if (std::abs(s.goal[j] - s.start[j]) > std::abs(s.goal[lead] - s.start[lead])) lead = j;
   const double lead_span = s.goal[lead] - s.start[lead];
 
-  std::vector<double> cumulative(path.size(), 0.0);
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    double d2 = 0.0;
-    for (std::size_t j = 0; j < n; ++j) d2 += (path[i][j] - path[i - 1][j]) * (path[i][j] - path[i - 1][j]);
-    cumulative[i] = cumulative[i - 1] + std::sqrt(d2);
-  }
+  const std::vector<double> cumulative = cumulative_lengths(path);
 
   // Fit points inside (0, 1): the coefficients' basis functions vanish at both ends, which the
   // family pins to the start and the goal.

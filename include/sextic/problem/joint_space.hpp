@@ -17,6 +17,9 @@ namespace sextic {
 // A path through joint space: its vertices, start and goal included, joined by straight edges.
 using JointPath = std::vector<std::vector<double>>;
 
+// Its length (L2 in joint space, rad) from the start to each vertex; the last is the whole length.
+std::vector<double> cumulative_lengths(const JointPath& path);
+
 // The answer for one straight edge q(s) = a + s (b - a), s in [0, 1].
 struct EdgeCheck {
   bool free = true;           // no contact deeper than the problem's certification tolerance

@@ -286,8 +286,10 @@ const SettingsTable<OmplSettings>& OmplOptimizer::settings_table() {
     t.text("planner", &S::planner,
            "the OMPL geometric planner; its own parameters as planner.NAME (see docs/ompl.md; e.g. planner.range)",
            planner_names())
-        .real("time", &S::time, "s, the planner's own limit on the plan (0: none; the run's budget applies too)", 0,
-              1e9)
+        .real("time", &S::time,
+              "s, the planner's own limit on one plan (0: none under a budget, which ends plans reproducibly; 5 s for "
+              "a run without any budget); the run's budget applies too",
+              0, 1e9)
         .choice("simplify", &S::simplify,
                 Choices<PathSimplification>{{"none", PathSimplification::none},
                                             {"shortcut", PathSimplification::shortcut},
@@ -395,6 +397,8 @@ StopReason OmplOptimizer::minimize(Objective& objective, std::uint64_t seed) {
       return out_of_budget() || (limit > 0.0 && seconds_since(since) >= limit);
     });
   };
+  constexpr double kUnbudgetedPlanTime = 5.0;  // s: a run with no budget still ends
+  const double plan_time = s.time > 0.0 ? s.time : objective.has_budget() ? 0.0 : kUnbudgetedPlanTime;
   const Problem& problem = objective.problem();
   nlohmann::json report = {{"planner", s.planner}, {"reproducible", info.reproducible}, {"attempts", nlohmann::json::array()}};
   StopReason reason;
@@ -410,7 +414,7 @@ StopReason OmplOptimizer::minimize(Objective& objective, std::uint64_t seed) {
     pdef->clearSolutionPaths();
     planner->setProblemDefinition(pdef);
     planner->setup();
-    const ob::PlannerStatus status = planner->solve(condition(s.time, planning));
+    const ob::PlannerStatus status = planner->solve(condition(plan_time, planning));
     nlohmann::json a = {{"status", status.asString()},
                         {"planning_seconds", seconds_since(planning)},
                         {"planning_pose_checks", counter.poses.load() - poses_before}};

@@ -19,9 +19,12 @@ enum class PathSimplification { none, shortcut, full };
 
 struct OmplSettings {
   std::string planner = "RRTConnect";
-  double time = 5.0;  // s, the planner's own limit on one plan (0: none; the run's budget still applies)
+  // s, the planner's own limit on one plan. 0 (the default): none under a budget, whose pose checks
+  // end a plan reproducibly (a wall-time limit makes the result depend on the machine's load); 5 s
+  // per plan for a run with no budget at all.
+  double time = 0.0;
   PathSimplification simplify = PathSimplification::full;
-  double simplify_time = 1.0;  // s, the simplifier's own limit (0: none)
+  double simplify_time = 0.0;  // s, the simplifier's own limit (0: none: it ends when it converges or at the budget)
   std::int64_t refits = 30;    // weighted refits where the fitted motion is in contact (one evaluation each)
   std::int64_t attempts = 8;   // plans (each from its own stream of the seed) until a fit is feasible
   bool smooth = false;         // OMPL's B-spline smoothing after the simplification (each change certified)

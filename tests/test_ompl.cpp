@@ -268,7 +268,8 @@ TEST_CASE("ompl as a chain's first stage: the next stage (the GA, SADE) starts f
     // The next stage's initial population holds the fitted point: its generation 0 (the first
     // generation recorded; OMPL records none) is already as good (random members are infeasible here).
     REQUIRE_FALSE(chained.generations.empty());
-    CHECK(chained.generations.front().best_fitness <= alone.evaluation.fitness);
+    // (SADE evaluates it again through its unit box, which may move its last bits.)
+    CHECK(chained.generations.front().best_fitness <= alone.evaluation.fitness + 1e-9 * std::abs(alone.evaluation.fitness));
     CHECK(alone.evaluation.fitness < 0.0);
   }
 }

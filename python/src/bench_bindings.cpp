@@ -9,13 +9,13 @@
 namespace sextic::python {
 namespace {
 
-py::dict run_bench(const py::object& suite_path, const std::optional<std::string>& out, std::size_t threads,
+py::dict run_bench(const py::object& suite_path, const std::optional<std::string>& out, std::int64_t threads,
                    bool resume, const py::object& progress) {
   const std::string path = py::str(py::module_::import("os").attr("fspath")(suite_path)).cast<std::string>();
   const bench::Suite suite = bench::load_suite(path);
   const std::string dir = out ? *out : "results/bench/" + suite.name;
   bench::RunOptions options;
-  options.threads = threads;
+  options.threads = thread_count(threads);
   options.resume = resume;
   std::atomic<bool> stop{false};
   std::optional<py::error_already_set> error;

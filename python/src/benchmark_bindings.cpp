@@ -31,15 +31,16 @@ struct Stopwatch {
 // (wall, CPU) seconds of each of `repeat` passes of fitness over every row, on a pool of
 // `threads`, as Problem.fitness_batch evaluates them.
 std::vector<std::pair<double, double>> time_batch(const ProblemHandle& h, const DoubleArray& points,
-                                                  std::size_t threads, int repeat) {
+                                                  std::int64_t threads, int repeat) {
   const std::size_t n = h.problem->dimension();
   if (points.ndim() != 2 || static_cast<std::size_t>(points.shape(1)) != n) throw py::value_error("points: (N, n)");
   const std::size_t count = static_cast<std::size_t>(points.shape(0));
   const double* x = points.data();
   std::vector<double> fitness(count);
   std::vector<std::pair<double, double>> seconds;
+  const std::size_t pool_threads = thread_count(threads);
   py::gil_scoped_release release;
-  PoolLease lease(threads);
+  PoolLease lease(pool_threads);
   const TrajectoryProblem& problem = *h.problem;
   for (int r = 0; r < repeat; ++r) {
     const Stopwatch watch;

@@ -40,6 +40,10 @@ RawOptions raw_options(const py::object& options);
 py::object to_python(const OptionValue& value);
 py::list describe_options(const std::vector<OptionSpec>& specs);
 
+// A `threads` argument: 0 (one per core) or 1 to ThreadPool::kMaxThreads; ValueError otherwise (a
+// plain int in the signature, so a negative count gets this message, not pybind11's list of types).
+std::size_t thread_count(std::int64_t threads);
+
 // The trajectory problem as Python sees it: shared, so that results and objectives built from it
 // keep it alive.
 struct ProblemHandle {

@@ -104,6 +104,13 @@ py::list describe_options(const std::vector<OptionSpec>& specs) {
   return out;
 }
 
+std::size_t thread_count(std::int64_t threads) {
+  if (threads < 0 || threads > static_cast<std::int64_t>(ThreadPool::kMaxThreads))
+    throw py::value_error("threads: expected 0 (one per core) or a count from 1 to " +
+                          std::to_string(ThreadPool::kMaxThreads) + ", got " + std::to_string(threads));
+  return static_cast<std::size_t>(threads);
+}
+
 // ---- pools ----
 
 struct PoolLease::Slot {

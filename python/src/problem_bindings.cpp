@@ -1,5 +1,6 @@
 // sextic.Problem: the trajectory problem, its primitives, its report and its forms.
 
+#include <cmath>
 #include <limits>
 
 #include "cli_common.hpp"
@@ -28,6 +29,14 @@ std::size_t check_rows(const DoubleArray& points, std::size_t n, const char* wha
   if (points.ndim() != 2 || static_cast<std::size_t>(points.shape(1)) != n)
     throw py::value_error(std::string(what) + ": expected an (N, " + std::to_string(n) + ") array, one point per row");
   return static_cast<std::size_t>(points.shape(0));
+}
+
+// Every value of a (count, n) array finite; ValueError naming the first that is not, by row and column.
+void check_finite_rows(const double* x, std::size_t count, std::size_t n, const char* what) {
+  for (std::size_t i = 0; i < count * n; ++i)
+    if (!std::isfinite(x[i]))
+      throw py::value_error(std::string(what) + "[" + std::to_string(i / n) + ", " + std::to_string(i % n) +
+                            "]: not a finite number (" + py::repr(py::float_(x[i])).cast<std::string>() + ")");
 }
 
 py::array_t<double> matrix(std::size_t rows, std::size_t cols) {
@@ -129,15 +138,17 @@ while C++ computes.)")
           py::arg("g"), "The paper's fitness, eq. (13), minimized: negative for feasible g, 0 for infeasible.")
       .def(
           "fitness_batch",
-          [](const ProblemHandle& h, const DoubleArray& points, std::size_t threads) {
+          [](const ProblemHandle& h, const DoubleArray& points, std::int64_t threads) {
             const std::size_t n = get(h).dimension();
             const std::size_t count = check_rows(points, n, "points");
+            const std::size_t pool_threads = thread_count(threads);
+            const double* x = points.data();
+            check_finite_rows(x, count, n, "points");
             py::array_t<double> out(static_cast<py::ssize_t>(count));
             double* f = out.mutable_data();
-            const double* x = points.data();
             {
               py::gil_scoped_release release;
-              PoolLease lease(threads);
+              PoolLease lease(pool_threads);
               const TrajectoryProblem& problem = get(h);
               lease.pool().parallel_for(count, [&](std::size_t i) { f[i] = problem.fitness({x + i * n, n}); });
             }
@@ -194,8 +205,15 @@ while C++ computes.)")
             const DoubleArray t = times ? *times : DoubleArray(to_array(get(h).sample_times(x)));
             if (t.ndim() != 1) throw py::value_error("times: expected a 1-D array");
             const std::size_t count = static_cast<std::size_t>(t.shape(0));
-            auto q = matrix(count, n), qd = matrix(count, n), qdd = matrix(count, n);
             const Trajectory trajectory = get(h).trajectory(x);
+            // The family is defined on [0, T] only: a polynomial evaluated beyond it is no motion
+            // of the problem's (1e41 rad at t = 1000 s on the paper's).
+            const double duration = trajectory.duration();
+            for (std::size_t i = 0; i < count; ++i)
+              if (!(t.data()[i] >= 0.0 && t.data()[i] <= duration))
+                throw py::value_error("times[" + std::to_string(i) + "]: " + py::repr(py::float_(t.data()[i])).cast<std::string>() +
+                                      " s is outside the motion [0, T], T = " + py::repr(py::float_(duration)).cast<std::string>() + " s");
+            auto q = matrix(count, n), qd = matrix(count, n), qdd = matrix(count, n);
             for (std::size_t i = 0; i < count; ++i) {
               trajectory.positions(t.data()[i], {q.mutable_data() + i * n, n});
               trajectory.velocities(t.data()[i], {qd.mutable_data() + i * n, n});

@@ -1,7 +1,9 @@
 // Solvers from Python: sextic.plan over every registered optimizer, the Objective as a Python
 // solver sees it, and register_optimizer for solvers written in Python.
 
+#include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <map>
 #include <optional>
@@ -121,9 +123,22 @@ bool same_options(const std::vector<OptionSpec>& a, const std::vector<OptionSpec
   return true;
 }
 
+// A solver's name goes into suite files, -o options, labels and result folders: a letter, then
+// letters, digits, '_' or '-', as the built-in names are.
+void check_optimizer_name(const std::string& name) {
+  const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; };
+  const bool ok = !name.empty() && name.size() <= 64 && std::isalpha(static_cast<unsigned char>(name[0])) &&
+                  std::all_of(name.begin(), name.end(), word);
+  if (!ok)
+    throw py::value_error("register_optimizer: name " + py::repr(py::str(name)).cast<std::string>() +
+                          ": a solver's name is a letter followed by letters, digits, '_' or '-' (at most 64 "
+                          "characters), as it goes into suite files, options and result folders");
+}
+
 void register_python_optimizer(const std::string& name, const py::object& factory, const py::object& options,
                                const std::string& description) {
   if (!py::hasattr(factory, "__call__")) throw py::type_error("solver must be a class (or a callable making a solver)");
+  check_optimizer_name(name);
   std::vector<OptionSpec> specs;
   if (!options.is_none())
     for (const auto& [key, declared] : options.cast<py::dict>())
@@ -185,7 +200,7 @@ class SignalObserver final : public Observer {
 
 py::dict plan(const ProblemHandle& handle, const std::optional<std::string>& optimizer, const py::object& options,
               std::uint64_t seed, std::optional<std::int64_t> max_evaluations, std::optional<double> max_seconds,
-              std::optional<double> target, std::size_t threads) {
+              std::optional<double> target, std::int64_t threads) {
   const TrajectoryProblem& problem = *handle.problem;
   const Scenario& scenario = problem.scenario();
   // The settings `sextic plan` makes of the same config and flags.
@@ -204,7 +219,7 @@ py::dict plan(const ProblemHandle& handle, const std::optional<std::string>& opt
   if (max_seconds) settings.budget.max_seconds = *max_seconds;
   if (target) settings.budget.target_fitness = *target;
   settings.seed = seed;
-  settings.threads = threads;
+  settings.threads = thread_count(threads);
   if (const auto blocked = problem.endpoint_collision())
     throw InputError(blocked->field == "motion.start" ? scenario.start_where : scenario.goal_where, blocked->field,
                      blocked->message);

@@ -359,3 +359,28 @@ def test_gil_is_released(paper):
 
     ratios = parallel_speedups({"batch": batch, "control": control}, enough=0.8)
     print(f"two threads' time over one's: {ratios} (below 1: faster together)")
+
+
+def test_bad_arguments_get_one_clear_line(paper, paper_g):
+    # A negative thread count was pybind11's TypeError with the whole array in it.
+    points = np.tile(paper_g, (5, 1))
+    with pytest.raises(ValueError, match=r"^threads: expected 0 \(one per core\) or a count from 1 to 256, got -1$"):
+        paper.fitness_batch(points, threads=-1)
+    with pytest.raises(ValueError, match="got 100000"):
+        paper.fitness_batch(points, threads=100000)
+    # A NaN in row 3 named by its row and column (it was "G of joint 1", whichever row).
+    points[3, 2] = np.nan
+    with pytest.raises(ValueError, match=r"^points\[3, 2\]: not a finite number \(nan\)$"):
+        paper.fitness_batch(points)
+    points[3, 2] = np.inf
+    with pytest.raises(ValueError, match=r"^points\[3, 2\]: not a finite number \(inf\)$"):
+        paper.fitness_batch(points)
+
+
+def test_trajectory_is_defined_on_the_motion_only(paper, paper_g):
+    # Beyond [0, T] the sextic runs off (1e11 rad at 1000 s) and NaN came back silently.
+    for bad, index in (([0.0, 5.0, 10.0 + 1e-9], 2), ([-1e-12], 0), ([1e3], 0), ([0.0, np.nan], 1), ([np.inf], 0)):
+        with pytest.raises(ValueError, match=rf"^times\[{index}\]: .* s is outside the motion \[0, T\], T = 10.0 s$"):
+            paper.trajectory(paper_g, bad)
+    q, _, _ = paper.trajectory(paper_g, [0.0, 10.0])  # both ends are in
+    assert np.isfinite(q).all()

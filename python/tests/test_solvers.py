@@ -87,6 +87,13 @@ def test_python_solver_is_listed_with_its_options():
         sextic.register_optimizer("ga", RandomSearch)
     with pytest.raises(ValueError, match="other options"):
         sextic.register_optimizer("test_random", RandomSearch, options={"batch": 3})
+    # A name goes into suite files, -o options and result folders: "", "my solver", "a/b" were accepted.
+    for bad in ("", "my solver", "a/b", "1st", "x" * 65, "tab\tname", "dé"):
+        with pytest.raises(ValueError, match=r"^register_optimizer: name .*: a solver's name is a letter followed by"):
+            sextic.register_optimizer(bad, RandomSearch)
+        assert all(o["name"] != bad for o in sextic.optimizers())
+    sextic.register_optimizer("test-dash_2", RandomSearch)
+    assert any(o["name"] == "test-dash_2" for o in sextic.optimizers())
 
 
 class ScalarDescent:

@@ -203,3 +203,54 @@ TEST_CASE("the forms are adapters over any Problem: the constrained form on a no
   CHECK(paper.default_smoothing() == std::vector<double>{1e-4, 1e-2});
   CHECK(paper.smoothing_names().size() == 2);
 }
+
+TEST_CASE("the Objective owns the bounds: a point outside is evaluated, recorded and reported clamped, and counted") {
+  // Issue 28: a Python solver's point outside objective.bounds was evaluated as it was and came out
+  // as the run's (feasible) result, beating solvers that kept to the bounds.
+  Scenario scenario = paper_scenario();
+  scenario.infeasible = InfeasibleScore::graded;  // so that the clamped and the outside points score apart
+  const TrajectoryProblem problem(scenario);
+  ThreadPool pool(2);
+  Objective objective(problem, Budget{}, pool);
+  const auto lo = problem.lower(), hi = problem.upper();
+  std::vector<double> outside(kPaperG.begin(), kPaperG.end()), clamped = outside;
+  outside[1] = hi[1] * 3.0;  // 3.6e-4 where the bound is 1.2e-4
+  outside[4] = lo[4] - 1e-6;
+  clamped[1] = hi[1];
+  clamped[4] = lo[4];
+  const double expected = problem.fitness(clamped);
+  REQUIRE(expected != problem.fitness(outside));
+
+  CHECK(objective(outside) == expected);
+  CHECK(objective.clipped_evaluations() == 1);
+  CHECK(objective.best_point() == clamped);
+  CHECK(objective.best_fitness() == expected);
+  CHECK(objective.feasible(outside) == problem.feasible(clamped));
+  CHECK(objective.clipped_evaluations() == 2);
+
+  // In a batch, row by row; rows within the bounds keep their own bits, including a point on a
+  // bound to rounding (within 1e-9 of the range), which is not clipped.
+  std::vector<double> on_bound(kPaperG.begin(), kPaperG.end());
+  on_bound[0] = std::nextafter(hi[0], 1.0);
+  std::vector<double> fitness(3);
+  objective.evaluate_batch({on_bound, outside, std::vector<double>(kPaperG.begin(), kPaperG.end())}, fitness);
+  CHECK(fitness[0] == problem.fitness(on_bound));
+  CHECK(fitness[1] == expected);
+  CHECK(fitness[2] == problem.fitness(std::vector<double>(kPaperG.begin(), kPaperG.end())));
+  CHECK(objective.clipped_evaluations() == 3);
+  CHECK(objective.evaluations() == 5);
+
+  // The forms too: their value and gradient are those of the clamped point.
+  PenaltySettings settings;
+  std::vector<double> gradient(6), reference_gradient(6);
+  CHECK(PenaltyForm(objective, settings).value(outside, gradient) ==
+        penalty(problem, clamped, settings, reference_gradient));
+  CHECK(gradient == reference_gradient);
+  std::vector<double> c(problem.constraint_count()), reference_c(c.size());
+  ThreadPool one(1);
+  Objective reference(problem, Budget{}, one);
+  CHECK(ConstrainedForm(objective).evaluate(outside, c) == ConstrainedForm(reference).evaluate(clamped, reference_c));
+  CHECK(c == reference_c);
+  CHECK(objective.clipped_evaluations() == 5);
+  CHECK(reference.clipped_evaluations() == 0);
+}

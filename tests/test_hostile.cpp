@@ -109,6 +109,7 @@ TEST_CASE("every registered optimizer spends the budget it is given, or names it
       INFO(name << " " << (options.empty() ? "" : options.begin()->second.text) << " budget " << budget << ": "
                 << r.evaluations << " evaluations, " << r.stop_reason.name());
       CHECK(r.evaluations <= budget);
+      CHECK(r.clipped_evaluations == 0);  // every built-in solver keeps to the bounds (docs/outputs.md)
       if (r.evaluations == budget)
         CHECK(r.stop_reason.cause == StopCause::max_evaluations);
       else

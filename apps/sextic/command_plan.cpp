@@ -134,8 +134,11 @@ void print_summary(const OptimizerResult& r, const TrajectoryProblem& problem, c
   std::cout << std::fixed << "optimizer       " << r.optimizer << " (seed " << r.seed << ", " << r.threads << " thread"
             << (r.threads == 1 ? "" : "s") << ", checker " << problem.checker().name() << ")\n"
             << "evaluations     " << r.evaluations << " in " << std::setprecision(3) << r.wall_seconds
-            << " s, stopped by " << r.stop_reason.name() << "\n"
-            << best_point_line(r.params, e.duration, out) << "\n"
+            << " s, stopped by " << r.stop_reason.name() << "\n";
+  if (r.clipped_evaluations > 0)
+    std::cout << "outside bounds  " << r.clipped_evaluations
+              << " of them asked for a point outside the bounds; each was evaluated at its nearest point within them\n";
+  std::cout << best_point_line(r.params, e.duration, out) << "\n"
             << "fitness         " << std::setprecision(5) << e.fitness
             << (e.feasible ? "  (feasible)" : "  (INFEASIBLE)") << "\n"
             << "f_theta         " << std::setprecision(4) << e.f_theta << " rad\n"

@@ -182,6 +182,7 @@ nlohmann::json to_json(const OptimizerResult& r, const TrajectoryProblem& proble
   j["checker"] = std::string(problem.checker().name());
   j["params"] = r.params;
   j["evaluations"] = r.evaluations;
+  j["clipped_evaluations"] = r.clipped_evaluations;
   j["wall_seconds"] = r.wall_seconds;
   j["stop_reason"] = r.stop_reason.name();
   const Evaluation& e = r.evaluation;

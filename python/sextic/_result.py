@@ -11,8 +11,9 @@ class PlanResult:
     ``history`` (best fitness so far at each improvement: dicts with ``evaluations``,
     ``seconds``, ``best_fitness``), ``generations`` (for population solvers: dicts with
     ``generation``, ``evaluations``, ``best_fitness``, ``mean_fitness``, ``stage``), ``optimizer``,
-    ``options``, ``seed``, ``threads``, ``evaluations``, ``wall_seconds``, ``stop_reason``.
-    ``json`` is the whole result.json dict (non-finite numbers as None).
+    ``options``, ``seed``, ``threads``, ``evaluations``, ``clipped_evaluations`` (those of points
+    outside the bounds, evaluated at their nearest point within them), ``wall_seconds``,
+    ``stop_reason``. ``json`` is the whole result.json dict (non-finite numbers as None).
     """
 
     def __init__(self, json):
@@ -21,7 +22,7 @@ class PlanResult:
         self.evaluation = json["evaluation"]
         self.history = json["history"]
         self.generations = json["generations"]
-        for key in ("optimizer", "options", "seed", "threads", "evaluations", "wall_seconds",
+        for key in ("optimizer", "options", "seed", "threads", "evaluations", "clipped_evaluations", "wall_seconds",
                     "stop_reason", "feasible"):
             setattr(self, key, json[key])
         # result.json writes a non-finite fitness as null.

@@ -34,6 +34,7 @@ py::dict run_bench(const py::object& suite_path, const std::optional<std::string
     }
   };
   bench::RunSummary summary;
+  take_pending_interrupt();
   {
     py::gil_scoped_release release;
     summary = bench::run_suite(suite, dir, options);
@@ -41,6 +42,9 @@ py::dict run_bench(const py::object& suite_path, const std::optional<std::string
     bench::write_report(suite, runs, bench::summarize(suite, runs), dir);
   }
   if (error) throw *error;
+  // Ctrl-C inside a Python solver: that run was not logged (resume runs it), and Python sees the
+  // interruption as Python code would.
+  if (auto interrupt = take_pending_interrupt()) throw *interrupt;
   py::dict d;
   d["suite"] = suite.name;
   d["out"] = dir;

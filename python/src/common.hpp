@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -70,6 +71,12 @@ class PoolLease {
 
 // Scenarios given as a dict carry this file name; their errors carry no line (there is no text).
 inline constexpr const char* kDictSource = "<dict>";
+
+// A KeyboardInterrupt raised inside a Python solver's minimize: kept (under the GIL) while the
+// C++ side unwinds as RunInterrupted, and raised again by plan or bench.run when they return.
+// Empty when there is none; take_pending_interrupt() empties it.
+void set_pending_interrupt(py::error_already_set&& error);
+std::optional<py::error_already_set> take_pending_interrupt();
 
 void bind_problem(py::module_& m);
 void bind_solvers(py::module_& m);

@@ -73,12 +73,37 @@ class PythonOptimizer final : public Optimizer {
       ObjectiveHandle& h;
       ~Release() { h.release(); }
     } release{*handle};
-    return stop_reason_from(solver_.attr("minimize")(handle, seed));
+    try {
+      return stop_reason_from(solver_.attr("minimize")(handle, seed));
+    } catch (py::error_already_set& e) {
+      // Ctrl-C in the solver's own code is an interruption, as it is for a C++ solver: not a
+      // failed run with "KeyboardInterrupt" as its error.
+      if (!e.matches(PyExc_KeyboardInterrupt)) throw;
+      set_pending_interrupt(std::move(e));
+      throw RunInterrupted("interrupted (KeyboardInterrupt in a Python solver)");
+    }
   }
 
  private:
   py::object solver_;
 };
+
+std::optional<py::error_already_set>& pending_interrupt_slot() {
+  static auto* slot = new std::optional<py::error_already_set>;  // leaked: it may hold a Python object at exit
+  return *slot;
+}
+
+}  // namespace
+
+void set_pending_interrupt(py::error_already_set&& error) { pending_interrupt_slot().emplace(std::move(error)); }
+
+std::optional<py::error_already_set> take_pending_interrupt() {
+  std::optional<py::error_already_set> out;
+  out.swap(pending_interrupt_slot());
+  return out;
+}
+
+namespace {
 
 // The classes registered from Python, by name. Leaked on purpose: the registry outlives the
 // interpreter, and its entries must not release Python objects after it is gone.
@@ -227,9 +252,13 @@ py::dict plan(const ProblemHandle& handle, const std::optional<std::string>& opt
   settings.observer = &signals;
   settings.stop = signals.flag();
   std::optional<OptimizerResult> result;
-  {
+  take_pending_interrupt();  // none is left from an earlier call, which raised it
+  try {
     py::gil_scoped_release release;
     result = run_optimizer(problem, settings);
+  } catch (const RunInterrupted&) {
+    if (auto interrupt = take_pending_interrupt()) throw *interrupt;
+    throw;
   }
   if (signals.error()) throw *signals.error();  // KeyboardInterrupt, as Python code would raise
   nlohmann::json j = cli::to_json(*result, problem);

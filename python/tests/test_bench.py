@@ -99,3 +99,39 @@ def test_bad_suite_is_an_input_error(tmp_path):
     with pytest.raises(sextic.InputError) as info:
         sextic.bench.run(suite, out=tmp_path / "out")
     assert info.value.file == str(suite) and info.value.line == 7
+
+
+class InterruptedOnce:
+    """Raises KeyboardInterrupt in its second run, as Ctrl-C in a Python solver's code does."""
+
+    runs = 0
+
+    def minimize(self, objective, seed):
+        InterruptedOnce.runs += 1
+        objective(np.zeros(objective.dimension))
+        if InterruptedOnce.runs == 2:
+            raise KeyboardInterrupt
+        while not objective.done():
+            objective(np.zeros(objective.dimension))
+        return "converged"
+
+
+def test_ctrl_c_in_a_python_solver_interrupts_the_bench(tmp_path):
+    # Issue 28: the interrupted run was logged as a failed run ("KeyboardInterrupt", 0 evaluations),
+    # bench.run returned interrupted: False, and resume=True then skipped it.
+    sextic.register_optimizer("test_interrupted", InterruptedOnce)
+    suite = write_suite(tmp_path / "ctrl_c.yaml", ["{label: once, optimizer: test_interrupted}"], seeds=4,
+                        evaluations=50)
+    with pytest.raises(KeyboardInterrupt):
+        sextic.bench.run(suite, out=tmp_path / "out", threads=1)
+    logged = runs_by_id(tmp_path / "out")
+    assert len(logged) == 1  # the first run; the second was interrupted, no more were started
+    assert all(r["stop_reason"] == "max_evaluations" and "error" not in r for r in logged.values())
+    summary = sextic.bench.run(suite, out=tmp_path / "out", threads=1, resume=True)
+    assert summary["skipped"] == 1 and summary["ran"] == 3 and summary["failed"] == 0
+    assert not summary["interrupted"]
+    assert len(runs_by_id(tmp_path / "out")) == 4
+    # Under plan, the same interruption is raised as it was (nothing is returned).
+    InterruptedOnce.runs = 1
+    with pytest.raises(KeyboardInterrupt):
+        sextic.plan(sextic.Problem.from_yaml(PAPER), optimizer="test_interrupted", max_evaluations=50)

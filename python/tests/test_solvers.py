@@ -159,3 +159,37 @@ def test_bad_stop_reason_is_reported(paper):
     sextic.register_optimizer("test_odd", Odd)
     with pytest.raises(TypeError, match="must return None, a str"):
         sextic.plan(paper, optimizer="test_odd", max_evaluations=10)
+
+
+class Outside:
+    """Evaluates points outside the bounds (a test solver that breaks the rules)."""
+
+    def minimize(self, objective, seed):
+        x = np.zeros(objective.dimension)
+        x[0] = objective.upper[0] * 5
+        objective(x)
+        objective.evaluate_batch(np.array([x, np.zeros(objective.dimension), -x]))
+        objective.constrained(x)
+        objective.penalty(x)
+        return "converged"
+
+
+def test_the_objective_owns_the_bounds_for_python_solvers(paper):
+    # Issue 28: a point outside objective.bounds was evaluated as it was and returned as the
+    # run's result; in a bench it beat cmaes, which keeps to the bounds.
+    sextic.register_optimizer("test_outside", Outside)
+    result = sextic.plan(paper, optimizer="test_outside", max_evaluations=100, seed=1)
+    assert result.evaluations == 6
+    assert result.clipped_evaluations == 5  # all but the zero row
+    lower, upper = np.array(paper.lower), np.array(paper.upper)
+    assert (result.params >= lower).all() and (result.params <= upper).all()
+    clamped = np.zeros(6)
+    clamped[0] = upper[0]
+    candidates = {tuple(clamped): paper.fitness(clamped), tuple(np.zeros(6)): paper.fitness(np.zeros(6)),
+                  tuple(-clamped): paper.fitness(-clamped)}
+    best = min(candidates, key=candidates.get)
+    np.testing.assert_array_equal(result.params, best)
+    assert result.fitness == candidates[best]
+    assert result.json["clipped_evaluations"] == 5
+    # The built-in solvers keep to the bounds.
+    assert sextic.plan(paper, optimizer="ga", max_evaluations=200, seed=1).clipped_evaluations == 0

@@ -154,6 +154,7 @@ nlohmann::json to_json(const RunRecord& r) {
                    {"params", r.params},
                    {"history", history}};
   if (!r.error.empty()) j["error"] = r.error;
+  if (r.clipped_evaluations != 0) j["clipped_evaluations"] = r.clipped_evaluations;
   if (r.hypervolume) {
     j["hypervolume"] = number_or_null(*r.hypervolume);
     j["hypervolume_reference"] = r.hypervolume_reference;
@@ -192,6 +193,7 @@ RunRecord record_from_json(const nlohmann::json& j) {
     for (const auto& h : j.at("history"))
       r.history.push_back({h.at(0).get<std::int64_t>(), h.at(1).get<double>(), number_from(h.at(2))});
     if (j.contains("error")) r.error = j["error"].get<std::string>();
+    if (j.contains("clipped_evaluations")) r.clipped_evaluations = j["clipped_evaluations"].get<std::int64_t>();
     if (j.contains("hypervolume")) r.hypervolume = number_from(j["hypervolume"]);
     if (j.contains("hypervolume_reference")) r.hypervolume_reference = j["hypervolume_reference"].get<std::string>();
     if (j.contains("front"))
@@ -270,6 +272,7 @@ RunRecord run_one(const Suite& suite, const RunSpec& spec, const TrajectoryProbl
     r.joint_path_length = e.joint_path_length;
     r.min_distance = e.min_distance;
     r.evaluations = result.evaluations;
+    r.clipped_evaluations = result.clipped_evaluations;
     r.wall_seconds = result.wall_seconds;
     r.stop_reason = result.stop_reason.name();
     r.params = result.params;
@@ -282,6 +285,8 @@ RunRecord run_one(const Suite& suite, const RunSpec& spec, const TrajectoryProbl
         if (const auto csv = result.files.find("pareto.csv"); csv != result.files.end())
           r.front = front_of(csv->second);
       }
+  } catch (const RunInterrupted&) {
+    r.stop_reason = StopReason{StopCause::interrupted}.name();  // not a result: run_suite leaves it to --resume
   } catch (const std::exception& e) {
     // A failing solver is a failed run with its reason; the bench goes on.
     r.error = e.what();
@@ -347,6 +352,7 @@ RunSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir, c
   std::vector<bool> taken(pending.size(), false);
   std::size_t next_free = 0;  // every run before it is taken
   bool serialized_running = false;
+  bool halted = false;  // a run was interrupted: start no more (a solver's own code saw the interruption)
   std::size_t finished = 0;
   const auto start = std::chrono::steady_clock::now();
   // Each thread takes the first run not yet taken, except that a run of a serialized solver
@@ -355,7 +361,7 @@ RunSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir, c
   auto take = [&](std::unique_lock<std::mutex>& lock) -> std::optional<std::size_t> {
     for (;;) {
       while (next_free < pending.size() && taken[next_free]) ++next_free;
-      if (next_free == pending.size() || (options.stop && options.stop->load())) return std::nullopt;
+      if (next_free == pending.size() || halted || (options.stop && options.stop->load())) return std::nullopt;
       for (std::size_t i = next_free; i < pending.size(); ++i) {
         if (taken[i]) continue;
         const bool serial = serialized[pending[i].solver];
@@ -391,7 +397,10 @@ RunSummary run_suite(const Suite& suite, const std::filesystem::path& out_dir, c
             freed.notify_all();
           }
           // A run cut short by a signal is not a result: leave it to --resume.
-          if (budget_cause(record.stop_reason) == StopCause::interrupted) continue;
+          if (budget_cause(record.stop_reason) == StopCause::interrupted) {
+            halted = true;
+            continue;
+          }
           // One whole line per run, flushed at once: a kill loses at most the runs in progress.
           std::fwrite(line.data(), 1, line.size(), log);
           std::fflush(log);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <vector>
 
 namespace sextic {
 
@@ -10,6 +11,8 @@ double ConstrainedForm::evaluate(std::span<const double> x, std::span<double> c)
     std::fill(c.begin(), c.end(), std::numeric_limits<double>::infinity());
     return std::numeric_limits<double>::infinity();
   }
+  std::vector<double> clamped;
+  x = objective_.clip_to_bounds(x, clamped);
   double fitness = 0.0;
   const double cost = objective_.problem().constraints(x, c, {}, &fitness);
   objective_.record_evaluation(x, fitness);

@@ -77,6 +77,8 @@ double PenaltyForm::value(std::span<const double> x, std::span<double> gradient)
     std::fill(gradient.begin(), gradient.end(), 0.0);
     return std::numeric_limits<double>::infinity();
   }
+  std::vector<double> clamped;
+  x = objective_.clip_to_bounds(x, clamped);
   const bool want = !gradient.empty();
   if (want) std::fill(gradient.begin(), gradient.end(), 0.0);
   PenaltySink sink(settings_, gradient);

@@ -50,6 +50,8 @@ double SampleConstraintsForm::evaluate(std::span<const double> x, std::span<doub
     std::fill(cost_gradient.begin(), cost_gradient.end(), 0.0);
     return std::numeric_limits<double>::infinity();
   }
+  std::vector<double> clamped;
+  x = objective_.clip_to_bounds(x, clamped);
   if (!cost_gradient.empty()) std::fill(cost_gradient.begin(), cost_gradient.end(), 0.0);
   ConstraintSink sink(settings_.margin, x.size(), values, jacobian);
   SmoothTermsRequest request;

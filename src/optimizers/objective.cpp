@@ -76,9 +76,25 @@ bool Objective::refuse_non_finite(std::span<const double> x) {
   return false;
 }
 
+std::span<const double> Objective::clip_to_bounds(std::span<const double> x, std::vector<double>& scratch) {
+  const auto lo = lower(), hi = upper();
+  bool outside = false;
+  for (std::size_t j = 0; j < x.size() && !outside; ++j) {
+    const double slack = kBoundsTolerance * (hi[j] - lo[j]);
+    outside = x[j] < lo[j] - slack || x[j] > hi[j] + slack;
+  }
+  if (!outside) return x;
+  scratch.assign(x.begin(), x.end());
+  for (std::size_t j = 0; j < x.size(); ++j) scratch[j] = std::clamp(scratch[j], lo[j], hi[j]);
+  ++clipped_;
+  return scratch;
+}
+
 double Objective::operator()(std::span<const double> x) {
   if (remaining() <= 0) return std::numeric_limits<double>::infinity();
   if (refuse_non_finite(x)) return std::numeric_limits<double>::infinity();
+  std::vector<double> scratch;
+  x = clip_to_bounds(x, scratch);
   const double f = problem_.fitness(x);
   record(x, f);
   return f;
@@ -86,6 +102,8 @@ double Objective::operator()(std::span<const double> x) {
 
 bool Objective::feasible(std::span<const double> x) {
   if (remaining() <= 0 || refuse_non_finite(x)) return false;
+  std::vector<double> scratch;
+  x = clip_to_bounds(x, scratch);
   record(x, problem_.fitness(x));
   return problem_.feasible(x);
 }
@@ -93,11 +111,15 @@ bool Objective::feasible(std::span<const double> x) {
 std::size_t Objective::evaluate_batch(const std::vector<std::vector<double>>& points, std::span<double> fitness) {
   std::size_t n =
       static_cast<std::size_t>(std::min<std::int64_t>(static_cast<std::int64_t>(points.size()), remaining()));
-  // Evaluated in index order up to the first point that is not finite.
+  // Evaluated in index order up to the first point that is not finite; rows outside the bounds
+  // are evaluated at their clamped copies.
   for (std::size_t i = 0; i < n; ++i)
     if (refuse_non_finite(points[i])) n = i;
-  pool_.parallel_for(n, [&](std::size_t i) { fitness[i] = problem_.fitness(points[i]); });
-  for (std::size_t i = 0; i < n; ++i) record(points[i], fitness[i]);
+  std::vector<std::span<const double>> rows(n);
+  std::vector<std::vector<double>> clamped(n);
+  for (std::size_t i = 0; i < n; ++i) rows[i] = clip_to_bounds(points[i], clamped[i]);
+  pool_.parallel_for(n, [&](std::size_t i) { fitness[i] = problem_.fitness(rows[i]); });
+  for (std::size_t i = 0; i < n; ++i) record(rows[i], fitness[i]);
   for (std::size_t i = n; i < points.size(); ++i) fitness[i] = std::numeric_limits<double>::infinity();
   return n;
 }

@@ -68,6 +68,7 @@ OptimizerResult run_optimizer(const TrajectoryProblem& problem, const RunSetting
   result.seed = settings.seed;
   result.threads = pool.size();
   result.evaluations = objective.evaluations();
+  result.clipped_evaluations = objective.clipped_evaluations();
   result.wall_seconds = objective.elapsed_seconds();
   result.stop_reason = objective.budget_stop_reason().value_or(own_reason);
   result.params = objective.best_point();

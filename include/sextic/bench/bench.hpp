@@ -69,6 +69,7 @@ struct RunRecord {
   double fitness = 0.0, f_theta = 0.0, f_c = 0.0, min_distance = 0.0;
   double joint_path_length = 0.0;  // rad (Evaluation::joint_path_length); NaN in logs written before it
   std::int64_t evaluations = 0;
+  std::int64_t clipped_evaluations = 0;  // written to runs.jsonl only when not 0
   double wall_seconds = 0.0;
   std::string stop_reason, error;  // error: the run failed (a solver threw); it counts as infeasible
   std::vector<double> params;

@@ -95,6 +95,16 @@ class Objective {
   // before evaluating.
   bool refuse_non_finite(std::span<const double> x);
 
+  // The Objective owns the bounds, for built-in and Python solvers alike: a point with a
+  // coordinate outside [lower, upper] by more than kBoundsTolerance of the range is evaluated,
+  // recorded and reported at its nearest point within them (each coordinate clamped), and counted
+  // in clipped_evaluations(). Returns x itself when it is within the bounds (so a point on a bound
+  // to rounding keeps its bits), else `scratch` holding the clamped copy. Forms call it before
+  // evaluating, after refuse_non_finite.
+  static constexpr double kBoundsTolerance = 1e-9;
+  std::span<const double> clip_to_bounds(std::span<const double> x, std::vector<double>& scratch);
+  std::int64_t clipped_evaluations() const noexcept { return clipped_; }
+
   std::int64_t evaluations() const noexcept { return evaluations_; }
   // Wall time of the run so far, less any time the solver reported as waiting (for a lock shared
   // with other runs), so runs in parallel are timed fairly.
@@ -124,6 +134,7 @@ class Objective {
   std::chrono::steady_clock::time_point start_;
   double waiting_ = 0.0;
   std::int64_t evaluations_ = 0;
+  std::int64_t clipped_ = 0;  // evaluations of points outside the bounds, clamped into them
   std::uint64_t pose_checks_ = 0, pose_evaluations_ = 0;  // record_pose_checks(): poses, and the evaluations they made
   std::int64_t stage_limit_ = 0;
   std::int64_t stage_ = 0, generation_offset_ = 0;

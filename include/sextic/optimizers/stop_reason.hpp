@@ -3,6 +3,7 @@
 // show (result.json's `stop_reason`, e.g. "stall_generations", "xtol_reached", "max_evaluations").
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 namespace sextic {
@@ -34,5 +35,12 @@ struct StopReason {
 
 // The budget's cause named `name` ("interrupted", "max_evaluations", ...), or nothing.
 std::optional<StopCause> budget_cause(const std::string& name);
+
+// Thrown by a solver whose own code saw the run interrupted from outside (Python's
+// KeyboardInterrupt raised inside a Python solver): the run ends as interrupted, not as a failed
+// run, so a bench does not log it (--resume runs it) and starts no more runs.
+struct RunInterrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 }  // namespace sextic

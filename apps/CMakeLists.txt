@@ -12,10 +12,26 @@ foreach(asset IN ITEMS view report)
   list(APPEND SEXTIC_WEB_SOURCES ${output})
 endforeach()
 
-add_executable(sextic_cli
-  sextic/main.cpp
+# What a run or a bench writes besides its log (result.json's fields, manifest.json, view.html,
+# report.html and its replays, the statistics report): one library, so that the tool and the Python
+# module write the same files with the same code.
+add_library(sextic_outputs STATIC
   sextic/cli_common.cpp
   sextic/json_output.cpp
+  sextic/output_files.cpp
+  sextic/manifest.cpp
+  sextic/statistics_report.cpp
+  sextic/view_page.cpp
+  sextic/bench_report.cpp
+  ${SEXTIC_WEB_SOURCES}
+)
+set_target_properties(sextic_outputs PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(sextic_outputs PUBLIC sextic)
+sextic_unity(sextic_outputs)
+sextic_instrument(sextic_outputs)
+
+add_executable(sextic_cli
+  sextic/main.cpp
   sextic/command_evaluate.cpp
   sextic/command_list.cpp
   sextic/command_plan.cpp
@@ -23,12 +39,6 @@ add_executable(sextic_cli
   sextic/command_scenarios.cpp
   sextic/command_view.cpp
   sextic/command_robot.cpp
-  sextic/output_files.cpp
-  sextic/manifest.cpp
-  sextic/statistics_report.cpp
-  sextic/view_page.cpp
-  sextic/bench_report.cpp
-  ${SEXTIC_WEB_SOURCES}
 )
 target_include_directories(sextic_cli PRIVATE sextic)
 set_target_properties(sextic_cli PROPERTIES OUTPUT_NAME sextic)
@@ -52,12 +62,13 @@ endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" SEXTIC_BUILD_TYPE_UPPER)
 string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${SEXTIC_BUILD_TYPE_UPPER}} -ffp-contract=off" SEXTIC_CXX_FLAGS)
 configure_file(sextic/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.hpp @ONLY)
-target_include_directories(sextic_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-# Where `sextic bench` finds its statistics report (scripts/bench_stats.py): the source tree, or
-# the installed copy.
-target_compile_definitions(sextic_cli PRIVATE
+target_include_directories(sextic_outputs PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# Where a bench finds its statistics report (scripts/bench_stats.py): the source tree, or the
+# installed copy.
+target_compile_definitions(sextic_outputs PRIVATE
   SEXTIC_SOURCE_SCRIPTS="${PROJECT_SOURCE_DIR}/scripts"
   SEXTIC_INSTALLED_SCRIPTS="${CMAKE_INSTALL_FULL_DATADIR}/sextic")
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/bench_stats.py DESTINATION ${CMAKE_INSTALL_DATADIR}/sextic)
-target_link_libraries(sextic_cli PRIVATE sextic::backends sextic::bench nlohmann_json::nlohmann_json CLI11::CLI11 sextic_warnings)
+target_link_libraries(sextic_outputs PUBLIC sextic::backends sextic::bench nlohmann_json::nlohmann_json PRIVATE sextic_warnings)
+target_link_libraries(sextic_cli PRIVATE sextic_outputs sextic::backends sextic::bench nlohmann_json::nlohmann_json CLI11::CLI11 sextic_warnings)
 install(TARGETS sextic_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

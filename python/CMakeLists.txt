@@ -13,15 +13,13 @@ pybind11_add_module(sextic_python MODULE NO_EXTRAS
   src/solver_bindings.cpp
   src/bench_bindings.cpp
   src/benchmark_bindings.cpp
-  # result.json's field names come from the CLI's own writer, so the two cannot drift apart.
-  ${PROJECT_SOURCE_DIR}/apps/sextic/json_output.cpp
-  ${PROJECT_SOURCE_DIR}/apps/sextic/cli_common.cpp
 )
 set_target_properties(sextic_python PROPERTIES
   OUTPUT_NAME _sextic
   LIBRARY_OUTPUT_DIRECTORY ${SEXTIC_PYTHON_PACKAGE_DIR})
-target_include_directories(sextic_python PRIVATE ${PROJECT_SOURCE_DIR}/apps/sextic)
-target_link_libraries(sextic_python PRIVATE sextic::backends sextic::bench nlohmann_json::nlohmann_json sextic_warnings)
+# result.json, manifest.json, the bench's summary, report, replays and statistics come from the
+# tool's own writers (sextic_outputs), so the two cannot drift apart.
+target_link_libraries(sextic_python PRIVATE sextic_outputs sextic::backends sextic::bench nlohmann_json::nlohmann_json sextic_warnings)
 target_compile_definitions(sextic_python PRIVATE SEXTIC_VERSION="${PROJECT_VERSION}")
 # The same floating-point rules as the libraries: the module's own loops (fitness_batch) then give
 # the CLI's bits.

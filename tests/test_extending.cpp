@@ -31,6 +31,8 @@ class WorstConstraintForm {
       worst = std::numeric_limits<double>::infinity();
       return std::numeric_limits<double>::infinity();
     }
+    std::vector<double> clamped;
+    x = objective_.clip_to_bounds(x, clamped);
     double fitness = 0.0;
     const double cost = objective_.problem().constraints(x, c_, {}, &fitness);
     objective_.record_evaluation(x, fitness);

@@ -1,10 +1,12 @@
 #include "bench_report.hpp"
 
 #include <algorithm>
+#include <fstream>
 #include <map>
 
 #include "json_output.hpp"
 #include "output_files.hpp"
+#include "sextic/support/error.hpp"
 #include "view_page.hpp"
 #include "web_assets.hpp"
 
@@ -170,6 +172,29 @@ std::size_t write_bench_html(const bench::Suite& suite, const std::vector<bench:
   files.add("report.html", report_html(data));
   files.commit();
   return replay_of.size();
+}
+
+ReportOutcome write_bench_summary(const bench::Suite& suite, const std::filesystem::path& dir) {
+  const auto runs = bench::read_log(dir / "runs.jsonl");
+  const auto report = bench::summarize(suite, runs);
+  bench::write_report(suite, runs, report, dir);
+  write_bench_html(suite, runs, report, dir);
+  return run_statistics_report(dir);
+}
+
+bench::Suite suite_of_folder(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "suite.json");
+  if (!in) throw InputError({(dir / "suite.json").string(), 0, 0}, "", "not a bench folder (no suite.json)");
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  if (!j.is_object() || !j.contains("source"))
+    throw InputError({(dir / "suite.json").string(), 0, 0}, "", "not a suite record");
+  // Its solvers need not be registered here: nothing runs (a Python solver's folder summarizes too).
+  bench::Suite suite = bench::load_suite(j["source"].get<std::string>(), bench::SolverNames::recorded);
+  if (suite.hash != j.value("hash", ""))
+    throw InputError({j["source"].get<std::string>(), 0, 0}, "",
+                     "the suite or its scenarios changed since these runs were made (hash " + suite.hash +
+                         ", runs have " + j.value("hash", "") + ")");
+  return suite;
 }
 
 }  // namespace sextic::cli

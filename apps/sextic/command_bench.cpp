@@ -44,15 +44,6 @@ std::string duration_text(double seconds) {
   return buffer;
 }
 
-// The C++ summary first, so that nothing is lost if the Python statistics cannot run.
-ReportOutcome write_summary(const bench::Suite& suite, const std::filesystem::path& dir) {
-  const auto runs = bench::read_log(dir / "runs.jsonl");
-  const auto report = bench::summarize(suite, runs);
-  bench::write_report(suite, runs, report, dir);
-  write_bench_html(suite, runs, report, dir);
-  return run_statistics_report(dir);
-}
-
 nlohmann::json shard_manifests(const std::vector<std::string>& dirs) {
   nlohmann::json shards = nlohmann::json::array();
   for (const auto& dir : dirs) {
@@ -61,20 +52,6 @@ nlohmann::json shard_manifests(const std::vector<std::string>& dirs) {
     shards.push_back({{"folder", dir}, {"manifest", j.is_discarded() ? nlohmann::json() : j}});
   }
   return shards;
-}
-
-bench::Suite suite_of_folder(const std::filesystem::path& dir) {
-  std::ifstream in(dir / "suite.json");
-  if (!in) throw InputError({(dir / "suite.json").string(), 0, 0}, "", "not a bench folder (no suite.json)");
-  const auto j = nlohmann::json::parse(in, nullptr, false);
-  if (!j.is_object() || !j.contains("source"))
-    throw InputError({(dir / "suite.json").string(), 0, 0}, "", "not a suite record");
-  bench::Suite suite = bench::load_suite(j["source"].get<std::string>());
-  if (suite.hash != j.value("hash", ""))
-    throw InputError({j["source"].get<std::string>(), 0, 0}, "",
-                     "the suite or its scenarios changed since these runs were made (hash " + suite.hash +
-                         ", runs have " + j.value("hash", "") + ")");
-  return suite;
 }
 
 // This executable's path, for starting bench workers (empty if /proc cannot say).
@@ -122,14 +99,14 @@ CommandRunner add_bench_command(CLI::App& app) {
       nlohmann::json manifest = manifest_json();
       manifest["shards"] = shard_manifests(args->merge_dirs);
       write_manifest(args->merge_out, manifest);
-      write_summary(suite, args->merge_out);
+      write_bench_summary(suite, args->merge_out);
       const std::size_t planned = bench::enumerate_runs(suite).size();
       std::cout << "merged " << n << " runs of " << planned << " into " << args->merge_out << "\n";
       if (n < planned) std::cout << (planned - n) << " runs are missing: run the missing shards, or --resume\n";
       return 0;
     }
     if (summarize->parsed()) {
-      const auto outcome = write_summary(suite_of_folder(args->summarize_dir), args->summarize_dir);
+      const auto outcome = write_bench_summary(suite_of_folder(args->summarize_dir), args->summarize_dir);
       std::cout << "wrote " << args->summarize_dir << "/{summary.csv,summary.md,ompl/,report.html,replays/"
                 << (outcome == ReportOutcome::written ? ",statistics.md,statistics.json,ioh/" : "") << "}\n";
       return outcome == ReportOutcome::written ? 0 : kExitFailure;
@@ -180,7 +157,7 @@ CommandRunner add_bench_command(CLI::App& app) {
     const WritingFiles writing;  // the finished runs' summary is written whole, even after a stop signal
     if (tty && !args->quiet && summary.interrupted) std::fprintf(stderr, "\n");
     write_manifest(out, manifest_json());
-    const auto outcome = write_summary(suite, out);
+    const auto outcome = write_bench_summary(suite, out);
     std::cout << "bench " << suite.name << ": " << summary.ran << " runs done now, " << summary.skipped
               << " already done, of " << summary.planned << (options.shards > 1 ? " in this shard" : "")
               << (summary.failed ? ", " + std::to_string(summary.failed) + " failed (see their error in runs.jsonl)"

@@ -6,18 +6,27 @@ import os as _os
 
 from . import _sextic
 
-__all__ = ["run", "load", "summary"]
+__all__ = ["run", "load", "summary", "summarize"]
 
 
 def run(suite, out=None, threads=0, resume=False, progress=None):
     """Runs a suite file as ``sextic bench SUITE --out OUT --threads N`` does, writing the same
-    runs.jsonl, suite.json, summary.csv, summary.md and ompl/ in ``out`` (default
-    results/bench/<suite name>). Solvers registered from Python run beside the built-in ones.
-    ``progress(done, total, elapsed_seconds)`` is called after every finished run. Ctrl-C stops
-    the bench with its finished runs saved (continue with resume=True). Returns a dict: suite,
-    out, planned, skipped, ran, failed, interrupted."""
+    files by the same code in ``out`` (default results/bench/<suite name>): runs.jsonl,
+    suite.json, manifest.json, summary.csv, summary.md, ompl/, report.html, replays/ and, with
+    SciPy, statistics.md, statistics.json and ioh/. Solvers registered from Python run beside the
+    built-in ones. ``progress(done, total, elapsed_seconds)`` is called after every finished run.
+    Ctrl-C (here or in a Python solver) stops the bench with its finished runs saved and raises
+    KeyboardInterrupt; continue with resume=True. Returns a dict: suite, out, planned, skipped,
+    ran, failed, interrupted, statistics ("written", "python_missing" or "failed")."""
     return _sextic._bench_run(_os.fspath(suite), None if out is None else _os.fspath(out), threads,
                               resume, progress)
+
+
+def summarize(directory):
+    """Rewrites a bench folder's summary, report, replays and statistics from its runs.jsonl, as
+    ``sextic bench summarize DIR`` does (which also reads folders of Python solvers). Returns a
+    dict: out, statistics."""
+    return _sextic._bench_summarize(_os.fspath(directory))
 
 
 def _number(value):

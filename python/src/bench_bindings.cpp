@@ -3,7 +3,11 @@
 #include <atomic>
 #include <optional>
 
+#include <filesystem>
+
+#include "bench_report.hpp"
 #include "common.hpp"
+#include "manifest.hpp"
 #include "sextic/bench/bench.hpp"
 
 namespace sextic::python {
@@ -34,12 +38,19 @@ py::dict run_bench(const py::object& suite_path, const std::optional<std::string
     }
   };
   bench::RunSummary summary;
+  cli::ReportOutcome statistics{};
   take_pending_interrupt();
+  // What manifest.json says ran the bench: this call, and the interpreter's command line.
+  nlohmann::json manifest = cli::manifest_json();
+  manifest["command"] = {"sextic.bench.run", path, "out=" + dir, "threads=" + std::to_string(options.threads),
+                         std::string("resume=") + (resume ? "True" : "False")};
+  manifest["python_argv"] = to_json_value(py::module_::import("sys").attr("argv"));
   {
     py::gil_scoped_release release;
     summary = bench::run_suite(suite, dir, options);
-    const auto runs = bench::read_log(std::filesystem::path(dir) / "runs.jsonl");
-    bench::write_report(suite, runs, bench::summarize(suite, runs), dir);
+    // The files `sextic bench` writes after its runs, by the same code.
+    cli::write_manifest(dir, manifest);
+    statistics = cli::write_bench_summary(suite, dir);
   }
   if (error) throw *error;
   // Ctrl-C inside a Python solver: that run was not logged (resume runs it), and Python sees the
@@ -53,6 +64,26 @@ py::dict run_bench(const py::object& suite_path, const std::optional<std::string
   d["ran"] = summary.ran;
   d["failed"] = summary.failed;
   d["interrupted"] = summary.interrupted;
+  d["statistics"] = statistics == cli::ReportOutcome::written          ? "written"
+                    : statistics == cli::ReportOutcome::python_missing ? "python_missing"
+                                                                       : "failed";
+  return d;
+}
+
+// sextic.bench.summarize: `sextic bench summarize DIR` with this process's solvers registered.
+py::dict summarize_bench(const py::object& directory) {
+  const std::filesystem::path dir = py::str(py::module_::import("os").attr("fspath")(directory)).cast<std::string>();
+  const bench::Suite suite = cli::suite_of_folder(dir);
+  cli::ReportOutcome statistics{};
+  {
+    py::gil_scoped_release release;
+    statistics = cli::write_bench_summary(suite, dir);
+  }
+  py::dict d;
+  d["out"] = dir.string();
+  d["statistics"] = statistics == cli::ReportOutcome::written          ? "written"
+                    : statistics == cli::ReportOutcome::python_missing ? "python_missing"
+                                                                       : "failed";
   return d;
 }
 
@@ -61,6 +92,7 @@ py::dict run_bench(const py::object& suite_path, const std::optional<std::string
 void bind_bench(py::module_& m) {
   m.def("_bench_run", &run_bench, py::arg("suite"), py::arg("out") = py::none(), py::arg("threads") = 0,
         py::arg("resume") = false, py::arg("progress") = py::none());
+  m.def("_bench_summarize", &summarize_bench, py::arg("directory"));
 }
 
 }  // namespace sextic::python

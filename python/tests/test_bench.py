@@ -77,6 +77,22 @@ def test_python_solver_in_a_bench(tmp_path):
         assert again.fitness == run["fitness"]
     table = sextic.bench.summary(tmp_path / "out")
     assert set(table["solver"]) == {"ga", "sampler"}
+    # The files `sextic bench` writes, by the same code (issue 28: only the runs and summary were).
+    out = tmp_path / "out"
+    assert summary["statistics"] == "written"
+    for name in ("manifest.json", "summary.csv", "summary.md", "report.html", "statistics.md", "statistics.json"):
+        assert (out / name).is_file(), name
+    assert list((out / "replays").glob("*.html")) and (out / "ioh").is_dir()
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["command"][0] == "sextic.bench.run" and manifest["sextic"]["version"]
+    assert "sampler" in (out / "report.html").read_text()
+    # summary.md's advice works for a folder with a Python solver: the CLI's summarize (it said
+    # "unknown optimizer 'test_sampler'"), and the same from Python.
+    (out / "statistics.md").unlink()
+    done = run_cli("bench", "summarize", out)
+    assert done.returncode == 0, done.stderr
+    assert (out / "statistics.md").is_file()
+    assert sextic.bench.summarize(out) == {"out": str(out), "statistics": "written"}
     # Resuming a finished bench runs nothing more.
     assert sextic.bench.run(suite, out=tmp_path / "out", resume=True)["ran"] == 0
 

@@ -60,7 +60,7 @@ std::uint64_t derive_run_seed(std::uint64_t suite_seed, const std::string& run_i
   return Random::derive(suite_seed, fnv1a(run_id));
 }
 
-Suite load_suite(const std::filesystem::path& path) {
+Suite load_suite(const std::filesystem::path& path, SolverNames solver_names) {
   const std::string text = sextic::detail::read_input_file(path, "suite file");
   const YAML::Node root = sextic::detail::load_single_document(text, path.string());
   const Reader r(path.string());
@@ -115,9 +115,10 @@ Suite load_suite(const std::filesystem::path& path) {
     solver.options = sextic::detail::read_options(r, solvers[i]["options"], field + ".options");
     // Check the name and options now, not an hour into the bench.
     const OptimizerEntry* entry = OptimizerRegistry::instance().find(solver.optimizer);
-    if (!entry)
+    if (entry)
+      (void)entry->build(solver.options, field + ".options");
+    else if (solver_names == SolverNames::registered)
       r.fail(solvers[i]["optimizer"], field + ".optimizer", OptimizerRegistry::instance().unknown(solver.optimizer));
-    (void)entry->build(solver.options, field + ".options");
     suite.solvers.push_back(std::move(solver));
   }
   if (const YAML::Node budgets = root["budgets"]; budgets.IsDefined()) {

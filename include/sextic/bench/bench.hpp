@@ -40,7 +40,11 @@ struct Suite {
 };
 
 // Throws InputError (file, line, field) on any problem, including in the scenarios it names.
-Suite load_suite(const std::filesystem::path& path);
+// Which solvers a suite may name: `registered` ones, with their options checked (to run it), or
+// any name (`recorded`: to summarize or merge a folder's runs, which runs nothing; its solvers may
+// have been registered from Python by the process that ran them).
+enum class SolverNames { registered, recorded };
+Suite load_suite(const std::filesystem::path& path, SolverNames names = SolverNames::registered);
 
 struct RunSpec {
   std::size_t index = 0;  // position in the suite's enumeration

@@ -388,8 +388,21 @@ TEST_CASE("plan's summary states the certification status and warns when the exa
   const auto dir = sextic_test::temp_dir("report_status");
   const auto paper = run_sextic("plan " + kPaper + " --threads 1 --out " + (dir / "a").string());
   REQUIRE(paper.exit_code == 0);
-  CHECK_THAT(paper.out,
-             Catch::Contains("certification   not asked (collision_time: samples checks the 101 samples only"));
+  // Issue 28: it said "not asked" while result.json carried certified_collision_free: true (and the
+  // view "certified over [0, T]: yes" beside samples inside the true box). One sentence in every
+  // output, saying what was certified against what.
+  const std::string paper_statement =
+      "certified free of contact over [0, T] against the superquadric checker's surfaces, which may cut into "
+      "the true shapes (tolerance 0.5 mm); feasibility is judged at the 101 samples only (collision_time: "
+      "samples; continuous makes this certificate part of it)";
+  CHECK_THAT(paper.out, Catch::Contains("certification   " + paper_statement + "\n"));
+  const auto result = nlohmann::json::parse(std::ifstream(dir / "a" / "result.json"));
+  CHECK(result["evaluation"]["certification"]["statement"] == paper_statement);
+  CHECK(result["evaluation"]["certification"]["checker"] == "superquadric");
+  CHECK(result["certified_collision_free"] == true);
+  const auto evaluated = run_sextic("evaluate " + kPaper + " --params " +
+                                    result["params"].dump().substr(1, result["params"].dump().size() - 2));
+  CHECK_THAT(evaluated.out, Catch::Contains("certification   " + paper_statement + "\n"));
   CHECK_THAT(paper.out,
              Catch::Contains("WARNING         the superquadric checker passed this plan, but by the exact geometry "
                              "link 3 (frame 4 -> 5) is 1.44 mm inside obstacle 0 (box) at t = 4.20 s") &&
@@ -398,8 +411,8 @@ TEST_CASE("plan's summary states the certification status and warns when the exa
     const auto certified = run_sextic("plan " + std::string(SEXTIC_SOURCE_DIR) +
                                       "/configs/paper-certified.yaml --threads 1 --out " + (dir / "b").string());
     REQUIRE(certified.exit_code == 0);
-    CHECK_THAT(certified.out,
-               Catch::Contains("certification   certified free of contact over [0, T] (tolerance 0.5 mm)"));
+    CHECK_THAT(certified.out, Catch::Contains("certification   certified free of contact over [0, T] against the true "
+                                              "shapes (the fcl checker's exact distance) (tolerance 0.5 mm)\n"));
     CHECK_THAT(certified.out, !Catch::Contains("WARNING"));
   }
   // A tolerance below the documented limit is an input error, not "CONTACT (0 checks)".

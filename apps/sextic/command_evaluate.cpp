@@ -87,13 +87,10 @@ void print_report(const TrajectoryProblem& problem, const Evaluation& e) {
   else
     std::cout << "min clearance   no obstacles\n";
   const Certification& c = e.certification;
-  if (!c.note.empty()) {  // gave up: neither free nor a contact
-    std::cout << "continuous      " << c.note << "\n";
-  } else {
-    std::cout << "continuous      " << (e.certified_collision_free ? "certified free" : "CONTACT")
-              << " over [0, T] (tolerance " << std::setprecision(2) << c.tolerance << " mm, " << c.steps << " checks)";
-    if (c.first_contact_time)
-      std::cout << ", first contact at t = " << std::setprecision(3) << *c.first_contact_time << " s";
+  // The same sentence as plan's summary and result.json's certification.statement.
+  std::cout << "certification   " << certification_statement(s, e) << "\n";
+  if (c.note.empty()) {  // it did not give up: how it checked
+    std::cout << "continuous      " << c.steps << " checks";
     if (std::isfinite(c.min_clearance))
       std::cout << "; min clearance " << std::setprecision(2) << c.min_clearance
                 << " mm at t = " << std::setprecision(3) << c.min_clearance_time << " s";

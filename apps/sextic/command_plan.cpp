@@ -104,18 +104,6 @@ RawOptions parse_option_flags(const std::vector<std::string>& flags) {
   return options;
 }
 
-std::string certification_status(const Scenario& s, const Evaluation& e) {
-  if (s.collision_time != CollisionTime::continuous)
-    return "not asked (collision_time: samples checks the " + std::to_string(s.samples) +
-           " samples only; collision_time: continuous certifies [0, T])";
-  if (e.certified_collision_free)
-    return "certified free of contact over [0, T] (tolerance " + format_number(s.certify_tolerance) + " mm)";
-  if (!e.certification.note.empty()) return e.certification.note;
-  if (e.certification.first_contact_time)
-    return "not certified: contact at t = " + format_number(*e.certification.first_contact_time) + " s";
-  return "not certified";
-}
-
 // The best point on one line when it is short (the sextic's G, one per joint); a family's dozens of
 // coefficients are summarized, with where to find them.
 std::string best_point_line(const std::vector<double>& params, double duration, const std::string& out) {
@@ -147,7 +135,7 @@ void print_summary(const OptimizerResult& r, const TrajectoryProblem& problem, c
             << "max |accel.|    " << e.max_acceleration << " rad/s^2\n"
             << "min clearance   " << std::setprecision(2) << e.min_clearance << " mm (checker), " << e.min_distance
             << " mm exact, at the samples\n"
-            << "certification   " << certification_status(problem.scenario(), e) << "\n"
+            << "certification   " << certification_statement(problem.scenario(), e) << "\n"
             << "written to      " << out
             << "/{result.json,trajectory.csv,arm.csv,convergence.csv,generations.csv,manifest.json,view.html}\n";
   // The deepest point of the arm inside an obstacle's true shape over the samples, when the

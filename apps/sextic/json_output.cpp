@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "cli_common.hpp"
+#include "output_files.hpp"
 
 namespace sextic::cli {
 
@@ -61,6 +62,9 @@ nlohmann::json to_json(const Evaluation& e, const Scenario& scenario) {
                         {"speed_bound", number_or_null(e.certification.speed_bound)},
                         {"tolerance", e.certification.tolerance}};
   if (!e.certification.note.empty()) j["certification"]["note"] = e.certification.note;
+  j["certification"]["checker"] = e.certification.checker;
+  j["certification"]["against"] = certified_against(e.certification.checker, e.certification.measure);
+  j["certification"]["statement"] = certification_statement(scenario, e);
   if (e.first_collision) {
     j["first_collision"] = {{"time", e.first_collision->time},
                             {"sample", e.first_collision->sample},
@@ -207,6 +211,24 @@ nlohmann::json to_json(const OptimizerResult& r, const TrajectoryProblem& proble
                            {"stage", g.stage}});
   j["generations"] = generations;
   return j;
+}
+
+std::string certification_statement(const Scenario& s, const Evaluation& e) {
+  const Certification& c = e.certification;
+  const std::string against = certified_against(c.checker, c.measure);
+  std::string out;
+  if (e.certified_collision_free)
+    out = "certified free of contact over [0, T] against " + against + " (tolerance " + format_number(c.tolerance) +
+          " mm)";
+  else if (c.first_contact_time)
+    out = "not certified against " + against + ": contact at t = " + format_number(*c.first_contact_time) + " s";
+  else
+    out = "not certified against " + against + (c.note.empty() ? "" : " (" + c.note + ")");
+  // The certificate is computed either way; only collision_time: continuous makes it part of feasibility.
+  if (s.collision_time != CollisionTime::continuous)
+    out += "; feasibility is judged at the " + std::to_string(s.samples) +
+           " samples only (collision_time: samples; continuous makes this certificate part of it)";
+  return out;
 }
 
 }  // namespace sextic::cli

@@ -13,6 +13,11 @@ nlohmann::json number_or_null(double value);
 nlohmann::json json_of(const Vec3& v);
 nlohmann::json json_of(const Mat3& m);
 nlohmann::json to_json(const Evaluation& evaluation, const Scenario& scenario);
+
+// The one sentence every output gives for a certification, saying against what it was made
+// (sextic::certified_against): plan's and evaluate's summaries, result.json's
+// evaluation.certification.statement, the view.
+std::string certification_statement(const Scenario& scenario, const Evaluation& evaluation);
 nlohmann::json to_json(const Scenario& scenario);
 nlohmann::json to_json(const OptionValue& value);
 // The evaluation's headline fields at the top of result.json (and of a bench run's replay record).

@@ -310,6 +310,16 @@ void write_report(const Suite& suite, const std::vector<RunRecord>& runs, const 
        << (i < report.mean_ert_rank.size() ? fmt(report.mean_ert_rank[i].second, 2) : "-") << " |\n";
   for (const auto& [scenario, f_star] : report.best_known) {
     md << "\n## " << scenario << "\n\nBest known F = " << fmt(f_star) << "\n\n";
+    // What `certified` means here, in the words of plan and result.json (issue 28): against the
+    // scenario's own checker, which for the superquadric is not the true box.
+    for (const Scenario& s : suite.scenarios)
+      if (s.name == scenario) {
+        const TrajectoryProblem problem(s);
+        md << "Certified: free of contact over [0, T] against "
+           << certified_against(problem.checker().name(), problem.checker().measure()) << " (tolerance "
+           << fmt(s.certify_tolerance) << " mm).\n\n";
+        break;
+      }
     md << "| solver | budget | feasible | certified | best | Q1 | median | Q3 | worst | evals (median) | time (median)";
     for (double t : suite.targets) md << " | ERT evals, gap " << t;
     md << " |\n|---|---|---|---|---|---|---|---|---|---|---";

@@ -9,6 +9,16 @@
 
 namespace sextic {
 
+std::string certified_against(std::string_view checker, ClearanceMeasure measure) {
+  const std::string name(checker);
+  switch (measure) {
+    case ClearanceMeasure::exact: return "the true shapes (the " + name + " checker's exact distance)";
+    case ClearanceMeasure::conservative: return "the " + name + " checker's surfaces, which enclose the true shapes";
+    case ClearanceMeasure::approximate: break;
+  }
+  return "the " + name + " checker's surfaces, which may cut into the true shapes";
+}
+
 std::size_t CollisionChecker::first_collision(const ArmBatch& batch) const {
   std::array<Vec3, kMaxArmPoints> arm;
   const std::span<Vec3> view(arm.data(), batch.points);

@@ -486,6 +486,8 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
                (e.within_position_limit || !checks_positions());
   e.cost = total_cost(path, g);
   e.certification = certify(g, true);
+  e.certification.checker = std::string(checker().name());
+  e.certification.measure = checker().measure();
   e.certified_collision_free = e.certification.collision_free;
   if (s.collision_time == CollisionTime::continuous && !e.certified_collision_free) {
     e.collision = true;

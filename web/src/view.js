@@ -110,7 +110,8 @@ function summaryCard() {
     ['checker', { text: S.checker, field: 'checker' }],
     ['fitness', { value: S.fitness, field: 'fitness', cls: 'num' }],
     ['feasible', { text: fmt(S.feasible), field: 'feasible', cls: S.feasible ? 'good' : 'bad' }],
-    ['certified over [0, T]', { text: fmt(certified), field: 'certified_collision_free', cls: certified ? 'good' : 'bad' }],
+    // Against what, in result.json's words: a superquadric's certificate is not one for the true box.
+    ['certified over [0, T]', { text: fmt(certified) + (D.certification && D.certification.against ? ', against ' + D.certification.against : ''), field: 'certified_collision_free', cls: certified ? 'good' : 'bad' }],
     ['continuous min clearance (mm)', { value: S.continuous_min_clearance, field: 'continuous_min_clearance', cls: 'num' }],
     ['min clearance at samples (mm)', { value: S.min_clearance, field: 'min_clearance', cls: 'num' }],
     ['min exact distance at samples (mm)', { value: S.min_distance, field: 'min_distance', cls: 'num' }],
@@ -123,7 +124,7 @@ function summaryCard() {
     ['stopped by', { text: S.stop_reason, field: 'stop_reason' }],
     ['G', { text: S.params.map((x) => fmt(x)).join(', '), field: 'params', cls: 'wrap' }],
   ];
-  if (D.certification && D.certification.note) rows.push(['certification note', D.certification.note]);
+  if (D.certification && D.certification.statement) rows.push(['certification', { text: D.certification.statement, field: 'certification.statement', cls: 'wrap' }]);
   const card = el('div', { class: 'card', id: 'summary' }, el('h3', { text: 'Run' }), table(['', ''], rows));
   const conv = el('div', { id: 'convergence' });
   card.append(el('div', { class: 'plot-title', text: 'Convergence: best fitness by evaluations' }), conv);

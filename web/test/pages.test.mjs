@@ -134,7 +134,11 @@ try {
     assert.equal(Number(await shown(page, 'seed')), result.seed);
     assert.equal(Number(await shown(page, 'evaluations')), result.evaluations);
     assert.equal(await shown(page, 'feasible'), result.feasible ? 'yes' : 'no');
-    assert.equal(await shown(page, 'certified_collision_free'), result.certified_collision_free ? 'yes' : 'no');
+    // What was certified against what, in result.json's words (the superquadric's surfaces, not the box).
+    assert.equal(await shown(page, 'certified_collision_free'),
+      `${result.certified_collision_free ? 'yes' : 'no'}, against ${result.evaluation.certification.against}`);
+    assert.equal(await shown(page, 'certification.statement'), result.evaluation.certification.statement);
+    assert.ok(result.evaluation.certification.against.includes('may cut into the true shapes'));
     assert.equal(await shown(page, 'stop_reason'), result.stop_reason);
     const g = (await shown(page, 'params')).split(', ').map(Number);
     result.params.forEach((x, i) => assertShown(String(g[i]), x, `G${i + 1}`));

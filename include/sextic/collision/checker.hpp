@@ -84,6 +84,10 @@ enum class ClearanceMeasure {
   approximate,   // a surface that may cut into a shape (the paper's superquadric rounds a box's corners)
 };
 
+// What a certificate by this checker is a certificate against, in the words every output uses
+// ("the superquadric checker's surfaces, which may cut into the true shapes").
+std::string certified_against(std::string_view checker, ClearanceMeasure measure);
+
 class CollisionChecker {
  public:
   virtual ~CollisionChecker() = default;

@@ -44,6 +44,9 @@ struct Certification {
   double speed_bound = 0.0;  // mm/s
   double tolerance = 0.0;    // mm
   std::string note;          // why a motion was not certified without a contact being found
+  // Against what: the checker that certified, and what its surfaces are to the true shapes.
+  std::string checker;
+  ClearanceMeasure measure = ClearanceMeasure::approximate;
 };
 
 // Every metric of one G vector. Limits are checked on the continuous polynomials; collision and

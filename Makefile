@@ -67,13 +67,13 @@ test-sanitize: sanitize-build
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS) -L catch
 
-# libFuzzer needs clang: the libraries and the two fuzz targets alone, instrumented for coverage,
+# libFuzzer needs clang: the libraries and the four fuzz targets alone, instrumented for coverage,
 # ASan and UBSan.
 FUZZ_SECONDS ?= 20
 fuzz-smoke: deps
 	cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ $(LAUNCHER) -DSEXTIC_FUZZ=ON \
 	  -DSEXTIC_BUILD_TESTS=OFF -DSEXTIC_BUILD_BENCHMARKS=OFF -DSEXTIC_WITH_PAGMO=OFF -DSEXTIC_WITH_OMPL=OFF -DSEXTIC_WITH_PYTHON=OFF
-	cmake --build build-fuzz -j$(JOBS) --target fuzz_config fuzz_evaluate
+	cmake --build build-fuzz -j$(JOBS) --target fuzz_config fuzz_evaluate fuzz_scene fuzz_urdf
 	scripts/fuzz_smoke.sh build-fuzz $(FUZZ_SECONDS)
 
 clean:

@@ -1,5 +1,9 @@
 # libFuzzer targets, built with clang: cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DSEXTIC_FUZZ=ON
-foreach(target fuzz_config fuzz_evaluate)
+set(SEXTIC_FUZZ_TARGETS fuzz_config fuzz_evaluate fuzz_scene)
+if(SEXTIC_WITH_URDF)
+  list(APPEND SEXTIC_FUZZ_TARGETS fuzz_urdf)
+endif()
+foreach(target ${SEXTIC_FUZZ_TARGETS})
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE sextic::backends)
   sextic_instrument(${target})

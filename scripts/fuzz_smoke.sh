@@ -6,7 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build-fuzz}
 seconds=${2:-20}
-for target in config evaluate; do
+targets=(config evaluate scene urdf)
+for target in "${targets[@]}"; do
   scratch=$(mktemp -d)
   trap 'rm -rf "$scratch"' EXIT
   echo "fuzz_$target: ${seconds}s over fuzz/corpus/$target"
@@ -15,7 +16,10 @@ for target in config evaluate; do
   mkdir -p "$build/artifacts"
   rm -f "$build"/artifacts/crash-* "$build"/artifacts/timeout-* "$build"/artifacts/oom-* "$build"/artifacts/leak-*
   log="$build/artifacts/fuzz_$target.log"
-  if ! "$build/bin/fuzz_$target" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -print_final_stats=1 \
+  # urdfdom's own leaks on files it gives up on (fuzz/lsan_urdfdom.supp says which) are not Sextic's.
+  suppressions=""
+  [ "$target" = urdf ] && suppressions="suppressions=$PWD/fuzz/lsan_urdfdom.supp"
+  if ! LSAN_OPTIONS="$suppressions" "$build/bin/fuzz_$target" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -print_final_stats=1 \
       -artifact_prefix="$build/artifacts/" "$scratch" "fuzz/corpus/$target" >"$log" 2>&1; then
     # Say what failed and on which input (the stack alone hides both), then the input itself.
     grep -E "^(==[0-9]+== ?ERROR|ALARM|SUMMARY|artifact_prefix|Test unit written)" "$log" || tail -n 40 "$log"
@@ -28,4 +32,4 @@ for target in config evaluate; do
   tail -n 6 "$log"
   rm -rf "$scratch"
 done
-echo "fuzz smoke: 2 passed, 0 failed"
+echo "fuzz smoke: ${#targets[@]} passed, 0 failed"

@@ -271,6 +271,16 @@ TEST_CASE("urdf: a DOCTYPE, a closed loop and a moving mimic joint are refused w
                               "base", "tool"),
                     Catch::Contains("link 'l2' is the child of two joints") && Catch::Contains("'j0'") &&
                         Catch::Contains("'j2'"));
+  // A joint joining a link to itself, and a cycle l1 -> l2 -> l1: refused before urdfdom builds its
+  // tree, whose shared pointers would never be freed (fuzz_urdf found the leak).
+  CHECK_THROWS_WITH(load_urdf(write("self.urdf", with("<child link=\"l1\"/>", "<child link=\"base\"/>")), "base",
+                              "tool"),
+                    Catch::Contains("joint 'j1' joins link 'base' to itself: a closed loop"));
+  CHECK_THROWS_WITH(load_urdf(write("cycle.urdf", with("<parent link=\"base\"/><child link=\"l1\"/>",
+                                                       "<parent link=\"l2\"/><child link=\"l1\"/>")),
+                              "base", "tool"),
+                    Catch::Contains("form a closed loop of links") && Catch::Contains("'j1'") &&
+                        Catch::Contains("'j2'") && Catch::Contains("is its own ancestor"));
   // j2 mimicking j1: not an independent variable.
   CHECK_THROWS_WITH(load_urdf(write("mimic.urdf", with("<limit velocity=\"2.5\" effort=\"10\"/></joint>",
                                                        "<limit velocity=\"2.5\" effort=\"10\"/><mimic joint=\"j1\"/></joint>")),

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include <console_bridge/console.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "config/input_file.hpp"
@@ -66,6 +67,52 @@ int doctype_line(const std::string& text) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
 }
 
+// The joint graph, read from the XML before urdfdom builds its tree: a joint that joins a link to
+// itself, a link that is the child of two joints, or a cycle of links closes a loop, which a serial
+// chain cannot have (and urdfdom's tree of shared pointers would then never be freed: found by
+// fuzz_urdf). Text that is not XML is left to urdfdom's own message.
+void check_joint_graph(const std::string& text, const std::string& file) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) return;
+  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  if (!robot) return;
+  const auto link_of = [](const tinyxml2::XMLElement* joint, const char* which) -> std::string {
+    const tinyxml2::XMLElement* e = joint->FirstChildElement(which);
+    const char* name = e ? e->Attribute("link") : nullptr;
+    return name ? name : "";
+  };
+  std::map<std::string, std::pair<std::string, std::string>> parent;  // child link -> (joint, parent link)
+  for (const tinyxml2::XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const std::string name = j->Attribute("name") ? j->Attribute("name") : "";
+    const std::string from = link_of(j, "parent"), to = link_of(j, "child");
+    if (from.empty() || to.empty()) continue;  // urdfdom says what is missing
+    if (from == to)
+      throw std::invalid_argument("URDF '" + file + "': joint '" + name + "' joins link '" + to +
+                                  "' to itself: a closed loop, which a serial chain cannot have");
+    const auto [it, inserted] = parent.emplace(to, std::make_pair(name, from));
+    if (!inserted)
+      throw std::invalid_argument("URDF '" + file + "': link '" + to + "' is the child of two joints ('" +
+                                  it->second.first + "' and '" + name +
+                                  "'): a closed loop, which a serial chain cannot have");
+  }
+  // Each link has one parent at most: a loop is a walk up the parents that comes back. A walk
+  // stops at a link already known to reach a root, so the whole check is linear.
+  std::set<std::string> rooted;
+  for (const auto& start : parent) {
+    std::set<std::string> path{start.first};
+    std::string joints = "'" + start.second.first + "'";
+    std::string link = start.second.second;
+    for (auto up = parent.find(link); up != parent.end() && !rooted.count(link); up = parent.find(link)) {
+      joints += ", '" + up->second.first + "'";
+      if (!path.insert(link).second)
+        throw std::invalid_argument("URDF '" + file + "': the joints " + joints + " form a closed loop of links ('" +
+                                    link + "' is its own ancestor), which a serial chain cannot have");
+      link = up->second.second;
+    }
+    rooted.insert(path.begin(), path.end());
+  }
+}
+
 }  // namespace
 
 UrdfRobot load_urdf_model(const std::filesystem::path& file, const std::string& base_link,
@@ -83,6 +130,7 @@ UrdfRobot load_urdf_model(const std::filesystem::path& file, const std::string& 
     throw std::invalid_argument("URDF '" + file.string() + "' line " + std::to_string(line) +
                                 ": a <!DOCTYPE> declaration is refused (no DTD or entity is read from a URDF); "
                                 "remove it");
+  check_joint_graph(text, file.string());
   std::string parse_error;
   const urdf::ModelInterfaceSharedPtr model = parse_quietly(text, parse_error);
   if (!model)

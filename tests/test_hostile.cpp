@@ -460,3 +460,45 @@ TEST_CASE("a name holding <!--<script cannot break out of the view's embedded da
   CHECK(nlohmann::json::parse(data).dump().find(name) != std::string::npos);  // the same name, decoded
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("under a budget the GA and pagmo's solvers run until the budget, not to their own default counts") {
+  // Issue 28: --max-evaluations 5000 stopped the GA at 990 "by generations", and a time-only budget
+  // stopped cmaes at 100 generations: an equal-budget comparison handicapped them without a word.
+  const TrajectoryProblem problem(paper_scenario());
+  auto run = [&](const std::string& optimizer, std::int64_t evaluations, double seconds, RawOptions options = {}) {
+    RunSettings settings;
+    settings.optimizer = optimizer;
+    settings.options = std::move(options);
+    settings.threads = 1;
+    settings.budget.max_evaluations = evaluations;
+    settings.budget.max_seconds = seconds;
+    return run_optimizer(problem, settings);
+  };
+  auto generations = [](const OptimizerResult& r) { return std::get<std::int64_t>(r.options.at("generations")); };
+  // Whole generations within the budget: 50 + 105 x 47 = 4985 of 5000 (20 generations of 1000 is
+  // 990, as the paper's; a small budget is still spent to its last evaluation).
+  const OptimizerResult large = run("ga", 5000, 0.0);
+  CHECK(large.evaluations == 4985);
+  CHECK(generations(large) == 105);
+  CHECK(large.stop_reason.name() == "generations");
+  const OptimizerResult paper = run("ga", 1000, 0.0);
+  CHECK(paper.evaluations == 990);
+  CHECK(generations(paper) == 20);
+  const OptimizerResult small = run("ga", 300, 0.0);
+  CHECK(small.evaluations == 300);
+  CHECK(small.stop_reason.cause == StopCause::max_evaluations);
+  CHECK(run("ga", 0, 0.0).evaluations == 990);  // no budget: the paper's 20 generations
+  // Set explicitly, generations caps the run.
+  CHECK(run("ga", 5000, 0.0, {{"generations", RawOption{"30", {}}}}).evaluations == 50 + 30 * 47);
+  // A time-only budget: past the 20 generations, until the time or the GA's own stall rule.
+  const OptimizerResult timed = run("ga", 0, 1.0);
+  INFO("ga, 1 s: " << timed.evaluations << " evaluations, " << timed.stop_reason.name());
+  CHECK(timed.evaluations > 990);
+  CHECK((timed.stop_reason.name() == "max_seconds" || timed.stop_reason.name() == "stall_generations"));
+  if (sextic_test::has_backend("pagmo")) {
+    const OptimizerResult cmaes = run("cmaes", 0, 1.0);
+    INFO("cmaes, 1 s: " << cmaes.evaluations << " evaluations, " << cmaes.stop_reason.name());
+    CHECK(cmaes.stop_reason.name() != "generations");
+    CHECK(cmaes.generations.size() > 101);
+  }
+}

@@ -279,11 +279,10 @@ TEST_CASE("GA start: quintic puts x = 0 first in the initial population and leav
   auto initial = [](GaStart start) {
     sextic_test::LoggedSphere sphere;
     GaSettings s;
-    s.generations = 0;
     s.start = start;
     GeneticAlgorithm ga(s);
     ThreadPool pool(1);
-    Objective objective(sphere, Budget{}, pool);
+    Objective objective(sphere, Budget{50, 0.0, {}}, pool);  // the initial population only
     ga.minimize(objective, 5);
     return std::make_pair(sphere.seen, objective.best_fitness());
   };

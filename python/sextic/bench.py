@@ -38,7 +38,8 @@ def load(directory):
 
     Columns: run_id, scenario, solver, optimizer, budget (index into the suite's budgets),
     max_evaluations, max_seconds, seed_index, seed, feasible, certified_collision_free, fitness,
-    f_theta, f_c, joint_path_length (NaN in logs written before it), min_distance, evaluations, wall_seconds, stop_reason, error, params (arrays),
+    f_theta, f_c, joint_path_length (NaN in logs written before it), min_distance, evaluations,
+    clipped_evaluations (0 unless the solver asked for points outside the bounds), wall_seconds, stop_reason, error, params (arrays),
     history (lists of [evaluations, seconds, best_fitness]). Non-finite numbers (null in the
     file) are inf.
     """
@@ -74,14 +75,16 @@ def load(directory):
                 "f_c": _number(r["f_c"]), "joint_path_length": (_number(r["joint_path_length"]) if "joint_path_length" in r
                                       else _math.nan),  # logs written before it
                 "min_distance": _number(r["min_distance"]),
-                "evaluations": r["evaluations"], "wall_seconds": r["wall_seconds"],
+                "evaluations": r["evaluations"], "clipped_evaluations": r.get("clipped_evaluations", 0),
+                "wall_seconds": r["wall_seconds"],
                 "stop_reason": r["stop_reason"], "error": r.get("error", ""),
                 "params": np.array(r["params"], dtype=float),
                 "history": [[h[0], h[1], _number(h[2])] for h in r["history"]],
             })
     columns = ["run_id", "scenario", "solver", "optimizer", "budget", "max_evaluations", "max_seconds",
                "seed_index", "seed", "feasible", "certified_collision_free", "fitness", "f_theta", "f_c",
-               "joint_path_length", "min_distance", "evaluations", "wall_seconds", "stop_reason", "error", "params", "history"]
+               "joint_path_length", "min_distance", "evaluations", "clipped_evaluations", "wall_seconds", "stop_reason",
+               "error", "params", "history"]
     return pd.DataFrame(rows, columns=columns)
 
 

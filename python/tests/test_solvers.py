@@ -6,6 +6,7 @@ import pytest
 from scipy.optimize import differential_evolution
 
 import sextic
+from conftest import PAPER
 
 
 def test_scipy_differential_evolution_finds_a_feasible_trajectory(paper):
@@ -191,5 +192,15 @@ def test_the_objective_owns_the_bounds_for_python_solvers(paper):
     np.testing.assert_array_equal(result.params, best)
     assert result.fitness == candidates[best]
     assert result.json["clipped_evaluations"] == 5
+    # In a bench, runs.jsonl and sextic.bench.load carry the count.
+    import pathlib, tempfile
+    with tempfile.TemporaryDirectory() as tmp:
+        suite = pathlib.Path(tmp) / "outside.yaml"
+        suite.write_text(f"name: outside\nseed: 1\nseeds: 1\nscenarios:\n  - {PAPER}\n"
+                         "solvers:\n  - {label: out, optimizer: test_outside}\n  - {label: ga, optimizer: ga}\n"
+                         "budgets:\n  - {max_evaluations: 100}\n")
+        sextic.bench.run(suite, out=pathlib.Path(tmp) / "out", threads=1)
+        frame = sextic.bench.load(pathlib.Path(tmp) / "out").set_index("solver")
+        assert frame.loc["out", "clipped_evaluations"] == 5 and frame.loc["ga", "clipped_evaluations"] == 0
     # The built-in solvers keep to the bounds.
     assert sextic.plan(paper, optimizer="ga", max_evaluations=200, seed=1).clipped_evaluations == 0

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace sextic {
@@ -116,8 +117,28 @@ std::vector<std::size_t> GeneticAlgorithm::select_tournament(std::span<const dou
   return chosen;
 }
 
+std::int64_t GeneticAlgorithm::planned_generations(const GaSettings& s, std::int64_t remaining, bool has_budget) {
+  if (s.generations > 0) return s.generations;
+  if (remaining == std::numeric_limits<std::int64_t>::max())
+    return has_budget ? std::numeric_limits<std::int64_t>::max() : kPaperGenerations;
+  const std::int64_t children = std::max<std::int64_t>(1, s.population - s.elite_count);
+  return std::max(kPaperGenerations, (remaining - s.population) / children);
+}
+
+std::map<std::string, OptionValue> GeneticAlgorithm::resolved_options() const {
+  if (planned_ == 0) return {};
+  return {{"generations", planned_}};
+}
+
 StopReason GeneticAlgorithm::minimize(Objective& objective, std::uint64_t seed) {
   const GaSettings& s = settings_;
+  // Under a budget the GA runs until the budget (whole generations), not to a default of its own.
+  const std::int64_t generations = planned_generations(s, objective.remaining(), objective.has_budget());
+  const bool until_time = generations == std::numeric_limits<std::int64_t>::max();
+  // The gaussian mutation's shrink needs a horizon: the planned generations, or the paper's 20 when
+  // a time budget ends the run (the std. dev. then stays at its last value).
+  const std::int64_t horizon = until_time ? kPaperGenerations : generations;
+  planned_ = until_time ? 0 : generations;
   Random random(seed);
   const std::size_t n = objective.dimension();
   const auto lo = objective.lower();
@@ -142,7 +163,8 @@ StopReason GeneticAlgorithm::minimize(Objective& objective, std::uint64_t seed) 
   std::vector<std::vector<double>> kids(size - comp.elites, std::vector<double>(n));
   std::vector<double> kid_scores(kids.size());
 
-  for (std::int64_t generation = 1; generation <= s.generations; ++generation) {
+  for (std::int64_t generation = 1; generation <= generations; ++generation) {
+    if (until_time) planned_ = generation;  // reported: the generations the time allowed
     if (objective.done()) return {};  // the budget says why
     const std::vector<std::size_t> order = ranking(scores);
     const std::vector<double> expectation = s.scaling == GaScaling::rank ? rank_scaling(scores, comp.parents())
@@ -185,8 +207,9 @@ StopReason GeneticAlgorithm::minimize(Objective& objective, std::uint64_t seed) 
       const bool improved = best_per_generation.back() < best_per_generation[best_per_generation.size() - 2];
       step = improved ? std::min(1.0, step * 4.0) : std::max(1e-12, step / 4.0);
     }
-    const double sigma = s.mutation_scale * (1.0 - s.mutation_shrink * static_cast<double>(generation - 1) /
-                                                       static_cast<double>(std::max<std::int64_t>(1, s.generations)));
+    const double sigma =
+        s.mutation_scale * (1.0 - s.mutation_shrink * static_cast<double>(std::min(generation, horizon + 1) - 1) /
+                                      static_cast<double>(std::max<std::int64_t>(1, horizon)));
     std::vector<double> direction(n);
     for (std::size_t k = 0; k < comp.mutation; ++k) {
       const auto& parent = population[parents[2 * comp.crossover + k]];
@@ -251,7 +274,10 @@ const SettingsTable<GaSettings>& GeneticAlgorithm::settings_table() {
     using S = GaSettings;
     SettingsTable<S> t;
     t.integer("population", &S::population, "individuals per generation", 2, 1e6)
-        .integer("generations", &S::generations, "generations after the initial population", 0, 1e7)
+        .integer("generations", &S::generations,
+                 "generations after the initial population (0: as many whole generations as the evaluation budget "
+                 "holds, at least 20; until a time budget ends the run; 20 without a budget)",
+                 0, 1e7)
         .integer("elite_count", &S::elite_count, "best individuals copied unchanged", 0, 1e6)
         .real("crossover_fraction", &S::crossover_fraction, "share of the non-elite children made by crossover", 0, 1)
         .choice("selection", &S::selection,

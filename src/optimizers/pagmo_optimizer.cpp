@@ -169,7 +169,7 @@ std::vector<OptionSpec> common_specs() {
       {"generations",
        OptionType::integer,
        std::int64_t{0},
-       "generations at most (0: until the budget; 100 when the budget has no evaluation limit)",
+       "generations at most (0: until the budget; 100 without any budget)",
        {},
        0,
        1e9},
@@ -364,20 +364,25 @@ StopReason PagmoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
   const std::int64_t own_limit = options_.integer("generations");
   const std::int64_t remaining = objective.remaining();
   const bool unlimited = remaining == std::numeric_limits<std::int64_t>::max();
+  // With no budget at all a run needs a rule of its own (100 generations); under a time-only budget
+  // it runs until the time is spent, as under an evaluation budget until the evaluations are.
+  const bool no_budget = unlimited && !objective.has_budget();
+  constexpr std::int64_t kUntilTheBudget = 4'000'000'000;  // generations: pagmo counts them in 32 bits
   try {
     if (a.run == Run::whole) {
       // Enough generations to spend the budget (the budget ends the run at its exact count).
       std::int64_t gen = own_limit;
       if (gen == 0)
-        gen = unlimited
-                  ? 100
-                  : static_cast<std::int64_t>(std::ceil(static_cast<double>(remaining) / a.per_generation(np))) + 1;
+        gen = no_budget   ? 100
+              : unlimited ? kUntilTheBudget
+                          : static_cast<std::int64_t>(std::ceil(static_cast<double>(remaining) / a.per_generation(np))) + 1;
       pagmo::algorithm algo = a.make(own_, Build{detail::u32(std::min<std::int64_t>(gen, 4'000'000'000)),
                                                  unlimited ? 100'000 : remaining, algorithm_seed, batch});
       pop = evolve(algo, pop);
       return a.own_stop;
     }
-    const std::int64_t limit = own_limit > 0 ? own_limit : (unlimited ? 100 : std::numeric_limits<std::int64_t>::max());
+    const std::int64_t limit =
+        own_limit > 0 ? own_limit : (no_budget ? 100 : std::numeric_limits<std::int64_t>::max());
     const double ftol = options_.real("ftol"), xtol = options_.real("xtol");
     // An algorithm that carries nothing from one generation to the next but its population and its
     // random engine (Algorithm::memoryless: DE with donors all drawn at random): one evolve of many

@@ -247,7 +247,7 @@ std::vector<OptionSpec> mo_common_specs() {
       {"generations",
        OptionType::integer,
        std::int64_t{0},
-       "generations at most (0: until the budget; 100 when the budget has no evaluation limit)",
+       "generations at most (0: until the budget; 100 without any budget)",
        {},
        0,
        1e9},
@@ -348,14 +348,19 @@ StopReason ParetoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
                     {f[2 * i], f[2 * i + 1]});
     const std::int64_t remaining = objective.remaining();
     const bool unlimited = remaining == std::numeric_limits<std::int64_t>::max();
+    // 100 generations only without any budget; under a time-only budget, until the time is spent.
+    const bool no_budget = unlimited && !objective.has_budget();
     const std::int64_t own = options_.integer("generations");
     if (!a.by_generation) {
-      const std::int64_t gen = own > 0 ? own : (unlimited ? 100 : remaining / static_cast<std::int64_t>(np) + 2);
+      const std::int64_t gen = own > 0       ? own
+                               : no_budget   ? 100
+                               : unlimited   ? 4'000'000'000
+                                             : remaining / static_cast<std::int64_t>(np) + 2;
       pagmo::algorithm algo = a.make(options_, detail::u32(std::min<std::int64_t>(gen, 4'000'000'000)), algorithm_seed);
       pop = detail::evolve_moving<pagmo::nsga2, pagmo::moead, pagmo::nspso, pagmo::maco>(algo, pop);
     } else {
       pagmo::algorithm algo = a.make(options_, 1u, algorithm_seed);
-      const std::int64_t limit = own > 0 ? own : (unlimited ? 100 : std::numeric_limits<std::int64_t>::max());
+      const std::int64_t limit = own > 0 ? own : (no_budget ? 100 : std::numeric_limits<std::int64_t>::max());
       for (std::int64_t generation = 1; generation <= limit && !objective.done(); ++generation)
         pop = detail::evolve_moving<pagmo::nsga2, pagmo::moead, pagmo::nspso, pagmo::maco>(algo, pop);
     }

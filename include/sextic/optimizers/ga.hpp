@@ -8,6 +8,7 @@
 //   2*38 + 9 = 85 parents, shuffled before they are paired.
 // See docs/optimizers.md for every option and where this follows MATLAB's published behaviour.
 
+#include <map>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -31,7 +32,9 @@ enum class GaStart { random, quintic, best };
 // The defaults are the paper's (MATLAB's) settings; settings_table() declares each option once.
 struct GaSettings {
   std::int64_t population = 50;
-  std::int64_t generations = 20;
+  // 0: the budget's (as many whole generations as the evaluation budget holds, at least the paper's
+  // 20; until a time-only budget ends the run; 20 without a budget). Set, it caps the run.
+  std::int64_t generations = 0;
   std::int64_t elite_count = 3;
   double crossover_fraction = 0.8;
   GaSelection selection = GaSelection::roulette;
@@ -52,6 +55,15 @@ class GeneticAlgorithm final : public Optimizer {
   // `where` locates elite_count or population for the error when elites fill the population.
   explicit GeneticAlgorithm(GaSettings settings, SourceLocation where = {});
   StopReason minimize(Objective& objective, std::uint64_t seed) override;
+  // The generations the run planned (result.json's options.generations), once it has run.
+  std::map<std::string, OptionValue> resolved_options() const override;
+
+  static constexpr std::int64_t kPaperGenerations = 20;  // the paper's (MATLAB's) setting
+  // The generations a run plans: `generations` when set; else, from the evaluations the run has
+  // left (`remaining`, max of int64 when unlimited), as many whole generations of children as fit
+  // after the initial population, at least the paper's 20 (so a small budget is spent to its last
+  // evaluation, as before); unlimited under a time-only budget; 20 without a budget.
+  static std::int64_t planned_generations(const GaSettings& settings, std::int64_t remaining, bool has_budget);
 
   static OptimizerEntry registry_entry();
   // Every option: name, description and range, bound to its GaSettings member.
@@ -79,6 +91,7 @@ class GeneticAlgorithm final : public Optimizer {
 
  private:
   GaSettings settings_;
+  std::int64_t planned_ = 0;  // set by minimize
 };
 
 }  // namespace sextic

@@ -8,6 +8,10 @@ build=${1:-build-fuzz}
 seconds=${2:-20}
 targets=(config evaluate scene urdf)
 for target in "${targets[@]}"; do
+  if [ ! -x "$build/bin/fuzz_$target" ]; then  # fuzz_urdf needs SEXTIC_WITH_URDF
+    echo "fuzz_$target: not built in $build, skipped"
+    continue
+  fi
   scratch=$(mktemp -d)
   trap 'rm -rf "$scratch"' EXIT
   echo "fuzz_$target: ${seconds}s over fuzz/corpus/$target"

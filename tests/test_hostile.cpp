@@ -500,5 +500,14 @@ TEST_CASE("under a budget the GA and pagmo's solvers run until the budget, not t
     INFO("cmaes, 1 s: " << cmaes.evaluations << " evaluations, " << cmaes.stop_reason.name());
     CHECK(cmaes.stop_reason.name() != "generations");
     CHECK(cmaes.generations.size() > 101);
+    // A whole-schedule algorithm (gwo: its schedule follows the generation count) plans 100
+    // generations, then runs its schedule again from where it left until the time is spent.
+    const RawOptions gwo{{"algorithm", RawOption{"gwo", {}}}};
+    const OptimizerResult own = run("pagmo", 0, 0.0, gwo);
+    const OptimizerResult timed_gwo = run("pagmo", 0, 2.0, gwo);
+    INFO("gwo: " << own.evaluations << " without a budget; " << timed_gwo.evaluations << " in 2 s, "
+                 << timed_gwo.stop_reason.name());
+    CHECK(timed_gwo.stop_reason.cause == StopCause::max_seconds);
+    CHECK(timed_gwo.evaluations > own.evaluations);
   }
 }

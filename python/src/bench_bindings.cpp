@@ -45,6 +45,11 @@ py::dict run_bench(const py::object& suite_path, const std::optional<std::string
   manifest["command"] = {"sextic.bench.run", path, "out=" + dir, "threads=" + std::to_string(options.threads),
                          std::string("resume=") + (resume ? "True" : "False")};
   manifest["python_argv"] = to_json_value(py::module_::import("sys").attr("argv"));
+  // Ctrl-C inside a Python solver ends the bench's other running runs too (interrupted, not logged).
+  set_interrupt_stop(&stop);
+  struct Unset {
+    ~Unset() { set_interrupt_stop(nullptr); }  // with the GIL: the release below has ended by then
+  } unset;
   {
     py::gil_scoped_release release;
     summary = bench::run_suite(suite, dir, options);

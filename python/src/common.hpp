@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <mutex>
@@ -75,8 +76,11 @@ inline constexpr const char* kDictSource = "<dict>";
 // A KeyboardInterrupt raised inside a Python solver's minimize: kept (under the GIL) while the
 // C++ side unwinds as RunInterrupted, and raised again by plan or bench.run when they return.
 // Empty when there is none; take_pending_interrupt() empties it.
+// `stop`, when set, is raised too, so that a bench ends its other running runs as interrupted, as
+// Ctrl-C does on the command line (bench.run sets it for its run; under the GIL).
 void set_pending_interrupt(py::error_already_set&& error);
 std::optional<py::error_already_set> take_pending_interrupt();
+void set_interrupt_stop(std::atomic<bool>* stop);
 
 void bind_problem(py::module_& m);
 void bind_solvers(py::module_& m);

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cctype>
 #include <chrono>
 #include <map>
 #include <optional>
@@ -95,7 +94,14 @@ std::optional<py::error_already_set>& pending_interrupt_slot() {
 
 }  // namespace
 
-void set_pending_interrupt(py::error_already_set&& error) { pending_interrupt_slot().emplace(std::move(error)); }
+std::atomic<bool>* g_interrupt_stop = nullptr;  // read and written under the GIL
+
+void set_interrupt_stop(std::atomic<bool>* stop) { g_interrupt_stop = stop; }
+
+void set_pending_interrupt(py::error_already_set&& error) {
+  pending_interrupt_slot().emplace(std::move(error));
+  if (g_interrupt_stop) g_interrupt_stop->store(true);
+}
 
 std::optional<py::error_already_set> take_pending_interrupt() {
   std::optional<py::error_already_set> out;
@@ -151,9 +157,10 @@ bool same_options(const std::vector<OptionSpec>& a, const std::vector<OptionSpec
 // A solver's name goes into suite files, -o options, labels and result folders: a letter, then
 // letters, digits, '_' or '-', as the built-in names are.
 void check_optimizer_name(const std::string& name) {
-  const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; };
-  const bool ok = !name.empty() && name.size() <= 64 && std::isalpha(static_cast<unsigned char>(name[0])) &&
-                  std::all_of(name.begin(), name.end(), word);
+  // ASCII by code, not std::isalpha: Python sets the C library's locale, where 'é' may be a letter.
+  const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+  const auto word = [&](char c) { return letter(c) || (c >= '0' && c <= '9') || c == '_' || c == '-'; };
+  const bool ok = !name.empty() && name.size() <= 64 && letter(name[0]) && std::all_of(name.begin(), name.end(), word);
   if (!ok)
     throw py::value_error("register_optimizer: name " + py::repr(py::str(name)).cast<std::string>() +
                           ": a solver's name is a letter followed by letters, digits, '_' or '-' (at most 64 "

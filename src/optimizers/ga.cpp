@@ -164,7 +164,6 @@ StopReason GeneticAlgorithm::minimize(Objective& objective, std::uint64_t seed) 
   std::vector<double> kid_scores(kids.size());
 
   for (std::int64_t generation = 1; generation <= generations; ++generation) {
-    if (until_time) planned_ = generation;  // reported: the generations the time allowed
     if (objective.done()) return {};  // the budget says why
     const std::vector<std::size_t> order = ranking(scores);
     const std::vector<double> expectation = s.scaling == GaScaling::rank ? rank_scaling(scores, comp.parents())
@@ -208,7 +207,7 @@ StopReason GeneticAlgorithm::minimize(Objective& objective, std::uint64_t seed) 
       step = improved ? std::min(1.0, step * 4.0) : std::max(1e-12, step / 4.0);
     }
     const double sigma =
-        s.mutation_scale * (1.0 - s.mutation_shrink * static_cast<double>(std::min(generation, horizon + 1) - 1) /
+        s.mutation_scale * (1.0 - s.mutation_shrink * static_cast<double>(std::min(generation, horizon) - 1) /
                                       static_cast<double>(std::max<std::int64_t>(1, horizon)));
     std::vector<double> direction(n);
     for (std::size_t k = 0; k < comp.mutation; ++k) {
@@ -255,6 +254,7 @@ StopReason GeneticAlgorithm::minimize(Objective& objective, std::uint64_t seed) 
     population.swap(next);
     scores.swap(next_scores);
     objective.record_generation(generation, scores);
+    if (until_time) planned_ = generation;  // reported: the generations the time allowed (the last may be cut short)
     best_per_generation.push_back(
         std::min(best_per_generation.back(), *std::min_element(scores.begin(), scores.end())));
 

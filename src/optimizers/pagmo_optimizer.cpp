@@ -367,18 +367,25 @@ StopReason PagmoOptimizer::minimize(Objective& objective, std::uint64_t seed) {
   // With no budget at all a run needs a rule of its own (100 generations); under a time-only budget
   // it runs until the time is spent, as under an evaluation budget until the evaluations are.
   const bool no_budget = unlimited && !objective.has_budget();
-  constexpr std::int64_t kUntilTheBudget = 4'000'000'000;  // generations: pagmo counts them in 32 bits
   try {
     if (a.run == Run::whole) {
       // Enough generations to spend the budget (the budget ends the run at its exact count).
       std::int64_t gen = own_limit;
+      // These run as one evolve because their schedule follows the generation count (gwo's a,
+      // ihs's bandwidth): with no evaluation limit to plan from they plan 100 generations, whose
+      // schedule then runs in full, and under a time-only budget again from the population it left
+      // until the time is spent (or a schedule evaluates nothing more: its own rule has stopped it).
       if (gen == 0)
-        gen = no_budget   ? 100
-              : unlimited ? kUntilTheBudget
-                          : static_cast<std::int64_t>(std::ceil(static_cast<double>(remaining) / a.per_generation(np))) + 1;
+        gen = unlimited ? 100
+                        : static_cast<std::int64_t>(std::ceil(static_cast<double>(remaining) / a.per_generation(np))) + 1;
       pagmo::algorithm algo = a.make(own_, Build{detail::u32(std::min<std::int64_t>(gen, 4'000'000'000)),
                                                  unlimited ? 100'000 : remaining, algorithm_seed, batch});
       pop = evolve(algo, pop);
+      const bool until_time = unlimited && !no_budget && own_limit == 0;
+      for (std::int64_t before = -1; until_time && !objective.done() && objective.evaluations() != before;) {
+        before = objective.evaluations();
+        pop = evolve(algo, pop);
+      }
       return a.own_stop;
     }
     const std::int64_t limit =

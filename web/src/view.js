@@ -125,6 +125,7 @@ function summaryCard() {
     ['G', { text: S.params.map((x) => fmt(x)).join(', '), field: 'params', cls: 'wrap' }],
   ];
   if (D.certification && D.certification.statement) rows.push(['certification', { text: D.certification.statement, field: 'certification.statement', cls: 'wrap' }]);
+  else if (D.certification && D.certification.note) rows.push(['certification note', D.certification.note]);  // result.json from before the statement
   const card = el('div', { class: 'card', id: 'summary' }, el('h3', { text: 'Run' }), table(['', ''], rows));
   const conv = el('div', { id: 'convergence' });
   card.append(el('div', { class: 'plot-title', text: 'Convergence: best fitness by evaluations' }), conv);

@@ -27,12 +27,13 @@ class WorstConstraintForm {
       : objective_(objective), c_(objective.problem().constraint_count()) {}
   // Returns the cost; `worst` is max_i c_i.
   double evaluate(std::span<const double> x, double& worst) {
-    if (objective_.refuse_non_finite(x)) {
+    std::vector<double> clamped;
+    const auto admitted = objective_.admit(x, clamped);
+    if (!admitted) {
       worst = std::numeric_limits<double>::infinity();
       return std::numeric_limits<double>::infinity();
     }
-    std::vector<double> clamped;
-    x = objective_.clip_to_bounds(x, clamped);
+    x = *admitted;
     double fitness = 0.0;
     const double cost = objective_.problem().constraints(x, c_, {}, &fitness);
     objective_.record_evaluation(x, fitness);

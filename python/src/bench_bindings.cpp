@@ -13,6 +13,16 @@
 namespace sextic::python {
 namespace {
 
+// The statistics report's outcome as bench.run and bench.summarize return it.
+const char* outcome_name(cli::ReportOutcome outcome) {
+  switch (outcome) {
+    case cli::ReportOutcome::written: return "written";
+    case cli::ReportOutcome::python_missing: return "python_missing";
+    case cli::ReportOutcome::failed: break;
+  }
+  return "failed";
+}
+
 py::dict run_bench(const py::object& suite_path, const std::optional<std::string>& out, std::int64_t threads,
                    bool resume, const py::object& progress) {
   const std::string path = py::str(py::module_::import("os").attr("fspath")(suite_path)).cast<std::string>();
@@ -69,9 +79,7 @@ py::dict run_bench(const py::object& suite_path, const std::optional<std::string
   d["ran"] = summary.ran;
   d["failed"] = summary.failed;
   d["interrupted"] = summary.interrupted;
-  d["statistics"] = statistics == cli::ReportOutcome::written          ? "written"
-                    : statistics == cli::ReportOutcome::python_missing ? "python_missing"
-                                                                       : "failed";
+  d["statistics"] = outcome_name(statistics);
   return d;
 }
 
@@ -86,9 +94,7 @@ py::dict summarize_bench(const py::object& directory) {
   }
   py::dict d;
   d["out"] = dir.string();
-  d["statistics"] = statistics == cli::ReportOutcome::written          ? "written"
-                    : statistics == cli::ReportOutcome::python_missing ? "python_missing"
-                                                                       : "failed";
+  d["statistics"] = outcome_name(statistics);
   return d;
 }
 

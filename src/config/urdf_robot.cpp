@@ -67,6 +67,14 @@ int doctype_line(const std::string& text) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
 }
 
+// A link that is the child of two joints closes a loop: the chain to the tip would depend on which
+// joint urdfdom kept. Refused, naming both joints.
+std::invalid_argument two_parents(const std::string& file, const std::string& link, const std::string& first,
+                                  const std::string& second) {
+  return std::invalid_argument("URDF '" + file + "': link '" + link + "' is the child of two joints ('" + first +
+                               "' and '" + second + "'): a closed loop, which a serial chain cannot have");
+}
+
 // The joint graph, read from the XML before urdfdom builds its tree: a joint that joins a link to
 // itself, a link that is the child of two joints, or a cycle of links closes a loop, which a serial
 // chain cannot have (and urdfdom's tree of shared pointers would then never be freed: found by
@@ -90,10 +98,7 @@ void check_joint_graph(const std::string& text, const std::string& file) {
       throw std::invalid_argument("URDF '" + file + "': joint '" + name + "' joins link '" + to +
                                   "' to itself: a closed loop, which a serial chain cannot have");
     const auto [it, inserted] = parent.emplace(to, std::make_pair(name, from));
-    if (!inserted)
-      throw std::invalid_argument("URDF '" + file + "': link '" + to + "' is the child of two joints ('" +
-                                  it->second.first + "' and '" + name +
-                                  "'): a closed loop, which a serial chain cannot have");
+    if (!inserted) throw two_parents(file, to, it->second.first, name);
   }
   // Each link has one parent at most: a loop is a walk up the parents that comes back. A walk
   // stops at a link already known to reach a root, so the whole check is linear.
@@ -136,15 +141,11 @@ UrdfRobot load_urdf_model(const std::filesystem::path& file, const std::string& 
   if (!model)
     throw std::invalid_argument("'" + file.string() + "' is not a valid URDF file" +
                                 (parse_error.empty() ? std::string() : " (urdfdom: " + parse_error + ")"));
-  // A link with two parents closes a loop: the chain to the tip would depend on which joint urdfdom
-  // kept. Refused, naming both joints.
+  // Again on urdfdom's model, for text its XML reader accepts and tinyxml2 did not (check_joint_graph).
   std::map<std::string, std::string> parent_joint;
   for (const auto& [name, joint] : model->joints_) {
     const auto [it, inserted] = parent_joint.emplace(joint->child_link_name, name);
-    if (!inserted)
-      throw std::invalid_argument("URDF '" + file.string() + "': link '" + joint->child_link_name +
-                                  "' is the child of two joints ('" + it->second + "' and '" + name +
-                                  "'): a closed loop, which a serial chain cannot have");
+    if (!inserted) throw two_parents(file.string(), joint->child_link_name, it->second, name);
   }
   if (!model->getLink(base_link))
     throw std::invalid_argument("URDF '" + file.string() + "' has no link '" + base_link + "'");

@@ -7,12 +7,13 @@
 namespace sextic {
 
 double ConstrainedForm::evaluate(std::span<const double> x, std::span<double> c) {
-  if (objective_.refuse_non_finite(x)) {
+  std::vector<double> clamped;
+  const auto admitted = objective_.admit(x, clamped);
+  if (!admitted) {
     std::fill(c.begin(), c.end(), std::numeric_limits<double>::infinity());
     return std::numeric_limits<double>::infinity();
   }
-  std::vector<double> clamped;
-  x = objective_.clip_to_bounds(x, clamped);
+  x = *admitted;
   double fitness = 0.0;
   const double cost = objective_.problem().constraints(x, c, {}, &fitness);
   objective_.record_evaluation(x, fitness);

@@ -73,12 +73,13 @@ PenaltyForm::PenaltyForm(Objective& objective, PenaltySettings settings)
 bool PenaltyForm::available(const Problem& problem) noexcept { return problem.smooth_side() != nullptr; }
 
 double PenaltyForm::value(std::span<const double> x, std::span<double> gradient) {
-  if (objective_.refuse_non_finite(x)) {
+  std::vector<double> clamped;
+  const auto admitted = objective_.admit(x, clamped);
+  if (!admitted) {
     std::fill(gradient.begin(), gradient.end(), 0.0);
     return std::numeric_limits<double>::infinity();
   }
-  std::vector<double> clamped;
-  x = objective_.clip_to_bounds(x, clamped);
+  x = *admitted;
   const bool want = !gradient.empty();
   if (want) std::fill(gradient.begin(), gradient.end(), 0.0);
   PenaltySink sink(settings_, gradient);

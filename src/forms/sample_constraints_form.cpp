@@ -44,14 +44,15 @@ SampleConstraintsForm::SampleConstraintsForm(Objective& objective, SampleConstra
 
 double SampleConstraintsForm::evaluate(std::span<const double> x, std::span<double> values, std::span<double> jacobian,
                                        std::span<double> cost_gradient) {
-  if (objective_.refuse_non_finite(x)) {
+  std::vector<double> clamped;
+  const auto admitted = objective_.admit(x, clamped);
+  if (!admitted) {
     std::fill(values.begin(), values.end(), std::numeric_limits<double>::infinity());
     std::fill(jacobian.begin(), jacobian.end(), 0.0);
     std::fill(cost_gradient.begin(), cost_gradient.end(), 0.0);
     return std::numeric_limits<double>::infinity();
   }
-  std::vector<double> clamped;
-  x = objective_.clip_to_bounds(x, clamped);
+  x = *admitted;
   if (!cost_gradient.empty()) std::fill(cost_gradient.begin(), cost_gradient.end(), 0.0);
   ConstraintSink sink(settings_.margin, x.size(), values, jacobian);
   SmoothTermsRequest request;

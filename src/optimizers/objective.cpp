@@ -90,22 +90,28 @@ std::span<const double> Objective::clip_to_bounds(std::span<const double> x, std
   return scratch;
 }
 
+std::optional<std::span<const double>> Objective::admit(std::span<const double> x, std::vector<double>& scratch) {
+  if (refuse_non_finite(x)) return std::nullopt;
+  return clip_to_bounds(x, scratch);
+}
+
 double Objective::operator()(std::span<const double> x) {
   if (remaining() <= 0) return std::numeric_limits<double>::infinity();
-  if (refuse_non_finite(x)) return std::numeric_limits<double>::infinity();
   std::vector<double> scratch;
-  x = clip_to_bounds(x, scratch);
-  const double f = problem_.fitness(x);
-  record(x, f);
+  const auto y = admit(x, scratch);
+  if (!y) return std::numeric_limits<double>::infinity();
+  const double f = problem_.fitness(*y);
+  record(*y, f);
   return f;
 }
 
 bool Objective::feasible(std::span<const double> x) {
-  if (remaining() <= 0 || refuse_non_finite(x)) return false;
+  if (remaining() <= 0) return false;
   std::vector<double> scratch;
-  x = clip_to_bounds(x, scratch);
-  record(x, problem_.fitness(x));
-  return problem_.feasible(x);
+  const auto y = admit(x, scratch);
+  if (!y) return false;
+  record(*y, problem_.fitness(*y));
+  return problem_.feasible(*y);
 }
 
 std::size_t Objective::evaluate_batch(const std::vector<std::vector<double>>& points, std::span<double> fitness) {
@@ -113,11 +119,16 @@ std::size_t Objective::evaluate_batch(const std::vector<std::vector<double>>& po
       static_cast<std::size_t>(std::min<std::int64_t>(static_cast<std::int64_t>(points.size()), remaining()));
   // Evaluated in index order up to the first point that is not finite; rows outside the bounds
   // are evaluated at their clamped copies.
-  for (std::size_t i = 0; i < n; ++i)
-    if (refuse_non_finite(points[i])) n = i;
   std::vector<std::span<const double>> rows(n);
   std::vector<std::vector<double>> clamped(n);
-  for (std::size_t i = 0; i < n; ++i) rows[i] = clip_to_bounds(points[i], clamped[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto row = admit(points[i], clamped[i]);
+    if (!row) {
+      n = i;
+      break;
+    }
+    rows[i] = *row;
+  }
   pool_.parallel_for(n, [&](std::size_t i) { fitness[i] = problem_.fitness(rows[i]); });
   for (std::size_t i = 0; i < n; ++i) record(rows[i], fitness[i]);
   for (std::size_t i = n; i < points.size(); ++i) fitness[i] = std::numeric_limits<double>::infinity();

@@ -89,20 +89,17 @@ class Objective {
   std::optional<StopReason> budget_stop_reason() const;
   // True when the run has an evaluation or time budget (a solver's own default cap must then not apply).
   bool has_budget() const noexcept { return budget_.max_evaluations > 0 || budget_.max_seconds > 0.0; }
-  // A point with a coordinate that is not finite is the solver's failure, not an evaluation: once a
-  // finite point has been evaluated, the run stops (done()) with the best so far and says why;
-  // before that there is nothing to report, and the problem's error propagates. Forms call it
-  // before evaluating.
-  bool refuse_non_finite(std::span<const double> x);
-
-  // The Objective owns the bounds, for built-in and Python solvers alike: a point with a
-  // coordinate outside [lower, upper] by more than kBoundsTolerance of the range is evaluated,
-  // recorded and reported at its nearest point within them (each coordinate clamped), and counted
-  // in clipped_evaluations(). Returns x itself when it is within the bounds (so a point on a bound
-  // to rounding keeps its bits), else `scratch` holding the clamped copy. Forms call it before
-  // evaluating, after refuse_non_finite.
+  // The point a solver's x is evaluated at; every evaluation passes here, and forms call it before
+  // evaluating. Nothing when x is refused: a point with a coordinate that is not finite is the
+  // solver's failure, not an evaluation; once a finite point has been evaluated, the run stops
+  // (done()) with the best so far and says why (before that there is nothing to report: x is
+  // returned and the problem's error propagates). And the Objective owns the bounds, for built-in
+  // and Python solvers alike: a point with a coordinate outside [lower, upper] by more than
+  // kBoundsTolerance of the range is evaluated, recorded and reported at its nearest point within
+  // them (each coordinate clamped, the copy in `scratch`), and counted in clipped_evaluations(); a
+  // point within them (on a bound to rounding too) is x itself, bit for bit.
   static constexpr double kBoundsTolerance = 1e-9;
-  std::span<const double> clip_to_bounds(std::span<const double> x, std::vector<double>& scratch);
+  std::optional<std::span<const double>> admit(std::span<const double> x, std::vector<double>& scratch);
   std::int64_t clipped_evaluations() const noexcept { return clipped_; }
 
   std::int64_t evaluations() const noexcept { return evaluations_; }
@@ -126,6 +123,8 @@ class Objective {
 
  private:
   void record(std::span<const double> x, double fitness);
+  bool refuse_non_finite(std::span<const double> x);
+  std::span<const double> clip_to_bounds(std::span<const double> x, std::vector<double>& scratch);
   const Problem& problem_;
   Budget budget_;
   const std::atomic<bool>* stop_;

@@ -22,7 +22,7 @@ struct OptimizerResult {
   std::vector<double> params;  // best G found
   Evaluation evaluation;       // its exact evaluation
   std::int64_t evaluations = 0;
-  std::int64_t clipped_evaluations = 0;  // of points outside the bounds, evaluated clamped (Objective::clip_to_bounds)
+  std::int64_t clipped_evaluations = 0;  // of points outside the bounds, evaluated clamped (Objective::admit)
   double wall_seconds = 0.0;
   StopReason stop_reason;
   std::vector<HistoryPoint> history;

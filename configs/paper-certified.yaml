@@ -42,7 +42,7 @@ optimizer:
   name: ga
   options:
     population: 50
-    generations: 20
+    generations: 0    # the budget's: 20 (990 evaluations) without one or at 1000, as the paper; whole generations within a larger one
     elite_count: 3
     crossover_fraction: 0.8
     selection: roulette

@@ -488,6 +488,15 @@ TEST_CASE("under a budget the GA and pagmo's solvers run until the budget, not t
   CHECK(small.evaluations == 300);
   CHECK(small.stop_reason.cause == StopCause::max_evaluations);
   CHECK(run("ga", 0, 0.0).evaluations == 990);  // no budget: the paper's 20 generations
+  // As the issue ran it: the paper's config with a larger budget on the command line.
+  const auto dir = sextic_test::temp_dir("budget_follows");
+  const auto cli =
+      run_sextic("plan " + kPaper + " --max-evaluations 5000 --threads 1 --json --out " + (dir / "out").string());
+  REQUIRE(cli.exit_code == 0);
+  fs::remove_all(dir);
+  const auto planned = nlohmann::json::parse(cli.out);
+  CHECK(planned["evaluations"] == 4985);
+  CHECK(planned["options"]["generations"] == 105);
   // Set explicitly, generations caps the run.
   CHECK(run("ga", 5000, 0.0, {{"generations", RawOption{"30", {}}}}).evaluations == 50 + 30 * 47);
   // A time-only budget: past the 20 generations, until the time or the GA's own stall rule.

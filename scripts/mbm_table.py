@@ -69,6 +69,9 @@ def main():
     def number(value, digits):
         return "—" if math.isnan(value) else f"{value:.{digits}f}"
 
+    def seconds(value):  # ms resolution below a second, where the sampling planner's runs are
+        return number(value, 3 if value < 1 else 1)
+
     print("| set | valid / total in the set | solver | solved / run (95 % interval) | median time (s) "
           "| median L2 path (rad), solved | × straight line | median F, solved |")
     print("|---|---|---|---|---|---|---|---|")
@@ -83,7 +86,7 @@ def main():
             lengths = [r["joint_path_length"] for r in known]
             ratios = [r["joint_path_length"] / straight[r["scenario"]] for r in known]
             print(f"| {problem_set} | {counts} | {solver} | {len(solved)} / {len(group)} ({100 * low:.0f}–{100 * high:.0f} %) "
-                  f"| {number(median([r['wall_seconds'] for r in group]), 1)} | {number(median(lengths), 2)} "
+                  f"| {seconds(median([r['wall_seconds'] for r in group]))} | {number(median(lengths), 2)} "
                   f"| {number(median(ratios), 2)} | {number(median([r['fitness'] for r in solved]), 4)} |")
 
 if __name__ == "__main__":

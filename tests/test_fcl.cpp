@@ -3,8 +3,13 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -70,4 +75,117 @@ TEST_CASE("the fcl checker's distances agree with FCL's own GJK distance") {
     ++compared;
   }
   CHECK(compared > 300);
+}
+
+TEST_CASE("the fcl checker's spheres: contact as FCL's GJK says, clearance <= 0 to the bit, steps as link by link") {
+  // A robot of spheres (links whose two ends are one point, tested in closed form and in vector
+  // loops) with one capsule among them (FCL's narrow phase), against rotated boxes, spheres and
+  // cylinders. The independent reference for contact is FCL's own collide() on a sphere, away from
+  // the surface (where GJK's tolerance decides); clearance() and segment_distance() are the
+  // scalar expressions the loops must match.
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> coordinate(-350, 350), angle(-3, 3), size(40, 200), radius(5, 40);
+  std::vector<Obstacle> obstacles;
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> geometry;
+  std::vector<fcl::Transform3d> poses;
+  for (int i = 0; i < 9; ++i) {
+    const Mat3 rotation = rotation_from_rpy(angle(rng), angle(rng), angle(rng));
+    const Vec3 center(coordinate(rng) * 0.6, coordinate(rng) * 0.6, coordinate(rng) * 0.6);
+    fcl::Transform3d pose = fcl::Transform3d::Identity();
+    pose.translation() = center;
+    if (i % 3 == 0) {
+      const Vec3 dims(size(rng), size(rng), size(rng));
+      obstacles.push_back(Box{center, dims, rotation});
+      geometry.push_back(std::make_shared<fcl::Boxd>(dims));
+      pose.linear() = rotation;
+    } else if (i % 3 == 1) {
+      const double r = 0.4 * size(rng);
+      obstacles.push_back(Sphere{center, r});
+      geometry.push_back(std::make_shared<fcl::Sphered>(r));
+    } else {
+      const double r = 0.3 * size(rng), length = size(rng);
+      obstacles.push_back(Cylinder{center, r, length, rotation});
+      geometry.push_back(std::make_shared<fcl::Cylinderd>(r, length));
+      pose.linear() = rotation;
+    }
+    poses.push_back(pose);
+  }
+  World world{obstacles, 0.0};
+  constexpr std::size_t kSpheres = 7;
+  for (std::size_t k = 0; k < kSpheres; ++k) world.capsules.push_back({k, k, radius(rng), "s" + std::to_string(k % 4)});
+  world.capsules.push_back({kSpheres, kSpheres + 1, 15.0, "capsule"});
+  const FclChecker checker(world);
+  const ArmLinks links(world);
+  // The same robot and obstacles with 60 far boxes after them: more obstacles than the spheres'
+  // loops take, so every link goes through the scalar path (and the obstacle tree).
+  World far = world;
+  for (int i = 0; i < 60; ++i) far.obstacles.push_back(Box{Vec3(1e5 + 300.0 * i, 1e5, 1e5), Vec3(50, 50, 50)});
+  const FclChecker scalar(far);
+  int agreed = 0, hits = 0, frees = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Vec3> arm(kSpheres + 2);
+    for (Vec3& p : arm) p = Vec3(coordinate(rng), coordinate(rng), coordinate(rng));
+    const PoseClearance clearance = checker.clearance(arm);
+    const bool hit = checker.in_collision(arm);
+    REQUIRE(hit == (clearance.clearance <= 0.0));
+    const PoseClearance expected_clearance = scalar.clearance(arm);
+    CHECK(clearance.clearance == expected_clearance.clearance);
+    CHECK(clearance.link == expected_clearance.link);
+    CHECK(clearance.obstacle == expected_clearance.obstacle);
+    CHECK(hit == scalar.in_collision(arm));
+    for (const double cutoff : {0.0, 25.0, clearance.clearance + 1.0}) {
+      const PoseClearance below = checker.clearance_below(arm, cutoff);
+      if (clearance.clearance < cutoff) {  // then it is the clearance itself
+        CHECK(below.clearance == clearance.clearance);
+        CHECK(below.link == clearance.link);
+        CHECK(below.obstacle == clearance.obstacle);
+      } else {
+        CHECK(below.clearance >= cutoff);
+      }
+    }
+    (hit ? hits : frees) += 1;
+    // FCL's verdict, sphere by sphere, where no sphere is within 1e-3 mm of a surface.
+    bool fcl_hit = false, near_surface = false;
+    for (std::size_t k = 0; k < kSpheres; ++k)
+      for (std::size_t o = 0; o < obstacles.size(); ++o) {
+        const double d = signed_distance(obstacles[o], arm[k]) - world.capsules[k].radius;
+        near_surface = near_surface || std::abs(d) < 1e-3;
+        fcl::Transform3d at = fcl::Transform3d::Identity();
+        at.translation() = arm[k];
+        fcl::CollisionObjectd sphere(std::make_shared<fcl::Sphered>(world.capsules[k].radius), at),
+            shape(geometry[o], poses[o]);
+        fcl::CollisionRequestd request;
+        request.gjk_solver_type = fcl::GST_LIBCCD;
+        fcl::CollisionResultd result;
+        fcl::collide(&sphere, &shape, request, result);
+        fcl_hit = fcl_hit || result.isCollision();
+      }
+    const FclChecker capsule_only(World{obstacles, 15.0});
+    fcl_hit = fcl_hit || capsule_only.in_collision(std::vector<Vec3>{arm[kSpheres], arm[kSpheres + 1]});
+    if (!near_surface) {
+      CHECK(hit == fcl_hit);
+      ++agreed;
+    }
+    // The step: each link's distance over its speed, in link order, as time_lower_bound() computes
+    // it from segment_distance() (the spheres' come from the vector loops).
+    std::vector<double> speed(world.capsules.size());
+    for (double& s : speed) s = size(rng) * (trial % 5 == 0 ? 0.0 : 1.0);
+    const LinkSpeeds speeds{speed, {}, 300.0};
+    double expected = std::numeric_limits<double>::infinity();
+    links.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t g) {
+      if (!(speed[link] > 0.0)) return;
+      const double reach = speed[link] * expected;
+      const double d = checker.segment_distance(arm[i], arm[j], nullptr, g, reach);
+      if (d < reach) expected = std::min(expected, time_to_cover(d - 1e-3, speed[link]));
+    });
+    CHECK(checker.time_lower_bound(arm, speeds) == expected);
+    CHECK(scalar.time_lower_bound(arm, speeds) == expected);
+  }
+  CHECK(agreed > 250);
+  CHECK(hits > 30);
+  CHECK(frees > 30);
+  std::vector<Vec3> bad(kSpheres + 2, Vec3(1000, 1000, 1000));
+  bad[kSpheres - 1].y() = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_AS(checker.in_collision(bad), std::invalid_argument);
+  CHECK_THROWS_AS(checker.time_lower_bound(bad, LinkSpeeds{{}, {}, 1.0}), std::invalid_argument);
 }

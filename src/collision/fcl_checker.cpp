@@ -1,6 +1,7 @@
 #include "sextic/collision/fcl_checker.hpp"
 #include "sextic/support/overloaded.hpp"
 #include "sextic/model/obstacle_tree.hpp"
+#include "collision/sphere_kernels.hpp"
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -10,6 +11,9 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <span>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -60,6 +64,9 @@ LinkObject& link_object(const Vec3& a, const Vec3& b, double radius) {
   return link;
 }
 
+// Above this many obstacles, one tree query per sphere visits fewer than a loop over all of them.
+constexpr std::size_t kSphereLoopObstacles = 64;
+
 }  // namespace
 
 struct FclChecker::Impl {
@@ -74,6 +81,18 @@ struct FclChecker::Impl {
     ObstacleTree tree;
   };
   std::vector<Group> groups;
+  // The links that are spheres (both ends one arm point, as a spherized robot's are), tested all at
+  // once against each obstacle's box (obstacle_bounds) and then in closed form (spheres_hit()),
+  // when there are few enough obstacles; the other links go through each().
+  struct Spheres {
+    std::vector<std::uint32_t> point;  // the arm point of each sphere's centre
+    std::vector<double> radius;
+    std::vector<std::size_t> link;  // its index in the ArmLinks order
+    std::vector<Aabb> obstacle_boxes;  // grown by the largest radius and kBoundsSlack
+    std::vector<sphere_kernels::ShapeForm> forms;
+    bool only = false;  // every link is a sphere
+    bool active() const noexcept { return !point.empty(); }
+  } spheres;
 };
 
 FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
@@ -114,6 +133,24 @@ FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
     }
     group.tree = ObstacleTree(group.bounds);
     impl_->groups.push_back(std::move(group));
+  }
+  if (!world.obstacles.empty() && world.obstacles.size() <= kSphereLoopObstacles) {
+    Impl::Spheres& spheres = impl_->spheres;
+    for (std::size_t l = 0; l < world.capsules.size(); ++l)
+      if (const LinkCapsule& c = world.capsules[l]; c.a == c.b) {
+        spheres.point.push_back(static_cast<std::uint32_t>(c.a));
+        spheres.radius.push_back(c.radius);
+        spheres.link.push_back(l);
+      }
+    const double reach =
+        (spheres.radius.empty() ? 0.0 : *std::max_element(spheres.radius.begin(), spheres.radius.end())) +
+        kBoundsSlack;
+    for (const Obstacle& obstacle : world.obstacles) {
+      const Aabb box = obstacle_bounds(obstacle);
+      spheres.obstacle_boxes.push_back({box.lo.array() - reach, box.hi.array() + reach});
+      spheres.forms.push_back(sphere_kernels::shape_form(obstacle));
+    }
+    spheres.only = !spheres.point.empty() && spheres.point.size() == world.capsules.size();
   }
 }
 
@@ -165,6 +202,10 @@ double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle,
 bool FclChecker::link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle, double radius) const {
   ++obstacle_tests();
   require_finite(a, b);
+  // A sphere (a link whose ends are one point, as the spherized robots' are) has a closed-form
+  // exact distance to every shape: clearance() computes this very expression, so the verdict is
+  // clearance <= 0 to the bit, at a small part of GJK's cost (its setup alone is most of a test).
+  if (a == b) return signed_distance(impl_->shapes[obstacle], a) - radius <= 0.0;
   LinkObject& link = link_object(a, b, radius);
   fcl::CollisionRequest<S> request;
   request.gjk_solver_type = fcl::GST_LIBCCD;
@@ -173,12 +214,67 @@ bool FclChecker::link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle, d
   return link.result.isCollision();
 }
 
+namespace {
+// The centres of the spheres of `arm`, per coordinate.
+struct Centres {
+  alignas(64) std::array<double, kMaxArmPoints> x, y, z;
+};
+// Walks the spheres along ArmLinks::each(): at(link) is the sphere's index when `link` is the next
+// sphere (they are in the links' order), else SIZE_MAX.
+struct SphereCursor {
+  std::span<const std::size_t> links;
+  std::size_t next = 0;
+  std::size_t at(std::size_t link) noexcept { return next < links.size() && links[next] == link ? next++ : SIZE_MAX; }
+};
+void gather_centres(std::span<const Vec3> arm, std::span<const std::uint32_t> point, Centres& out) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "arm points are three packed coordinates");
+  if (!sphere_kernels::kernels().gather(arm.data()->data(), point.data(), point.size(), out.x.data(), out.y.data(),
+                                        out.z.data()))
+    throw std::invalid_argument("an arm point is not finite; the fcl checker cannot test it");
+}
+}  // namespace
+
+bool FclChecker::spheres_hit(std::span<const Vec3> arm) const {
+  const Impl::Spheres& spheres = impl_->spheres;
+  const std::size_t count = spheres.point.size();
+  Centres c;
+  gather_centres(arm, spheres.point, c);
+  alignas(64) std::array<std::int64_t, kMaxArmPoints> near;
+  const auto& kernels = sphere_kernels::kernels();
+  for (std::size_t o = 0; o < spheres.obstacle_boxes.size(); ++o) {
+    if (!kernels.in_box(c.x.data(), c.y.data(), c.z.data(), count, spheres.obstacle_boxes[o], near.data())) continue;
+    for (std::size_t k = 0; k < count; ++k) {
+      if (near[k] == 0) continue;
+      ++obstacle_tests();
+      // link_hits()'s test for a sphere: clearance()'s expression, so the verdict is clearance <= 0.
+      if (signed_distance(impl_->shapes[o], arm[spheres.point[k]]) - spheres.radius[k] <= 0.0) return true;
+    }
+  }
+  return false;
+}
+
+void FclChecker::sphere_distances(std::span<const Vec3> arm, std::span<double> least) const {
+  const Impl::Spheres& spheres = impl_->spheres;
+  const std::size_t count = spheres.point.size();
+  Centres c;
+  gather_centres(arm, spheres.point, c);
+  std::fill(least.begin(), least.begin() + static_cast<std::ptrdiff_t>(count), std::numeric_limits<double>::infinity());
+  const auto& kernels = sphere_kernels::kernels();
+  for (const sphere_kernels::ShapeForm& form : spheres.forms)
+    kernels.lower_distance(c.x.data(), c.y.data(), c.z.data(), spheres.radius.data(), count, form, least.data());
+}
+
 bool FclChecker::in_collision(std::span<const Vec3> arm) const {
   // Bounding boxes, then FCL's narrow phase for the pairs that may touch (the same tests, in the
-  // same order, as first_collision()).
+  // same order, as first_collision()); the spheres first, all at once, when spheres_hit() takes them.
+  const bool spheres = impl_->spheres.active();
+  if (spheres) {
+    if (spheres_hit(arm)) return true;
+    if (impl_->spheres.only) return false;
+  }
   bool hit = false;
   impl_->links.each(arm.size(), [&](std::size_t, std::size_t i, std::size_t j, std::size_t g) {
-    if (hit) return;
+    if (hit || (spheres && i == j)) return;
     require_finite(arm[i], arm[j]);
     const Impl::Group& group = impl_->groups[g];
     auto test = [&](std::size_t o) {
@@ -219,13 +315,40 @@ std::size_t FclChecker::first_collision(const ArmBatch& batch) const {
   return first;
 }
 
+int FclChecker::nearest_obstacle(std::span<const Vec3> arm, std::size_t sphere, double distance) const {
+  // segment_distance()'s choice: the lowest index among the nearest.
+  const Impl::Spheres& spheres = impl_->spheres;
+  for (std::size_t o = 0; o < impl_->shapes.size(); ++o)
+    if (signed_distance(impl_->shapes[o], arm[spheres.point[sphere]]) - spheres.radius[sphere] == distance)
+      return static_cast<int>(o);
+  return -1;
+}
+
 PoseClearance FclChecker::clearance(std::span<const Vec3> arm) const {
+  // Link by link in order, the first nearest kept; the spheres' distances from the vector loops
+  // (segment_distance()'s values, to the bit), and the obstacle of the nearest one found after.
+  const Impl::Spheres& spheres = impl_->spheres;
+  alignas(64) std::array<double, kMaxArmPoints> least;
+  SphereCursor sphere{spheres.link};
+  std::size_t nearest_sphere = SIZE_MAX;
+  if (spheres.active()) sphere_distances(arm, least);
   PoseClearance best;
   impl_->links.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t g) {
+    if (const std::size_t k = sphere.at(link); k != SIZE_MAX) {
+      if (least[k] < best.clearance) {
+        best = {least[k], static_cast<int>(link), -1};
+        nearest_sphere = k;
+      }
+      return;
+    }
     int obstacle = -1;
     const double d = segment_distance(arm[i], arm[j], &obstacle, g);
-    if (d < best.clearance) best = {d, static_cast<int>(link), obstacle};
+    if (d < best.clearance) {
+      best = {d, static_cast<int>(link), obstacle};
+      nearest_sphere = SIZE_MAX;
+    }
   });
+  if (nearest_sphere != SIZE_MAX) best.obstacle = nearest_obstacle(arm, nearest_sphere, best.clearance);
   return best;
 }
 
@@ -255,8 +378,23 @@ double FclChecker::clearance_lower_bound(std::span<const Vec3> arm) const {
 }
 
 PoseClearance FclChecker::clearance_below(std::span<const Vec3> arm, double cutoff) const {
+  // As clearance(), with the links that cannot come below `cutoff` skipped: a sphere when its
+  // distance is not below it (its exact distance is at hand), another link when no obstacle's bound
+  // is.
+  const Impl::Spheres& spheres = impl_->spheres;
+  alignas(64) std::array<double, kMaxArmPoints> least;
+  SphereCursor sphere{spheres.link};
+  std::size_t nearest_sphere = SIZE_MAX;
+  if (spheres.active()) sphere_distances(arm, least);
   PoseClearance best;
   impl_->links.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t g) {
+    if (const std::size_t k = sphere.at(link); k != SIZE_MAX) {
+      if (least[k] < std::min(cutoff, best.clearance)) {
+        best = {least[k], static_cast<int>(link), -1};
+        nearest_sphere = k;
+      }
+      return;
+    }
     const Impl::Group& group = impl_->groups[g];
     bool near = false;
     const double limit = std::min(cutoff, best.clearance);
@@ -273,8 +411,12 @@ PoseClearance FclChecker::clearance_below(std::span<const Vec3> arm, double cuto
     if (!near) return;
     int obstacle = -1;
     const double d = segment_distance(arm[i], arm[j], &obstacle, g);
-    if (d < best.clearance) best = {d, static_cast<int>(link), obstacle};
+    if (d < best.clearance) {
+      best = {d, static_cast<int>(link), obstacle};
+      nearest_sphere = SIZE_MAX;
+    }
   });
+  if (nearest_sphere != SIZE_MAX) best.obstacle = nearest_obstacle(arm, nearest_sphere, best.clearance);
   return best;
 }
 
@@ -286,12 +428,19 @@ double FclChecker::distance_lower_bound(std::span<const Vec3> arm) const {
 
 double FclChecker::time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const {
   double best = std::numeric_limits<double>::infinity();
+  // The spheres' distances all at once (the values segment_distance() gives them, to the bit);
+  // each link's step in the ArmLinks order as below.
+  const Impl::Spheres& spheres = impl_->spheres;
+  alignas(64) std::array<double, kMaxArmPoints> least;
+  SphereCursor sphere{spheres.link};
+  if (spheres.active()) sphere_distances(arm, least);
   impl_->links.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t g) {
+    const std::size_t k = sphere.at(link);
     const double speed = link < speeds.link.size() ? speeds.link[link] : speeds.any_point;
     if (!(speed > 0.0)) return;  // a link at rest: its distance holds until the next check
     // Obstacles farther than the link covers in `best` cannot lower it.
     const double reach = speed * best;
-    const double d = segment_distance(arm[i], arm[j], nullptr, g, reach);
+    const double d = k != SIZE_MAX ? std::min(least[k], reach) : segment_distance(arm[i], arm[j], nullptr, g, reach);
     // As distance_lower_bound(): a margin for the cylinders' search tolerance.
     if (d < reach) best = std::min(best, time_to_cover(d - 1e-3, speed));
   });
@@ -307,7 +456,8 @@ CheckerEntry FclChecker::registry_entry() {
   return {"fcl",
           "exact: each link a capsule (of the link radius, or the robot's capsules) against the true shapes with "
           "FCL/libccd "
-          "(bounding boxes first); clearance: exact distance (mm), or minus the depth of the deepest point in contact",
+          "(bounding boxes first), spheres in closed form; clearance: exact distance (mm), or minus the depth of the "
+          "deepest point in contact",
           {},
           [](const World& world, const Options&) { return std::make_unique<FclChecker>(world); }};
 }

@@ -1,9 +1,12 @@
 #include "sextic/collision/self_collision.hpp"
 
+#include "collision/sphere_kernels.hpp"
 #include "support/vector_versions.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -73,23 +76,43 @@ SelfCollisionChecker::SelfCollisionChecker(std::unique_ptr<CollisionChecker> inn
     if (it == names.end()) names.push_back(c.link);
   }
   groups_ = names.size();
+  for (std::size_t c = 0; c < capsules_.size(); ++c)
+    members_.push_back({static_cast<std::uint32_t>(capsules_[c].a), static_cast<std::uint32_t>(capsules_[c].b),
+                        static_cast<std::uint32_t>(group_of_[c]), capsules_[c].radius});
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const std::size_t g0 = std::min(group_of_[pairs_[p][0]], group_of_[pairs_[p][1]]);
     const std::size_t g1 = std::max(group_of_[pairs_[p][0]], group_of_[pairs_[p][1]]);
     auto it = std::find_if(blocks_.begin(), blocks_.end(), [&](const Block& b) { return b.g0 == g0 && b.g1 == g1; });
-    if (it == blocks_.end()) it = blocks_.insert(blocks_.end(), Block{g0, g1, {}});
+    if (it == blocks_.end()) it = blocks_.insert(blocks_.end(), Block{g0, g1, {}, {}, {}, {}});
     it->pairs.push_back(p);
+    const LinkCapsule& a = capsules_[pairs_[p][0]];
+    const LinkCapsule& b = capsules_[pairs_[p][1]];
+    if (a.a == a.b && b.a == b.b) {
+      it->slot.push_back(static_cast<std::int32_t>(it->spheres.pair.size()));
+      it->spheres.pair.push_back(p);
+      it->spheres.a.push_back(static_cast<std::uint32_t>(a.a));
+      it->spheres.b.push_back(static_cast<std::uint32_t>(b.a));
+      it->spheres.reach.push_back(a.radius + b.radius);
+    } else {
+      it->slot.push_back(-1);
+      it->others.push_back(p);
+    }
   }
 }
 
 void SelfCollisionChecker::group_boxes(std::span<const Vec3> arm, std::vector<Aabb>& boxes) const {
   const double inf = std::numeric_limits<double>::infinity();
   boxes.assign(groups_, Aabb{Vec3::Constant(inf), Vec3::Constant(-inf)});
-  for (std::size_t c = 0; c < capsules_.size(); ++c) {
-    const LinkCapsule& k = capsules_[c];
-    Aabb& box = boxes[group_of_[c]];
-    box.lo = box.lo.cwiseMin((arm[k.a].cwiseMin(arm[k.b]).array() - k.radius).matrix());
-    box.hi = box.hi.cwiseMax((arm[k.a].cwiseMax(arm[k.b]).array() + k.radius).matrix());
+  // Coordinate by coordinate on the compact members_ (a sphere's two ends are one point, so its
+  // min and max of the ends are that point: the same values).
+  for (const Member& m : members_) {
+    Aabb& box = boxes[m.group];
+    const Vec3 &p = arm[m.a], &q = arm[m.b];
+    for (int axis = 0; axis < 3; ++axis) {
+      const double lo = std::min(p[axis], q[axis]) - m.radius, hi = std::max(p[axis], q[axis]) + m.radius;
+      box.lo[axis] = std::min(box.lo[axis], lo);
+      box.hi[axis] = std::max(box.hi[axis], hi);
+    }
   }
 }
 
@@ -111,17 +134,36 @@ bool SelfCollisionChecker::in_collision(std::span<const Vec3> arm) const {
   // midpoint bound (a lower bound on the segments' distance, to rounding) leaves room for both
   // radii cannot be in contact either. The rest get the exact distance: the verdict is the exact
   // test's.
+  // Pairs of spheres (both links' ends one point each, as a spherized robot's) go through a vector
+  // loop first (sphere_kernels: centres within the two radii), the rest through the midpoint bound.
   thread_local std::vector<Aabb> boxes;
   group_boxes(arm, boxes);
+  alignas(64) std::array<std::int64_t, kMaxBlockSpheres> near;
+  const auto& kernels = sphere_kernels::kernels();
+  auto touch = [&](std::size_t index) {
+    const CapsulePair& p = pairs_[index];
+    const LinkCapsule& a = capsules_[p[0]];
+    const LinkCapsule& b = capsules_[p[1]];
+    return segment_pair_distance(arm[a.a], arm[a.b], arm[b.a], arm[b.b]).distance - a.radius - b.radius <= 0.0;
+  };
   for (const Block& block : blocks_) {
     if (ObstacleTree::gap(boxes[block.g0], boxes[block.g1]) > 1e-6) continue;
-    for (const std::size_t index : block.pairs) {
+    const Block::Spheres& spheres = block.spheres;
+    for (std::size_t begin = 0; begin < spheres.pair.size(); begin += kMaxBlockSpheres) {
+      const std::size_t count = std::min(kMaxBlockSpheres, spheres.pair.size() - begin);
+      if (!kernels.pairs_within(arm.data()->data(), spheres.a.data() + begin, spheres.b.data() + begin,
+                                spheres.reach.data() + begin, count, near.data()))
+        continue;
+      for (std::size_t k = 0; k < count; ++k)
+        if (near[k] != 0 && touch(spheres.pair[begin + k])) return true;
+    }
+    for (const std::size_t index : block.others) {
       const CapsulePair& p = pairs_[index];
       const LinkCapsule& a = capsules_[p[0]];
       const LinkCapsule& b = capsules_[p[1]];
-      const Vec3 &a0 = arm[a.a], &a1 = arm[a.b], &b0 = arm[b.a], &b1 = arm[b.b];
-      if (segment_pair_distance_lower_bound(a0, a1, b0, b1) - a.radius - b.radius > 1e-6) continue;
-      if (segment_pair_distance(a0, a1, b0, b1).distance - a.radius - b.radius <= 0.0) return true;
+      if (segment_pair_distance_lower_bound(arm[a.a], arm[a.b], arm[b.a], arm[b.b]) - a.radius - b.radius > 1e-6)
+        continue;
+      if (touch(index)) return true;
     }
   }
   return false;
@@ -157,12 +199,30 @@ double SelfCollisionChecker::time_lower_bound(std::span<const Vec3> arm, const L
   thread_local std::vector<Aabb> boxes;
   group_boxes(arm, boxes);
   auto rate_of = [&](std::size_t p) { return p < speeds.pair.size() ? speeds.pair[p] : 2.0 * speeds.any_point; };
+  const auto& kernels = sphere_kernels::kernels();
+  alignas(64) std::array<double, kMaxBlockSpheres> reach_at_start;
+  alignas(64) std::array<std::int64_t, kMaxBlockSpheres> near;
   for (const Block& block : blocks_) {
     double fastest = 0.0;
     for (const std::size_t p : block.pairs) fastest = std::max(fastest, rate_of(p));
     if (!(fastest > 0.0)) continue;
     if (ObstacleTree::gap(boxes[block.g0], boxes[block.g1]) > fastest * best + 1e-6) continue;
-    for (const std::size_t p : block.pairs) {
+    // The block's sphere pairs that might lower `best` as it is now (within their reach, with 1e-3 mm
+    // to spare), in a vector loop: `best` only falls along the block, so a pair it drops would fail
+    // the midpoint bound below as well, and the rest go through the loop below unchanged.
+    const Block::Spheres& spheres = block.spheres;
+    const bool filtered = std::isfinite(best) && !spheres.pair.empty() && spheres.pair.size() <= kMaxBlockSpheres;
+    if (filtered) {
+      for (std::size_t k = 0; k < spheres.pair.size(); ++k)
+        reach_at_start[k] = rate_of(spheres.pair[k]) * best + spheres.reach[k] + 1e-3;
+      if (!kernels.pairs_within(arm.data()->data(), spheres.a.data(), spheres.b.data(), reach_at_start.data(),
+                                spheres.pair.size(), near.data()) &&
+          block.others.empty())
+        continue;
+    }
+    for (std::size_t n = 0; n < block.pairs.size(); ++n) {
+      const std::size_t p = block.pairs[n];
+      if (filtered && block.slot[n] >= 0 && near[static_cast<std::size_t>(block.slot[n])] == 0) continue;
       const double rate = rate_of(p);
       if (!(rate > 0.0)) continue;  // the two links move as one body: their gap does not change
       const LinkCapsule& a = capsules_[pairs_[p][0]];

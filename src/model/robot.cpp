@@ -154,20 +154,23 @@ void Robot::arm_points(std::span<const double> q, std::span<Vec3> points) const 
             f.rotation(r, 0) * u.x() + f.rotation(r, 1) * u.y() + f.rotation(r, 2) * u.z() + f.translation[r];
     }
   }
-  const std::size_t polyline = polyline_point_count();
-  for (std::size_t e = 0; e < geometry_points_.size(); ++e) {
-    const FramePoint& p = geometry_points_[e];
-    if (p.frame == 0) {
-      points[polyline + e] = p.local;
-      continue;
+  // Frame by frame (placed_, with each point's axis found once), with the batch's arithmetic, as
+  // for the tool point.
+  if (geometry_points_.empty()) return;
+  for (std::size_t e = placed_.begin[0]; e < placed_.begin[1]; ++e) points[placed_.entries[e].slot] = placed_.entries[e].local;
+  for (std::size_t frame = 1; frame <= n; ++frame) {
+    const Rigid& f = frames[frame - 1];
+    for (std::size_t e = placed_.begin[frame]; e < placed_.begin[frame + 1]; ++e) {
+      const PlacedPoints::Entry& p = placed_.entries[e];
+      const Vec3& u = p.local;
+      Vec3& out = points[p.slot];
+      if (p.axis >= 0) {
+        for (int r = 0; r < 3; ++r) out[r] = f.rotation(r, p.axis) * u[p.axis] + f.translation[r];
+      } else {
+        for (int r = 0; r < 3; ++r)
+          out[r] = f.rotation(r, 0) * u.x() + f.rotation(r, 1) * u.y() + f.rotation(r, 2) * u.z() + f.translation[r];
+      }
     }
-    const Rigid& f = frames[p.frame - 1];  // the batch's arithmetic, as for the tool point
-    const Vec3& u = p.local;
-    const int axis = single_axis(u);
-    for (int r = 0; r < 3; ++r)
-      points[polyline + e][r] =
-          axis >= 0 ? f.rotation(r, axis) * u[axis] + f.translation[r]
-                    : f.rotation(r, 0) * u.x() + f.rotation(r, 1) * u.y() + f.rotation(r, 2) * u.z() + f.translation[r];
   }
 }
 

@@ -4,10 +4,10 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "sextic/model/detail/arm_batch.hpp"
-#include "sextic/model/obstacle_tree.hpp"
 #include "sextic/model/segment_distance.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 
@@ -64,7 +64,10 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
   // a self-collision pair shrinks at most sum_j speed_j pair_reach_[p][j] (joints that move both
   // links turn them as one body and do not change it).
   std::array<double, kMaxJoints> local{};
-  std::vector<double> link_speed, pair_speed;
+  const std::size_t links = capsules_.size(), pairs = s.self_pairs.size();
+  std::vector<double> entry_speed(links + pairs);  // every link's, then every pair's
+  const std::span<const double> link_speed = std::span<const double>(entry_speed).first(links);
+  const std::span<const double> pair_speed = std::span<const double>(entry_speed).subspan(links);
   auto local_speeds = [&](double a, double b) {
     if (!accelerations) {
       for (std::size_t j = 0; j < n; ++j) top_acceleration[j] = sextic_->joint(j, g).max_abs_acceleration().value;
@@ -85,21 +88,7 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
       local = top_speed;
     else
       local_speeds(a, b);
-    link_speed.resize(capsules_.size());
-    pair_speed.resize(s.self_pairs.size());
-    double fastest = 0.0;
-    for (std::size_t l = 0; l < capsules_.size(); ++l) {
-      double v = 0.0;
-      for (std::size_t j = 0; j < n; ++j) v += local[j] * link_reach_[l * n + j];
-      link_speed[l] = v;
-      fastest = std::max(fastest, v);
-    }
-    for (std::size_t p = 0; p < pair_speed.size(); ++p) {
-      double v = 0.0;
-      for (std::size_t j = 0; j < n; ++j) v += local[j] * pair_reach_[p * n + j];
-      pair_speed[p] = v;
-      fastest = std::max(fastest, v);
-    }
+    const double fastest = entry_speeds(std::span<const double>(local.data(), n), entry_speed);
     speeds = {link_speed, pair_speed, any_point_speed()};
     return fastest;
   };
@@ -186,7 +175,6 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
   // exact distance. Only the intervals that fail all of these are advanced through step by step,
   // with the guarantee of the sequential check.
   constexpr double kMargin = 1e-6;  // mm: far above the rounding of the gaps and of V h
-  const std::size_t links = capsules_.size(), pairs = s.self_pairs.size();
   double top_rate = 0.0;  // the fastest pair over [0, T]
   for (std::size_t p = 0; p < pairs; ++p) {
     double v = 0.0;
@@ -201,6 +189,13 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
   auto point = [&](std::size_t index, std::size_t lane, bool earlier) {
     return earlier && lane == 0 ? previous_arm[index] : ab.point(index, earlier ? lane - 1 : lane);
   };
+  // Per block, link by link and lane by lane, the squared gap between the link's box and the
+  // nearest contact box; pair by pair, half the midpoint bound (the loops below compute them for
+  // the smallest gaps, and keep them here), and the same at the previous block's last sample.
+  // (Written before they are read: no need to clear them.)
+  const auto link_gap2 = std::make_unique_for_overwrite<double[]>(links * kBatchSamples);
+  const auto half_apart = std::make_unique_for_overwrite<double[]>(pairs * kBatchSamples);
+  std::vector<double> previous_link_gap2(links), previous_half_apart(pairs);
   // Link by link and pair by pair, at sample i (in entries[i % 2], so that an interval's later
   // sample serves as the next one's earlier): each entry's box or midpoint gap, and its exact
   // distance (computed when needed).
@@ -214,17 +209,20 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
     Entry& x = entries[i % 2][e];
     if (x.sample == i) return x;
     x = {i, 0.0, std::numeric_limits<double>::quiet_NaN()};
+    const bool before = earlier && lane == 0;  // the previous block's last sample
+    const std::size_t at = earlier ? lane - 1 : lane;
     if (e < links) {
-      const LinkCapsule& link = capsules_[e];
-      const Aabb box = segment_box(point(link.a, lane, earlier), point(link.b, lane, earlier));
-      x.gap = std::numeric_limits<double>::infinity();
-      for (const Aabb& contact : boxes) x.gap = std::min(x.gap, ObstacleTree::gap(contact, box));
+      // The least gap to a contact box: ObstacleTree::gap's value, the square root of the least
+      // square (the root is monotone and correctly rounded: the same bits).
+      x.gap = std::sqrt(before ? previous_link_gap2[e] : link_gap2[e * kBatchSamples + at]);
     } else {
-      const CapsulePair& pair = s.self_pairs[e - links];
-      const LinkCapsule &u = capsules_[pair[0]], &v = capsules_[pair[1]];
-      x.gap = segment_pair_distance_lower_bound(point(u.a, lane, earlier), point(u.b, lane, earlier),
-                                                point(v.a, lane, earlier), point(v.b, lane, earlier)) -
-              u.radius - v.radius;
+      // segment_pair_distance_lower_bound() less the radii, in its operations' order.
+      const std::size_t p = e - links;
+      const LinkCapsule &u = capsules_[s.self_pairs[p][0]], &v = capsules_[s.self_pairs[p][1]];
+      x.gap = (before ? previous_half_apart[p] : half_apart[p * kBatchSamples + at]) - u.radius - v.radius;
+      // For two spheres the bound is their distance, to the bit: it is half of |2 a - 2 b|, and
+      // scaling by 2 commutes with rounding (every operation on the way, the square root included).
+      if (u.a == u.b && v.a == v.b) x.exact = x.gap;
     }
     return x;
   };
@@ -261,7 +259,10 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
     s.robot.arm_points(qb, ab);
     // Squared gaps, the smallest over links and boxes, as vector loops across samples.
     for (std::size_t k = 0; k < kBatchSamples; ++k) gap[k] = std::numeric_limits<double>::infinity();
-    for (const LinkCapsule& link : capsules_)
+    for (std::size_t l = 0; l < links; ++l) {
+      const LinkCapsule& link = capsules_[l];
+      double* const link_gap = link_gap2.get() + l * kBatchSamples;
+      for (std::size_t k = 0; k < kBatchSamples; ++k) link_gap[k] = std::numeric_limits<double>::infinity();
       for (const Aabb& box : boxes) {
         const double lx = box.lo.x(), ly = box.lo.y(), lz = box.lo.z();
         const double hx = box.hi.x(), hy = box.hi.y(), hz = box.hi.z();
@@ -271,20 +272,35 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
           const double dx = std::max(0.0, std::max(lx - std::max(ax[k], bx[k]), std::min(ax[k], bx[k]) - hx));
           const double dy = std::max(0.0, std::max(ly - std::max(ay[k], by[k]), std::min(ay[k], by[k]) - hy));
           const double dz = std::max(0.0, std::max(lz - std::max(az[k], bz[k]), std::min(az[k], bz[k]) - hz));
-          gap[k] = std::min(gap[k], dx * dx + dy * dy + dz * dz);
+          link_gap[k] = std::min(link_gap[k], dx * dx + dy * dy + dz * dz);
         }
       }
+      for (std::size_t k = 0; k < kBatchSamples; ++k) gap[k] = std::min(gap[k], link_gap[k]);
+    }
     for (std::size_t k = 0; k < count; ++k) gap[k] = std::sqrt(gap[k]);
     // The smallest midpoint gap over the pairs: every point of a segment is within half its length
     // of its midpoint.
     for (std::size_t k = 0; k < kBatchSamples; ++k) pair_gap[k] = std::numeric_limits<double>::infinity();
-    for (const CapsulePair& pair : s.self_pairs) {
+    for (std::size_t p = 0; p < pairs; ++p) {
+      const CapsulePair& pair = s.self_pairs[p];
+      double* const half = half_apart.get() + p * kBatchSamples;
       const LinkCapsule &u = capsules_[pair[0]], &v = capsules_[pair[1]];
       const double *ux0 = ab.x[u.a], *uy0 = ab.y[u.a], *uz0 = ab.z[u.a], *ux1 = ab.x[u.b], *uy1 = ab.y[u.b],
                    *uz1 = ab.z[u.b];
       const double *vx0 = ab.x[v.a], *vy0 = ab.y[v.a], *vz0 = ab.z[v.a], *vx1 = ab.x[v.b], *vy1 = ab.y[v.b],
                    *vz1 = ab.z[v.b];
       const double radii = u.radius + v.radius;
+      if (u.a == u.b && v.a == v.b) {
+        // Two spheres: both lengths are 0, so the same expression without them (x + x, sqrt(0) and
+        // the subtractions of 0 are exact: the same bits), at a third of the square roots.
+        for (std::size_t k = 0; k < kBatchSamples; ++k) {
+          const double dx = (ux0[k] + ux0[k]) - (vx0[k] + vx0[k]), dy = (uy0[k] + uy0[k]) - (vy0[k] + vy0[k]),
+                       dz = (uz0[k] + uz0[k]) - (vz0[k] + vz0[k]);
+          half[k] = 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
+          pair_gap[k] = std::min(pair_gap[k], half[k] - radii);
+        }
+        continue;
+      }
       for (std::size_t k = 0; k < kBatchSamples; ++k) {
         const double dx = (ux0[k] + ux1[k]) - (vx0[k] + vx1[k]), dy = (uy0[k] + uy1[k]) - (vy0[k] + vy1[k]),
                      dz = (uz0[k] + uz1[k]) - (vz0[k] + vz1[k]);
@@ -292,7 +308,8 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
         const double fx = vx1[k] - vx0[k], fy = vy1[k] - vy0[k], fz = vz1[k] - vz0[k];
         const double apart = std::sqrt(dx * dx + dy * dy + dz * dz) - std::sqrt(ex * ex + ey * ey + ez * ez) -
                              std::sqrt(fx * fx + fy * fy + fz * fz);
-        pair_gap[k] = std::min(pair_gap[k], 0.5 * apart - radii);
+        half[k] = 0.5 * apart;
+        pair_gap[k] = std::min(pair_gap[k], half[k] - radii);
       }
     }
     for (std::size_t k = 0; k < count; ++k) {
@@ -312,6 +329,8 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
       previous_pair_gap = pair_gap[k];
     }
     for (std::size_t p = 0; p < points; ++p) previous_arm[p] = ab.point(p, count - 1);
+    for (std::size_t l = 0; l < links; ++l) previous_link_gap2[l] = link_gap2[l * kBatchSamples + count - 1];
+    for (std::size_t p = 0; p < pairs; ++p) previous_half_apart[p] = half_apart[p * kBatchSamples + count - 1];
   }
   return c;
 }

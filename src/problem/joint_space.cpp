@@ -51,18 +51,13 @@ EdgeCheck TrajectoryProblem::edge_free(std::span<const double> a, std::span<cons
   // sum_j |b_j - a_j| pair_reach_): the speeds of certification (certification.cpp), in s.
   std::array<double, kMaxJoints> rate{};
   for (std::size_t j = 0; j < n; ++j) rate[j] = std::abs(b[j] - a[j]);
-  std::vector<double> link_speed(capsules_.size()), pair_speed(scenario_.self_pairs.size());
-  double fastest = 0.0, any_point = 0.0;
-  for (std::size_t l = 0; l < link_speed.size(); ++l) {
-    for (std::size_t j = 0; j < n; ++j) link_speed[l] += rate[j] * link_reach_[l * n + j];
-    fastest = std::max(fastest, link_speed[l]);
-  }
-  for (std::size_t p = 0; p < pair_speed.size(); ++p) {
-    for (std::size_t j = 0; j < n; ++j) pair_speed[p] += rate[j] * pair_reach_[p * n + j];
-    fastest = std::max(fastest, pair_speed[p]);
-  }
+  const std::size_t links = capsules_.size(), pairs = scenario_.self_pairs.size();
+  std::vector<double> entry_speed(links + pairs);
+  const double fastest = entry_speeds(std::span<const double>(rate.data(), n), entry_speed);
+  double any_point = 0.0;
   for (std::size_t j = 0; j < n; ++j) any_point += rate[j] * reach_[j];
-  const LinkSpeeds speeds{link_speed, pair_speed, std::max(any_point, fastest)};
+  const std::span<const double> all(entry_speed);
+  const LinkSpeeds speeds{all.first(links), all.subspan(links), std::max(any_point, fastest)};
 
   std::array<double, kMaxJoints> q{};
   std::array<Vec3, kMaxArmPoints> arm;

@@ -85,6 +85,13 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
     for (std::size_t j = 0; j < n; ++j)
       pair_reach_.push_back(j < common ? 0.0 : link_reach_[p[0] * n + j] + link_reach_[p[1] * n + j]);
   }
+  const std::size_t entries = capsules_.size() + scenario_.self_pairs.size();
+  reach_by_joint_.resize(n * entries);
+  for (std::size_t j = 0; j < n; ++j) {
+    for (std::size_t l = 0; l < capsules_.size(); ++l) reach_by_joint_[j * entries + l] = link_reach_[l * n + j];
+    for (std::size_t p = 0; p < scenario_.self_pairs.size(); ++p)
+      reach_by_joint_[j * entries + capsules_.size() + p] = pair_reach_[p * n + j];
+  }
   const auto& limits = scenario_.robot.joint_limits();
   position_limits_.assign(joints(), std::nullopt);
   for (std::size_t j = 0; j < joints() && j < limits.size(); ++j)
@@ -507,6 +514,22 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
     e.fitness = s.infeasible == InfeasibleScore::zero ? 0.0 : graded_score(e.violation);
   }
   return e;
+}
+
+double TrajectoryProblem::entry_speeds(std::span<const double> rate, std::span<double> speed) const {
+  const std::size_t entries = capsules_.size() + scenario_.self_pairs.size();
+  double* const out = speed.data();
+  const std::size_t n = joints();
+  // Each sum from 0.0, as a loop over the joints would start it (0.0 + x is x but for -0.0).
+  for (std::size_t e = 0; e < entries; ++e) out[e] = 0.0 + rate[0] * reach_by_joint_[e];
+  for (std::size_t j = 1; j < n; ++j) {
+    const double r = rate[j];
+    const double* const row = reach_by_joint_.data() + j * entries;
+    for (std::size_t e = 0; e < entries; ++e) out[e] += r * row[e];
+  }
+  double fastest = 0.0;
+  for (std::size_t e = 0; e < entries; ++e) fastest = std::max(fastest, out[e]);
+  return fastest;
 }
 
 }  // namespace sextic

@@ -5,7 +5,10 @@
 // FCL's narrow phase (libccd GJK) decides the rest. Clearances are the exact signed distance (less
 // the link radius) from the shapes' distance functions: apart it agrees with FCL's GJK distance to
 // GJK's tolerance at a fraction of the cost; in contact it is minus the depth of the link's deepest
-// point, which FCL 0.7 cannot give safely (its EPA can abort on an assertion).
+// point, which FCL 0.7 cannot give safely (its EPA can abort on an assertion). A sphere (a link whose
+// two ends are one point) needs no GJK: its hit test is its closed-form distance <= 0, and with up
+// to 64 obstacles all the robot's spheres are tested, and measured, at once in vector loops
+// (src/collision/sphere_kernels.hpp), with the scalar functions' values to the bit.
 
 #include <memory>
 
@@ -46,6 +49,12 @@ class FclChecker final : public CollisionChecker {
  private:
   // FCL's narrow phase for one link capsule and one obstacle.
   bool link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle, double radius) const;
+  // Whether any of the robot's spheres touches an obstacle (Impl::Spheres).
+  bool spheres_hit(std::span<const Vec3> arm) const;
+  // least[k] = the exact distance of sphere k (Impl::Spheres) to the nearest obstacle.
+  void sphere_distances(std::span<const Vec3> arm, std::span<double> least) const;
+  // The obstacle segment_distance() names for sphere k at that distance.
+  int nearest_obstacle(std::span<const Vec3> arm, std::size_t sphere, double distance) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::vector<Aabb> contact_bounds_;  // each obstacle's bounds grown by the largest link radius

@@ -3,6 +3,7 @@
 // added to any checker's obstacle test. The capsule–capsule test is exact (the distance between two
 // segments, less both radii) whatever the checker, so the measure is the same for every checker.
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -52,10 +53,26 @@ class SelfCollisionChecker final : public CollisionChecker {
   // time_lower_bound()), as for the spherized Panda's 59 spheres on 10 links.
   std::vector<std::size_t> group_of_;  // per capsule
   std::size_t groups_ = 0;
+  // Per capsule, what group_boxes() reads, without the link's name.
+  struct Member {
+    std::uint32_t a = 0, b = 0, group = 0;
+    double radius = 0.0;
+  };
+  std::vector<Member> members_;
   struct Block {
     std::size_t g0 = 0, g1 = 0;
     std::vector<std::size_t> pairs;  // indices into pairs_
+    // The block's pairs of two spheres, as arrays for vector loops (in_collision(), time_lower_bound()),
+    // and the others.
+    struct Spheres {
+      std::vector<std::size_t> pair;     // indices into pairs_
+      std::vector<std::uint32_t> a, b;   // the arm points of the two centres
+      std::vector<double> reach;         // the sum of the two radii
+    } spheres;
+    std::vector<std::size_t> others;
+    std::vector<std::int32_t> slot;  // per entry of `pairs`: its index in `spheres`, or -1
   };
+  static constexpr std::size_t kMaxBlockSpheres = 256;  // sphere pairs per vector pass
   std::vector<Block> blocks_;
   // Per group, the box of its capsules' ends grown by their radii, at `arm`.
   void group_boxes(std::span<const Vec3> arm, std::vector<Aabb>& boxes) const;

@@ -301,6 +301,12 @@ class TrajectoryProblem final : public Problem, public SmoothTerms, public Joint
   // [p * joints() + j]: for self-collision pair p, both capsules' link_reach_ for the joints that do
   // not move all four ends, 0 for those that do (they turn both links as one body).
   std::vector<double> pair_reach_;
+  // [j * (links + pairs) + e]: link_reach_ then pair_reach_, joint by joint, for entry_speeds().
+  std::vector<double> reach_by_joint_;
+  // speed[e] = sum_j rate[j] (link_reach_, then pair_reach_)[e][j], summed in joint order, for every
+  // capsule then every self-collision pair (speed has room for all); returns the largest. In vector
+  // loops across the entries, with the bits of the sums entry by entry.
+  double entry_speeds(std::span<const double> rate, std::span<double> speed) const;
   std::vector<LinkCapsule> capsules_;                          // capsules()
   std::vector<std::optional<PositionLimit>> position_limits_;  // per joint, from the robot
   std::vector<double> range_lower_, range_upper_;             // position_lower(), position_upper()

@@ -1,0 +1,52 @@
+#pragma once
+// Vector loops over a robot's spheres (links whose two ends are one arm point, as a spherized
+// robot's 59 are): which spheres may touch an obstacle or each other, and their exact distances to
+// each obstacle, many spheres per instruction. The checkers use them as filters before their exact
+// scalar tests, or, for the distances, in place of them: every distance is the scalar
+// signed_distance()'s expression in its order, so each value is the same to the bit (tested in
+// tests/test_sphere_kernels.cpp), whatever the instruction set.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "sextic/model/aabb.hpp"
+#include "sextic/model/obstacle.hpp"
+#include "sextic/support/instruction_set.hpp"
+
+namespace sextic::sphere_kernels {
+
+// An obstacle in the form the loops read: its centre, its rotation's transpose row by row (a point's
+// coordinates in the shape's frame), and its sizes (a box's half extents; a sphere's radius; a
+// cylinder's radius and half length).
+struct ShapeForm {
+  enum class Kind { box, sphere, cylinder } kind = Kind::box;
+  double center[3] = {0, 0, 0};
+  double to_local[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  double size[3] = {0, 0, 0};
+};
+ShapeForm shape_form(const Obstacle& obstacle);
+
+struct Kernels {
+  // x, y, z[k] = the coordinates of arm point point[k] (`arm`: three packed coordinates per point);
+  // false when one of them is not finite.
+  bool (*gather)(const double* arm, const std::uint32_t* point, std::size_t count, double* x, double* y, double* z);
+  // near[k] = 1 where centre k lies in `box` (closed), else 0; whether any does. A NaN centre is in
+  // no box.
+  bool (*in_box)(const double* x, const double* y, const double* z, std::size_t count, const Aabb& box,
+                 std::int64_t* near);
+  // least[k] = min(least[k], signed_distance(shape, centre k) - radius[k]).
+  void (*lower_distance)(const double* x, const double* y, const double* z, const double* radius, std::size_t count,
+                         const ShapeForm& shape, double* least);
+  // near[k] = 1 where the centres at arm points a[k] and b[k] may lie within reach[k] of each other
+  // (a filter: their distance is at most reach[k] + 1e-6 mm, with a relative margin of 1e-9 on its
+  // square for the rounding), else 0; whether any may.
+  bool (*pairs_within)(const double* arm, const std::uint32_t* a, const std::uint32_t* b, const double* reach,
+                       std::size_t count, std::int64_t* near);
+};
+
+// The loops for the instruction set instruction_set() picks, or for `set` (the baseline's in a
+// build without the vector versions; the caller checks that the CPU runs `set`).
+const Kernels& kernels();
+const Kernels& kernels(InstructionSet set);
+
+}  // namespace sextic::sphere_kernels

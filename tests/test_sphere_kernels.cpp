@@ -1,0 +1,210 @@
+// The spheres' vector loops (src/collision/sphere_kernels.hpp) against the scalar functions they
+// stand for, in every instruction set this machine runs: distances to the bit, filters that never
+// drop a sphere or a pair that touches; and the self-collision checker that uses them against brute
+// force over every pair.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "collision/sphere_kernels.hpp"
+#include "sextic/collision/checker.hpp"
+#include "sextic/collision/self_collision.hpp"
+#include "sextic/model/obstacle.hpp"
+#include "sextic/model/segment_distance.hpp"
+#include "sextic/support/instruction_set.hpp"
+
+using namespace sextic;
+using sphere_kernels::Kernels;
+
+namespace {
+
+constexpr std::size_t kCount = 61;  // not a multiple of any vector width: the loops' tails run too
+
+std::vector<Obstacle> shapes(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> angle(-3, 3), size(20, 300), c(-200, 200);
+  std::vector<Obstacle> out;
+  for (int i = 0; i < 12; ++i) {
+    const Vec3 center(c(rng), c(rng), c(rng));
+    const Mat3 rotation = rotation_from_rpy(angle(rng), angle(rng), angle(rng));
+    switch (i % 3) {
+      case 0: out.push_back(Box{center, Vec3(size(rng), size(rng), size(rng)), rotation}); break;
+      case 1: out.push_back(Sphere{center, 0.5 * size(rng)}); break;
+      default: out.push_back(Cylinder{center, 0.5 * size(rng), size(rng), rotation}); break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("sphere loops: each distance is signed_distance's to the bit, in every instruction set") {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> coordinate(-450, 450), radius(0, 80);
+  const std::vector<Obstacle> obstacles = shapes(rng);
+  for (const InstructionSet set : supported_instruction_sets()) {
+    INFO(std::string(instruction_set_name(set)));
+    const Kernels& kernels = sphere_kernels::kernels(set);
+    std::size_t inside = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+      std::vector<double> x(kCount), y(kCount), z(kCount), r(kCount);
+      for (std::size_t k = 0; k < kCount; ++k) {
+        x[k] = coordinate(rng);
+        y[k] = coordinate(rng);
+        z[k] = coordinate(rng);
+        r[k] = radius(rng);
+      }
+      std::vector<double> least(kCount, std::numeric_limits<double>::infinity());
+      for (const Obstacle& o : obstacles) {
+        const sphere_kernels::ShapeForm form = sphere_kernels::shape_form(o);
+        std::vector<double> one(kCount, std::numeric_limits<double>::infinity());
+        kernels.lower_distance(x.data(), y.data(), z.data(), r.data(), kCount, form, one.data());
+        for (std::size_t k = 0; k < kCount; ++k) {
+          const double expected = signed_distance(o, Vec3(x[k], y[k], z[k])) - r[k];
+          REQUIRE(one[k] == expected);  // to the bit (both are finite)
+          least[k] = std::min(least[k], expected);
+          inside += expected < 0.0 ? 1 : 0;
+        }
+      }
+      std::vector<double> all(kCount, std::numeric_limits<double>::infinity());
+      for (const Obstacle& o : obstacles)
+        kernels.lower_distance(x.data(), y.data(), z.data(), r.data(), kCount, sphere_kernels::shape_form(o),
+                               all.data());
+      CHECK(all == least);
+    }
+    CHECK(inside > 200);  // inside and outside shapes alike
+  }
+}
+
+TEST_CASE("sphere loops: the box and pair filters keep everything that can touch, and refuse non-finite centres") {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> coordinate(-300, 300), radius(0, 60);
+  for (const InstructionSet set : supported_instruction_sets()) {
+    INFO(std::string(instruction_set_name(set)));
+    const Kernels& kernels = sphere_kernels::kernels(set);
+    // Arm points, three packed coordinates each; spheres at every point.
+    std::vector<double> arm(3 * kCount);
+    for (double& v : arm) v = coordinate(rng);
+    std::vector<std::uint32_t> point(kCount);
+    for (std::size_t k = 0; k < kCount; ++k) point[k] = static_cast<std::uint32_t>((7 * k) % kCount);
+    std::vector<double> x(kCount), y(kCount), z(kCount);
+    REQUIRE(kernels.gather(arm.data(), point.data(), kCount, x.data(), y.data(), z.data()));
+    for (std::size_t k = 0; k < kCount; ++k) {
+      CHECK(x[k] == arm[3 * point[k]]);
+      CHECK(z[k] == arm[3 * point[k] + 2]);
+    }
+    const Aabb box{Vec3(-100, -50, -200), Vec3(120, 80, 10)};
+    std::vector<std::int64_t> near(kCount);
+    const bool any = kernels.in_box(x.data(), y.data(), z.data(), kCount, box, near.data());
+    bool expected_any = false;
+    for (std::size_t k = 0; k < kCount; ++k) {
+      const Vec3 c(x[k], y[k], z[k]);
+      const bool in = (c.array() >= box.lo.array()).all() && (c.array() <= box.hi.array()).all();
+      CHECK(near[k] == (in ? 1 : 0));
+      expected_any = expected_any || in;
+    }
+    CHECK(any == expected_any);
+    CHECK(expected_any);
+    // Pairs: every pair whose exact distance is within its reach is kept; far ones are dropped.
+    std::vector<std::uint32_t> a(kCount), b(kCount);
+    std::vector<double> reach(kCount);
+    std::size_t kept = 0, touching = 0;
+    for (std::size_t k = 0; k < kCount; ++k) {
+      a[k] = static_cast<std::uint32_t>(k);
+      b[k] = static_cast<std::uint32_t>((k + 5) % kCount);
+      const Vec3 p(arm[3 * a[k]], arm[3 * a[k] + 1], arm[3 * a[k] + 2]);
+      const Vec3 q(arm[3 * b[k]], arm[3 * b[k] + 1], arm[3 * b[k] + 2]);
+      // Half the pairs exactly at their reach, the hardest case for a filter.
+      reach[k] = k % 2 ? segment_pair_distance(p, p, q, q).distance : radius(rng) * 4;
+    }
+    REQUIRE(kernels.pairs_within(arm.data(), a.data(), b.data(), reach.data(), kCount, near.data()));
+    for (std::size_t k = 0; k < kCount; ++k) {
+      const Vec3 p(arm[3 * a[k]], arm[3 * a[k] + 1], arm[3 * a[k] + 2]);
+      const Vec3 q(arm[3 * b[k]], arm[3 * b[k] + 1], arm[3 * b[k] + 2]);
+      const double d = segment_pair_distance(p, p, q, q).distance;
+      if (d <= reach[k]) {
+        ++touching;
+        CHECK(near[k] == 1);
+      }
+      if (d > reach[k] + 1e-3) CHECK(near[k] == 0);
+      kept += near[k] == 1 ? 1 : 0;
+    }
+    CHECK(touching >= kCount / 2);
+    CHECK(kept < kCount);
+    for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+      std::vector<double> spoiled = arm;
+      spoiled[3 * point[kCount - 1] + 1] = bad;  // the last sphere: the loop's tail
+      CHECK_FALSE(kernels.gather(spoiled.data(), point.data(), kCount, x.data(), y.data(), z.data()));
+    }
+  }
+}
+
+TEST_CASE("self-collision between spheres: contact is clearance <= 0, and the step is every pair's, as by brute force") {
+  // Spheres on five links, every pair of links two apart tested (their pairs in blocks by link,
+  // filtered by the vector loops), beside one capsule pair; one obstacle, far enough that its time
+  // leaves each pair a reach of tens to hundreds of mm, so that the filters keep some pairs and drop
+  // others.
+  World world{{Sphere{Vec3(2000, 2000, 2000), 10}}, 0.0};
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> coordinate(-250, 250), radius(5, 45);
+  constexpr std::size_t kSpheres = 30;
+  for (std::size_t k = 0; k < kSpheres; ++k) world.capsules.push_back({k, k, radius(rng), "link" + std::to_string(k % 5)});
+  world.capsules.push_back({kSpheres, kSpheres + 1, 20.0, "link0"});
+  for (std::size_t i = 0; i < world.capsules.size(); ++i)
+    for (std::size_t j = i + 1; j < world.capsules.size(); ++j)
+      if (world.capsules[i].link != world.capsules[j].link) world.self_pairs.push_back({i, j});
+  const auto checker = make_checker("superquadric", world);
+  const auto* self = dynamic_cast<const SelfCollisionChecker*>(checker.get());
+  REQUIRE(self);
+  int hits = 0, frees = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Vec3> arm(kSpheres + 2);
+    // Spread out in most trials, so that some poses are free of contact.
+    const double spread = trial % 3 ? 4.0 : 1.0;
+    for (Vec3& p : arm) p = spread * Vec3(coordinate(rng), coordinate(rng), coordinate(rng));
+    const bool hit = checker->in_collision(arm);
+    REQUIRE(hit == (self->self_clearance(arm).clearance <= 0.0));
+    (hit ? hits : frees) += 1;
+    std::vector<double> rates(world.self_pairs.size());
+    for (double& r : rates) r = 50.0 + 400.0 * std::abs(coordinate(rng)) / 250.0;
+    if (trial % 4 == 0) rates[trial % rates.size()] = 0.0;  // two links moving as one body
+    const LinkSpeeds speeds{{}, rates, 5000.0};
+    double expected = self->inner().time_lower_bound(arm, speeds);
+    for (std::size_t p = 0; p < world.self_pairs.size(); ++p) {
+      if (!(rates[p] > 0.0)) continue;
+      const LinkCapsule& a = world.capsules[world.self_pairs[p][0]];
+      const LinkCapsule& b = world.capsules[world.self_pairs[p][1]];
+      const double gap =
+          segment_pair_distance(arm[a.a], arm[a.b], arm[b.a], arm[b.b]).distance - a.radius - b.radius - 1e-6;
+      expected = std::min(expected, time_to_cover(gap, rates[p]));
+    }
+    CHECK(checker->time_lower_bound(arm, speeds) == expected);
+  }
+  CHECK(hits > 30);
+  CHECK(frees > 30);
+}
+
+TEST_CASE("two spheres' midpoint bound is their distance to the bit, as certification's bulk test takes it") {
+  // Certification computes, for a pair of spheres at a and b, half of |(a + a) - (b + b)| and uses it
+  // as their exact distance (segment_pair_distance's for two points): doubling commutes with rounding.
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int compared = 0;
+  for (const double scale : {1e-3, 1.0, 350.0, 1e5}) {
+    for (int trial = 0; trial < 20000; ++trial) {
+      const Vec3 a = scale * Vec3(unit(rng), unit(rng), unit(rng));
+      // Close pairs too: b a hair away from a.
+      const Vec3 b = trial % 2 ? Vec3(scale * Vec3(unit(rng), unit(rng), unit(rng))) : Vec3(a + 1e-9 * scale * Vec3(unit(rng), 0, 0));
+      const double dx = (a.x() + a.x()) - (b.x() + b.x()), dy = (a.y() + a.y()) - (b.y() + b.y()),
+                   dz = (a.z() + a.z()) - (b.z() + b.z());
+      REQUIRE(0.5 * std::sqrt(dx * dx + dy * dy + dz * dz) == segment_pair_distance(a, a, b, b).distance);
+      REQUIRE(segment_pair_distance_lower_bound(a, a, b, b) == segment_pair_distance(a, a, b, b).distance);
+      ++compared;
+    }
+  }
+  CHECK(compared == 80000);
+}

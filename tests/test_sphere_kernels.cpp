@@ -144,15 +144,19 @@ TEST_CASE("sphere loops: the box and pair filters keep everything that can touch
 }
 
 TEST_CASE("self-collision between spheres: contact is clearance <= 0, and the step is every pair's, as by brute force") {
-  // Spheres on five links, every pair of links two apart tested (their pairs in blocks by link,
-  // filtered by the vector loops), beside one capsule pair; one obstacle, far enough that its time
-  // leaves each pair a reach of tens to hundreds of mm, so that the filters keep some pairs and drop
-  // others.
+  // Spheres on five links, every pair of spheres on two different links tested (their pairs in
+  // blocks by link, filtered by the vector loops), beside a capsule's pairs; one obstacle, far
+  // enough that its time leaves each pair a reach of tens to hundreds of mm, so that the filters keep
+  // some pairs and drop others. Each link's spheres side by side (rows of pairs, as a spherized
+  // URDF's are) or interleaved (one pair a row: the pairs' own loop).
+  const bool side_by_side = GENERATE(true, false);
+  INFO("side by side: " << side_by_side);
   World world{{Sphere{Vec3(2000, 2000, 2000), 10}}, 0.0};
   std::mt19937_64 rng(13);
   std::uniform_real_distribution<double> coordinate(-250, 250), radius(5, 45);
   constexpr std::size_t kSpheres = 30;
-  for (std::size_t k = 0; k < kSpheres; ++k) world.capsules.push_back({k, k, radius(rng), "link" + std::to_string(k % 5)});
+  for (std::size_t k = 0; k < kSpheres; ++k)
+    world.capsules.push_back({k, k, radius(rng), "link" + std::to_string(side_by_side ? k / 6 : k % 5)});
   world.capsules.push_back({kSpheres, kSpheres + 1, 20.0, "link0"});
   for (std::size_t i = 0; i < world.capsules.size(); ++i)
     for (std::size_t j = i + 1; j < world.capsules.size(); ++j)
@@ -167,7 +171,19 @@ TEST_CASE("self-collision between spheres: contact is clearance <= 0, and the st
     const double spread = trial % 3 ? 4.0 : 1.0;
     for (Vec3& p : arm) p = spread * Vec3(coordinate(rng), coordinate(rng), coordinate(rng));
     const bool hit = checker->in_collision(arm);
-    REQUIRE(hit == (self->self_clearance(arm).clearance <= 0.0));
+    const PoseClearance least = self->self_clearance(arm);
+    REQUIRE(hit == (least.clearance <= 0.0));
+    // The least gap by brute force, the first of equals kept, as the pairs are listed.
+    PoseClearance brute;
+    for (const CapsulePair& pair : world.self_pairs) {
+      const LinkCapsule& a = world.capsules[pair[0]];
+      const LinkCapsule& b = world.capsules[pair[1]];
+      const double d = segment_pair_distance(arm[a.a], arm[a.b], arm[b.a], arm[b.b]).distance - a.radius - b.radius;
+      if (d < brute.clearance) brute = {d, static_cast<int>(pair[0]), -1, static_cast<int>(pair[1])};
+    }
+    CHECK(least.clearance == brute.clearance);
+    CHECK(least.link == brute.link);
+    CHECK(least.other_link == brute.other_link);
     (hit ? hits : frees) += 1;
     std::vector<double> rates(world.self_pairs.size());
     for (double& r : rates) r = 50.0 + 400.0 * std::abs(coordinate(rng)) / 250.0;

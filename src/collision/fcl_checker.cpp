@@ -142,6 +142,7 @@ FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
         spheres.radius.push_back(c.radius);
         spheres.link.push_back(l);
       }
+    if (spheres.point.size() > kMaxArmPoints) spheres = {};  // more than a robot has: each link on its own
     const double reach =
         (spheres.radius.empty() ? 0.0 : *std::max_element(spheres.radius.begin(), spheres.radius.end())) +
         kBoundsSlack;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "sextic/model/obstacle_tree.hpp"
+#include "sextic/model/robot.hpp"
 
 namespace sextic {
 
@@ -76,9 +77,16 @@ SelfCollisionChecker::SelfCollisionChecker(std::unique_ptr<CollisionChecker> inn
     if (it == names.end()) names.push_back(c.link);
   }
   groups_ = names.size();
-  for (std::size_t c = 0; c < capsules_.size(); ++c)
+  for (std::size_t c = 0; c < capsules_.size(); ++c) {
     members_.push_back({static_cast<std::uint32_t>(capsules_[c].a), static_cast<std::uint32_t>(capsules_[c].b),
                         static_cast<std::uint32_t>(group_of_[c]), capsules_[c].radius});
+    const bool sphere = capsules_[c].a == capsules_[c].b;
+    sphere_of_.push_back(sphere ? static_cast<std::int32_t>(sphere_point_.size()) : -1);
+    if (sphere) {
+      sphere_point_.push_back(static_cast<std::uint32_t>(capsules_[c].a));
+      sphere_radius_.push_back(capsules_[c].radius);
+    }
+  }
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const std::size_t g0 = std::min(group_of_[pairs_[p][0]], group_of_[pairs_[p][1]]);
     const std::size_t g1 = std::max(group_of_[pairs_[p][0]], group_of_[pairs_[p][1]]);
@@ -97,6 +105,23 @@ SelfCollisionChecker::SelfCollisionChecker(std::unique_ptr<CollisionChecker> inn
       it->slot.push_back(-1);
       it->others.push_back(p);
     }
+  }
+  // Rows: runs of a block's sphere pairs with one first sphere and side-by-side second ones (the
+  // pairs come capsule by capsule, so a spherized link's spheres against another link's form one).
+  for (Block& block : blocks_) {
+    Block::Spheres& spheres = block.spheres;
+    for (std::size_t k = 0; k < spheres.pair.size(); ++k) {
+      const auto centre = static_cast<std::uint32_t>(sphere_of_[pairs_[spheres.pair[k]][0]]);
+      const auto other = static_cast<std::uint32_t>(sphere_of_[pairs_[spheres.pair[k]][1]]);
+      if (!spheres.rows.empty() && spheres.rows.back().centre == centre &&
+          spheres.rows.back().first + spheres.rows.back().count == other && spheres.rows.back().count < kMaxBlockSpheres)
+        ++spheres.rows.back().count;
+      else
+        spheres.rows.push_back({centre, other, 1, static_cast<std::uint32_t>(k)});
+    }
+    // A row is one pass of the vector loop: worth it from two pairs a row on average.
+    spheres.by_rows = !spheres.rows.empty() && 2 * spheres.rows.size() <= spheres.pair.size() &&
+                      sphere_point_.size() <= kMaxArmPoints;
   }
 }
 
@@ -117,12 +142,42 @@ void SelfCollisionChecker::group_boxes(std::span<const Vec3> arm, std::vector<Aa
 }
 
 PoseClearance SelfCollisionChecker::self_clearance(std::span<const Vec3> arm) const {
+  // Every pair's gap, the spheres' rows from the vector loop (the scalar expression's bits), then
+  // the least in pair order, the first of equals kept.
+  thread_local std::vector<double> gaps;
+  thread_local std::vector<char> done;
+  gaps.resize(pairs_.size());
+  done.assign(pairs_.size(), 0);
+  const auto& kernels = sphere_kernels::kernels();
+  alignas(64) std::array<double, kMaxArmPoints> x, y, z;
+  alignas(64) std::array<double, kMaxBlockSpheres> row_gap;
+  bool gathered = false;
+  for (const Block& block : blocks_) {
+    if (!block.spheres.by_rows) continue;
+    if (!gathered) {
+      kernels.gather(arm.data()->data(), sphere_point_.data(), sphere_point_.size(), x.data(), y.data(), z.data());
+      gathered = true;
+    }
+    for (const Block::Spheres::Row& row : block.spheres.rows) {
+      const double centre[4] = {x[row.centre], y[row.centre], z[row.centre], sphere_radius_[row.centre]};
+      kernels.row_gaps(centre, x.data() + row.first, y.data() + row.first, z.data() + row.first,
+                       sphere_radius_.data() + row.first, row.count, row_gap.data());
+      for (std::size_t k = 0; k < row.count; ++k) {
+        const std::size_t p = block.spheres.pair[row.at + k];
+        gaps[p] = row_gap[k];
+        done[p] = 1;
+      }
+    }
+  }
   PoseClearance best;
-  for (const CapsulePair& p : pairs_) {
-    const LinkCapsule& a = capsules_[p[0]];
-    const LinkCapsule& b = capsules_[p[1]];
-    const double gap = segment_pair_distance(arm[a.a], arm[a.b], arm[b.a], arm[b.b]).distance - a.radius - b.radius;
-    if (gap < best.clearance) best = {gap, static_cast<int>(p[0]), -1, static_cast<int>(p[1])};
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    double gap = gaps[p];
+    if (!done[p]) {
+      const LinkCapsule& a = capsules_[pairs_[p][0]];
+      const LinkCapsule& b = capsules_[pairs_[p][1]];
+      gap = segment_pair_distance(arm[a.a], arm[a.b], arm[b.a], arm[b.b]).distance - a.radius - b.radius;
+    }
+    if (gap < best.clearance) best = {gap, static_cast<int>(pairs_[p][0]), -1, static_cast<int>(pairs_[p][1])};
   }
   return best;
 }
@@ -146,10 +201,28 @@ bool SelfCollisionChecker::in_collision(std::span<const Vec3> arm) const {
     const LinkCapsule& b = capsules_[p[1]];
     return segment_pair_distance(arm[a.a], arm[a.b], arm[b.a], arm[b.b]).distance - a.radius - b.radius <= 0.0;
   };
+  // The spheres' centres side by side, gathered when a block first needs them (a non-finite one is
+  // near nothing, as in pairs_within: the obstacles' checker has refused it already).
+  alignas(64) std::array<double, kMaxArmPoints> x, y, z;
+  bool gathered = false;
   for (const Block& block : blocks_) {
     if (ObstacleTree::gap(boxes[block.g0], boxes[block.g1]) > 1e-6) continue;
     const Block::Spheres& spheres = block.spheres;
-    for (std::size_t begin = 0; begin < spheres.pair.size(); begin += kMaxBlockSpheres) {
+    if (spheres.by_rows) {
+      if (!gathered) {
+        kernels.gather(arm.data()->data(), sphere_point_.data(), sphere_point_.size(), x.data(), y.data(), z.data());
+        gathered = true;
+      }
+      for (const Block::Spheres::Row& row : spheres.rows) {
+        const double centre[4] = {x[row.centre], y[row.centre], z[row.centre], sphere_radius_[row.centre]};
+        if (!kernels.row_within(centre, x.data() + row.first, y.data() + row.first, z.data() + row.first,
+                                sphere_radius_.data() + row.first, row.count, near.data()))
+          continue;
+        for (std::size_t k = 0; k < row.count; ++k)
+          if (near[k] != 0 && touch(spheres.pair[row.at + k])) return true;
+      }
+    }
+    for (std::size_t begin = 0; !spheres.by_rows && begin < spheres.pair.size(); begin += kMaxBlockSpheres) {
       const std::size_t count = std::min(kMaxBlockSpheres, spheres.pair.size() - begin);
       if (!kernels.pairs_within(arm.data()->data(), spheres.a.data() + begin, spheres.b.data() + begin,
                                 spheres.reach.data() + begin, count, near.data()))

@@ -159,6 +159,33 @@ namespace {
   return any != 0;
 }
 
+[[gnu::always_inline]] inline bool row_within_body(const double* c, const double* __restrict x,
+                                                   const double* __restrict y, const double* __restrict z,
+                                                   const double* __restrict r, std::size_t count,
+                                                   std::int64_t* __restrict near) {
+  const double cx = c[0], cy = c[1], cz = c[2], cr = c[3];
+  std::int64_t any = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double dx = cx - x[k], dy = cy - y[k], dz = cz - z[k];
+    const double limit = (cr + r[k]) + 1e-6;
+    const std::int64_t in = static_cast<std::int64_t>(dx * dx + dy * dy + dz * dz <= limit * limit * (1.0 + 1e-9));
+    near[k] = in;
+    any |= in;
+  }
+  return any != 0;
+}
+
+[[gnu::always_inline]] inline void row_gaps_body(const double* c, const double* __restrict x,
+                                                 const double* __restrict y, const double* __restrict z,
+                                                 const double* __restrict r, std::size_t count,
+                                                 double* __restrict gap) {
+  const double cx = c[0], cy = c[1], cz = c[2], cr = c[3];
+  for (std::size_t k = 0; k < count; ++k) {
+    const double dx = cx - x[k], dy = cy - y[k], dz = cz - z[k];
+    gap[k] = (std::sqrt((dx * dx + dy * dy) + dz * dz) - cr) - r[k];
+  }
+}
+
 #define SEXTIC_SPHERE_KERNELS(suffix, attributes)                                                                    \
   attributes bool gather_##suffix(const double* arm, const std::uint32_t* point, std::size_t count, double* x,     \
                                   double* y, double* z) {                                                          \
@@ -176,7 +203,16 @@ namespace {
                                         const double* reach, std::size_t count, std::int64_t* near) {              \
     return pairs_within_body(arm, a, b, reach, count, near);                                                       \
   }                                                                                                                \
-  const Kernels kernels_##suffix{gather_##suffix, in_box_##suffix, lower_distance_##suffix, pairs_within_##suffix};
+  attributes bool row_within_##suffix(const double* c, const double* x, const double* y, const double* z,          \
+                                      const double* r, std::size_t count, std::int64_t* near) {                    \
+    return row_within_body(c, x, y, z, r, count, near);                                                            \
+  }                                                                                                                \
+  attributes void row_gaps_##suffix(const double* c, const double* x, const double* y, const double* z,            \
+                                    const double* r, std::size_t count, double* gap) {                             \
+    row_gaps_body(c, x, y, z, r, count, gap);                                                                      \
+  }                                                                                                                \
+  const Kernels kernels_##suffix{gather_##suffix,       in_box_##suffix,     lower_distance_##suffix,              \
+                                 pairs_within_##suffix, row_within_##suffix, row_gaps_##suffix};
 
 SEXTIC_SPHERE_KERNELS(baseline, )
 #if SEXTIC_VECTOR_VERSIONS

@@ -42,6 +42,13 @@ struct Kernels {
   // square for the rounding), else 0; whether any may.
   bool (*pairs_within)(const double* arm, const std::uint32_t* a, const std::uint32_t* b, const double* reach,
                        std::size_t count, std::int64_t* near);
+  // The same filter for one sphere c = {x, y, z, radius} against spheres k with centres (x, y, z)[k]
+  // and radii r[k], reach c's radius + r[k]: a row of pairs, whose partners lie side by side.
+  bool (*row_within)(const double* c, const double* x, const double* y, const double* z, const double* r,
+                     std::size_t count, std::int64_t* near);
+  // The row's gaps: gap[k] = segment_pair_distance(c, c, k, k).distance - c's radius - r[k], to the bit.
+  void (*row_gaps)(const double* c, const double* x, const double* y, const double* z, const double* r,
+                   std::size_t count, double* gap);
 };
 
 // The loops for the instruction set instruction_set() picks, or for `set` (the baseline's in a

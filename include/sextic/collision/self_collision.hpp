@@ -59,6 +59,11 @@ class SelfCollisionChecker final : public CollisionChecker {
     double radius = 0.0;
   };
   std::vector<Member> members_;
+  // The spheres (capsules whose two ends are one point), numbered in capsule order: each one's arm
+  // point and radius, and each capsule's sphere number or -1.
+  std::vector<std::uint32_t> sphere_point_;
+  std::vector<double> sphere_radius_;
+  std::vector<std::int32_t> sphere_of_;
   struct Block {
     std::size_t g0 = 0, g1 = 0;
     std::vector<std::size_t> pairs;  // indices into pairs_
@@ -68,6 +73,13 @@ class SelfCollisionChecker final : public CollisionChecker {
       std::vector<std::size_t> pair;     // indices into pairs_
       std::vector<std::uint32_t> a, b;   // the arm points of the two centres
       std::vector<double> reach;         // the sum of the two radii
+      // The same pairs as rows: sphere `centre` (a sphere slot) against slots [first, first + count),
+      // pairs [at, at + count) of the lists above; used when the rows are long enough to pay.
+      struct Row {
+        std::uint32_t centre = 0, first = 0, count = 0, at = 0;
+      };
+      std::vector<Row> rows;
+      bool by_rows = false;
     } spheres;
     std::vector<std::size_t> others;
     std::vector<std::int32_t> slot;  // per entry of `pairs`: its index in `spheres`, or -1

@@ -81,14 +81,16 @@ TEST_CASE("sphere loops: each distance is signed_distance's to the bit, in every
 }
 
 TEST_CASE("sphere loops: the box and pair filters keep everything that can touch, and refuse non-finite centres") {
-  std::mt19937_64 rng(12);
-  std::uniform_real_distribution<double> coordinate(-300, 300), radius(0, 60);
   for (const InstructionSet set : supported_instruction_sets()) {
     INFO(std::string(instruction_set_name(set)));
     const Kernels& kernels = sphere_kernels::kernels(set);
-    // Arm points, three packed coordinates each; spheres at every point.
+    std::mt19937_64 rng(12);  // the same data for every instruction set
+    std::uniform_real_distribution<double> coordinate(-300, 300), radius(0, 60);
+    // Arm points, three packed coordinates each; spheres at every point; one of them inside the box
+    // below.
     std::vector<double> arm(3 * kCount);
     for (double& v : arm) v = coordinate(rng);
+    arm[3 * 5] = 10.0, arm[3 * 5 + 1] = 15.0, arm[3 * 5 + 2] = -95.0;
     std::vector<std::uint32_t> point(kCount);
     for (std::size_t k = 0; k < kCount; ++k) point[k] = static_cast<std::uint32_t>((7 * k) % kCount);
     std::vector<double> x(kCount), y(kCount), z(kCount);
@@ -135,6 +137,31 @@ TEST_CASE("sphere loops: the box and pair filters keep everything that can touch
     }
     CHECK(touching >= kCount / 2);
     CHECK(kept < kCount);
+    // Rows: one sphere against spheres side by side; the gaps to the bit, the filter keeping every
+    // touching pair, and a NaN pair.
+    const double centre[4] = {x[0], y[0], z[0], 30.0};
+    std::vector<double> r(kCount), row_gap(kCount);
+    for (double& v : r) v = 100.0 + radius(rng) * 3;
+    kernels.row_gaps(centre, x.data(), y.data(), z.data(), r.data(), kCount, row_gap.data());
+    REQUIRE(kernels.row_within(centre, x.data(), y.data(), z.data(), r.data(), kCount, near.data()));
+    std::size_t row_touching = 0, row_kept = 0;
+    for (std::size_t k = 0; k < kCount; ++k) {
+      const Vec3 c(centre[0], centre[1], centre[2]), q(x[k], y[k], z[k]);
+      const double expected = segment_pair_distance(c, c, q, q).distance - centre[3] - r[k];
+      REQUIRE(row_gap[k] == expected);
+      if (expected <= 0.0) {
+        ++row_touching;
+        CHECK(near[k] == 1);
+      }
+      if (expected > 1e-3) CHECK(near[k] == 0);
+      row_kept += near[k] == 1 ? 1 : 0;
+    }
+    CHECK(row_touching >= 2);
+    CHECK(row_kept < kCount);
+    std::vector<double> x_nan = x;
+    x_nan[kCount - 1] = std::numeric_limits<double>::quiet_NaN();
+    kernels.row_within(centre, x_nan.data(), y.data(), z.data(), r.data(), kCount, near.data());
+    CHECK(near[kCount - 1] == 1);  // kept: the exact test decides
     for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
       std::vector<double> spoiled = arm;
       spoiled[3 * point[kCount - 1] + 1] = bad;  // the last sphere: the loop's tail

@@ -64,7 +64,9 @@ LinkObject& link_object(const Vec3& a, const Vec3& b, double radius) {
   return link;
 }
 
-// Above this many obstacles, one tree query per sphere visits fewer than a loop over all of them.
+// Up to this many obstacles the spheres' loops visit every obstacle (in place of the obstacle tree,
+// which links use from ObstacleTree::kMinObstacles on); above it, one tree query per sphere visits
+// fewer. Chosen, not measured beyond the MotionBenchMaker scenes' 7 to 21 obstacles.
 constexpr std::size_t kSphereLoopObstacles = 64;
 
 }  // namespace
@@ -143,15 +145,15 @@ FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
         spheres.link.push_back(l);
       }
     if (spheres.point.size() > kMaxArmPoints) spheres = {};  // more than a robot has: each link on its own
-    const double reach =
-        (spheres.radius.empty() ? 0.0 : *std::max_element(spheres.radius.begin(), spheres.radius.end())) +
-        kBoundsSlack;
-    for (const Obstacle& obstacle : world.obstacles) {
-      const Aabb box = obstacle_bounds(obstacle);
-      spheres.obstacle_boxes.push_back({box.lo.array() - reach, box.hi.array() + reach});
-      spheres.forms.push_back(sphere_kernels::shape_form(obstacle));
+    if (spheres.active()) {
+      const double reach = *std::max_element(spheres.radius.begin(), spheres.radius.end()) + kBoundsSlack;
+      for (const Obstacle& obstacle : world.obstacles) {
+        const Aabb box = obstacle_bounds(obstacle);
+        spheres.obstacle_boxes.push_back({box.lo.array() - reach, box.hi.array() + reach});
+        spheres.forms.push_back(sphere_kernels::shape_form(obstacle));
+      }
+      spheres.only = spheres.point.size() == world.capsules.size();
     }
-    spheres.only = !spheres.point.empty() && spheres.point.size() == world.capsules.size();
   }
 }
 
@@ -174,7 +176,8 @@ double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle,
   // form for boxes and spheres, Brent's search for cylinders): apart, FCL's GJK distance
   // agrees with it to GJK's tolerance, about 1e-6 mm (tests/test_collision.cpp), at several times
   // the cost; in contact it is minus the depth of the link's deepest point, which FCL 0.7 cannot
-  // give safely (its EPA can fail an assertion and abort the process). FCL still decides contact.
+  // give safely (its EPA can fail an assertion and abort the process). FCL still decides contact
+  // for capsules; for spheres this very expression does (link_hits()).
   double best = cutoff;
   if (group.tree.active()) {
     // A shape lies in its box: its distance is at least the gap to the link's box. Of equal
@@ -266,16 +269,18 @@ void FclChecker::sphere_distances(std::span<const Vec3> arm, std::span<double> l
 }
 
 bool FclChecker::in_collision(std::span<const Vec3> arm) const {
-  // Bounding boxes, then FCL's narrow phase for the pairs that may touch (the same tests, in the
-  // same order, as first_collision()); the spheres first, all at once, when spheres_hit() takes them.
-  const bool spheres = impl_->spheres.active();
-  if (spheres) {
+  // Bounding boxes, then FCL's narrow phase for the pairs that may touch (the same tests as
+  // first_collision()); the spheres first, all at once, when spheres_hit() takes them (the verdict
+  // is an "or": the order does not change it).
+  // A non-finite sphere centre is refused first, whatever the links before it.
+  const bool have_spheres = impl_->spheres.active();
+  if (have_spheres) {
     if (spheres_hit(arm)) return true;
     if (impl_->spheres.only) return false;
   }
   bool hit = false;
   impl_->links.each(arm.size(), [&](std::size_t, std::size_t i, std::size_t j, std::size_t g) {
-    if (hit || (spheres && i == j)) return;
+    if (hit || (have_spheres && i == j)) return;
     require_finite(arm[i], arm[j]);
     const Impl::Group& group = impl_->groups[g];
     auto test = [&](std::size_t o) {
@@ -317,12 +322,20 @@ std::size_t FclChecker::first_collision(const ArmBatch& batch) const {
 }
 
 int FclChecker::nearest_obstacle(std::span<const Vec3> arm, std::size_t sphere, double distance) const {
-  // segment_distance()'s choice: the lowest index among the nearest.
+  // segment_distance()'s choice: the lowest index among the nearest. The loops' distances are the
+  // scalar ones to the bit (tested); should they ever differ, the nearest by the scalar ones.
   const Impl::Spheres& spheres = impl_->spheres;
-  for (std::size_t o = 0; o < impl_->shapes.size(); ++o)
-    if (signed_distance(impl_->shapes[o], arm[spheres.point[sphere]]) - spheres.radius[sphere] == distance)
-      return static_cast<int>(o);
-  return -1;
+  int nearest = -1;
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t o = 0; o < impl_->shapes.size(); ++o) {
+    const double d = signed_distance(impl_->shapes[o], arm[spheres.point[sphere]]) - spheres.radius[sphere];
+    if (d == distance) return static_cast<int>(o);
+    if (d < least) {
+      least = d;
+      nearest = static_cast<int>(o);
+    }
+  }
+  return nearest;
 }
 
 PoseClearance FclChecker::clearance(std::span<const Vec3> arm) const {

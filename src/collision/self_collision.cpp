@@ -201,8 +201,8 @@ bool SelfCollisionChecker::in_collision(std::span<const Vec3> arm) const {
     const LinkCapsule& b = capsules_[p[1]];
     return segment_pair_distance(arm[a.a], arm[a.b], arm[b.a], arm[b.b]).distance - a.radius - b.radius <= 0.0;
   };
-  // The spheres' centres side by side, gathered when a block first needs them (a non-finite one is
-  // near nothing, as in pairs_within: the obstacles' checker has refused it already).
+  // The spheres' centres side by side, gathered when a block first needs them (a non-finite one
+  // keeps its pairs, which the exact test then decides, as before the filter).
   alignas(64) std::array<double, kMaxArmPoints> x, y, z;
   bool gathered = false;
   for (const Block& block : blocks_) {

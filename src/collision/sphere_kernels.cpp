@@ -44,7 +44,9 @@ namespace {
 // The loops' bodies, compiled once per instruction set below. Flags are 64 bits wide, as the
 // coordinates are, so that each loop stays in one vector width; there is no branch per element.
 // The distances follow signed_distance() (src/model/obstacle.cpp) operation by operation: Eigen's
-// products and norms of 3-vectors sum left to right, ((x0 + x1) + x2), and so do these.
+// products and norms of 3-vectors sum left to right, ((x0 + x1) + x2) (Eigen 3.4 reduces a 3-vector
+// as one 2-wide packet, then the third; a build without Eigen's vectorization would sum otherwise,
+// and tests/test_sphere_kernels.cpp, which compares the bits, would say so), and so do these.
 
 // std::min and std::max by value: the same selections (the second operand when it is strictly
 // less, or greater), which GCC turns into vector selects at every width; through std::min's
@@ -152,7 +154,8 @@ namespace {
     const double* q = arm + 3 * std::size_t{b[k]};
     const double dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
     const double limit = reach[k] + 1e-6;
-    const std::int64_t in = static_cast<std::int64_t>(dx * dx + dy * dy + dz * dz <= limit * limit * (1.0 + 1e-9));
+    // Written as "not farther", so that a NaN keeps the pair (the exact test then decides).
+    const std::int64_t in = static_cast<std::int64_t>(!(dx * dx + dy * dy + dz * dz > limit * limit * (1.0 + 1e-9)));
     near[k] = in;
     any |= in;
   }
@@ -168,7 +171,7 @@ namespace {
   for (std::size_t k = 0; k < count; ++k) {
     const double dx = cx - x[k], dy = cy - y[k], dz = cz - z[k];
     const double limit = (cr + r[k]) + 1e-6;
-    const std::int64_t in = static_cast<std::int64_t>(dx * dx + dy * dy + dz * dz <= limit * limit * (1.0 + 1e-9));
+    const std::int64_t in = static_cast<std::int64_t>(!(dx * dx + dy * dy + dz * dz > limit * limit * (1.0 + 1e-9)));
     near[k] = in;
     any |= in;
   }

@@ -39,7 +39,7 @@ struct Kernels {
                          const ShapeForm& shape, double* least);
   // near[k] = 1 where the centres at arm points a[k] and b[k] may lie within reach[k] of each other
   // (a filter: their distance is at most reach[k] + 1e-6 mm, with a relative margin of 1e-9 on its
-  // square for the rounding), else 0; whether any may.
+  // square for the rounding, or not a number), else 0; whether any may.
   bool (*pairs_within)(const double* arm, const std::uint32_t* a, const std::uint32_t* b, const double* reach,
                        std::size_t count, std::int64_t* near);
   // The same filter for one sphere c = {x, y, z, radius} against spheres k with centres (x, y, z)[k]

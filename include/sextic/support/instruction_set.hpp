@@ -1,7 +1,8 @@
 #pragma once
 // Which instruction-set version of the vector code runs: the batched kinematics, the trajectory
-// families' Bernstein tables, the superquadric's candidate test and the self-collision prefilter
-// are each compiled for x86-64, AVX2 and AVX-512 (src/support/vector_versions.hpp). Every version
+// families' Bernstein tables, the superquadric's candidate test, the self-collision prefilter and the
+// spheres' loops (src/collision/sphere_kernels.hpp) are each compiled for x86-64, AVX2 and AVX-512
+// (src/support/vector_versions.hpp). Every version
 // computes the same bits (no FMA contraction, see src/CMakeLists.txt); the choice only changes the
 // speed.
 //

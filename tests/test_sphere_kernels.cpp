@@ -111,23 +111,20 @@ TEST_CASE("sphere loops: the box and pair filters keep everything that can touch
     }
     CHECK(any == expected_any);
     CHECK(expected_any);
-    // Pairs: every pair whose exact distance is within its reach is kept; far ones are dropped.
-    std::vector<std::uint32_t> a(kCount), b(kCount);
+    // A row of pairs, sphere 0 against the gathered centres: every pair whose exact distance is
+    // within its reach is kept; far ones are dropped.
+    const double first[3] = {x[0], y[0], z[0]};
     std::vector<double> reach(kCount);
     std::size_t kept = 0, touching = 0;
+    auto distance = [&](std::size_t k) {
+      const Vec3 p(first[0], first[1], first[2]), q(x[k], y[k], z[k]);
+      return segment_pair_distance(p, p, q, q).distance;
+    };
+    // Half the pairs exactly at their reach, the hardest case for a filter.
+    for (std::size_t k = 0; k < kCount; ++k) reach[k] = k % 2 ? distance(k) : radius(rng) * 4;
+    REQUIRE(kernels.row_within(first, x.data(), y.data(), z.data(), reach.data(), kCount, near.data()));
     for (std::size_t k = 0; k < kCount; ++k) {
-      a[k] = static_cast<std::uint32_t>(k);
-      b[k] = static_cast<std::uint32_t>((k + 5) % kCount);
-      const Vec3 p(arm[3 * a[k]], arm[3 * a[k] + 1], arm[3 * a[k] + 2]);
-      const Vec3 q(arm[3 * b[k]], arm[3 * b[k] + 1], arm[3 * b[k] + 2]);
-      // Half the pairs exactly at their reach, the hardest case for a filter.
-      reach[k] = k % 2 ? segment_pair_distance(p, p, q, q).distance : radius(rng) * 4;
-    }
-    REQUIRE(kernels.pairs_within(arm.data(), a.data(), b.data(), reach.data(), kCount, near.data()));
-    for (std::size_t k = 0; k < kCount; ++k) {
-      const Vec3 p(arm[3 * a[k]], arm[3 * a[k] + 1], arm[3 * a[k] + 2]);
-      const Vec3 q(arm[3 * b[k]], arm[3 * b[k] + 1], arm[3 * b[k] + 2]);
-      const double d = segment_pair_distance(p, p, q, q).distance;
+      const double d = distance(k);
       if (d <= reach[k]) {
         ++touching;
         CHECK(near[k] == 1);
@@ -141,9 +138,13 @@ TEST_CASE("sphere loops: the box and pair filters keep everything that can touch
     // touching pair, and a NaN pair.
     const double centre[4] = {x[0], y[0], z[0], 30.0};
     std::vector<double> r(kCount), row_gap(kCount);
-    for (double& v : r) v = 100.0 + radius(rng) * 3;
+    std::vector<double> radii(kCount);
+    for (std::size_t k = 0; k < kCount; ++k) {
+      r[k] = 100.0 + radius(rng) * 3;
+      radii[k] = centre[3] + r[k];
+    }
     kernels.row_gaps(centre, x.data(), y.data(), z.data(), r.data(), kCount, row_gap.data());
-    REQUIRE(kernels.row_within(centre, x.data(), y.data(), z.data(), r.data(), kCount, near.data()));
+    REQUIRE(kernels.row_within(centre, x.data(), y.data(), z.data(), radii.data(), kCount, near.data()));
     std::size_t row_touching = 0, row_kept = 0;
     for (std::size_t k = 0; k < kCount; ++k) {
       const Vec3 c(centre[0], centre[1], centre[2]), q(x[k], y[k], z[k]);
@@ -160,7 +161,7 @@ TEST_CASE("sphere loops: the box and pair filters keep everything that can touch
     CHECK(row_kept < kCount);
     std::vector<double> x_nan = x;
     x_nan[kCount - 1] = std::numeric_limits<double>::quiet_NaN();
-    kernels.row_within(centre, x_nan.data(), y.data(), z.data(), r.data(), kCount, near.data());
+    kernels.row_within(centre, x_nan.data(), y.data(), z.data(), radii.data(), kCount, near.data());
     CHECK(near[kCount - 1] == 1);  // kept: the exact test decides
     for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
       std::vector<double> spoiled = arm;

@@ -219,10 +219,6 @@ bool FclChecker::link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle, d
 }
 
 namespace {
-// The centres of the spheres of `arm`, per coordinate.
-struct Centres {
-  alignas(64) std::array<double, kMaxArmPoints> x, y, z;
-};
 // Walks the spheres along ArmLinks::each(): at(link) is the sphere's index when `link` is the next
 // sphere (they are in the links' order), else SIZE_MAX.
 struct SphereCursor {
@@ -230,11 +226,9 @@ struct SphereCursor {
   std::size_t next = 0;
   std::size_t at(std::size_t link) noexcept { return next < links.size() && links[next] == link ? next++ : SIZE_MAX; }
 };
+using sphere_kernels::Centres;
 void gather_centres(std::span<const Vec3> arm, std::span<const std::uint32_t> point, Centres& out) {
-  static_assert(sizeof(Vec3) == 3 * sizeof(double), "arm points are three packed coordinates");
-  if (!sphere_kernels::kernels().gather(arm.data()->data(), point.data(), point.size(), out.x.data(), out.y.data(),
-                                        out.z.data()))
-    throw std::invalid_argument("an arm point is not finite; the fcl checker cannot test it");
+  if (!out.gather(arm, point)) throw std::invalid_argument("an arm point is not finite; the fcl checker cannot test it");
 }
 }  // namespace
 

@@ -95,11 +95,10 @@ SelfCollisionChecker::SelfCollisionChecker(std::unique_ptr<CollisionChecker> inn
     it->pairs.push_back(p);
     const LinkCapsule& a = capsules_[pairs_[p][0]];
     const LinkCapsule& b = capsules_[pairs_[p][1]];
-    if (a.a == a.b && b.a == b.b) {
+    // Two spheres, when all the robot's spheres fit the arrays the loops gather them into.
+    if (a.a == a.b && b.a == b.b && sphere_point_.size() <= kMaxArmPoints) {
       it->slot.push_back(static_cast<std::int32_t>(it->spheres.pair.size()));
       it->spheres.pair.push_back(p);
-      it->spheres.a.push_back(static_cast<std::uint32_t>(a.a));
-      it->spheres.b.push_back(static_cast<std::uint32_t>(b.a));
       it->spheres.reach.push_back(a.radius + b.radius);
     } else {
       it->slot.push_back(-1);
@@ -107,7 +106,8 @@ SelfCollisionChecker::SelfCollisionChecker(std::unique_ptr<CollisionChecker> inn
     }
   }
   // Rows: runs of a block's sphere pairs with one first sphere and side-by-side second ones (the
-  // pairs come capsule by capsule, so a spherized link's spheres against another link's form one).
+  // pairs come capsule by capsule, so a spherized link's spheres against another link's form one;
+  // spheres listed out of order make rows of one pair, slower but the same).
   for (Block& block : blocks_) {
     Block::Spheres& spheres = block.spheres;
     for (std::size_t k = 0; k < spheres.pair.size(); ++k) {
@@ -119,11 +119,20 @@ SelfCollisionChecker::SelfCollisionChecker(std::unique_ptr<CollisionChecker> inn
       else
         spheres.rows.push_back({centre, other, 1, static_cast<std::uint32_t>(k)});
     }
-    // A row is one pass of the vector loop: worth it from two pairs a row on average.
-    spheres.by_rows = !spheres.rows.empty() && 2 * spheres.rows.size() <= spheres.pair.size() &&
-                      sphere_point_.size() <= kMaxArmPoints;
   }
 }
+
+namespace {
+// The robot's spheres' centres side by side (by sphere number), gathered when first needed. A
+// non-finite one keeps its pairs through the filters, and the exact test decides them.
+struct Centres : sphere_kernels::Centres {
+  bool gathered = false;
+  void gather_once(std::span<const Vec3> arm, std::span<const std::uint32_t> point) {
+    if (!gathered) gather(arm, point);
+    gathered = true;
+  }
+};
+}  // namespace
 
 void SelfCollisionChecker::group_boxes(std::span<const Vec3> arm, std::vector<Aabb>& boxes) const {
   const double inf = std::numeric_limits<double>::infinity();
@@ -149,18 +158,14 @@ PoseClearance SelfCollisionChecker::self_clearance(std::span<const Vec3> arm) co
   gaps.resize(pairs_.size());
   done.assign(pairs_.size(), 0);
   const auto& kernels = sphere_kernels::kernels();
-  alignas(64) std::array<double, kMaxArmPoints> x, y, z;
+  Centres c;
   alignas(64) std::array<double, kMaxBlockSpheres> row_gap;
-  bool gathered = false;
   for (const Block& block : blocks_) {
-    if (!block.spheres.by_rows) continue;
-    if (!gathered) {
-      kernels.gather(arm.data()->data(), sphere_point_.data(), sphere_point_.size(), x.data(), y.data(), z.data());
-      gathered = true;
-    }
+    if (block.spheres.rows.empty()) continue;
+    c.gather_once(arm, sphere_point_);
     for (const Block::Spheres::Row& row : block.spheres.rows) {
-      const double centre[4] = {x[row.centre], y[row.centre], z[row.centre], sphere_radius_[row.centre]};
-      kernels.row_gaps(centre, x.data() + row.first, y.data() + row.first, z.data() + row.first,
+      const double centre[4] = {c.x[row.centre], c.y[row.centre], c.z[row.centre], sphere_radius_[row.centre]};
+      kernels.row_gaps(centre, c.x.data() + row.first, c.y.data() + row.first, c.z.data() + row.first,
                        sphere_radius_.data() + row.first, row.count, row_gap.data());
       for (std::size_t k = 0; k < row.count; ++k) {
         const std::size_t p = block.spheres.pair[row.at + k];
@@ -201,34 +206,18 @@ bool SelfCollisionChecker::in_collision(std::span<const Vec3> arm) const {
     const LinkCapsule& b = capsules_[p[1]];
     return segment_pair_distance(arm[a.a], arm[a.b], arm[b.a], arm[b.b]).distance - a.radius - b.radius <= 0.0;
   };
-  // The spheres' centres side by side, gathered when a block first needs them (a non-finite one
-  // keeps its pairs, which the exact test then decides, as before the filter).
-  alignas(64) std::array<double, kMaxArmPoints> x, y, z;
-  bool gathered = false;
+  Centres c;
   for (const Block& block : blocks_) {
     if (ObstacleTree::gap(boxes[block.g0], boxes[block.g1]) > 1e-6) continue;
     const Block::Spheres& spheres = block.spheres;
-    if (spheres.by_rows) {
-      if (!gathered) {
-        kernels.gather(arm.data()->data(), sphere_point_.data(), sphere_point_.size(), x.data(), y.data(), z.data());
-        gathered = true;
-      }
-      for (const Block::Spheres::Row& row : spheres.rows) {
-        const double centre[4] = {x[row.centre], y[row.centre], z[row.centre], sphere_radius_[row.centre]};
-        if (!kernels.row_within(centre, x.data() + row.first, y.data() + row.first, z.data() + row.first,
-                                sphere_radius_.data() + row.first, row.count, near.data()))
-          continue;
-        for (std::size_t k = 0; k < row.count; ++k)
-          if (near[k] != 0 && touch(spheres.pair[row.at + k])) return true;
-      }
-    }
-    for (std::size_t begin = 0; !spheres.by_rows && begin < spheres.pair.size(); begin += kMaxBlockSpheres) {
-      const std::size_t count = std::min(kMaxBlockSpheres, spheres.pair.size() - begin);
-      if (!kernels.pairs_within(arm.data()->data(), spheres.a.data() + begin, spheres.b.data() + begin,
-                                spheres.reach.data() + begin, count, near.data()))
+    if (!spheres.rows.empty()) c.gather_once(arm, sphere_point_);
+    for (const Block::Spheres::Row& row : spheres.rows) {
+      const double centre[3] = {c.x[row.centre], c.y[row.centre], c.z[row.centre]};
+      if (!kernels.row_within(centre, c.x.data() + row.first, c.y.data() + row.first, c.z.data() + row.first,
+                              spheres.reach.data() + row.at, row.count, near.data()))
         continue;
-      for (std::size_t k = 0; k < count; ++k)
-        if (near[k] != 0 && touch(spheres.pair[begin + k])) return true;
+      for (std::size_t k = 0; k < row.count; ++k)
+        if (near[k] != 0 && touch(spheres.pair[row.at + k])) return true;
     }
     for (const std::size_t index : block.others) {
       const CapsulePair& p = pairs_[index];
@@ -273,8 +262,9 @@ double SelfCollisionChecker::time_lower_bound(std::span<const Vec3> arm, const L
   group_boxes(arm, boxes);
   auto rate_of = [&](std::size_t p) { return p < speeds.pair.size() ? speeds.pair[p] : 2.0 * speeds.any_point; };
   const auto& kernels = sphere_kernels::kernels();
-  alignas(64) std::array<double, kMaxBlockSpheres> reach_at_start;
-  alignas(64) std::array<std::int64_t, kMaxBlockSpheres> near;
+  thread_local std::vector<double> reach_at_start;
+  thread_local std::vector<std::int64_t> near;
+  Centres c;
   for (const Block& block : blocks_) {
     double fastest = 0.0;
     for (const std::size_t p : block.pairs) fastest = std::max(fastest, rate_of(p));
@@ -284,14 +274,21 @@ double SelfCollisionChecker::time_lower_bound(std::span<const Vec3> arm, const L
     // to spare), in a vector loop: `best` only falls along the block, so a pair it drops would fail
     // the midpoint bound below as well, and the rest go through the loop below unchanged.
     const Block::Spheres& spheres = block.spheres;
-    const bool filtered = std::isfinite(best) && !spheres.pair.empty() && spheres.pair.size() <= kMaxBlockSpheres;
+    const bool filtered = std::isfinite(best) && !spheres.pair.empty();
     if (filtered) {
+      c.gather_once(arm, sphere_point_);
+      reach_at_start.resize(spheres.pair.size());
+      near.resize(spheres.pair.size());
       for (std::size_t k = 0; k < spheres.pair.size(); ++k)
         reach_at_start[k] = rate_of(spheres.pair[k]) * best + spheres.reach[k] + 1e-3;
-      if (!kernels.pairs_within(arm.data()->data(), spheres.a.data(), spheres.b.data(), reach_at_start.data(),
-                                spheres.pair.size(), near.data()) &&
-          block.others.empty())
-        continue;
+      bool any = false;
+      for (const Block::Spheres::Row& row : spheres.rows) {
+        const double centre[3] = {c.x[row.centre], c.y[row.centre], c.z[row.centre]};
+        any = kernels.row_within(centre, c.x.data() + row.first, c.y.data() + row.first, c.z.data() + row.first,
+                                 reach_at_start.data() + row.at, row.count, near.data() + row.at) ||
+              any;
+      }
+      if (!any && block.others.empty()) continue;
     }
     for (std::size_t n = 0; n < block.pairs.size(); ++n) {
       const std::size_t p = block.pairs[n];

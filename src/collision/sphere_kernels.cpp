@@ -146,31 +146,16 @@ namespace {
   }
 }
 
-[[gnu::always_inline]] inline bool pairs_within_body(const double* arm, const std::uint32_t* a, const std::uint32_t* b,
-                                                     const double* reach, std::size_t count, std::int64_t* near) {
-  std::int64_t any = 0;
-  for (std::size_t k = 0; k < count; ++k) {
-    const double* p = arm + 3 * std::size_t{a[k]};
-    const double* q = arm + 3 * std::size_t{b[k]};
-    const double dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
-    const double limit = reach[k] + 1e-6;
-    // Written as "not farther", so that a NaN keeps the pair (the exact test then decides).
-    const std::int64_t in = static_cast<std::int64_t>(!(dx * dx + dy * dy + dz * dz > limit * limit * (1.0 + 1e-9)));
-    near[k] = in;
-    any |= in;
-  }
-  return any != 0;
-}
-
 [[gnu::always_inline]] inline bool row_within_body(const double* c, const double* __restrict x,
                                                    const double* __restrict y, const double* __restrict z,
-                                                   const double* __restrict r, std::size_t count,
+                                                   const double* __restrict reach, std::size_t count,
                                                    std::int64_t* __restrict near) {
-  const double cx = c[0], cy = c[1], cz = c[2], cr = c[3];
+  const double cx = c[0], cy = c[1], cz = c[2];
   std::int64_t any = 0;
   for (std::size_t k = 0; k < count; ++k) {
     const double dx = cx - x[k], dy = cy - y[k], dz = cz - z[k];
-    const double limit = (cr + r[k]) + 1e-6;
+    const double limit = reach[k] + 1e-6;
+    // Written as "not farther", so that a NaN keeps the pair (the exact test then decides).
     const std::int64_t in = static_cast<std::int64_t>(!(dx * dx + dy * dy + dz * dz > limit * limit * (1.0 + 1e-9)));
     near[k] = in;
     any |= in;
@@ -202,20 +187,16 @@ namespace {
                                           std::size_t count, const ShapeForm& shape, double* least) {              \
     lower_distance_body(x, y, z, radius, count, shape, least);                                                     \
   }                                                                                                                \
-  attributes bool pairs_within_##suffix(const double* arm, const std::uint32_t* a, const std::uint32_t* b,         \
-                                        const double* reach, std::size_t count, std::int64_t* near) {              \
-    return pairs_within_body(arm, a, b, reach, count, near);                                                       \
-  }                                                                                                                \
   attributes bool row_within_##suffix(const double* c, const double* x, const double* y, const double* z,          \
-                                      const double* r, std::size_t count, std::int64_t* near) {                    \
-    return row_within_body(c, x, y, z, r, count, near);                                                            \
+                                      const double* reach, std::size_t count, std::int64_t* near) {                \
+    return row_within_body(c, x, y, z, reach, count, near);                                                        \
   }                                                                                                                \
   attributes void row_gaps_##suffix(const double* c, const double* x, const double* y, const double* z,            \
                                     const double* r, std::size_t count, double* gap) {                             \
     row_gaps_body(c, x, y, z, r, count, gap);                                                                      \
   }                                                                                                                \
-  const Kernels kernels_##suffix{gather_##suffix,       in_box_##suffix,     lower_distance_##suffix,              \
-                                 pairs_within_##suffix, row_within_##suffix, row_gaps_##suffix};
+  const Kernels kernels_##suffix{gather_##suffix, in_box_##suffix, lower_distance_##suffix, row_within_##suffix,   \
+                                 row_gaps_##suffix};
 
 SEXTIC_SPHERE_KERNELS(baseline, )
 #if SEXTIC_VECTOR_VERSIONS

@@ -6,11 +6,14 @@
 // signed_distance()'s expression in its order, so each value is the same to the bit (tested in
 // tests/test_sphere_kernels.cpp), whatever the instruction set.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 
 #include "sextic/model/aabb.hpp"
 #include "sextic/model/obstacle.hpp"
+#include "sextic/model/robot.hpp"
 #include "sextic/support/instruction_set.hpp"
 
 namespace sextic::sphere_kernels {
@@ -37,16 +40,14 @@ struct Kernels {
   // least[k] = min(least[k], signed_distance(shape, centre k) - radius[k]).
   void (*lower_distance)(const double* x, const double* y, const double* z, const double* radius, std::size_t count,
                          const ShapeForm& shape, double* least);
-  // near[k] = 1 where the centres at arm points a[k] and b[k] may lie within reach[k] of each other
-  // (a filter: their distance is at most reach[k] + 1e-6 mm, with a relative margin of 1e-9 on its
-  // square for the rounding, or not a number), else 0; whether any may.
-  bool (*pairs_within)(const double* arm, const std::uint32_t* a, const std::uint32_t* b, const double* reach,
-                       std::size_t count, std::int64_t* near);
-  // The same filter for one sphere c = {x, y, z, radius} against spheres k with centres (x, y, z)[k]
-  // and radii r[k], reach c's radius + r[k]: a row of pairs, whose partners lie side by side.
-  bool (*row_within)(const double* c, const double* x, const double* y, const double* z, const double* r,
+  // near[k] = 1 where centre c = {x, y, z} and centre k, (x, y, z)[k], may lie within reach[k] of
+  // each other (a filter for a row of pairs, whose partners lie side by side: their distance is at
+  // most reach[k] + 1e-6 mm, with a relative margin of 1e-9 on its square for the rounding, or not a
+  // number), else 0; whether any may.
+  bool (*row_within)(const double* c, const double* x, const double* y, const double* z, const double* reach,
                      std::size_t count, std::int64_t* near);
-  // The row's gaps: gap[k] = segment_pair_distance(c, c, k, k).distance - c's radius - r[k], to the bit.
+  // The row's gaps, c = {x, y, z, radius}: gap[k] = segment_pair_distance(c, c, k, k).distance - c's
+  // radius - r[k], to the bit.
   void (*row_gaps)(const double* c, const double* x, const double* y, const double* z, const double* r,
                    std::size_t count, double* gap);
 };
@@ -55,5 +56,15 @@ struct Kernels {
 // build without the vector versions; the caller checks that the CPU runs `set`).
 const Kernels& kernels();
 const Kernels& kernels(InstructionSet set);
+
+// A robot's sphere centres side by side, as the loops read them: x, y, z[k] of arm point point[k].
+struct Centres {
+  alignas(64) std::array<double, kMaxArmPoints> x, y, z;
+  // Gathers them (at most kMaxArmPoints); false when one is not finite.
+  bool gather(std::span<const Vec3> arm, std::span<const std::uint32_t> point) {
+    static_assert(sizeof(Vec3) == 3 * sizeof(double), "arm points are three packed coordinates");
+    return kernels().gather(arm.data()->data(), point.data(), point.size(), x.data(), y.data(), z.data());
+  }
+};
 
 }  // namespace sextic::sphere_kernels

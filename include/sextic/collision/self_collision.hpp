@@ -70,21 +70,19 @@ class SelfCollisionChecker final : public CollisionChecker {
     // The block's pairs of two spheres, as arrays for vector loops (in_collision(), time_lower_bound()),
     // and the others.
     struct Spheres {
-      std::vector<std::size_t> pair;     // indices into pairs_
-      std::vector<std::uint32_t> a, b;   // the arm points of the two centres
-      std::vector<double> reach;         // the sum of the two radii
-      // The same pairs as rows: sphere `centre` (a sphere slot) against slots [first, first + count),
-      // pairs [at, at + count) of the lists above; used when the rows are long enough to pay.
+      std::vector<std::size_t> pair;  // indices into pairs_
+      std::vector<double> reach;      // the sum of the two radii
+      // The same pairs as rows for the vector loops: sphere `centre` (a sphere number) against
+      // spheres [first, first + count), pairs [at, at + count) of the lists above.
       struct Row {
         std::uint32_t centre = 0, first = 0, count = 0, at = 0;
       };
       std::vector<Row> rows;
-      bool by_rows = false;
     } spheres;
     std::vector<std::size_t> others;
     std::vector<std::int32_t> slot;  // per entry of `pairs`: its index in `spheres`, or -1
   };
-  static constexpr std::size_t kMaxBlockSpheres = 256;  // sphere pairs per vector pass
+  static constexpr std::size_t kMaxBlockSpheres = 256;  // the longest row
   std::vector<Block> blocks_;
   // Per group, the box of its capsules' ends grown by their radii, at `arm`.
   void group_boxes(std::span<const Vec3> arm, std::vector<Aabb>& boxes) const;

@@ -1,4 +1,4 @@
-# The Franka Panda (configs/robots/panda.urdf) with its collision capsules (10 on 9 links) and
+# The Franka Panda (configs/robots/panda.urdf) with its collision capsules (14: 9 on the arm's links, 5 on the hand and fingers) and
 # self-collision, moving between two shelf compartments past the shelf's 10 boards
 # (configs/scenes/shelf.scene): the real-robot point of the fitness benchmarks
 # (docs/performance.md). configs/panda_shelf.yaml is the same motion with the arm as the polyline

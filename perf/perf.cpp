@@ -139,11 +139,12 @@ void BM_Fitness_PandaShelf(benchmark::State& state) {
 }
 BENCHMARK(BM_Fitness_PandaShelf)->DenseRange(0, 2);
 
-// The same with the Panda's 10 collision capsules and self-collision (configs/panda_shelf_capsules.yaml),
+// The same with the Panda's 14 collision capsules (the hand's and fingers' included) and
+// self-collision (configs/panda_shelf_capsules.yaml),
 // at a feasible G of that scenario (sextic plan configs/panda_shelf_capsules.yaml --seed 1).
-const std::vector<double> kPandaCapsulesG{-2.431499758762211e-05, 4.904788785325663e-06, 1.5049491205477522e-05,
-                                          5.337831609422988e-05,  2.333580769688813e-05, -1.0385878843857161e-08,
-                                          1.5711216181921098e-05};
+const std::vector<double> kPandaCapsulesG{-6.452307567314232e-05, 1.4987921782602055e-05, 5.558152582071418e-05,
+                                          7.376290908713202e-05,  -5.836573354619888e-06, -1.0385878843857161e-08,
+                                          -9.528860512722704e-07};
 void BM_Fitness_PandaShelfCapsules(benchmark::State& state) {
   const char* checker = kCheckers[state.range(0)];
   const auto& problem = panda_shelf(checker, "panda_shelf_capsules");

@@ -117,6 +117,46 @@ TEST_CASE("MotionBenchMaker: a problem whose goal is in collision is invalid, wi
                                              Catch::EndsWith(" mm deep"));
 }
 
+
+TEST_CASE("MotionBenchMaker: the capsule Panda with its hand and fingers, its own SRDF, and why it admits fewer problems") {
+  if (!sextic_test::has_backend("urdf")) return;
+  const fs::path out = sextic_test::temp_dir("mbm_capsules");
+  MbmImportSettings settings = panda_settings(kData / "table_pick_panda", out);
+  settings.urdf = fs::path(SEXTIC_SOURCE_DIR) / "configs/robots/panda.urdf";
+  settings.srdf = fs::path(SEXTIC_SOURCE_DIR) / "configs/robots/panda.srdf";
+  const MbmImport imported = import_motionbenchmaker(settings);
+  CHECK(imported.valid.size() == 45);
+  REQUIRE(imported.invalid.size() == 5);
+  auto reason = [&](std::size_t i, const char* problem) {
+    REQUIRE(imported.invalid[i].problem == problem);
+    return imported.invalid[i].reason;
+  };
+  // The forearm's capsules are larger than the spherized model's spheres.
+  CHECK_THAT(reason(0, "table_pick_panda-0003"), Catch::Contains("(panda_link5) against Object3"));
+  // The shipped file has Franka's published limits, inside the spherized model's hard ones:
+  // joint 4 at most -0.0698 rad, which these two goals pass.
+  CHECK_THAT(reason(1, "table_pick_panda-0031"),
+             Catch::StartsWith("goal: panda_joint4 = -0.0679638912") && Catch::Contains("[-3.0718, -0.0698]"));
+  // The hand's first row of spheres swept into a capsule: the same contact as the spherized model's,
+  // its sphere 3.62 mm inside Object3.
+  CHECK_THAT(reason(2, "table_pick_panda-0041"),
+             Catch::Contains("(panda_link8) against Object3, 3.62430969") && Catch::EndsWith(" mm deep"));
+  CHECK_THAT(reason(3, "table_pick_panda-0049"), Catch::StartsWith("goal: panda_joint4 = 0.0166278810"));
+  CHECK_THAT(reason(4, "table_pick_panda-0050"), Catch::Contains("(panda_link5) against table_top"));
+  // The hand's and fingers' 5 capsules move with the flange and are checked against the arm's
+  // capsules on links 0, 1, 2 and 5 (two on link 5): link 4 the SRDF disables, link 3 the scene's
+  // allowed-collision matrix (it holds MotionBenchMaker's pairs: panda_hand against panda_link3),
+  // links 6 and 7 are adjacent or the flange's own frame.
+  write_all(imported, out);
+  const Scenario s = load_scenario((out / (imported.valid.front().name + ".yaml")).string());
+  std::size_t hand = 0, hand_pairs = 0;
+  for (const LinkCapsule& c : s.capsules) hand += c.link == "panda_link8";
+  for (const CapsulePair& p : s.self_pairs)
+    hand_pairs += s.capsules[p[0]].link == "panda_link8" || s.capsules[p[1]].link == "panda_link8";
+  CHECK(hand == 5);
+  CHECK(hand_pairs == 5 * 5);
+  fs::remove_all(out);
+}
 TEST_CASE("MotionBenchMaker: limits, meshes and missing joints are reported by problem, file and field") {
   if (!sextic_test::has_backend("urdf")) return;
   const fs::path dir = sextic_test::temp_dir("mbm_bad");

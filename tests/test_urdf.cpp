@@ -1,6 +1,7 @@
 // URDF robots: urdfdom reads the chain; poses derived by hand, errors name the file and link.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -245,10 +246,47 @@ TEST_CASE("urdf: a mesh on the chain needs robot.capsules for its link") {
 
 TEST_CASE("urdf: the shipped robots' capsules load, and no self-collision pair touches at the shelf motion's ends") {
   const Scenario s = load_scenario(std::string(SEXTIC_SOURCE_DIR) + "/configs/panda_shelf_capsules.yaml");
-  CHECK(s.capsules.size() == 10);
-  CHECK(s.self_pairs.size() == 19);
+  // 9 capsules on the arm's links, 5 on the hand and fingers (panda_link8's).
+  CHECK(s.capsules.size() == 14);
+  // Not adjacent, not allowed: 13 pairs among the arm's links, and the hand's 5 capsules against
+  // the 6 of links 0, 1, 2, 3 and 5 (link5 has two).
+  CHECK(s.self_pairs.size() == 13 + 5 * 6);
   const TrajectoryProblem problem(s);
   CHECK_FALSE(problem.endpoint_collision().has_value());
+}
+
+TEST_CASE("urdf: the Panda's hand and fingers hang from the flange, enclosing MotionBenchMaker's spheres") {
+  const UrdfRobot panda = load_urdf_model(std::string(SEXTIC_SOURCE_DIR) + "/configs/robots/panda.urdf",
+                                          "panda_link0", "panda_link8");
+  std::vector<LinkShape> hand;
+  for (const LinkShape& s : panda.shapes)
+    if (s.link == "panda_link8") hand.push_back(s);
+  REQUIRE(hand.size() == 5);
+  // By hand: the hand frame is the flange's turned by -45 degrees about its z, so a point (0, y, z)
+  // of the hand is (y / sqrt 2, y / sqrt 2, z) in the flange's frame (mm). The hand's rows run
+  // across it, y from -75 to 75 mm, at z = 10, 30, 50 mm (radii 28, 26, 24: the spheres'); each
+  // finger hangs at y = +-65, z = 58.4 and runs from its sphere at (0, +-15, 22) to the one at
+  // (0, +-8, 44) in its frame (radius 12).
+  const double c = std::sqrt(0.5);
+  auto in_flange = [&](double y, double z) { return Vec3(c * y, c * y, z); };
+  auto ends_are = [&](const LinkShape& s, const Vec3& p, const Vec3& q) {
+    return ((s.from - p).norm() < 1e-9 && (s.to - q).norm() < 1e-9) ||
+           ((s.from - q).norm() < 1e-9 && (s.to - p).norm() < 1e-9);
+  };
+  const std::array<double, 3> row_z{10, 30, 50}, row_r{28, 26, 24};
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK(ends_are(hand[i], in_flange(-75, row_z[i]), in_flange(75, row_z[i])));
+    CHECK(hand[i].radius == Approx(row_r[i]).epsilon(1e-12));
+  }
+  CHECK(ends_are(hand[3], in_flange(65 + 15, 58.4 + 22), in_flange(65 + 8, 58.4 + 44)));
+  CHECK(ends_are(hand[4], in_flange(-65 - 15, 58.4 + 22), in_flange(-65 - 8, 58.4 + 44)));
+  CHECK(hand[3].radius == Approx(12).epsilon(1e-12));
+  CHECK(hand[4].radius == Approx(12).epsilon(1e-12));
+  // The flange itself carries none; its attached links are known by name.
+  const auto& rigid = panda.rigid_links;
+  for (const char* link : {"panda_hand", "panda_leftfinger", "panda_rightfinger"})
+    CHECK(std::find(rigid.begin(), rigid.end(), std::pair<std::string, std::string>(link, "panda_link8")) !=
+          rigid.end());
 }
 
 TEST_CASE("urdf: a DOCTYPE, a closed loop and a moving mimic joint are refused with the reason (issue 28)") {

@@ -21,7 +21,13 @@
      - Collision geometry: the manufacturer publishes none. Each link's <collision> cylinders (read
        by Sextic as capsules: the segment along the axis, inflated by the radius) and spheres are
        Sextic's own estimates enclosing the link's housing, sized from the published dimensions
-       above and the data sheet's drawings; they are not the manufacturer's numbers (docs/robots.md). -->
+       above and the data sheet's drawings; they are not the manufacturer's numbers (docs/robots.md).
+     - The hand and fingers (panda_hand, panda_leftfinger, panda_rightfinger, fixed beyond the flange
+       panda_link8, which carries none): their joints' origins are those of MotionBenchMaker's Panda
+       (data/motionbenchmaker/panda/panda_spherized.urdf, BSD-3-Clause, data/motionbenchmaker/README.md),
+       the fingers fixed open as there; each capsule sweeps one row of that model's collision spheres
+       (the hand's three rows of six, 28, 26 and 24 mm, at z = 10, 30, 50 mm, y from -75 to 75 mm; each
+       finger's two 12 mm spheres), so it encloses them. -->
 <robot name="panda">
   <link name="panda_link0">
     <collision><origin xyz="0 0 0.095" rpy="0 0 0"/><geometry><cylinder radius="0.09" length="0.09"/></geometry></collision>
@@ -48,8 +54,19 @@
   <link name="panda_link7">
     <collision><origin xyz="0 0 0.025" rpy="0 0 0"/><geometry><cylinder radius="0.05" length="0.11"/></geometry></collision>
   </link>
-  <link name="panda_link8">
-    <collision><origin xyz="0 0 0.06" rpy="0 1.570796327 -0.7853981634"/><geometry><cylinder radius="0.045" length="0.160089"/></geometry></collision>
+  <link name="panda_link8"/>
+  <!-- The Franka Hand: three rows of capsules across its width (the hand frame's y), the fingers one
+       capsule each, fixed open as in MotionBenchMaker's model (see the header). -->
+  <link name="panda_hand">
+    <collision><origin xyz="0 0 0.01" rpy="1.5707963267948966 0 0"/><geometry><cylinder radius="0.028" length="0.15"/></geometry></collision>
+    <collision><origin xyz="0 0 0.03" rpy="1.5707963267948966 0 0"/><geometry><cylinder radius="0.026" length="0.15"/></geometry></collision>
+    <collision><origin xyz="0 0 0.05" rpy="1.5707963267948966 0 0"/><geometry><cylinder radius="0.024" length="0.15"/></geometry></collision>
+  </link>
+  <link name="panda_leftfinger">
+    <collision><origin xyz="0 0.0115 0.033" rpy="0.3080527810237764 0 0"/><geometry><cylinder radius="0.012" length="0.02308679276123039"/></geometry></collision>
+  </link>
+  <link name="panda_rightfinger">
+    <collision><origin xyz="0 -0.0115 0.033" rpy="-0.3080527810237764 0 0"/><geometry><cylinder radius="0.012" length="0.02308679276123039"/></geometry></collision>
   </link>
   <joint name="panda_joint1" type="revolute">
     <parent link="panda_link0"/><child link="panda_link1"/>
@@ -89,5 +106,17 @@
   <joint name="panda_joint8" type="fixed">
     <parent link="panda_link7"/><child link="panda_link8"/>
     <origin xyz="0 0 0.107" rpy="0 0 0"/>
+  </joint>
+  <joint name="panda_hand_joint" type="fixed">
+    <parent link="panda_link8"/><child link="panda_hand"/>
+    <origin xyz="0 0 0" rpy="0 0 -0.785398163397"/>
+  </joint>
+  <joint name="panda_finger_joint1" type="fixed">
+    <parent link="panda_hand"/><child link="panda_leftfinger"/>
+    <origin xyz="0 0.065 0.0584" rpy="0 0 0"/>
+  </joint>
+  <joint name="panda_finger_joint2" type="fixed">
+    <parent link="panda_hand"/><child link="panda_rightfinger"/>
+    <origin xyz="0 -0.065 0.0584" rpy="0 0 0"/>
   </joint>
 </robot>

@@ -1,7 +1,7 @@
 # OMPL's RRTConnect on every valid MotionBenchMaker Panda problem (349 of 350, the spherized Panda;
 # docs/ompl.md, docs/motionbenchmaker.md): the planner's path fitted to each scenario's B-spline and
 # judged by the same exact evaluation as every solver's, one seed, 3,000 evaluations per run (pose
-# checks at 101 to one evaluation). Minutes, where the optimizers' full suite takes hours.
+# checks at 101 to one evaluation). Under a minute, where the optimizers' full suite takes half an hour.
 name: motionbenchmaker-panda-ompl
 seed: 2024
 seeds: 1

@@ -216,6 +216,26 @@ void BM_EdgeFree_MotionBenchMaker(benchmark::State& state) {
                  " poses per edge (items: poses)");
 }
 BENCHMARK(BM_EdgeFree_MotionBenchMaker);
+
+// Every metric (TrajectoryProblem::evaluate(), `sextic evaluate`, the bench's final judgement) of
+// MotionBenchMaker straight lines at their shortest duration (x = 0): table_pick-0001 clear (too
+// fast for the acceleration limits), box-0002, cage-0001 and bookshelf_thin-0001 deep in an object
+// (about 70, 60 and 48 mm).
+void BM_FullEvaluation_MotionBenchMaker(benchmark::State& state) {
+  static const char* const kNames[] = {"table_pick_panda/table_pick_panda-0001", "box_panda/box_panda-0002",
+                                       "cage_panda/cage_panda-0001", "bookshelf_thin_panda/bookshelf_thin_panda-0001"};
+  const char* name = kNames[state.range(0)];
+  const sextic::TrajectoryProblem problem(sextic::load_scenario(std::string(SEXTIC_SOURCE_DIR) +
+                                                                "/configs/motionbenchmaker/panda/" + name + ".yaml"));
+  std::vector<double> x(problem.dimension(), 0.0);
+  x.back() = problem.scenario().duration;
+  for (auto _ : state) benchmark::DoNotOptimize(problem.evaluate(x));
+  const sextic::Evaluation e = problem.evaluate(x);
+  state.SetLabel(std::string(name).substr(std::string(name).find('/') + 1) + ", " +
+                 std::to_string(e.certification.steps) + " checks, deepest " +
+                 std::to_string(std::min(0.0, e.certification.min_clearance)) + " mm");
+}
+BENCHMARK(BM_FullEvaluation_MotionBenchMaker)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 #endif
 
 void BM_Fitness_Reference(benchmark::State& state) {

@@ -246,3 +246,78 @@ TEST_CASE("certification with self-collision pairs agrees with a dense sampling 
   CHECK(self_contacts >= 1);
   CHECK(free >= 3);
 }
+
+TEST_CASE("a report finds the deepest contact within a tenth of its depth, as a dense sampling does") {
+  // The straight joint-space lines of MotionBenchMaker problems that go deep into an object (box,
+  // cage, a bookshelf: 30 to 80 mm) and of one that stays clear: certify(x, true) steps through
+  // a contact coarsely and refines where the deepest point may lie. Its deepest must agree with
+  // 20,000 dense checks within the promised margin (a tenth of the depth, at least the
+  // tolerance) plus what the dense sampling itself may miss (half a dense step's travel).
+  if (!sextic_test::has_backend("fcl") || !sextic_test::has_backend("urdf")) return;
+  int deep = 0;
+  for (const char* name : {"box_panda-0002", "cage_panda-0001", "bookshelf_thin_panda-0001", "table_pick_panda-0001"}) {
+    const Scenario s = panda_problem(name);
+    const TrajectoryProblem problem(s);
+    std::vector<double> x(problem.dimension(), 0.0);
+    x.back() = s.duration;  // the shortest
+    const Certification c = problem.certify(x, true);
+    const Trajectory motion = problem.trajectory(x);
+    const std::size_t dense = 20000, points = s.robot.arm_point_count(), n = s.robot.dof();
+    double closest = std::numeric_limits<double>::infinity();
+    std::vector<double> q(n);
+    std::vector<Vec3> arm(points);
+    for (std::size_t i = 0; i <= dense; ++i) {
+      motion.positions(motion.duration() * static_cast<double>(i) / dense, q);
+      s.robot.arm_points(q, arm);
+      closest = std::min(closest, problem.checker().clearance(arm).clearance);
+    }
+    INFO(name << ": reported " << c.min_clearance << " mm in " << c.steps << " checks, dense " << closest << " mm");
+    const double missed = 0.5 * c.speed_bound * motion.duration() / dense;
+    if (closest < 0.0) {
+      ++deep;
+      const double margin = std::max(c.tolerance, TrajectoryProblem::kContactDepthStep * -c.min_clearance);
+      CHECK(c.min_clearance - margin <= closest);   // nothing deeper than the margin was missed
+      CHECK(closest - missed <= c.min_clearance);   // and the reported depth is one the motion has
+      CHECK_FALSE(c.collision_free);
+    }
+  }
+  CHECK(deep == 3);
+}
+
+TEST_CASE("a report refines where the deepest contact may lie: a sphere through a thin plate at full speed") {
+  // One joint turns a 10 mm sphere 1 m from its axis through a plate across its path, at
+  // mid-motion, where the quintic is fastest: the depth rises and falls at the sphere's speed (the
+  // bound the report steps with), a tent as high as half the plate plus the radius. Steps of a
+  // contact's depth's travel alone can land either side of its peak and miss up to a third of it;
+  // with the refinement, every plate's deepest is found within a tenth.
+  if (!sextic_test::has_backend("fcl")) return;
+  const double angle = 0.5;
+  for (const double plate : {16.0, 20.0, 24.0, 28.0, 32.0, 36.0, 40.0, 48.0, 56.0, 64.0}) {
+    const std::string yaml =
+        "name: plate\n"
+        "robot:\n"
+        "  joints:\n"
+        "    - {xyz: [0, 0, 0], axis: [0, 0, 1], velocity: 10, acceleration: 10}\n"
+        "  tool: {xyz: [1000, 0, 0]}\n"
+        "  capsules:\n"
+        "    - {link: link1, center: [1000, 0, 0], radius: 10}\n"
+        "motion: {start: [0], goal: [1], duration: 2, samples: 11}\n"
+        "obstacles:\n"
+        "  - {type: box, center: [" +
+        std::to_string(1000 * std::cos(angle)) + ", " + std::to_string(1000 * std::sin(angle)) + ", 0], size: [400, " +
+        std::to_string(plate) + ", 400], rpy: [0, 0, " + std::to_string(angle) +
+        "]}\n"
+        "bounds: {lower: -1e-3, upper: 1e-3}\n"
+        "collision: fcl\n";
+    const TrajectoryProblem problem(parse_scenario(yaml, "plate.yaml"));
+    const std::vector<double> g{0.0};
+    const Certification c = problem.certify(g, true);
+    // By hand: the sphere's centre crosses the plate's mid-plane, so the deepest is half the plate
+    // plus the radius (the exact distance of a point inside a box is to its nearest face).
+    const double deepest = -(0.5 * plate + 10.0);
+    INFO("plate " << plate << " mm: reported " << c.min_clearance << " mm in " << c.steps << " checks");
+    CHECK_FALSE(c.collision_free);
+    CHECK(c.min_clearance >= deepest - 1e-9);
+    CHECK(c.min_clearance <= deepest * (1.0 - TrajectoryProblem::kContactDepthStep));
+  }
+}

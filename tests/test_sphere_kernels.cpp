@@ -212,6 +212,20 @@ TEST_CASE("self-collision between spheres: contact is clearance <= 0, and the st
     CHECK(least.clearance == brute.clearance);
     CHECK(least.link == brute.link);
     CHECK(least.other_link == brute.other_link);
+    // Below a cutoff (deep, shallow, around the least gap itself, far): the same pair and gap
+    // wherever the least is below it, else nothing below it.
+    for (const double cutoff : {-60.0, -5.0, 0.0, brute.clearance, std::nextafter(brute.clearance, 1e9),
+                                brute.clearance + 3.0, 40.0, 400.0}) {
+      const PoseClearance below = self->self_clearance_below(arm, cutoff);
+      INFO("cutoff " << cutoff << ", least " << brute.clearance);
+      if (brute.clearance < cutoff) {
+        CHECK(below.clearance == brute.clearance);
+        CHECK(below.link == brute.link);
+        CHECK(below.other_link == brute.other_link);
+      } else {
+        CHECK(below.clearance >= cutoff);
+      }
+    }
     (hit ? hits : frees) += 1;
     std::vector<double> rates(world.self_pairs.size());
     for (double& r : rates) r = 50.0 + 400.0 * std::abs(coordinate(rng)) / 250.0;

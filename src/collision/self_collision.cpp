@@ -151,39 +151,59 @@ void SelfCollisionChecker::group_boxes(std::span<const Vec3> arm, std::vector<Aa
 }
 
 PoseClearance SelfCollisionChecker::self_clearance(std::span<const Vec3> arm) const {
-  // Every pair's gap, the spheres' rows from the vector loop (the scalar expression's bits), then
-  // the least in pair order, the first of equals kept.
+  return self_clearance_below(arm, std::numeric_limits<double>::infinity());
+}
+
+PoseClearance SelfCollisionChecker::self_clearance_below(std::span<const Vec3> arm, double cutoff) const {
+  // The gaps of the pairs that may lie below the cutoff, the spheres' rows from the vector loop
+  // (the scalar expression's bits), then the least in pair order, the first of equals kept. A pair
+  // left out has a gap of at least the cutoff, so it could never be the least below it: the
+  // result is self_clearance()'s whenever that is below the cutoff. Left out, with margins far
+  // above the rounding: two links whose boxes (grown by the radii) are farther apart than the
+  // cutoff (or apart at all, for a cutoff below 0), sphere pairs whose centres are farther apart
+  // than their radii plus the cutoff, and other pairs whose midpoint bound leaves room for it.
+  const double inf = std::numeric_limits<double>::infinity();
   thread_local std::vector<double> gaps;
-  thread_local std::vector<char> done;
-  gaps.resize(pairs_.size());
-  done.assign(pairs_.size(), 0);
+  gaps.assign(pairs_.size(), inf);
+  thread_local std::vector<Aabb> boxes;
+  const bool bounded = cutoff < inf;
+  if (bounded) group_boxes(arm, boxes);
   const auto& kernels = sphere_kernels::kernels();
   Centres c;
-  alignas(64) std::array<double, kMaxBlockSpheres> row_gap;
+  alignas(64) std::array<double, kMaxBlockSpheres> row_gap, reach;
+  alignas(64) std::array<std::int64_t, kMaxBlockSpheres> near;
   for (const Block& block : blocks_) {
-    if (block.spheres.rows.empty()) continue;
-    c.gather_once(arm, sphere_point_);
-    for (const Block::Spheres::Row& row : block.spheres.rows) {
-      const double centre[4] = {c.x[row.centre], c.y[row.centre], c.z[row.centre], sphere_radius_[row.centre]};
-      kernels.row_gaps(centre, c.x.data() + row.first, c.y.data() + row.first, c.z.data() + row.first,
-                       sphere_radius_.data() + row.first, row.count, row_gap.data());
-      for (std::size_t k = 0; k < row.count; ++k) {
-        const std::size_t p = block.spheres.pair[row.at + k];
-        gaps[p] = row_gap[k];
-        done[p] = 1;
+    // (Boxes that overlap bound nothing: a pair's overlap can be deeper than theirs.)
+    if (bounded && ObstacleTree::gap(boxes[block.g0], boxes[block.g1]) > std::max(cutoff, 0.0) + 1e-6) continue;
+    const Block::Spheres& spheres = block.spheres;
+    if (!spheres.rows.empty()) c.gather_once(arm, sphere_point_);
+    for (const Block::Spheres::Row& row : spheres.rows) {
+      const double* x = c.x.data() + row.first;
+      const double* y = c.y.data() + row.first;
+      const double* z = c.z.data() + row.first;
+      if (bounded) {
+        // Within the radii plus the cutoff (none below 0: a pair it would leave gets the exact gap).
+        for (std::size_t k = 0; k < row.count; ++k) reach[k] = std::max(spheres.reach[row.at + k] + cutoff, 0.0);
+        const double centre[3] = {c.x[row.centre], c.y[row.centre], c.z[row.centre]};
+        if (!kernels.row_within(centre, x, y, z, reach.data(), row.count, near.data())) continue;
       }
+      const double centre[4] = {c.x[row.centre], c.y[row.centre], c.z[row.centre], sphere_radius_[row.centre]};
+      kernels.row_gaps(centre, x, y, z, sphere_radius_.data() + row.first, row.count, row_gap.data());
+      for (std::size_t k = 0; k < row.count; ++k) gaps[spheres.pair[row.at + k]] = row_gap[k];
+    }
+    for (const std::size_t index : block.others) {
+      const LinkCapsule& a = capsules_[pairs_[index][0]];
+      const LinkCapsule& b = capsules_[pairs_[index][1]];
+      if (bounded && segment_pair_distance_lower_bound(arm[a.a], arm[a.b], arm[b.a], arm[b.b]) - a.radius -
+                             b.radius >
+                         cutoff + 1e-6)
+        continue;
+      gaps[index] = segment_pair_distance(arm[a.a], arm[a.b], arm[b.a], arm[b.b]).distance - a.radius - b.radius;
     }
   }
   PoseClearance best;
-  for (std::size_t p = 0; p < pairs_.size(); ++p) {
-    double gap = gaps[p];
-    if (!done[p]) {
-      const LinkCapsule& a = capsules_[pairs_[p][0]];
-      const LinkCapsule& b = capsules_[pairs_[p][1]];
-      gap = segment_pair_distance(arm[a.a], arm[a.b], arm[b.a], arm[b.b]).distance - a.radius - b.radius;
-    }
-    if (gap < best.clearance) best = {gap, static_cast<int>(pairs_[p][0]), -1, static_cast<int>(pairs_[p][1])};
-  }
+  for (std::size_t p = 0; p < pairs_.size(); ++p)
+    if (gaps[p] < best.clearance) best = {gaps[p], static_cast<int>(pairs_[p][0]), -1, static_cast<int>(pairs_[p][1])};
   return best;
 }
 
@@ -231,15 +251,16 @@ bool SelfCollisionChecker::in_collision(std::span<const Vec3> arm) const {
   return false;
 }
 
+// The pairs matter only below the obstacles' clearance (a tie keeps the obstacles').
 PoseClearance SelfCollisionChecker::clearance(std::span<const Vec3> arm) const {
   const PoseClearance obstacles = inner_->clearance(arm);
-  const PoseClearance self = self_clearance(arm);
+  const PoseClearance self = self_clearance_below(arm, obstacles.clearance);
   return self.clearance < obstacles.clearance ? self : obstacles;
 }
 
 PoseClearance SelfCollisionChecker::clearance_below(std::span<const Vec3> arm, double cutoff) const {
   const PoseClearance obstacles = inner_->clearance_below(arm, cutoff);
-  const PoseClearance self = self_clearance(arm);
+  const PoseClearance self = self_clearance_below(arm, obstacles.clearance);
   return self.clearance < obstacles.clearance ? self : obstacles;
 }
 

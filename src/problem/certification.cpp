@@ -98,6 +98,9 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
   // link or pair), so no contact deeper than the tolerance falls between two checks. False at a
   // contact. `from` is checked unless it was the last time checked.
   double last_checked = -1.0, last_depth = 0.0;
+  // Measuring: every checked time and its clearance, in time order, for refine().
+  thread_local std::vector<std::pair<double, double>> measured;
+  measured.clear();
   auto check = [&](double t) {
     pose_at(t);
     last_checked = t;
@@ -110,12 +113,40 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
         c.min_clearance_time = t;
       }
       depth = std::max(0.0, -pc.clearance);
+      measured.emplace_back(t, pc.clearance);
     }
-    if (checker_->in_collision(arm_view)) {
-      if (!c.first_contact_time) c.first_contact_time = t;
+    // After the first contact the verdict and its time are settled (a report measures on).
+    if (c.collision_free && checker_->in_collision(arm_view)) {
+      c.first_contact_time = t;
       c.collision_free = false;
     }
     return depth;
+  };
+  // Measuring, the deepest contact to within a tenth of its depth (kContactDepthStep) or the
+  // tolerance: no clearance changes faster than the fastest link or pair moves (`fastest`), so
+  // over [a, b] between two checks it stays above (c_a + c_b - fastest (b - a)) / 2. Each interval
+  // with a check in contact whose bound is below the deepest so far less that margin is halved,
+  // until none is (the deepest only deepens, so an interval cleared stays cleared). Between two
+  // checks out of contact conservative advancement keeps every contact within the tolerance.
+  auto refine = [&](double fastest) {
+    if (!(c.min_clearance < 0.0) || !(fastest > 0.0)) return;
+    auto margin = [&] { return std::max(c.tolerance, kContactDepthStep * -c.min_clearance); };
+    thread_local std::vector<std::array<double, 4>> open;  // t_a, c_a, t_b, c_b
+    open.clear();
+    for (std::size_t i = measured.size(); i-- > 1;)
+      if (std::min(measured[i - 1].second, measured[i].second) < 0.0)
+        open.push_back({measured[i - 1].first, measured[i - 1].second, measured[i].first, measured[i].second});
+    while (!open.empty()) {
+      const auto [ta, ca, tb, cb] = open.back();
+      open.pop_back();
+      if (0.5 * (ca + cb - fastest * (tb - ta)) >= c.min_clearance - margin()) continue;
+      const double tm = 0.5 * (ta + tb);
+      if (!(ta < tm && tm < tb)) continue;  // as fine as time can be split
+      check(tm);
+      const double cm = measured.back().second;
+      open.push_back({tm, cm, tb, cb});
+      open.push_back({ta, ca, tm, cm});
+    }
   };
   auto advance = [&](double from, double to) {
     LinkSpeeds speeds;
@@ -126,16 +157,17 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
       if (!c.collision_free && !measure_clearance) return false;
       if (!(fastest > 0.0)) {  // nothing moves over the interval: the first pose is every pose
         t = to;
+      } else if (depth > 0.0) {
+        // Measuring through a contact (the time bound is 0 there): steps of its depth's travel
+        // (kContactCoarseStep), which refine() then fills in where the deepest point may lie,
+        // rather than stepping through a deep contact at the tolerance (thousands of steps).
+        t = std::min(to, t + std::max(c.tolerance, kContactCoarseStep * depth) / fastest);
       } else {
-        // Measuring through a contact, the step is also a tenth of the depth (kContactDepthStep):
-        // a point's depth changes by at most the step's travel, so the deepest contact is reported
-        // within 10 % (or the tolerance) of the true one, without stepping through a deep contact
-        // at the tolerance (thousands of steps).
-        const double floor = std::max(c.tolerance, kContactDepthStep * depth) / fastest;
-        t = std::min(to, t + std::max(checker_->time_lower_bound(arm_view, speeds), floor));
+        t = std::min(to, t + std::max(checker_->time_lower_bound(arm_view, speeds), c.tolerance / fastest));
       }
       depth = check(t);
     }
+    if (measure_clearance) refine(fastest);
     return c.collision_free;
   };
 

@@ -1,5 +1,7 @@
 #include "sextic/problem/trajectory_problem.hpp"
 
+#include "sextic/collision/self_collision.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -69,10 +71,14 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
     if (!scenario_.robot.geometry_points().empty() && (c.a < polyline || c.b < polyline))
       throw std::invalid_argument("a robot with geometry points takes its capsules on them, not on the polyline");
   }
-  if (!checker_)
+  if (!checker_) {
     checker_ = make_checker(scenario_.collision,
                             World{scenario_.obstacles, scenario_.link_radius, capsules_, scenario_.self_pairs},
                             scenario_.collision_options, scenario_.collision_where);
+    // Built on these capsules and pairs: its gaps are exact_pose()'s (a checker given by the caller
+    // may hold other pairs).
+    own_self_checker_ = dynamic_cast<const SelfCollisionChecker*>(checker_.get());
+  }
   reach_ = scenario_.robot.joint_reach();
   const std::size_t n = joints();
   const std::vector<double> point_reach = scenario_.robot.point_reach();
@@ -385,10 +391,22 @@ void TrajectoryProblem::exact_pose(std::span<const Vec3> arm, std::size_t k, dou
     else
       for (std::size_t j = 0; j < s.obstacles.size(); ++j) measure(j);
   }
-  // Self-collision: the capsules' exact gaps (the same measure for every checker).
+  // Self-collision: the capsules' exact gaps (the same measure for every checker), the first
+  // least in pair order when it is below the least so far: the self-collision checker's, whose
+  // filters skip the pairs that cannot be (the same gaps, to the bit), or pair by pair. There, a
+  // pair whose midpoint bound (a lower bound on its gap, to rounding: the margin covers it) is not
+  // below the least so far cannot replace it, and needs no exact distance.
+  if (own_self_checker_) {
+    const PoseClearance least = own_self_checker_->self_clearance_below(arm, closest.self.distance);
+    if (least.clearance < closest.self.distance) closest.self = {least.clearance, t, k, least.link, -1, least.other_link};
+    return;
+  }
   for (const CapsulePair& p : s.self_pairs) {
     const LinkCapsule &u = capsules_[p[0]], &v = capsules_[p[1]];
-    const double d = segment_pair_distance(arm[u.a], arm[u.b], arm[v.a], arm[v.b]).distance - u.radius - v.radius;
+    const Vec3 &a0 = arm[u.a], &a1 = arm[u.b], &b0 = arm[v.a], &b1 = arm[v.b];
+    if (segment_pair_distance_lower_bound(a0, a1, b0, b1) - u.radius - v.radius > closest.self.distance + 1e-6)
+      continue;
+    const double d = segment_pair_distance(a0, a1, b0, b1).distance - u.radius - v.radius;
     if (d < closest.self.distance) closest.self = {d, t, k, static_cast<int>(p[0]), -1, static_cast<int>(p[1])};
   }
 }

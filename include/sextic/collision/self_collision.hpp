@@ -42,6 +42,9 @@ class SelfCollisionChecker final : public CollisionChecker {
   // The least gap between the listed pairs (mm, less both radii; negative when they overlap),
   // with the pair as link and other_link.
   PoseClearance self_clearance(std::span<const Vec3> arm) const;
+  // The same wherever that is below `cutoff`; otherwise a clearance of at least `cutoff` (+inf
+  // when no pair's gap was measured). Cheaper: pairs that cannot be below it are not measured.
+  PoseClearance self_clearance_below(std::span<const Vec3> arm, double cutoff) const;
   const CollisionChecker& inner() const noexcept { return *inner_; }
 
  private:

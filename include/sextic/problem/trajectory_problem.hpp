@@ -24,6 +24,8 @@
 
 namespace sextic {
 
+class SelfCollisionChecker;
+
 struct CollisionEvent {
   double time = 0.0;  // s, the first sample at which the arm is in collision
   std::size_t sample = 0;
@@ -116,6 +118,11 @@ struct PositionLimit {
 
 class TrajectoryProblem final : public Problem, public SmoothTerms, public JointSpace {
  public:
+  // The deepest point of a contact is found within this fraction of its depth (at least the
+  // tolerance): violation() steps through the first contact by it; certify() with clearances
+  // steps through contacts by kContactCoarseStep and then refines where the deepest may lie.
+  static constexpr double kContactDepthStep = 0.1;
+  static constexpr double kContactCoarseStep = 1.0;
   // Uses the checker named in the scenario unless one is given.
   explicit TrajectoryProblem(Scenario scenario, std::unique_ptr<CollisionChecker> checker = nullptr);
 
@@ -274,9 +281,6 @@ class TrajectoryProblem final : public Problem, public SmoothTerms, public Joint
   // The smallest checker clearance over the samples, exactly; fills the path metrics.
   double min_sample_clearance(std::span<const double> g, PathMetrics& path) const;
   void count() const noexcept { count_.fetch_add(1, std::memory_order_relaxed); }
-  // Through a contact, reports step by this fraction of its depth (at least the tolerance), so the
-  // deepest point is found within that fraction (certify() with clearances, violation()).
-  static constexpr double kContactDepthStep = 0.1;
   // The fitness of a point found infeasible: 0, or 1 + violation(g) with fitness.infeasible: graded.
   double infeasible_score(std::span<const double> g) const;
   // Velocity and acceleration, plus jerk when limited.
@@ -292,6 +296,7 @@ class TrajectoryProblem final : public Problem, public SmoothTerms, public Joint
 
   Scenario scenario_;
   std::unique_ptr<CollisionChecker> checker_;
+  const SelfCollisionChecker* own_self_checker_ = nullptr;  // checker_, when made here with self-collision
   std::vector<double> times_;
   std::unique_ptr<Parameterization> motion_;
   const SexticParameterization* sextic_ = nullptr;             // motion_ when it is the paper's family

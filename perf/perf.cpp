@@ -220,7 +220,7 @@ BENCHMARK(BM_EdgeFree_MotionBenchMaker);
 // Every metric (TrajectoryProblem::evaluate(), `sextic evaluate`, the bench's final judgement) of
 // MotionBenchMaker straight lines at their shortest duration (x = 0): table_pick-0001 clear (too
 // fast for the acceleration limits), box-0002, cage-0001 and bookshelf_thin-0001 deep in an object
-// (about 70, 60 and 48 mm).
+// (72, 73 and 48 mm).
 void BM_FullEvaluation_MotionBenchMaker(benchmark::State& state) {
   static const char* const kNames[] = {"table_pick_panda/table_pick_panda-0001", "box_panda/box_panda-0002",
                                        "cage_panda/cage_panda-0001", "bookshelf_thin_panda/bookshelf_thin_panda-0001"};

@@ -10,9 +10,12 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "cli_helpers.hpp"
+#include "sextic/collision/checker.hpp"
+#include "sextic/problem/geometry_report.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/config/scenario_reader.hpp"
 
@@ -249,10 +252,11 @@ TEST_CASE("certification with self-collision pairs agrees with a dense sampling 
 
 TEST_CASE("a report finds the deepest contact within a tenth of its depth, as a dense sampling does") {
   // The straight joint-space lines of MotionBenchMaker problems that go deep into an object (box,
-  // cage, a bookshelf: 30 to 80 mm) and of one that stays clear: certify(x, true) steps through
+  // cage, a bookshelf: 48 to 73 mm) and of one that stays clear: certify(x, true) steps through
   // a contact coarsely and refines where the deepest point may lie. Its deepest must agree with
   // 20,000 dense checks within the promised margin (a tenth of the depth, at least the
-  // tolerance) plus what the dense sampling itself may miss (half a dense step's travel).
+  // tolerance) plus what the dense sampling itself may miss (half a dense step's travel at the
+  // speed a pair's gap may close, twice any point's).
   if (!sextic_test::has_backend("fcl") || !sextic_test::has_backend("urdf")) return;
   int deep = 0;
   for (const char* name : {"box_panda-0002", "cage_panda-0001", "bookshelf_thin_panda-0001", "table_pick_panda-0001"}) {
@@ -272,7 +276,12 @@ TEST_CASE("a report finds the deepest contact within a tenth of its depth, as a 
       closest = std::min(closest, problem.checker().clearance(arm).clearance);
     }
     INFO(name << ": reported " << c.min_clearance << " mm in " << c.steps << " checks, dense " << closest << " mm");
-    const double missed = 0.5 * c.speed_bound * motion.duration() / dense;
+    const double missed = c.speed_bound * motion.duration() / dense;
+    if (std::string(name) == "box_panda-0002") CHECK(c.steps < 500);  // steps of a tenth of the depth: 1,119
+    if (closest > missed) {
+      CHECK(c.collision_free);
+      CHECK(c.min_clearance >= closest - missed);
+    }
     if (closest < 0.0) {
       ++deep;
       const double margin = std::max(c.tolerance, TrajectoryProblem::kContactDepthStep * -c.min_clearance);
@@ -288,8 +297,8 @@ TEST_CASE("a report refines where the deepest contact may lie: a sphere through 
   // One joint turns a 10 mm sphere 1 m from its axis through a plate across its path, at
   // mid-motion, where the quintic is fastest: the depth rises and falls at the sphere's speed (the
   // bound the report steps with), a tent as high as half the plate plus the radius. Steps of a
-  // contact's depth's travel alone can land either side of its peak and miss up to a third of it;
-  // with the refinement, every plate's deepest is found within a tenth.
+  // contact's depth's travel alone can land either side of its peak and miss up to a third of it
+  // (28 % on these plates); with the refinement, every plate's deepest is found within a tenth.
   if (!sextic_test::has_backend("fcl")) return;
   const double angle = 0.5;
   for (const double plate : {16.0, 20.0, 24.0, 28.0, 32.0, 36.0, 40.0, 48.0, 56.0, 64.0}) {
@@ -318,6 +327,39 @@ TEST_CASE("a report refines where the deepest contact may lie: a sphere through 
     INFO("plate " << plate << " mm: reported " << c.min_clearance << " mm in " << c.steps << " checks");
     CHECK_FALSE(c.collision_free);
     CHECK(c.min_clearance >= deepest - 1e-9);
-    CHECK(c.min_clearance <= deepest * (1.0 - TrajectoryProblem::kContactDepthStep));
+    // The promise: the true deepest is at most a tenth deeper than the reported one.
+    CHECK(c.min_clearance <= deepest / (1.0 + TrajectoryProblem::kContactDepthStep));
+  }
+}
+
+TEST_CASE("the exact closest pair at the samples is the same through the self-collision checker as pair by pair") {
+  // A problem that makes its own checker measures the self-collision pairs' exact gaps through it
+  // (self_clearance_below, its filters); one given a checker by the caller measures pair by pair.
+  // Both must name the same pair, sample and gap, to the bit, on straight lines and on random
+  // motions around them (the spherized Panda: sphere rows; the capsule Panda: capsule pairs).
+  if (!sextic_test::has_backend("fcl") || !sextic_test::has_backend("urdf")) return;
+  std::vector<Scenario> scenarios{panda_problem("box_panda-0002"), panda_problem("table_pick_panda-0001"),
+                                  load_scenario(std::filesystem::path(SEXTIC_SOURCE_DIR) /
+                                                "configs/panda_shelf_capsules.yaml")};
+  std::mt19937_64 rng(29);
+  for (const Scenario& s : scenarios) {
+    const TrajectoryProblem own(s);
+    const TrajectoryProblem given(
+        s, make_checker(s.collision, World{s.obstacles, s.link_radius, s.capsules, s.self_pairs}, s.collision_options,
+                        s.collision_where));
+    for (int trial = 0; trial < 8; ++trial) {
+      std::vector<double> x(own.dimension(), 0.0);
+      std::uniform_real_distribution<double> unit(0.0, 1.0);
+      for (std::size_t i = 0; i < x.size(); ++i)
+        x[i] = s.lower[i] + (s.upper[i] - s.lower[i]) * (trial == 0 ? 0.5 : unit(rng));
+      if (s.free_duration() && trial == 0) x.back() = s.duration;
+      const ExactClosest a = exact_closest(own, x), b = exact_closest(given, x);
+      INFO(s.name << ", trial " << trial);
+      CHECK(a.self.distance == b.self.distance);
+      CHECK(a.self.sample == b.self.sample);
+      CHECK(a.self.link == b.self.link);
+      CHECK(a.self.other_link == b.self.other_link);
+      CHECK(a.obstacles.distance == b.obstacles.distance);
+    }
   }
 }

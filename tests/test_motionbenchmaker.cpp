@@ -118,7 +118,7 @@ TEST_CASE("MotionBenchMaker: a problem whose goal is in collision is invalid, wi
 }
 
 
-TEST_CASE("MotionBenchMaker: the capsule Panda with its hand and fingers, its own SRDF, and why it admits fewer problems") {
+TEST_CASE("MotionBenchMaker: the capsule Panda with its hand and fingers, its SRDF, and why it admits fewer problems") {
   if (!sextic_test::has_backend("urdf")) return;
   const fs::path out = sextic_test::temp_dir("mbm_capsules");
   MbmImportSettings settings = panda_settings(kData / "table_pick_panda", out);

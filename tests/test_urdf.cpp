@@ -13,6 +13,7 @@
 #include "sextic/problem/scenario.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/config/urdf.hpp"
+#include "sextic/model/segment_distance.hpp"
 #include "sextic/support/error.hpp"
 #include "sextic/config/scenario_reader.hpp"
 
@@ -282,6 +283,24 @@ TEST_CASE("urdf: the Panda's hand and fingers hang from the flange, enclosing Mo
   CHECK(ends_are(hand[4], in_flange(-65 - 15, 58.4 + 22), in_flange(-65 - 8, 58.4 + 44)));
   CHECK(hand[3].radius == Approx(12).epsilon(1e-12));
   CHECK(hand[4].radius == Approx(12).epsilon(1e-12));
+  // Independently, from the spherized model itself: each of its hand's and fingers' 22 spheres
+  // (in the flange's frame too) lies inside one of these capsules.
+  const UrdfRobot spherized =
+      load_urdf_model(std::string(SEXTIC_SOURCE_DIR) + "/data/motionbenchmaker/panda/panda_spherized.urdf",
+                      "panda_link0", "panda_link8");
+  std::size_t spheres = 0;
+  for (const LinkShape& ball : spherized.shapes) {
+    if (ball.link != "panda_link8") continue;
+    ++spheres;
+    REQUIRE(ball.from == ball.to);
+    const bool enclosed = std::any_of(hand.begin(), hand.end(), [&](const LinkShape& capsule) {
+      const double gap = segment_pair_distance(capsule.from, capsule.to, ball.from, ball.from).distance;
+      return gap + ball.radius <= capsule.radius + 1e-9;
+    });
+    INFO("sphere at " << ball.from.transpose() << ", radius " << ball.radius);
+    CHECK(enclosed);
+  }
+  CHECK(spheres == 22);
   // The flange itself carries none; its attached links are known by name.
   const auto& rigid = panda.rigid_links;
   for (const char* link : {"panda_hand", "panda_leftfinger", "panda_rightfinger"})

@@ -95,13 +95,16 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
 
   // Conservative advancement over [from, to]: from each checked time no link can reach contact
   // within the checker's time bound for the interval's speeds (at least tolerance / the fastest
-  // link or pair), so no contact deeper than the tolerance falls between two checks. False at a
-  // contact. `from` is checked unless it was the last time checked.
+  // link or pair), so no contact deeper than the tolerance falls between two checks out of
+  // contact (inside one, a report measuring on steps further and refine() covers the gaps). False
+  // at a contact. `from` is checked unless it was the last time checked.
   double last_checked = -1.0, last_depth = 0.0;
   // Measuring: every checked time and its clearance, in time order, for refine().
   thread_local std::vector<std::pair<double, double>> measured;
   measured.clear();
-  auto check = [&](double t) {
+  // `judge`: whether the check may settle the verdict (refine()'s checks, out of time order, may
+  // not: the first contact is the advancement's).
+  auto check = [&](double t, bool judge = true) {
     pose_at(t);
     last_checked = t;
     double& depth = last_depth;
@@ -116,34 +119,39 @@ Certification TrajectoryProblem::certify(std::span<const double> g, bool measure
       measured.emplace_back(t, pc.clearance);
     }
     // After the first contact the verdict and its time are settled (a report measures on).
-    if (c.collision_free && checker_->in_collision(arm_view)) {
+    if (judge && c.collision_free && checker_->in_collision(arm_view)) {
       c.first_contact_time = t;
       c.collision_free = false;
     }
     return depth;
   };
   // Measuring, the deepest contact to within a tenth of its depth (kContactDepthStep) or the
-  // tolerance: no clearance changes faster than the fastest link or pair moves (`fastest`), so
-  // over [a, b] between two checks it stays above (c_a + c_b - fastest (b - a)) / 2. Each interval
-  // with a check in contact whose bound is below the deepest so far less that margin is halved,
-  // until none is (the deepest only deepens, so an interval cleared stays cleared). Between two
-  // checks out of contact conservative advancement keeps every contact within the tolerance.
+  // tolerance: an exact distance changes no faster than the fastest link or pair moves (`fastest`;
+  // the superquadric's measure is taken to, as its stepping always has), so over [a, b] between
+  // two checks it stays above (c_a + c_b - fastest (b - a)) / 2. Each interval with a check in
+  // contact whose bound is below the deepest so far less that margin is halved, until none is (the
+  // deepest only deepens, so an interval cleared stays cleared). Between two checks out of
+  // contact conservative advancement keeps every contact within the tolerance.
   auto refine = [&](double fastest) {
     if (!(c.min_clearance < 0.0) || !(fastest > 0.0)) return;
     auto margin = [&] { return std::max(c.tolerance, kContactDepthStep * -c.min_clearance); };
     thread_local std::vector<std::array<double, 4>> open;  // t_a, c_a, t_b, c_b
     open.clear();
-    for (std::size_t i = measured.size(); i-- > 1;)
-      if (std::min(measured[i - 1].second, measured[i].second) < 0.0)
-        open.push_back({measured[i - 1].first, measured[i - 1].second, measured[i].first, measured[i].second});
+    // (A clearance that is not a number bounds nothing: its intervals are left as checked.)
+    for (std::size_t i = measured.size(); i-- > 1;) {
+      const double ca = measured[i - 1].second, cb = measured[i].second;
+      if ((ca < 0.0 || cb < 0.0) && !std::isnan(ca) && !std::isnan(cb))
+        open.push_back({measured[i - 1].first, ca, measured[i].first, cb});
+    }
     while (!open.empty()) {
       const auto [ta, ca, tb, cb] = open.back();
       open.pop_back();
       if (0.5 * (ca + cb - fastest * (tb - ta)) >= c.min_clearance - margin()) continue;
       const double tm = 0.5 * (ta + tb);
       if (!(ta < tm && tm < tb)) continue;  // as fine as time can be split
-      check(tm);
+      check(tm, false);
       const double cm = measured.back().second;
+      if (std::isnan(cm)) continue;
       open.push_back({tm, cm, tb, cb});
       open.push_back({ta, ca, tm, cm});
     }

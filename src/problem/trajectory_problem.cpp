@@ -398,7 +398,8 @@ void TrajectoryProblem::exact_pose(std::span<const Vec3> arm, std::size_t k, dou
   // below the least so far cannot replace it, and needs no exact distance.
   if (own_self_checker_) {
     const PoseClearance least = own_self_checker_->self_clearance_below(arm, closest.self.distance);
-    if (least.clearance < closest.self.distance) closest.self = {least.clearance, t, k, least.link, -1, least.other_link};
+    if (least.clearance < closest.self.distance)
+      closest.self = {least.clearance, t, k, least.link, -1, least.other_link};
     return;
   }
   for (const CapsulePair& p : s.self_pairs) {

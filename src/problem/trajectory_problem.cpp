@@ -393,9 +393,8 @@ void TrajectoryProblem::exact_pose(std::span<const Vec3> arm, std::size_t k, dou
   }
   // Self-collision: the capsules' exact gaps (the same measure for every checker), the first
   // least in pair order when it is below the least so far: the self-collision checker's, whose
-  // filters skip the pairs that cannot be (the same gaps, to the bit), or pair by pair. There, a
-  // pair whose midpoint bound (a lower bound on its gap, to rounding: the margin covers it) is not
-  // below the least so far cannot replace it, and needs no exact distance.
+  // filters skip the pairs that cannot be (the same gaps, to the bit), or pair by pair for a
+  // checker the caller gave.
   if (own_self_checker_) {
     const PoseClearance least = own_self_checker_->self_clearance_below(arm, closest.self.distance);
     if (least.clearance < closest.self.distance)
@@ -404,10 +403,7 @@ void TrajectoryProblem::exact_pose(std::span<const Vec3> arm, std::size_t k, dou
   }
   for (const CapsulePair& p : s.self_pairs) {
     const LinkCapsule &u = capsules_[p[0]], &v = capsules_[p[1]];
-    const Vec3 &a0 = arm[u.a], &a1 = arm[u.b], &b0 = arm[v.a], &b1 = arm[v.b];
-    if (segment_pair_distance_lower_bound(a0, a1, b0, b1) - u.radius - v.radius > closest.self.distance + 1e-6)
-      continue;
-    const double d = segment_pair_distance(a0, a1, b0, b1).distance - u.radius - v.radius;
+    const double d = segment_pair_distance(arm[u.a], arm[u.b], arm[v.a], arm[v.b]).distance - u.radius - v.radius;
     if (d < closest.self.distance) closest.self = {d, t, k, static_cast<int>(p[0]), -1, static_cast<int>(p[1])};
   }
 }

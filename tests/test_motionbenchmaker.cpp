@@ -105,6 +105,23 @@ TEST_CASE("MotionBenchMaker: a box problem's objects, poses, start, goal and rob
   fs::remove_all(out);
 }
 
+TEST_CASE("MotionBenchMaker: a short line's longest duration is the robot's longest straight move") {
+  if (!sextic_test::has_backend("urdf")) return;
+  const fs::path out = sextic_test::temp_dir("mbm_duration");
+  const MbmImport imported = import_motionbenchmaker(panda_settings(kData / "table_under_pick_panda", out));
+  write_all(imported, out);
+  const Scenario s = load_scenario((out / "table_under_pick_panda-0005.yaml").string());
+  // The line is short: its shortest quintic is 0.6 s (rounded up), and four times that, 2.4 s, left
+  // no time for the way under the table. The cap is the time in which joint 1 (as joint 3) crosses
+  // its whole range [-2.9671, 2.9671] at the URDF's 2.3925 rad/s: 15 * 5.9342 / (8 * 2.3925) =
+  // 4.6506 s, rounded up to 4.7 s (its acceleration, 10 D / (sqrt(3) T^2) = 15 rad/s^2, only at
+  // 1.51 s).
+  CHECK(s.duration == Approx(0.6));
+  CHECK(s.duration_max == Approx(4.7));
+  // A long line keeps four times its own (box_panda-0001 above: 2.0 and 8.0 s).
+  fs::remove_all(out);
+}
+
 TEST_CASE("MotionBenchMaker: a problem whose goal is in collision is invalid, with the reason") {
   if (!sextic_test::has_backend("urdf")) return;
   const fs::path out = sextic_test::temp_dir("mbm_table");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <charconv>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <cctype>
 #include <set>
@@ -414,8 +415,18 @@ MbmImport import_motionbenchmaker(const MbmImportSettings& settings) {
         if (j.type != JointType::fixed) v.push_back(*j.velocity_limit);
       return v;
     }();
+    // The longest duration allowed is 4 times the line's, and at least the time of the robot's
+    // longest straight move (every joint across its whole range, a full turn without a limit): a way
+    // around an obstacle can be much longer than the line from a nearby start, and a cap from the
+    // line alone made such problems unsolvable within the limits for every solver.
+    std::vector<double> range_low, range_high;
+    for (std::size_t j = 0; j < moving.size(); ++j) {
+      range_low.push_back(limits[j] ? limits[j]->lower : 0.0);
+      range_high.push_back(limits[j] ? limits[j]->upper : 2.0 * std::numbers::pi);
+    }
     const double t_line = std::max(0.1, straight_line_time(start, goal, velocity, acceleration));
-    const double t_min = round_up(t_line, 0.1), t_max = round_up(4.0 * t_line, 0.1);
+    const double t_range = straight_line_time(range_low, range_high, velocity, acceleration);
+    const double t_min = round_up(t_line, 0.1), t_max = round_up(std::max(4.0 * t_line, t_range), 0.1);
 
     // The scenario as written (its URDF relative to the output folder, its scene beside it), and as
     // the validity check reads it before that folder exists (the URDF by its absolute path, the

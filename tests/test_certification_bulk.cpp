@@ -136,9 +136,11 @@ TEST_CASE("certification in bulk agrees with the step-by-step check on the paper
     std::vector<double> g(6);
     for (double& v : g) v = gd(rng);
     const Certification bulk = problem.certify(g), stepwise = problem.certify(g, true);
-    // They check different times, so they may differ only where the deepest contact is within the
-    // tolerance; check that it never happens on these motions.
+    // The verdict is the bulk pass's either way; the measurement checks other times, so it may see a
+    // contact the verdict does not only where the deepest is within the tolerance: check that it
+    // never happens on these motions (the measured clearance is below 0 exactly where bulk says contact).
     CHECK(bulk.collision_free == stepwise.collision_free);
+    CHECK((stepwise.min_clearance < 0.0) == !bulk.collision_free);
     (bulk.collision_free ? free : contact)++;
     // Bulk checks far fewer times, and only where a link comes near the box.
     if (bulk.collision_free) CHECK(bulk.steps <= stepwise.steps);
@@ -362,4 +364,48 @@ TEST_CASE("the exact closest pair at the samples is the same through the self-co
       CHECK(a.obstacles.distance == b.obstacles.distance);
     }
   }
+}
+
+TEST_CASE("a report's verdict is the fitness's, where the measurement sees a contact shallower than the tolerance") {
+  if (!sextic_test::has_backend("fcl") || !sextic_test::has_backend("urdf")) return;
+  // The best point of an OMPL -> BOBYQA chain on box_panda-0002 (seed 2024): the local search pressed
+  // the hand against the box until the measurement's steps found a contact 0.16 micrometres deep,
+  // where the bulk pass, the fitness's, certifies the motion (both promise only that no contact
+  // deeper than the 0.5 mm tolerance is missed). Before one verdict, the run's best point was
+  // reported infeasible with fitness 1 (1 + a violation of 0).
+  const TrajectoryProblem problem(panda_problem("box_panda-0002"));
+  const std::vector<double> x{
+      0.4289586544170625, 0.6252450782603374, 0.8312975422530524, 0.8052185714898341,
+      0.44867675009407293, 0.39802068651855826, 0.2569251204521308, 0.15561419525923093,
+      -0.26861513249579705, -0.4419410853564587, -0.5537338837318897, -0.6323558750649729,
+      -0.32246146667510533, -0.31525750577854605, -0.15587777796446556, -0.0941601222514361,
+      -0.030648279130176093, -0.021176640522178047, 0.10865645673747171, 0.5303041624679832,
+      0.09172056993441391, 0.1565836249311232, 0.04908712796649084, 0.06535285954910108,
+      0.04980122174380064, 0.11774367428233301, 0.02630379307476538, -0.084765540102965,
+      -0.2581770744794589, -0.2334729173025476, -0.10964081391040548, -0.0973107829214035,
+      -0.033010378600755175, -0.08318978326682736, -0.18118581147881763, -0.3848155783568519,
+      0.3821727651927844, 0.2125041492960662, 0.13061142214440213, 0.10008667923624248,
+      -0.1412657954099794, -0.14734921222379782, -0.27166969270076, -0.018949583937739156,
+      -0.3517673716060967, -0.2104530760995207, -0.14665901200957077, -0.10925736745279035,
+      -0.2656745174577839, -0.38604155533210793, -0.6712789357148896, -0.6935967159506475,
+      -0.3918778463190735, -0.5373735509116253, -0.313822941981309, -0.21706075957020587,
+      2.953725422992409};
+  const Certification measured = problem.certify(x, true);
+  CHECK(measured.min_clearance < 0.0);
+  CHECK(measured.min_clearance > -problem.scenario().certify_tolerance);
+  CHECK(problem.certify(x).collision_free);
+  CHECK(measured.collision_free);
+  CHECK_THAT(measured.note, Catch::Contains("within the tolerance"));
+  const double f = problem.fitness(x);
+  CHECK(f < 0.0);
+  const Evaluation e = problem.evaluate(x);
+  CHECK(e.feasible);
+  CHECK(e.certified_collision_free);
+  CHECK(e.fitness == f);
+  // The constrained form records the same fitness, and its clearance constraint the measured depth.
+  std::vector<double> c(problem.constraint_count());
+  double recorded = 0.0;
+  problem.constraints(x, c, {}, &recorded);
+  CHECK(recorded == f);
+  CHECK(c[0] == Approx(-measured.min_clearance));
 }

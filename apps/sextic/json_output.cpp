@@ -219,7 +219,7 @@ std::string certification_statement(const Scenario& s, const Evaluation& e) {
   std::string out;
   if (e.certified_collision_free)
     out = "certified free of contact over [0, T] against " + against + " (tolerance " + format_number(c.tolerance) +
-          " mm)";
+          " mm" + (c.note.empty() ? "" : "; " + c.note) + ")";
   else if (c.first_contact_time)
     out = "not certified against " + against + ": contact at t = " + format_number(*c.first_contact_time) + " s";
   else

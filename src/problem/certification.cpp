@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "sextic/model/detail/arm_batch.hpp"
@@ -13,7 +15,50 @@
 
 namespace sextic {
 
+// Both passes keep the same promise (no contact deeper than the tolerance falls between checked
+// times) but check different times, so about a contact shallower than the tolerance they can
+// disagree. The verdict is always the bulk pass's, the one fitness() uses: a result's feasibility
+// and fitness are then those its solver was given (a local search pressed against an obstacle
+// otherwise ends "infeasible" at a point its own objective scored feasible). The measurement keeps
+// its clearances, and says so when it saw what the verdict did not.
 Certification TrajectoryProblem::certify(std::span<const double> g, bool measure_clearance) const {
+  if (!measure_clearance) return certify_pass(g, false);
+  Certification measured = certify_pass(g, true);
+  // A contact deeper than the tolerance in the true distance is one the bulk pass cannot miss, so
+  // its verdict is known (twice the tolerance: a margin for rounding in the bounds).
+  if (checker_->measure() == ClearanceMeasure::exact && measured.min_clearance < -2.0 * measured.tolerance)
+    return measured;
+  const Certification verdict = certify_pass(g, false);
+  if (verdict.collision_free == measured.collision_free) return measured;
+  if (verdict.collision_free) {
+    std::array<char, 32> depth{};
+    std::snprintf(depth.data(), depth.size(), "%.3g", -measured.min_clearance);
+    measured.note = "the measurement found a contact " + std::string(depth.data()) +
+                    " mm deep, within the tolerance; certification cleared it";
+  } else if (!verdict.first_contact_time) {
+    measured.note = verdict.note;
+  } else {
+    // The bulk pass checked a time in contact that the measurement stepped over: fold in its depth.
+    const Trajectory motion = motion_->trajectory(g);
+    const std::size_t n = joints(), points = scenario_.robot.arm_point_count();
+    std::array<double, kMaxJoints> q{};
+    std::array<Vec3, kMaxArmPoints> arm;
+    const double t = *verdict.first_contact_time;
+    for (std::size_t j = 0; j < n; ++j) q[j] = motion.position(j, t);
+    scenario_.robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
+    const double clearance = checker_->clearance(std::span<const Vec3>(arm.data(), points)).clearance;
+    if (clearance < measured.min_clearance) {
+      measured.min_clearance = clearance;
+      measured.min_clearance_time = t;
+    }
+    measured.first_contact_time = t;
+    measured.note = "certification found a contact at a time the measurement's steps passed over";
+  }
+  measured.collision_free = verdict.collision_free;
+  return measured;
+}
+
+Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool measure_clearance) const {
   motion_->check(g);
   const std::size_t n = joints();
   const Scenario& s = scenario_;

@@ -230,7 +230,8 @@ class TrajectoryProblem final : public Problem, public SmoothTerms, public Joint
   std::optional<Blocked> endpoint_collision() const;
 
   // Certifies the motion over [0, T]; with measure_clearance it also tracks the smallest clearance
-  // at the checked times (and does not stop at the first contact). Thread-safe.
+  // at the checked times (and does not stop at the first contact). The verdict (collision_free) is
+  // the same either way: the one fitness() uses. Thread-safe.
   Certification certify(std::span<const double> g, bool measure_clearance = false) const;
 
   // The exact distances of one pose (Robot::arm_points()) at sample k, time t, folded into
@@ -262,6 +263,9 @@ class TrajectoryProblem final : public Problem, public SmoothTerms, public Joint
   std::int64_t evaluation_count() const noexcept { return count_.load(std::memory_order_relaxed); }
 
  private:
+  // One pass of certification: the bulk one (intervals cleared in blocks, stops at the first
+  // contact) or, measuring, the step-by-step one that follows every contact to its deepest point.
+  Certification certify_pass(std::span<const double> g, bool measure_clearance) const;
   // limit_maxima(g, true).within, for the fitness, which needs only the verdict: for the sextic a
   // joint's maxima are computed only where a closed-form bound cannot show them within the limits.
   bool within_limits(std::span<const double> g) const;

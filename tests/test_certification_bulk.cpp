@@ -106,15 +106,19 @@ TEST_CASE("certification in bulk: grazing contacts between samples are caught, h
         const Certification stepwise = problem.certify(g, true);
         INFO(checker << " trial " << trial << " depth " << depth << " closest " << closest << " at " << when);
         if (depth > 0) {
-          // A contact deeper than the tolerance: neither may call it free.
+          // A contact deeper than the tolerance: neither may call it free, and the measurement
+          // (whose verdict is the bulk pass's) must have seen it at one of its own checks.
           CHECK_FALSE(bulk.collision_free);
           CHECK_FALSE(stepwise.collision_free);
+          CHECK(stepwise.min_clearance < 0.0);
           caught += !bulk.collision_free;
         } else {
           // Nothing comes within the sphere (the dense minimum is above the true one by far less
           // than these margins): both must certify it.
           CHECK(bulk.collision_free);
           CHECK(stepwise.collision_free);
+          CHECK(stepwise.min_clearance > 0.0);
+          CHECK(stepwise.note.empty());
           certified += bulk.collision_free;
         }
       }
@@ -139,8 +143,8 @@ TEST_CASE("certification in bulk agrees with the step-by-step check on the paper
     // The verdict is the bulk pass's either way; the measurement checks other times, so it may see a
     // contact the verdict does not only where the deepest is within the tolerance: check that it
     // never happens on these motions (the measured clearance is below 0 exactly where bulk says contact).
-    CHECK(bulk.collision_free == stepwise.collision_free);
     CHECK((stepwise.min_clearance < 0.0) == !bulk.collision_free);
+    CHECK(stepwise.note.empty());
     (bulk.collision_free ? free : contact)++;
     // Bulk checks far fewer times, and only where a link comes near the box.
     if (bulk.collision_free) CHECK(bulk.steps <= stepwise.steps);
@@ -290,6 +294,8 @@ TEST_CASE("a report finds the deepest contact within a tenth of its depth, as a 
       CHECK(c.min_clearance - margin <= closest);   // nothing deeper than the margin was missed
       CHECK(closest - missed <= c.min_clearance);   // and the reported depth is one the motion has
       CHECK_FALSE(c.collision_free);
+      // The premise of skipping the bulk pass below twice the tolerance: it cannot call such a motion free.
+      CHECK_FALSE(problem.certify(x).collision_free);
     }
   }
   CHECK(deep == 3);
@@ -402,7 +408,9 @@ TEST_CASE("a report's verdict is the fitness's, where the measurement sees a con
   CHECK(e.feasible);
   CHECK(e.certified_collision_free);
   CHECK(e.fitness == f);
-  // The constrained form records the same fitness, and its clearance constraint the measured depth.
+  // The constrained form records the same fitness, and its clearance constraint the measured depth:
+  // slightly violated (0.16 um) at a point recorded feasible, as intended (the best point is judged
+  // by the recorded fitness; a gradient solver's own stop message may still call it infeasible).
   std::vector<double> c(problem.constraint_count());
   double recorded = 0.0;
   problem.constraints(x, c, {}, &recorded);

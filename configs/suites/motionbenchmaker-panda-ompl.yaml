@@ -14,7 +14,7 @@ scenarios:
   - ../motionbenchmaker/panda/table_pick_panda/table_pick_panda-*.yaml
   - ../motionbenchmaker/panda/table_under_pick_panda/table_under_pick_panda-*.yaml
 solvers:
-  # Extensions of at most 0.5 rad: OMPL's default range, a fifth of the joint space's extent (2.6 rad
+  # Extensions of at most 0.5 rad: OMPL's default range, a fifth of the joint space's extent (2.7 rad
   # for the Panda), left 8 of the 349 unsolved within the budget (docs/ompl.md, "Range").
   - {label: ompl-rrtconnect, optimizer: ompl, options: {planner: RRTConnect, planner.range: 0.5}}
 budgets:

@@ -18,7 +18,7 @@ solvers:
   # The recommended configuration first: OMPL's RRTConnect in joint space (edges certified in
   # continuous time), its path shortcut, fitted to the B-spline and timed within the limits, refitted
   # where the fit touches (docs/ompl.md); its pose checks count as evaluations, 101 to one.
-  # Extensions of at most 0.5 rad: OMPL's default range, a fifth of the joint space's extent (2.6 rad
+  # Extensions of at most 0.5 rad: OMPL's default range, a fifth of the joint space's extent (2.7 rad
   # for the Panda), left 8 of the 349 unsolved within the budget (docs/ompl.md, "Range").
   - {label: ompl-rrtconnect, optimizer: ompl, options: {planner: RRTConnect, planner.range: 0.5}}
   # CMA-ES from the straight joint-space line (x = 0, the B-spline's S-curve from start to goal; its

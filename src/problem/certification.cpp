@@ -22,13 +22,20 @@ namespace sextic {
 // otherwise ends "infeasible" at a point its own objective scored feasible). The measurement keeps
 // its clearances, and says so when it saw what the verdict did not.
 Certification TrajectoryProblem::certify(std::span<const double> g, bool measure_clearance) const {
-  if (!measure_clearance) return certify_pass(g, false);
+  return measure_clearance ? certify_measured(g, nullptr) : certify_pass(g, false);
+}
+
+Certification TrajectoryProblem::certify_measured(std::span<const double> g,
+                                                  std::optional<Certification>* bulk) const {
   Certification measured = certify_pass(g, true);
   // A contact deeper than the tolerance in the true distance is one the bulk pass cannot miss, so
   // its verdict is known (twice the tolerance: a margin for rounding in the bounds).
   if (checker_->measure() == ClearanceMeasure::exact && measured.min_clearance < -2.0 * measured.tolerance)
     return measured;
-  const Certification verdict = certify_pass(g, false);
+  std::optional<Certification> kept;
+  std::optional<Certification>& pass = bulk ? *bulk : kept;
+  pass = certify_pass(g, false);
+  const Certification& verdict = *pass;
   if (verdict.collision_free == measured.collision_free) return measured;
   if (verdict.collision_free) {
     std::array<char, 32> depth{};

@@ -242,7 +242,9 @@ double TrajectoryProblem::infeasible_score(std::span<const double> g) const {
   return scenario_.infeasible == InfeasibleScore::zero ? 0.0 : graded_score(violation(g));
 }
 
-double TrajectoryProblem::violation(std::span<const double> g) const {
+double TrajectoryProblem::violation(std::span<const double> g) const { return violation(g, nullptr); }
+
+double TrajectoryProblem::violation(std::span<const double> g, const Certification* bulk) const {
   motion_->check(g);
   const Scenario& s = scenario_;
   const std::size_t n = joints();
@@ -270,7 +272,7 @@ double TrajectoryProblem::violation(std::span<const double> g) const {
     // Between the samples: the deepest point of the first contact certification finds, followed
     // through that contact with steps of a tenth of its depth (at least the tolerance), as
     // evaluate() measures it: within 10 %.
-    const Certification c = certify(g);
+    const Certification c = bulk ? *bulk : certify(g);
     if (c.first_contact_time && c.speed_bound > 0.0) {
       const Trajectory motion = motion_->trajectory(g);
       std::array<double, kMaxJoints> q{};
@@ -507,7 +509,8 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
   e.feasible = !e.collision && e.within_velocity_limit && e.within_acceleration_limit && e.within_jerk_limit &&
                (e.within_position_limit || !checks_positions());
   e.cost = total_cost(path, g);
-  e.certification = certify(g, true);
+  std::optional<Certification> bulk;  // the verdict's pass, for violation() below
+  e.certification = certify_measured(g, &bulk);
   e.certification.checker = std::string(checker().name());
   e.certification.measure = checker().measure();
   e.certified_collision_free = e.certification.collision_free;
@@ -525,7 +528,7 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
   if (e.feasible) {
     e.fitness = paper_fitness(e.cost);
   } else {
-    e.violation = violation(g);
+    e.violation = violation(g, bulk ? &*bulk : nullptr);
     e.fitness = s.infeasible == InfeasibleScore::zero ? 0.0 : graded_score(e.violation);
   }
   return e;

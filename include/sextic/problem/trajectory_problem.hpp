@@ -266,6 +266,11 @@ class TrajectoryProblem final : public Problem, public SmoothTerms, public Joint
   // One pass of certification: the bulk one (intervals cleared in blocks, stops at the first
   // contact) or, measuring, the step-by-step one that follows every contact to its deepest point.
   Certification certify_pass(std::span<const double> g, bool measure_clearance) const;
+  // certify(g, true), and in `bulk` the bulk pass its verdict came from, when it ran (evaluate()
+  // hands it to violation(), which would run it again).
+  Certification certify_measured(std::span<const double> g, std::optional<Certification>* bulk) const;
+  // violation(g), with the bulk certification of g when the caller has it.
+  double violation(std::span<const double> g, const Certification* bulk) const;
   // limit_maxima(g, true).within, for the fitness, which needs only the verdict: for the sextic a
   // joint's maxima are computed only where a closed-form bound cannot show them within the limits.
   bool within_limits(std::span<const double> g) const;

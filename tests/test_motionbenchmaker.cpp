@@ -122,6 +122,62 @@ TEST_CASE("MotionBenchMaker: a short line's longest duration is the robot's long
   fs::remove_all(out);
 }
 
+TEST_CASE("MotionBenchMaker: another robot's problems, by its own joint names, links and limits (the UR5e)") {
+  if (!sextic_test::has_backend("urdf")) return;
+  // Two problems in MotionBenchMaker's format for the shipped UR5e (no SRDF: base and tip given, and
+  // its accelerations, which its data sheet does not publish): one box far from the arm, and one
+  // around its base, which puts the start in collision.
+  const fs::path root = sextic_test::temp_dir("mbm_ur5e"), set = root / "shelf_ur5e", out = root / "out";
+  fs::create_directories(set);
+  const std::string names = "[shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, "
+                            "wrist_2_joint, wrist_3_joint]";
+  auto scene = [](const std::string& position, const std::string& size) {
+    return "world:\n  collision_objects:\n    - id: crate\n      primitive_poses:\n        - position: " + position +
+           "\n          orientation: [0, 0, 0, 1]\n      primitives:\n        - type: box\n          dimensions: " +
+           size + "\n";
+  };
+  const std::string request = "group_name: manipulator\nstart_state:\n  joint_state:\n    name: " + names +
+                              "\n    position: [0, -1.5, 1.5, 0, 0, 0]\ngoal_constraints:\n  - joint_constraints:\n" +
+                              "      - {joint_name: shoulder_pan_joint, position: 1.0}\n"
+                              "      - {joint_name: shoulder_lift_joint, position: -1.2}\n"
+                              "      - {joint_name: elbow_joint, position: 1.1}\n"
+                              "      - {joint_name: wrist_1_joint, position: -0.5}\n"
+                              "      - {joint_name: wrist_2_joint, position: 0.4}\n"
+                              "      - {joint_name: wrist_3_joint, position: 0.3}\n";
+  std::ofstream(set / "scene0001.yaml") << scene("[3, 3, 0.5]", "[0.2, 0.2, 0.2]");
+  std::ofstream(set / "request0001.yaml") << request;
+  std::ofstream(set / "scene0002.yaml") << scene("[0, 0, 0.05]", "[0.4, 0.4, 0.1]");
+  std::ofstream(set / "request0002.yaml") << request;
+  MbmImportSettings settings;
+  settings.set_dir = set;
+  settings.urdf = fs::path(SEXTIC_SOURCE_DIR) / "configs/robots/ur5e.urdf";
+  settings.base_link = "base_link";
+  settings.tip_link = "flange";
+  settings.acceleration = {10, 10, 10, 10, 10, 10};
+  settings.out = out;
+  const MbmImport imported = import_motionbenchmaker(settings);
+  CHECK(imported.robot == "ur5e");
+  REQUIRE(imported.valid.size() == 1);
+  REQUIRE(imported.invalid.size() == 1);
+  CHECK(imported.invalid[0].problem == "shelf_ur5e-0002");
+  CHECK_THAT(imported.invalid[0].reason, Catch::StartsWith("start in collision: ") && Catch::Contains("crate"));
+  write_all(imported, out);
+  const Scenario s = load_scenario((out / "shelf_ur5e-0001.yaml").string());
+  CHECK(s.start == std::vector<double>{0, -1.5, 1.5, 0, 0, 0});
+  CHECK(s.goal == std::vector<double>{1.0, -1.2, 1.1, -0.5, 0.4, 0.3});
+  REQUIRE(s.obstacles.size() == 1);
+  const auto* crate = std::get_if<Box>(&s.obstacles[0]);
+  REQUIRE(crate);
+  CHECK((crate->center - Vec3(3000, 3000, 500)).norm() < 1e-9);
+  CHECK((crate->size - Vec3(200, 200, 200)).norm() < 1e-9);
+  // The line: joint 1 moves 1 rad, and its acceleration sets the time: sqrt(10 * 1 / (sqrt(3) * 10))
+  // = 0.7598 s -> 0.8 s (its velocity only 15 / (8 pi) = 0.597 s). The longest straight move: every
+  // joint across [-2 pi, 2 pi] at pi rad/s, 15 * 4 pi / (8 pi) = 7.5 s, above 4 * 0.7598 s.
+  CHECK(s.duration == Approx(0.8));
+  CHECK(s.duration_max == Approx(7.5));
+  fs::remove_all(root);
+}
+
 TEST_CASE("MotionBenchMaker: a problem whose goal is in collision is invalid, with the reason") {
   if (!sextic_test::has_backend("urdf")) return;
   const fs::path out = sextic_test::temp_dir("mbm_table");

@@ -46,14 +46,8 @@ Certification TrajectoryProblem::certify_measured(std::span<const double> g,
     measured.note = verdict.note;
   } else {
     // The bulk pass checked a time in contact that the measurement stepped over: fold in its depth.
-    const Trajectory motion = motion_->trajectory(g);
-    const std::size_t n = joints(), points = scenario_.robot.arm_point_count();
-    std::array<double, kMaxJoints> q{};
-    std::array<Vec3, kMaxArmPoints> arm;
     const double t = *verdict.first_contact_time;
-    for (std::size_t j = 0; j < n; ++j) q[j] = motion.position(j, t);
-    scenario_.robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
-    const double clearance = checker_->clearance(std::span<const Vec3>(arm.data(), points)).clearance;
+    const double clearance = clearance_at(motion_->trajectory(g), t);
     if (clearance < measured.min_clearance) {
       measured.min_clearance = clearance;
       measured.min_clearance_time = t;

@@ -244,6 +244,15 @@ double TrajectoryProblem::infeasible_score(std::span<const double> g) const {
 
 double TrajectoryProblem::violation(std::span<const double> g) const { return violation(g, nullptr); }
 
+double TrajectoryProblem::clearance_at(const Trajectory& motion, double t) const {
+  const std::size_t n = joints(), points = scenario_.robot.arm_point_count();
+  std::array<double, kMaxJoints> q{};
+  std::array<Vec3, kMaxArmPoints> arm;
+  for (std::size_t j = 0; j < n; ++j) q[j] = motion.position(j, t);
+  scenario_.robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
+  return checker_->clearance(std::span<const Vec3>(arm.data(), points)).clearance;
+}
+
 double TrajectoryProblem::violation(std::span<const double> g, const Certification* bulk) const {
   motion_->check(g);
   const Scenario& s = scenario_;
@@ -275,14 +284,8 @@ double TrajectoryProblem::violation(std::span<const double> g, const Certificati
     const Certification c = bulk ? *bulk : certify(g);
     if (c.first_contact_time && c.speed_bound > 0.0) {
       const Trajectory motion = motion_->trajectory(g);
-      std::array<double, kMaxJoints> q{};
-      std::array<Vec3, kMaxArmPoints> arm;
-      const std::size_t points = s.robot.arm_point_count();
-      const std::span<const Vec3> arm_view(arm.data(), points);
       for (double t = *c.first_contact_time; t <= motion.duration();) {
-        for (std::size_t j = 0; j < n; ++j) q[j] = motion.position(j, t);
-        s.robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
-        const double clearance = checker_->clearance(arm_view).clearance;
+        const double clearance = clearance_at(motion, t);
         if (clearance > 0.0) break;
         depth = std::max(depth, -clearance);
         t += std::max(s.certify_tolerance, kContactDepthStep * -clearance) / c.speed_bound;

@@ -271,6 +271,8 @@ class TrajectoryProblem final : public Problem, public SmoothTerms, public Joint
   Certification certify_measured(std::span<const double> g, std::optional<Certification>* bulk) const;
   // violation(g), with the bulk certification of g when the caller has it.
   double violation(std::span<const double> g, const Certification* bulk) const;
+  // The checker's clearance of the arm at time t of the motion.
+  double clearance_at(const Trajectory& motion, double t) const;
   // limit_maxima(g, true).within, for the fitness, which needs only the verdict: for the sextic a
   // joint's maxima are computed only where a closed-form bound cannot show them within the limits.
   bool within_limits(std::span<const double> g) const;

@@ -60,6 +60,7 @@ sextic_library(sextic_core core
   problem/problem.cpp
   problem/smooth_terms.cpp
   problem/trajectory_problem.cpp
+  problem/certify_kernels.cpp
   problem/joint_space.cpp
   problem/geometry_report.cpp
   model/robot.cpp
@@ -90,11 +91,12 @@ sextic_library(sextic_core core
 target_link_libraries(sextic_core
   PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp)
-# The spheres' vector loops select with comparisons (min and max of distances), which GCC keeps as
-# branches, and the loops scalar, below AVX-512 while a comparison may trap. Nothing in them traps
-# or reads the floating-point flags, and no value changes (tests/test_sphere_kernels.cpp compares
-# every one to the scalar functions, to the bit). Its own flags: no precompiled header, no unity group.
-set_source_files_properties(collision/sphere_kernels.cpp PROPERTIES
+# The spheres' and the bulk certification's vector loops select with comparisons (min and max of
+# distances), which GCC keeps as branches, and the loops scalar, below AVX-512 while a comparison
+# may trap. Nothing in them traps or reads the floating-point flags, and no value changes
+# (tests/test_sphere_kernels.cpp and tests/test_certify_kernels.cpp compare every one to the scalar
+# expressions, to the bit). Their own flags: no precompiled header, no unity group.
+set_source_files_properties(collision/sphere_kernels.cpp problem/certify_kernels.cpp PROPERTIES
   COMPILE_OPTIONS -fno-trapping-math SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
 
 if(SEXTIC_WITH_NLOPT)

@@ -58,6 +58,7 @@ add_library(sextic_test_objects OBJECT
   test_ompl.cpp
   test_violation.cpp
   test_sphere_kernels.cpp
+  test_certify_kernels.cpp
 )
 target_link_libraries(sextic_test_objects PUBLIC sextic::backends sextic::bench sextic_oracles Catch2::Catch2
   nlohmann_json::nlohmann_json sextic_warnings)

@@ -417,3 +417,55 @@ TEST_CASE("a report's verdict is the fitness's, where the measurement sees a con
   CHECK(recorded == f);
   CHECK(c[0] == Approx(-measured.min_clearance));
 }
+
+TEST_CASE("a positive time bound rules out contact, for the checkers that say so") {
+  // Certification skips the contact test where the time bound, which it computes anyway for the
+  // next step, is positive (CollisionChecker::time_bound_clears_contact): at poses near the shelf's
+  // boards and a MotionBenchMaker scene's boxes, every link and pair moving, a positive bound must
+  // never come with a contact, and poses in contact must be met too.
+  if (!sextic_test::has_backend("fcl") || !sextic_test::has_backend("urdf")) return;
+  const Scenario capsules =
+      load_scenario(std::filesystem::path(SEXTIC_SOURCE_DIR) / "configs/panda_shelf_capsules.yaml");
+  struct Case {
+    Scenario scenario;
+    std::string checker;
+    bool claims;  // whether the checker says a positive bound rules out contact
+  };
+  // FCL decides a capsule's contact by GJK, which agrees with the exact distance only to its
+  // tolerance: it claims the rule only when every link is a sphere.
+  std::vector<Case> cases{{capsules, "superquadric", true},
+                          {capsules, "superquadric_conservative", true},
+                          {capsules, "fcl", false},
+                          {panda_problem("table_pick_panda-0001"), "fcl", true},
+                          {panda_problem("box_panda-0002"), "fcl", true},
+                          {panda_problem("box_panda-0002"), "superquadric", true}};
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), noise(-0.4, 0.4), speed(50.0, 2000.0);
+  for (Case& test : cases) {
+    Scenario& s = test.scenario;
+    s.collision = test.checker;
+    const TrajectoryProblem problem(s);
+    const CollisionChecker& checker = problem.checker();
+    INFO(s.name << ", " << test.checker);
+    CHECK(checker.time_bound_clears_contact() == test.claims);
+    if (!test.claims) continue;
+    std::vector<double> link_speed(problem.capsules().size()), pair_speed(s.self_pairs.size());
+    std::vector<Vec3> arm(s.robot.arm_point_count());
+    int contacts = 0, cleared = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+      std::vector<double> q(s.start.size());
+      const double along = unit(rng);
+      for (std::size_t j = 0; j < q.size(); ++j) q[j] = s.start[j] + along * (s.goal[j] - s.start[j]) + noise(rng);
+      s.robot.arm_points(q, arm);
+      for (double& v : link_speed) v = speed(rng);
+      for (double& v : pair_speed) v = speed(rng);
+      const double bound = checker.time_lower_bound(arm, LinkSpeeds{link_speed, pair_speed, 2000.0});
+      const bool contact = checker.in_collision(arm);
+      if (bound > 0.0) CHECK_FALSE(contact);
+      contacts += contact ? 1 : 0;
+      cleared += bound > 0.0 ? 1 : 0;
+    }
+    CHECK(contacts > 20);
+    CHECK(cleared > 20);
+  }
+}

@@ -83,6 +83,9 @@ struct FclChecker::Impl {
     ObstacleTree tree;
   };
   std::vector<Group> groups;
+  // Every link is a sphere (World::capsules, each with one end point): each one's contact is then
+  // decided by its exact distance (link_hits()), the distance the time bound uses.
+  bool all_spheres = false;
   // The links that are spheres (both ends one arm point, as a spherized robot's are), tested all at
   // once against each obstacle's box (obstacle_bounds) and then in closed form (spheres_hit()),
   // when there are few enough obstacles; the other links go through each().
@@ -136,6 +139,8 @@ FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
     group.tree = ObstacleTree(group.bounds);
     impl_->groups.push_back(std::move(group));
   }
+  impl_->all_spheres = !world.capsules.empty() && std::all_of(world.capsules.begin(), world.capsules.end(),
+                                                               [](const LinkCapsule& c) { return c.a == c.b; });
   if (!world.obstacles.empty() && world.obstacles.size() <= kSphereLoopObstacles) {
     Impl::Spheres& spheres = impl_->spheres;
     for (std::size_t l = 0; l < world.capsules.size(); ++l)
@@ -193,7 +198,11 @@ double FclChecker::segment_distance(const Vec3& a, const Vec3& b, int* obstacle,
     if (obstacle && nearest >= 0) *obstacle = nearest;
     return best;
   }
+  // The tree's pruning, shape by shape: a shape whose box is `best` away cannot come nearer.
+  const Aabb segment = segment_box(a, b);
   for (std::size_t i = 0; i < impl_->shapes.size(); ++i) {
+    const double gap = ObstacleTree::gap(group.bounds[i], segment);
+    if (gap > 0.0 && gap - group.radius - 1e-6 * (1.0 + gap) >= best) continue;
     const double d = closest_on_segment(impl_->shapes[i], a, b, 1e-9).distance - group.radius;
     if (d < best) {
       best = d;
@@ -454,6 +463,8 @@ double FclChecker::time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds&
   });
   return best;
 }
+
+bool FclChecker::time_bound_clears_contact() const { return impl_->all_spheres; }
 
 double FclChecker::link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const {
   // As distance_lower_bound(), for one link.

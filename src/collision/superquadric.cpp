@@ -554,7 +554,14 @@ double SuperquadricChecker::link_distance_bound(const Vec3& a, const Vec3& b, co
     });
     return bound;
   }
-  for (const Shape& shape : set.shapes) bound = std::min(bound, segment_signed_distance(shape.bound, a, b, 1e-3) - 1e-3);
+  // The same pruning as the tree's, by each shape's own box: a shape whose box is `bound` away
+  // cannot lower it (the skipped distances would not have been below it: the same result).
+  const Aabb segment = segment_box(a, b);
+  for (const Shape& shape : set.shapes) {
+    const double gap = ObstacleTree::gap(shape.world_bounds, segment);
+    if (gap > 0.0 && gap - 1e-3 - 1e-6 * (1.0 + gap) >= bound) continue;
+    bound = std::min(bound, segment_signed_distance(shape.bound, a, b, 1e-3) - 1e-3);
+  }
   return bound;
 }
 

@@ -10,11 +10,6 @@ std::uint64_t& obstacle_tests() noexcept {
   return count;
 }
 
-double ObstacleTree::gap(const Aabb& a, const Aabb& b) noexcept {
-  const Vec3 g = (a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0);
-  return g.norm();
-}
-
 ObstacleTree::ObstacleTree(std::vector<Aabb> boxes) {
   leaves_ = boxes.size();
   if (boxes.empty()) return;

@@ -9,11 +9,19 @@
 #include <string>
 #include <vector>
 
+#include "problem/certify_kernels.hpp"
 #include "sextic/model/detail/arm_batch.hpp"
 #include "sextic/model/segment_distance.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 
 namespace sextic {
+
+namespace {
+// A link's two ends over a block's lanes, as the vector loops read them.
+certify_kernels::Ends block_ends(const ArmBatch& ab, const LinkCapsule& link) {
+  return {{ab.x[link.a], ab.y[link.a], ab.z[link.a]}, {ab.x[link.b], ab.y[link.b], ab.z[link.b]}};
+}
+}  // namespace
 
 // Both passes keep the same promise (no contact deeper than the tolerance falls between checked
 // times) but check different times, so about a contact shallower than the tolerance they can
@@ -149,9 +157,9 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
   thread_local std::vector<std::pair<double, double>> measured;
   measured.clear();
   // `judge`: whether the check may settle the verdict (refine()'s checks, out of time order, may
-  // not: the first contact is the advancement's).
-  auto check = [&](double t, bool judge = true) {
-    pose_at(t);
+  // not: the first contact is the advancement's). `clear`: the pose at t (already posed) is known
+  // to be out of contact.
+  auto check_posed = [&](double t, bool judge, bool clear) {
     last_checked = t;
     double& depth = last_depth;
     depth = 0.0;
@@ -165,11 +173,15 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
       measured.emplace_back(t, pc.clearance);
     }
     // After the first contact the verdict and its time are settled (a report measures on).
-    if (judge && c.collision_free && checker_->in_collision(arm_view)) {
+    if (judge && c.collision_free && !clear && checker_->in_collision(arm_view)) {
       c.first_contact_time = t;
       c.collision_free = false;
     }
     return depth;
+  };
+  auto check = [&](double t, bool judge = true) {
+    pose_at(t);
+    return check_posed(t, judge, false);
   };
   // Measuring, the deepest contact to within a tenth of its depth (kContactDepthStep) or the
   // tolerance: an exact distance changes no faster than the fastest link or pair moves (`fastest`;
@@ -207,6 +219,12 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
     const double fastest = link_speeds(from, to, speeds);
     double t = from;
     double depth = last_checked == from ? last_depth : check(from);
+    // A positive time bound at a time stepped to proves it out of contact for every link and pair
+    // that moves over [from, to], and those at rest keep the pose checked at `from` (out of
+    // contact, or the pass has ended): the bound, which the next step needs anyway, spares the
+    // contact test there. (Not when measuring: a report steps by other rules through contact.)
+    const bool bound_clears = !measure_clearance && checker_->time_bound_clears_contact();
+    double bound = std::numeric_limits<double>::quiet_NaN();  // the time bound at t, when known
     while (t < to) {
       if (!c.collision_free && !measure_clearance) return false;
       if (!(fastest > 0.0)) {  // nothing moves over the interval: the first pose is every pose
@@ -217,9 +235,17 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
         // rather than stepping through a deep contact at the tolerance (thousands of steps).
         t = std::min(to, t + std::max(c.tolerance, kContactCoarseStep * depth) / fastest);
       } else {
-        t = std::min(to, t + std::max(checker_->time_lower_bound(arm_view, speeds), c.tolerance / fastest));
+        if (std::isnan(bound)) bound = checker_->time_lower_bound(arm_view, speeds);
+        t = std::min(to, t + std::max(bound, c.tolerance / fastest));
       }
-      depth = check(t);
+      if (bound_clears && t < to) {
+        pose_at(t);
+        bound = checker_->time_lower_bound(arm_view, speeds);
+        depth = check_posed(t, true, bound > 0.0);
+      } else {
+        bound = std::numeric_limits<double>::quiet_NaN();
+        depth = check(t);
+      }
     }
     if (measure_clearance) refine(fastest);
     return c.collision_free;
@@ -267,6 +293,7 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
     for (std::size_t j = 0; j < n; ++j) v += top_speed[j] * pair_reach_[p * n + j];
     top_rate = std::max(top_rate, v);
   }
+  const certify_kernels::Kernels& loops = certify_kernels::kernels();
   JointBatch qb;
   ArmBatch ab;
   alignas(64) double gap[kBatchSamples], pair_gap[kBatchSamples];
@@ -282,65 +309,91 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
   const auto link_gap2 = std::make_unique_for_overwrite<double[]>(links * kBatchSamples);
   const auto half_apart = std::make_unique_for_overwrite<double[]>(pairs * kBatchSamples);
   std::vector<double> previous_link_gap2(links), previous_half_apart(pairs);
-  // Link by link and pair by pair, at sample i (in entries[i % 2], so that an interval's later
-  // sample serves as the next one's earlier): each entry's box or midpoint gap, and its exact
-  // distance (computed when needed).
-  struct Entry {
+  // Lane by lane, every link's and pair's gap at the block's samples, side by side (row k + 1 for
+  // lane k; row 0 the previous block's last sample), for each_clear()'s vector test: a link's the
+  // root of its least squared box gap (ObstacleTree::gap's value: the root is monotone and
+  // correctly rounded, the same bits), a pair's half its midpoint bound less the radii
+  // (segment_pair_distance_lower_bound() less the radii, in its operations' order). Filled when the
+  // block first needs them. (Kept per thread: with many pairs they are too large to allocate at
+  // every call.)
+  const std::size_t entry_count = links + pairs;
+  thread_local std::vector<double> lane_gaps;
+  thread_local std::vector<std::int64_t> tight;
+  std::vector<double> radius_u(pairs), radius_v(pairs);
+  std::vector<bool> two_spheres(pairs);
+  for (std::size_t p = 0; p < pairs; ++p) {
+    const LinkCapsule &u = capsules_[s.self_pairs[p][0]], &v = capsules_[s.self_pairs[p][1]];
+    radius_u[p] = u.radius;
+    radius_v[p] = v.radius;
+    two_spheres[p] = u.a == u.b && v.a == v.b;
+  }
+  bool lanes_ready = false;
+  std::size_t block_count = 0;
+  auto fill_lanes = [&] {
+    lane_gaps.resize((kBatchSamples + 1) * entry_count);
+    tight.resize(entry_count);
+    auto fill = [&](double* row, auto link_gap2_at, auto half_apart_at) {
+      for (std::size_t l = 0; l < links; ++l) row[l] = std::sqrt(link_gap2_at(l));
+      for (std::size_t p = 0; p < pairs; ++p) row[links + p] = half_apart_at(p) - radius_u[p] - radius_v[p];
+    };
+    fill(
+        lane_gaps.data(), [&](std::size_t l) { return previous_link_gap2[l]; },
+        [&](std::size_t p) { return previous_half_apart[p]; });
+    for (std::size_t k = 0; k < block_count; ++k)
+      fill(
+          lane_gaps.data() + (k + 1) * entry_count, [&](std::size_t l) { return link_gap2[l * kBatchSamples + k]; },
+          [&](std::size_t p) { return half_apart[p * kBatchSamples + k]; });
+    lanes_ready = true;
+  };
+  // Each entry's exact distance at sample i (in exact_at[i % 2], so that an interval's later
+  // sample serves as the next one's earlier), computed when needed; for two spheres their bound is
+  // their distance, to the bit: it is half of |2 a - 2 b|, and scaling by 2 commutes with rounding
+  // (every operation on the way, the square root included).
+  struct Exact {
     std::size_t sample = SIZE_MAX;
-    double gap = 0.0;
-    double exact = std::numeric_limits<double>::quiet_NaN();
+    double value = 0.0;
   };
-  std::array<std::vector<Entry>, 2> entries;
-  auto entry = [&](std::size_t e, std::size_t i, std::size_t lane, bool earlier) -> Entry& {
-    Entry& x = entries[i % 2][e];
-    if (x.sample == i) return x;
-    x = {i, 0.0, std::numeric_limits<double>::quiet_NaN()};
-    const bool before = earlier && lane == 0;  // the previous block's last sample
-    const std::size_t at = earlier ? lane - 1 : lane;
-    if (e < links) {
-      // The least gap to a contact box: ObstacleTree::gap's value, the square root of the least
-      // square (the root is monotone and correctly rounded: the same bits).
-      x.gap = std::sqrt(before ? previous_link_gap2[e] : link_gap2[e * kBatchSamples + at]);
-    } else {
-      // segment_pair_distance_lower_bound() less the radii, in its operations' order.
-      const std::size_t p = e - links;
-      const LinkCapsule &u = capsules_[s.self_pairs[p][0]], &v = capsules_[s.self_pairs[p][1]];
-      x.gap = (before ? previous_half_apart[p] : half_apart[p * kBatchSamples + at]) - u.radius - v.radius;
-      // For two spheres the bound is their distance, to the bit: it is half of |2 a - 2 b|, and
-      // scaling by 2 commutes with rounding (every operation on the way, the square root included).
-      if (u.a == u.b && v.a == v.b) x.exact = x.gap;
-    }
-    return x;
-  };
-  auto exact = [&](std::size_t e, std::size_t lane, bool earlier, Entry& x) {
-    if (!std::isnan(x.exact)) return x.exact;
+  thread_local std::array<std::vector<Exact>, 2> exact_at;
+  bool exact_ready = false;  // exact_at cleared for this call
+  auto exact = [&](std::size_t e, std::size_t i, std::size_t lane, bool earlier) {
+    Exact& x = exact_at[i % 2][e];
+    if (x.sample == i) return x.value;
+    x.sample = i;
     if (e < links) {
       const LinkCapsule& link = capsules_[e];
-      x.exact = checker_->link_distance_lower_bound(e, point(link.a, lane, earlier), point(link.b, lane, earlier));
+      x.value = checker_->link_distance_lower_bound(e, point(link.a, lane, earlier), point(link.b, lane, earlier));
+    } else if (two_spheres[e - links]) {
+      x.value = lane_gaps[(earlier ? lane : lane + 1) * entry_count + e];
     } else {
       const CapsulePair& pair = s.self_pairs[e - links];
       const LinkCapsule &u = capsules_[pair[0]], &v = capsules_[pair[1]];
-      x.exact = segment_pair_distance(point(u.a, lane, earlier), point(u.b, lane, earlier),
+      x.value = segment_pair_distance(point(u.a, lane, earlier), point(u.b, lane, earlier),
                                       point(v.a, lane, earlier), point(v.b, lane, earlier))
                     .distance -
                 u.radius - v.radius;
     }
-    return x.exact;
+    return x.value;
   };
   // Does every link and pair stay clear over [t_(i-1), t_i] (lane k of the block) at the speeds
-  // link_speeds() left?
+  // link_speeds() left? First by their gaps (a vector loop), then, for those it leaves, by their
+  // exact distances, in entry order.
   auto each_clear = [&](std::size_t i, std::size_t k, double h) {
-    if (entries[0].empty()) entries = {std::vector<Entry>(links + pairs), std::vector<Entry>(links + pairs)};
-    for (std::size_t e = 0; e < links + pairs; ++e) {
-      const double v = e < links ? link_speed[e] : pair_speed[e - links];
-      Entry &x0 = entry(e, i - 1, k, true), &x1 = entry(e, i, k, false);
-      if (x0.gap + x1.gap - kMargin > v * h) continue;
-      if (!(exact(e, k, true, x0) + exact(e, k, false, x1) - kMargin > v * h)) return false;
+    if (!lanes_ready) fill_lanes();
+    if (!exact_ready) {
+      for (std::vector<Exact>& at : exact_at) at.assign(entry_count, Exact{});
+      exact_ready = true;
     }
+    const double* const before = lane_gaps.data() + k * entry_count;
+    if (!loops.tight(before, before + entry_count, entry_speed.data(), h, kMargin, entry_count, tight.data()))
+      return true;
+    for (std::size_t e = 0; e < entry_count; ++e)
+      if (tight[e] && !(exact(e, i - 1, k, true) + exact(e, i, k, false) - kMargin > entry_speed[e] * h)) return false;
     return true;
   };
   for (std::size_t first = 0; first < m; first += kBatchSamples) {
     const std::size_t count = std::min(kBatchSamples, m - first);
+    block_count = count;
+    lanes_ready = false;
     sample_block(g, first, count, qb);
     s.robot.arm_points(qb, ab);
     // Squared gaps, the smallest over links and boxes, as vector loops across samples.
@@ -349,18 +402,8 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
       const LinkCapsule& link = capsules_[l];
       double* const link_gap = link_gap2.get() + l * kBatchSamples;
       for (std::size_t k = 0; k < kBatchSamples; ++k) link_gap[k] = std::numeric_limits<double>::infinity();
-      for (const Aabb& box : boxes) {
-        const double lx = box.lo.x(), ly = box.lo.y(), lz = box.lo.z();
-        const double hx = box.hi.x(), hy = box.hi.y(), hz = box.hi.z();
-        const double *ax = ab.x[link.a], *bx = ab.x[link.b], *ay = ab.y[link.a], *by = ab.y[link.b];
-        const double *az = ab.z[link.a], *bz = ab.z[link.b];
-        for (std::size_t k = 0; k < kBatchSamples; ++k) {
-          const double dx = std::max(0.0, std::max(lx - std::max(ax[k], bx[k]), std::min(ax[k], bx[k]) - hx));
-          const double dy = std::max(0.0, std::max(ly - std::max(ay[k], by[k]), std::min(ay[k], by[k]) - hy));
-          const double dz = std::max(0.0, std::max(lz - std::max(az[k], bz[k]), std::min(az[k], bz[k]) - hz));
-          link_gap[k] = std::min(link_gap[k], dx * dx + dy * dy + dz * dz);
-        }
-      }
+      const certify_kernels::Ends ends = block_ends(ab, link);
+      for (const Aabb& box : boxes) loops.box_gaps(ends, kBatchSamples, box, link_gap);
       for (std::size_t k = 0; k < kBatchSamples; ++k) gap[k] = std::min(gap[k], link_gap[k]);
     }
     for (std::size_t k = 0; k < count; ++k) gap[k] = std::sqrt(gap[k]);
@@ -369,34 +412,9 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
     for (std::size_t k = 0; k < kBatchSamples; ++k) pair_gap[k] = std::numeric_limits<double>::infinity();
     for (std::size_t p = 0; p < pairs; ++p) {
       const CapsulePair& pair = s.self_pairs[p];
-      double* const half = half_apart.get() + p * kBatchSamples;
       const LinkCapsule &u = capsules_[pair[0]], &v = capsules_[pair[1]];
-      const double *ux0 = ab.x[u.a], *uy0 = ab.y[u.a], *uz0 = ab.z[u.a], *ux1 = ab.x[u.b], *uy1 = ab.y[u.b],
-                   *uz1 = ab.z[u.b];
-      const double *vx0 = ab.x[v.a], *vy0 = ab.y[v.a], *vz0 = ab.z[v.a], *vx1 = ab.x[v.b], *vy1 = ab.y[v.b],
-                   *vz1 = ab.z[v.b];
-      const double radii = u.radius + v.radius;
-      if (u.a == u.b && v.a == v.b) {
-        // Two spheres: both lengths are 0, so the same expression without them (x + x, sqrt(0) and
-        // the subtractions of 0 are exact: the same bits), at a third of the square roots.
-        for (std::size_t k = 0; k < kBatchSamples; ++k) {
-          const double dx = (ux0[k] + ux0[k]) - (vx0[k] + vx0[k]), dy = (uy0[k] + uy0[k]) - (vy0[k] + vy0[k]),
-                       dz = (uz0[k] + uz0[k]) - (vz0[k] + vz0[k]);
-          half[k] = 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
-          pair_gap[k] = std::min(pair_gap[k], half[k] - radii);
-        }
-        continue;
-      }
-      for (std::size_t k = 0; k < kBatchSamples; ++k) {
-        const double dx = (ux0[k] + ux1[k]) - (vx0[k] + vx1[k]), dy = (uy0[k] + uy1[k]) - (vy0[k] + vy1[k]),
-                     dz = (uz0[k] + uz1[k]) - (vz0[k] + vz1[k]);
-        const double ex = ux1[k] - ux0[k], ey = uy1[k] - uy0[k], ez = uz1[k] - uz0[k];
-        const double fx = vx1[k] - vx0[k], fy = vy1[k] - vy0[k], fz = vz1[k] - vz0[k];
-        const double apart = std::sqrt(dx * dx + dy * dy + dz * dz) - std::sqrt(ex * ex + ey * ey + ez * ez) -
-                             std::sqrt(fx * fx + fy * fy + fz * fz);
-        half[k] = 0.5 * apart;
-        pair_gap[k] = std::min(pair_gap[k], half[k] - radii);
-      }
+      loops.pair_gaps(block_ends(ab, u), block_ends(ab, v), u.a == u.b && v.a == v.b, u.radius + v.radius,
+                      kBatchSamples, half_apart.get() + p * kBatchSamples, pair_gap);
     }
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t i = first + k;

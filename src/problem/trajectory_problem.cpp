@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "problem/certify_kernels.hpp"
 #include "problem/sample_walk.hpp"
 #include "sextic/model/segment_distance.hpp"
 
@@ -391,10 +392,16 @@ void TrajectoryProblem::exact_pose(std::span<const Vec3> arm, std::size_t k, dou
     };
     // An obstacle lies in its box: its distance is at least the gap to the link's box, so the
     // boxes no nearer than the best so far are skipped (the minimum does not depend on the order).
-    if (obstacle_tree_.active())
-      obstacle_tree_.near(segment_box(a, b), capsule.radius, o.distance, measure);
-    else
-      for (std::size_t j = 0; j < s.obstacles.size(); ++j) measure(j);
+    const Aabb box = segment_box(a, b);
+    if (obstacle_tree_.active()) {
+      obstacle_tree_.near(box, capsule.radius, o.distance, measure);
+      continue;
+    }
+    for (std::size_t j = 0; j < s.obstacles.size(); ++j) {
+      // The tree's skip, box by box, in index order (ties keep the lowest index, as before).
+      const double gap = ObstacleTree::gap(obstacle_bounds_[j], box);
+      if (!(gap > 0.0 && gap - capsule.radius - 1e-6 * (1.0 + gap) >= o.distance)) measure(j);
+    }
   }
   // Self-collision: the capsules' exact gaps (the same measure for every checker), the first
   // least in pair order when it is below the least so far: the self-collision checker's, whose
@@ -539,18 +546,7 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
 
 double TrajectoryProblem::entry_speeds(std::span<const double> rate, std::span<double> speed) const {
   const std::size_t entries = capsules_.size() + scenario_.self_pairs.size();
-  double* const out = speed.data();
-  const std::size_t n = joints();
-  // Each sum from 0.0, as a loop over the joints would start it (0.0 + x is x but for -0.0).
-  for (std::size_t e = 0; e < entries; ++e) out[e] = 0.0 + rate[0] * reach_by_joint_[e];
-  for (std::size_t j = 1; j < n; ++j) {
-    const double r = rate[j];
-    const double* const row = reach_by_joint_.data() + j * entries;
-    for (std::size_t e = 0; e < entries; ++e) out[e] += r * row[e];
-  }
-  double fastest = 0.0;
-  for (std::size_t e = 0; e < entries; ++e) fastest = std::max(fastest, out[e]);
-  return fastest;
+  return certify_kernels::kernels().speeds(rate.data(), joints(), reach_by_joint_.data(), entries, speed.data());
 }
 
 }  // namespace sextic

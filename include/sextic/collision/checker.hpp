@@ -130,6 +130,12 @@ class CollisionChecker {
   // that a slow link near an obstacle does not slow the steps of the whole arm.
   virtual double time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const;
 
+  // Whether time_lower_bound(arm, speeds) > 0 proves in_collision(arm) false for every link and
+  // pair that moves under `speeds` (those at rest keep their contacts): true when each one it
+  // counts is measured by the very distance in_collision() decides by, or by a lower bound on it.
+  // Certification then spares the contact test at the times it steps to between two checks.
+  virtual bool time_bound_clears_contact() const { return false; }
+
   // distance_lower_bound() for link `link` alone (ArmLinks order), its segment's ends at a and b;
   // -inf (the default) when the checker cannot tell one link's distance apart: certification then
   // checks the interval step by step.

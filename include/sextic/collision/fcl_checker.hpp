@@ -33,6 +33,9 @@ class FclChecker final : public CollisionChecker {
   double distance_lower_bound(std::span<const Vec3> arm) const override;
   // Each link's distance bound over its own speed.
   double time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const override;
+  // Only when every link is a sphere: their contact is decided by the distance the bound uses;
+  // a capsule's by FCL's GJK, which agrees with it only to its tolerance.
+  bool time_bound_clears_contact() const override;
   double link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const override;
   std::span<const Aabb> contact_bounds() const override { return contact_bounds_; }
 

@@ -30,6 +30,8 @@ class SelfCollisionChecker final : public CollisionChecker {
   double distance_lower_bound(std::span<const Vec3> arm) const override;
   // The obstacles' time and each pair's gap over its own rate (LinkSpeeds::pair).
   double time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const override;
+  // The pairs' bound is their exact gap (less 1e-6 mm), or a lower bound on it.
+  bool time_bound_clears_contact() const override { return inner_->time_bound_clears_contact(); }
   double link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const override {
     return inner_->link_distance_lower_bound(link, a, b);
   }

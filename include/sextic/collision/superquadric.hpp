@@ -38,6 +38,8 @@ class SuperquadricChecker final : public CollisionChecker {
   double distance_lower_bound(std::span<const Vec3> arm) const override;
   // Each link's distance bound over its own speed.
   double time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const override;
+  // Each link's distance there is to a box containing the surface in_collision() tests.
+  bool time_bound_clears_contact() const override { return true; }
   double link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const override;
   std::span<const Aabb> contact_bounds() const override { return contact_bounds_; }
   std::size_t first_collision(const ArmBatch& batch) const override;

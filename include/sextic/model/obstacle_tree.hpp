@@ -35,7 +35,10 @@ class ObstacleTree {
   void near(const Aabb& query, double shift, const double& cutoff, Visit&& visit) const;
 
   // The gap (Euclidean distance) between two boxes, 0 when they overlap.
-  static double gap(const Aabb& a, const Aabb& b) noexcept;
+  static double gap(const Aabb& a, const Aabb& b) noexcept {
+    const Vec3 g = (a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0);
+    return g.norm();
+  }
 
  private:
   struct Node {

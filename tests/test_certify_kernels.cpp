@@ -1,0 +1,158 @@
+// The bulk certification's vector loops (src/problem/certify_kernels.hpp) against the scalar
+// expressions they stand for (the loops certification.cpp ran before them, with std::min and
+// std::max), in every instruction set this machine runs, to the bit.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "problem/certify_kernels.hpp"
+#include "sextic/support/instruction_set.hpp"
+
+namespace certify_kernels_test {
+
+using namespace sextic;
+using certify_kernels::Ends;
+
+constexpr std::size_t kLanes = 29;  // not a multiple of any vector width: the loops' tails run too
+
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+// Six coordinate rows of kLanes lanes: a segment's two ends. Some lanes put both ends at one point,
+// some an end on a face of the box or inside it, so that ties and zero gaps are tested too.
+struct Segments {
+  std::vector<double> row[6];
+  Ends ends() const {
+    return {{row[0].data(), row[1].data(), row[2].data()}, {row[3].data(), row[4].data(), row[5].data()}};
+  }
+};
+
+Segments segments(std::mt19937_64& rng, const Aabb& box, bool points) {
+  std::uniform_real_distribution<double> c(-400, 400);
+  Segments s;
+  for (auto& r : s.row) r.resize(kLanes);
+  for (std::size_t k = 0; k < kLanes; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      s.row[i][k] = c(rng);
+      s.row[i + 3][k] = points || k % 7 == 3 ? s.row[i][k] : c(rng);
+    }
+    if (k % 5 == 1) s.row[0][k] = box.lo.x();  // on a face
+    if (k % 5 == 2)
+      for (int i = 0; i < 3; ++i) s.row[i][k] = 0.5 * (box.lo[i] + box.hi[i]);  // inside
+  }
+  return s;
+}
+
+}  // namespace certify_kernels_test
+
+using namespace certify_kernels_test;
+
+TEST_CASE("certification loops: box gaps, pair bounds and speeds are the scalar loops' to the bit, in every instruction set") {
+  std::mt19937_64 rng(29);
+  const Aabb box{Vec3(-50, -120, 10), Vec3(80, 40, 200)};
+  for (const InstructionSet set : supported_instruction_sets()) {
+    INFO(std::string(instruction_set_name(set)));
+    const certify_kernels::Kernels& loops = certify_kernels::kernels(set);
+    std::size_t zero_gaps = 0, positive_gaps = 0;
+    for (int trial = 0; trial < 30; ++trial) {
+      const Segments s = segments(rng, box, trial % 3 == 0);
+      const Segments t = segments(rng, box, trial % 3 == 0);
+      // Box gaps, accumulated over two calls as the bulk pass accumulates them over the boxes.
+      std::vector<double> gap2(kLanes, std::numeric_limits<double>::infinity()), want(kLanes);
+      loops.box_gaps(s.ends(), kLanes, box, gap2.data());
+      for (std::size_t k = 0; k < kLanes; ++k) {
+        const double ax = s.row[0][k], ay = s.row[1][k], az = s.row[2][k];
+        const double bx = s.row[3][k], by = s.row[4][k], bz = s.row[5][k];
+        const double dx = std::max(0.0, std::max(box.lo.x() - std::max(ax, bx), std::min(ax, bx) - box.hi.x()));
+        const double dy = std::max(0.0, std::max(box.lo.y() - std::max(ay, by), std::min(ay, by) - box.hi.y()));
+        const double dz = std::max(0.0, std::max(box.lo.z() - std::max(az, bz), std::min(az, bz) - box.hi.z()));
+        want[k] = std::min(std::numeric_limits<double>::infinity(), dx * dx + dy * dy + dz * dz);
+        CHECK(same_bits(gap2[k], want[k]));
+        (want[k] == 0.0 ? zero_gaps : positive_gaps) += 1;
+      }
+      // The pairs' midpoint bounds, for capsules and for two spheres.
+      const bool spheres = trial % 3 == 0;
+      const double radii = 17.5;
+      std::vector<double> half(kLanes), least(kLanes, 3.0);
+      loops.pair_gaps(s.ends(), t.ends(), spheres, radii, kLanes, half.data(), least.data());
+      for (std::size_t k = 0; k < kLanes; ++k) {
+        double h = 0.0;
+        if (spheres) {
+          const double dx = (s.row[0][k] + s.row[0][k]) - (t.row[0][k] + t.row[0][k]);
+          const double dy = (s.row[1][k] + s.row[1][k]) - (t.row[1][k] + t.row[1][k]);
+          const double dz = (s.row[2][k] + s.row[2][k]) - (t.row[2][k] + t.row[2][k]);
+          h = 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
+        } else {
+          double d[3], e[3], f[3];
+          for (int i = 0; i < 3; ++i) {
+            d[i] = (s.row[i][k] + s.row[i + 3][k]) - (t.row[i][k] + t.row[i + 3][k]);
+            e[i] = s.row[i + 3][k] - s.row[i][k];
+            f[i] = t.row[i + 3][k] - t.row[i][k];
+          }
+          const double apart = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) -
+                               std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]) -
+                               std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+          h = 0.5 * apart;
+        }
+        CHECK(same_bits(half[k], h));
+        CHECK(same_bits(least[k], std::min(3.0, h - radii)));
+      }
+    }
+    CHECK(zero_gaps > 20);  // both branches of the gap were exercised
+    CHECK(positive_gaps > 500);
+
+    // Speeds: joint-ordered sums from 0.0 and their largest; a NaN rate is passed over as
+    // std::max(largest, x) passes it over.
+    for (const std::size_t entries : {std::size_t{0}, std::size_t{5}, std::size_t{61}, std::size_t{600}}) {
+      constexpr std::size_t kJoints = 7;
+      std::uniform_real_distribution<double> u(0, 3);
+      std::vector<double> rate(kJoints), rows(kJoints * entries), out(entries);
+      for (double& r : rate) r = u(rng);
+      for (double& r : rows) r = u(rng) * 400;
+      for (std::size_t e = 0; e < entries; e += 9) rows[e] = 0.0;  // some speeds 0 at joint 0
+      double largest = loops.speeds(rate.data(), kJoints, rows.data(), entries, out.data());
+      double want_largest = 0.0;
+      for (std::size_t e = 0; e < entries; ++e) {
+        double v = 0.0 + rate[0] * rows[e];
+        for (std::size_t j = 1; j < kJoints; ++j) v += rate[j] * rows[j * entries + e];
+        CHECK(same_bits(out[e], v));
+        want_largest = std::max(want_largest, v);
+      }
+      CHECK(same_bits(largest, want_largest));
+      rate[3] = std::numeric_limits<double>::quiet_NaN();
+      largest = loops.speeds(rate.data(), kJoints, rows.data(), entries, out.data());
+      CHECK(same_bits(largest, 0.0));
+    }
+
+    // The tight test: exactly where (before + after) - margin > speed h fails.
+    std::uniform_real_distribution<double> g(-1, 30), v(0, 1500);
+    std::vector<double> before(61), after(61), speed(61);
+    std::vector<std::int64_t> tight(61, 7);
+    for (std::size_t e = 0; e < before.size(); ++e) {
+      before[e] = g(rng);
+      after[e] = g(rng);
+      speed[e] = v(rng);
+    }
+    speed[10] = (before[10] + after[10] - 1e-6) / 0.04;  // on the edge: not clear
+    const bool any = loops.tight(before.data(), after.data(), speed.data(), 0.04, 1e-6, before.size(), tight.data());
+    std::size_t tight_count = 0;
+    for (std::size_t e = 0; e < before.size(); ++e) {
+      const bool want = !(before[e] + after[e] - 1e-6 > speed[e] * 0.04);
+      CHECK(tight[e] == (want ? 1 : 0));
+      tight_count += want ? 1 : 0;
+    }
+    CHECK(any == (tight_count > 0));
+    CHECK(tight_count > 5);
+    CHECK(tight_count < before.size() - 5);
+    std::fill(speed.begin(), speed.end(), 0.0);
+    std::fill(before.begin(), before.end(), 1.0);
+    const bool want_any = std::any_of(after.begin(), after.end(), [](double a) { return !(1.0 + a - 1e-6 > 0.0); });
+    CHECK(loops.tight(before.data(), after.data(), speed.data(), 0.04, 1e-6, before.size(), tight.data()) == want_any);
+  }
+}

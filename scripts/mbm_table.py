@@ -6,8 +6,8 @@
 Per problem set and solver: the set's valid and total problems (the invalid ones are not run);
 problems solved (feasible and certified collision-free over continuous time) of those run, with a
 95 % Wilson interval;
-the median wall time of a run (every run, solved or not: the time from the loaded problem to its
-evaluated result); and, among solved runs, the median joint-space path length (L2, rad; VAMP's cost),
+the median optimizer time of a run (every run, solved or not: runs.jsonl's wall_seconds, from the
+optimizer's start to its end, the final report excluded); and, among solved runs, the median joint-space path length (L2, rad; VAMP's cost),
 its median ratio to the straight joint-space line from start to goal, and the median fitness F.
 Reads runs.jsonl and, for the straight lines and the invalid counts, the imported problems.
 """

@@ -7,8 +7,11 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -468,4 +471,117 @@ TEST_CASE("a positive time bound rules out contact, for the checkers that say so
     CHECK(contacts > 20);
     CHECK(cleared > 20);
   }
+}
+
+namespace {
+
+// A checker that forwards to another, counts its contact tests, and may decline the rule that a
+// positive time bound rules out contact: certification with and without the rule, side by side.
+class ContactTestCounter final : public CollisionChecker {
+ public:
+  ContactTestCounter(std::unique_ptr<CollisionChecker> inner, bool rule) : inner_(std::move(inner)), rule_(rule) {}
+  std::string_view name() const noexcept override { return inner_->name(); }
+  ClearanceMeasure measure() const noexcept override { return inner_->measure(); }
+  bool in_collision(std::span<const Vec3> arm) const override {
+    ++tests;
+    return inner_->in_collision(arm);
+  }
+  PoseClearance clearance(std::span<const Vec3> arm) const override { return inner_->clearance(arm); }
+  PoseClearance clearance_below(std::span<const Vec3> arm, double cutoff) const override {
+    return inner_->clearance_below(arm, cutoff);
+  }
+  double clearance_lower_bound(std::span<const Vec3> arm) const override { return inner_->clearance_lower_bound(arm); }
+  double distance_lower_bound(std::span<const Vec3> arm) const override { return inner_->distance_lower_bound(arm); }
+  double time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const override {
+    return inner_->time_lower_bound(arm, speeds);
+  }
+  bool time_bound_clears_contact() const override { return rule_ && inner_->time_bound_clears_contact(); }
+  double link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const override {
+    return inner_->link_distance_lower_bound(link, a, b);
+  }
+  std::span<const Aabb> contact_bounds() const override { return inner_->contact_bounds(); }
+  std::size_t first_collision(const ArmBatch& batch) const override { return inner_->first_collision(batch); }
+  mutable std::size_t tests = 0;
+
+ private:
+  std::unique_ptr<CollisionChecker> inner_;
+  bool rule_;
+};
+
+}  // namespace
+
+TEST_CASE("certification with the positive-bound rule gives what it gives without it, joints at rest included") {
+  // The verdict, the first contact's time and the number of checked times, to the bit, with and
+  // without skipping the contact test where the time bound is positive, on motions of the capsule
+  // Panda in the shelf and of the spherized Panda on table_pick_panda-0001 (near a certified motion
+  // of each, and at random), and on the same with joint 1 at rest (start and goal equal, no free
+  // coefficient): its link's speed is then 0, but a joint moves it, and its angle may change in the
+  // last bit, so the rule stays off there. The rule must have spared tests elsewhere, and contacts
+  // and certified motions must both be met.
+  if (!sextic_test::has_backend("fcl") || !sextic_test::has_backend("urdf")) return;
+  struct Case {
+    Scenario scenario;
+    std::vector<double> free;  // a certified motion
+    bool resting = false;
+  };
+  std::vector<Case> cases{
+      {load_scenario(std::filesystem::path(SEXTIC_SOURCE_DIR) / "configs/panda_shelf_capsules.yaml"),
+       // the fitness benchmarks' G (perf/perf.cpp), certified free by 8.9 mm
+       {-6.452307567314232e-05, 1.4987921782602055e-05, 5.558152582071418e-05, 7.376290908713202e-05,
+        -5.836573354619888e-06, -1.0385878843857161e-08, -9.528860512722704e-07}},
+      // the S-curve x = 0, T = 4 s, certified free by 12 mm (docs/collision.md)
+      {panda_problem("table_pick_panda-0001"), {}}};
+  cases[1].free.assign(cases[1].scenario.lower.size(), 0.0);
+  cases[1].free.back() = 4.0;
+  for (std::size_t i = 0, count = cases.size(); i < count; ++i) {
+    Case still = cases[i];
+    still.scenario.goal[0] = still.scenario.start[0];
+    still.scenario.name += " with joint 1 at rest";
+    still.resting = true;
+    cases.push_back(still);
+  }
+  std::mt19937_64 rng(37);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::size_t spared = 0;
+  for (const Case& test : cases) {
+    const Scenario& s = test.scenario;
+    const World world{s.obstacles, s.link_radius, s.capsules, s.self_pairs};
+    auto with_rule = std::make_unique<ContactTestCounter>(
+        make_checker(s.collision, world, s.collision_options, s.collision_where), true);
+    auto without_rule = std::make_unique<ContactTestCounter>(
+        make_checker(s.collision, world, s.collision_options, s.collision_where), false);
+    const ContactTestCounter &counted_with = *with_rule, &counted_without = *without_rule;
+    const TrajectoryProblem a(s, std::move(with_rule)), b(s, std::move(without_rule));
+    const std::size_t per_joint = (a.dimension() - (s.free_duration() ? 1 : 0)) / s.start.size();
+    int free = 0, contact = 0;
+    for (int trial = 0; trial < 12; ++trial) {
+      std::vector<double> x = test.free;
+      for (std::size_t k = 0; k < x.size(); ++k) {
+        const double range = s.upper[k] - s.lower[k];
+        // Half the trials a hair from the certified motion, half anywhere in the bounds.
+        x[k] = trial < 6 ? std::clamp(x[k] + 0.002 * range * (unit(rng) - 0.5), s.lower[k], s.upper[k])
+                         : s.lower[k] + range * unit(rng);
+      }
+      if (test.resting) std::fill(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(per_joint), 0.0);
+      const Certification ca = a.certify(x, false), cb = b.certify(x, false);
+      INFO(s.name << ", trial " << trial);
+      CHECK(ca.collision_free == cb.collision_free);
+      REQUIRE(ca.first_contact_time.has_value() == cb.first_contact_time.has_value());
+      if (ca.first_contact_time)
+        CHECK(std::bit_cast<std::uint64_t>(*ca.first_contact_time) == std::bit_cast<std::uint64_t>(*cb.first_contact_time));
+      CHECK(ca.steps == cb.steps);
+      CHECK(ca.note == cb.note);
+      (ca.collision_free ? free : contact) += 1;
+    }
+    INFO(s.name << ": " << free << " free, " << contact << " in contact");
+    if (test.resting) {
+      CHECK(counted_with.tests == counted_without.tests);
+    } else {
+      CHECK(free > 0);
+      CHECK(contact > 0);
+      CHECK(counted_with.tests < counted_without.tests);
+    }
+    spared += counted_without.tests - counted_with.tests;
+  }
+  CHECK(spared > 100);
 }

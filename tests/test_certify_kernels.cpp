@@ -22,10 +22,14 @@ using certify_kernels::Ends;
 
 constexpr std::size_t kLanes = 29;  // not a multiple of any vector width: the loops' tails run too
 
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+// The same bits, or both not a number (a NaN's payload is not compared).
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b) || (std::isnan(a) && std::isnan(b));
+}
 
 // Six coordinate rows of kLanes lanes: a segment's two ends. Some lanes put both ends at one point,
-// some an end on a face of the box or inside it, so that ties and zero gaps are tested too.
+// some an end on a face of the box or inside it, so that ties and zero gaps are tested too, and a
+// few hold -0, +0, an infinity or a NaN, where the order of a selection's operands decides.
 struct Segments {
   std::vector<double> row[6];
   Ends ends() const {
@@ -46,6 +50,12 @@ Segments segments(std::mt19937_64& rng, const Aabb& box, bool points) {
     if (k % 5 == 2)
       for (int i = 0; i < 3; ++i) s.row[i][k] = 0.5 * (box.lo[i] + box.hi[i]);  // inside
   }
+  s.row[1][4] = -0.0;
+  s.row[4][4] = 0.0;
+  s.row[2][9] = std::numeric_limits<double>::infinity();
+  s.row[3][13] = -std::numeric_limits<double>::infinity();
+  s.row[0][17] = std::numeric_limits<double>::quiet_NaN();
+  s.row[5][23] = std::numeric_limits<double>::quiet_NaN();
   return s;
 }
 
@@ -56,6 +66,7 @@ using namespace certify_kernels_test;
 TEST_CASE("certification loops: box gaps, pair bounds and speeds are the scalar loops' to the bit, in every instruction set") {
   std::mt19937_64 rng(29);
   const Aabb box{Vec3(-50, -120, 10), Vec3(80, 40, 200)};
+  const Aabb zero_faced{Vec3(0, -300, -40), Vec3(120, 0, 0)};  // faces at 0: gaps of -0 and +0
   for (const InstructionSet set : supported_instruction_sets()) {
     INFO(std::string(instruction_set_name(set)));
     const certify_kernels::Kernels& loops = certify_kernels::kernels(set);
@@ -63,19 +74,25 @@ TEST_CASE("certification loops: box gaps, pair bounds and speeds are the scalar 
     for (int trial = 0; trial < 30; ++trial) {
       const Segments s = segments(rng, box, trial % 3 == 0);
       const Segments t = segments(rng, box, trial % 3 == 0);
-      // Box gaps, accumulated over two calls as the bulk pass accumulates them over the boxes.
-      std::vector<double> gap2(kLanes, std::numeric_limits<double>::infinity()), want(kLanes);
-      loops.box_gaps(s.ends(), kLanes, box, gap2.data());
-      for (std::size_t k = 0; k < kLanes; ++k) {
-        const double ax = s.row[0][k], ay = s.row[1][k], az = s.row[2][k];
-        const double bx = s.row[3][k], by = s.row[4][k], bz = s.row[5][k];
-        const double dx = std::max(0.0, std::max(box.lo.x() - std::max(ax, bx), std::min(ax, bx) - box.hi.x()));
-        const double dy = std::max(0.0, std::max(box.lo.y() - std::max(ay, by), std::min(ay, by) - box.hi.y()));
-        const double dz = std::max(0.0, std::max(box.lo.z() - std::max(az, bz), std::min(az, bz) - box.hi.z()));
-        want[k] = std::min(std::numeric_limits<double>::infinity(), dx * dx + dy * dy + dz * dz);
-        CHECK(same_bits(gap2[k], want[k]));
-        (want[k] == 0.0 ? zero_gaps : positive_gaps) += 1;
+      // Box gaps, accumulated over two boxes as the bulk pass accumulates them, from values of
+      // its own (a loop that overwrote them would fail).
+      std::uniform_real_distribution<double> start(0, 2e5);
+      std::vector<double> gap2(kLanes), want(kLanes);
+      for (std::size_t k = 0; k < kLanes; ++k) gap2[k] = want[k] = start(rng);
+      gap2[5] = want[5] = std::numeric_limits<double>::infinity();
+      for (const Aabb& b : {box, zero_faced}) {
+        loops.box_gaps(s.ends(), kLanes, b, gap2.data());
+        for (std::size_t k = 0; k < kLanes; ++k) {
+          const double ax = s.row[0][k], ay = s.row[1][k], az = s.row[2][k];
+          const double bx = s.row[3][k], by = s.row[4][k], bz = s.row[5][k];
+          const double dx = std::max(0.0, std::max(b.lo.x() - std::max(ax, bx), std::min(ax, bx) - b.hi.x()));
+          const double dy = std::max(0.0, std::max(b.lo.y() - std::max(ay, by), std::min(ay, by) - b.hi.y()));
+          const double dz = std::max(0.0, std::max(b.lo.z() - std::max(az, bz), std::min(az, bz) - b.hi.z()));
+          want[k] = std::min(want[k], dx * dx + dy * dy + dz * dz);
+          CHECK(same_bits(gap2[k], want[k]));
+        }
       }
+      for (std::size_t k = 0; k < kLanes; ++k) (want[k] == 0.0 ? zero_gaps : positive_gaps) += 1;
       // The pairs' midpoint bounds, for capsules and for two spheres.
       const bool spheres = trial % 3 == 0;
       const double radii = 17.5;
@@ -105,7 +122,7 @@ TEST_CASE("certification loops: box gaps, pair bounds and speeds are the scalar 
       }
     }
     CHECK(zero_gaps > 20);  // both branches of the gap were exercised
-    CHECK(positive_gaps > 500);
+    CHECK(positive_gaps > 300);
 
     // Speeds: joint-ordered sums from 0.0 and their largest; a NaN rate is passed over as
     // std::max(largest, x) passes it over.
@@ -140,6 +157,9 @@ TEST_CASE("certification loops: box gaps, pair bounds and speeds are the scalar 
       speed[e] = v(rng);
     }
     speed[10] = (before[10] + after[10] - 1e-6) / 0.04;  // on the edge: not clear
+    before[3] = std::numeric_limits<double>::quiet_NaN();  // not a number: never clear
+    after[7] = std::numeric_limits<double>::infinity();
+    speed[12] = std::numeric_limits<double>::infinity();
     const bool any = loops.tight(before.data(), after.data(), speed.data(), 0.04, 1e-6, before.size(), tight.data());
     std::size_t tight_count = 0;
     for (std::size_t e = 0; e < before.size(); ++e) {

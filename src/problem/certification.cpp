@@ -219,11 +219,14 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
     const double fastest = link_speeds(from, to, speeds);
     double t = from;
     double depth = last_checked == from ? last_depth : check(from);
-    // A positive time bound at a time stepped to proves it out of contact for every link and pair
-    // that moves over [from, to], and those at rest keep the pose checked at `from` (out of
-    // contact, or the pass has ended): the bound, which the next step needs anyway, spares the
-    // contact test there. (Not when measuring: a report steps by other rules through contact.)
-    const bool bound_clears = !measure_clearance && checker_->time_bound_clears_contact();
+    // A positive time bound at a time stepped to proves every link and pair that moves over
+    // [from, to] out of contact there, so the bound, which the next step needs anyway, spares the
+    // contact test, when each entry either moves or is fixed (no joint moves it: its pose is the
+    // one checked at `from`, to the bit; one whose speed bound is merely 0 may still differ in the
+    // last bit, and would need the test). Not when measuring: a report steps by other rules.
+    bool bound_clears = !measure_clearance && checker_->time_bound_clears_contact();
+    for (std::size_t e = 0; bound_clears && e < entry_speed.size(); ++e)
+      bound_clears = entry_speed[e] > 0.0 || entry_fixed_[e];
     double bound = std::numeric_limits<double>::quiet_NaN();  // the time bound at t, when known
     while (t < to) {
       if (!c.collision_free && !measure_clearance) return false;
@@ -319,30 +322,22 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
   const std::size_t entry_count = links + pairs;
   thread_local std::vector<double> lane_gaps;
   thread_local std::vector<std::int64_t> tight;
-  std::vector<double> radius_u(pairs), radius_v(pairs);
-  std::vector<bool> two_spheres(pairs);
-  for (std::size_t p = 0; p < pairs; ++p) {
-    const LinkCapsule &u = capsules_[s.self_pairs[p][0]], &v = capsules_[s.self_pairs[p][1]];
-    radius_u[p] = u.radius;
-    radius_v[p] = v.radius;
-    two_spheres[p] = u.a == u.b && v.a == v.b;
-  }
   bool lanes_ready = false;
   std::size_t block_count = 0;
   auto fill_lanes = [&] {
     lane_gaps.resize((kBatchSamples + 1) * entry_count);
     tight.resize(entry_count);
-    auto fill = [&](double* row, auto link_gap2_at, auto half_apart_at) {
-      for (std::size_t l = 0; l < links; ++l) row[l] = std::sqrt(link_gap2_at(l));
-      for (std::size_t p = 0; p < pairs; ++p) row[links + p] = half_apart_at(p) - radius_u[p] - radius_v[p];
-    };
-    fill(
-        lane_gaps.data(), [&](std::size_t l) { return previous_link_gap2[l]; },
-        [&](std::size_t p) { return previous_half_apart[p]; });
-    for (std::size_t k = 0; k < block_count; ++k)
-      fill(
-          lane_gaps.data() + (k + 1) * entry_count, [&](std::size_t l) { return link_gap2[l * kBatchSamples + k]; },
-          [&](std::size_t p) { return half_apart[p * kBatchSamples + k]; });
+    for (std::size_t l = 0; l < links; ++l) {
+      lane_gaps[l] = std::sqrt(previous_link_gap2[l]);
+      for (std::size_t k = 0; k < block_count; ++k)
+        lane_gaps[(k + 1) * entry_count + l] = std::sqrt(link_gap2[l * kBatchSamples + k]);
+    }
+    for (std::size_t p = 0; p < pairs; ++p) {
+      const double ru = pair_radius_u_[p], rv = pair_radius_v_[p];
+      lane_gaps[links + p] = previous_half_apart[p] - ru - rv;
+      for (std::size_t k = 0; k < block_count; ++k)
+        lane_gaps[(k + 1) * entry_count + links + p] = half_apart[p * kBatchSamples + k] - ru - rv;
+    }
     lanes_ready = true;
   };
   // Each entry's exact distance at sample i (in exact_at[i % 2], so that an interval's later
@@ -362,7 +357,7 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
     if (e < links) {
       const LinkCapsule& link = capsules_[e];
       x.value = checker_->link_distance_lower_bound(e, point(link.a, lane, earlier), point(link.b, lane, earlier));
-    } else if (two_spheres[e - links]) {
+    } else if (pair_of_spheres_[e - links]) {
       x.value = lane_gaps[(earlier ? lane : lane + 1) * entry_count + e];
     } else {
       const CapsulePair& pair = s.self_pairs[e - links];
@@ -413,7 +408,7 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
     for (std::size_t p = 0; p < pairs; ++p) {
       const CapsulePair& pair = s.self_pairs[p];
       const LinkCapsule &u = capsules_[pair[0]], &v = capsules_[pair[1]];
-      loops.pair_gaps(block_ends(ab, u), block_ends(ab, v), u.a == u.b && v.a == v.b, u.radius + v.radius,
+      loops.pair_gaps(block_ends(ab, u), block_ends(ab, v), pair_of_spheres_[p] != 0, u.radius + v.radius,
                       kBatchSamples, half_apart.get() + p * kBatchSamples, pair_gap);
     }
     for (std::size_t k = 0; k < count; ++k) {

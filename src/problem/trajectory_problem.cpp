@@ -93,6 +93,16 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
       pair_reach_.push_back(j < common ? 0.0 : link_reach_[p[0] * n + j] + link_reach_[p[1] * n + j]);
   }
   const std::size_t entries = capsules_.size() + scenario_.self_pairs.size();
+  const Robot& robot = scenario_.robot;
+  for (const LinkCapsule& c : capsules_)
+    entry_fixed_.push_back(robot.moving_joints(c.a) == 0 && robot.moving_joints(c.b) == 0);
+  for (const CapsulePair& p : scenario_.self_pairs) {
+    entry_fixed_.push_back(entry_fixed_[p[0]] && entry_fixed_[p[1]]);
+    const LinkCapsule &u = capsules_[p[0]], &v = capsules_[p[1]];
+    pair_of_spheres_.push_back(u.a == u.b && v.a == v.b);
+    pair_radius_u_.push_back(u.radius);
+    pair_radius_v_.push_back(v.radius);
+  }
   reach_by_joint_.resize(n * entries);
   for (std::size_t j = 0; j < n; ++j) {
     for (std::size_t l = 0; l < capsules_.size(); ++l) reach_by_joint_[j * entries + l] = link_reach_[l * n + j];

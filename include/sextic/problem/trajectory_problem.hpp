@@ -319,6 +319,12 @@ class TrajectoryProblem final : public Problem, public SmoothTerms, public Joint
   std::vector<double> pair_reach_;
   // [j * (links + pairs) + e]: link_reach_ then pair_reach_, joint by joint, for entry_speeds().
   std::vector<double> reach_by_joint_;
+  // Per capsule, then per self-collision pair: whether no joint moves it (both ends, or both
+  // capsules, before every joint), so that its pose is the same to the bit at every time.
+  std::vector<char> entry_fixed_;
+  // Per self-collision pair: both capsules are spheres; the first's and the second's radius.
+  std::vector<char> pair_of_spheres_;
+  std::vector<double> pair_radius_u_, pair_radius_v_;
   // speed[e] = sum_j rate[j] (link_reach_, then pair_reach_)[e][j], summed in joint order, for every
   // capsule then every self-collision pair (speed has room for all); returns the largest. In vector
   // loops across the entries, with the bits of the sums entry by entry.

@@ -568,7 +568,8 @@ TEST_CASE("certification with the positive-bound rule gives what it gives withou
       CHECK(ca.collision_free == cb.collision_free);
       REQUIRE(ca.first_contact_time.has_value() == cb.first_contact_time.has_value());
       if (ca.first_contact_time)
-        CHECK(std::bit_cast<std::uint64_t>(*ca.first_contact_time) == std::bit_cast<std::uint64_t>(*cb.first_contact_time));
+        CHECK(std::bit_cast<std::uint64_t>(*ca.first_contact_time) ==
+              std::bit_cast<std::uint64_t>(*cb.first_contact_time));
       CHECK(ca.steps == cb.steps);
       CHECK(ca.note == cb.note);
       (ca.collision_free ? free : contact) += 1;

@@ -63,7 +63,8 @@ Segments segments(std::mt19937_64& rng, const Aabb& box, bool points) {
 
 using namespace certify_kernels_test;
 
-TEST_CASE("certification loops: box gaps, pair bounds and speeds are the scalar loops' to the bit, in every instruction set") {
+TEST_CASE("certification loops: box gaps, pair bounds and speeds are the scalar loops' to the bit, in every "
+          "instruction set") {
   std::mt19937_64 rng(29);
   const Aabb box{Vec3(-50, -120, 10), Vec3(80, 40, 200)};
   const Aabb zero_faced{Vec3(0, -300, -40), Vec3(120, 0, 0)};  // faces at 0: gaps of -0 and +0

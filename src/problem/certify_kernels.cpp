@@ -50,8 +50,8 @@ namespace {
                  dz = (uz0[k] + uz1[k]) - (vz0[k] + vz1[k]);
     const double ex = ux1[k] - ux0[k], ey = uy1[k] - uy0[k], ez = uz1[k] - uz0[k];
     const double fx = vx1[k] - vx0[k], fy = vy1[k] - vy0[k], fz = vz1[k] - vz0[k];
-    const double apart =
-        std::sqrt(dx * dx + dy * dy + dz * dz) - std::sqrt(ex * ex + ey * ey + ez * ez) - std::sqrt(fx * fx + fy * fy + fz * fz);
+    const double apart = std::sqrt(dx * dx + dy * dy + dz * dz) - std::sqrt(ex * ex + ey * ey + ez * ez) -
+                         std::sqrt(fx * fx + fy * fy + fz * fz);
     half[k] = 0.5 * apart;
     least[k] = least_of(least[k], half[k] - radii);
   }

@@ -48,11 +48,8 @@ namespace {
 // as one 2-wide packet, then the third; a build without Eigen's vectorization would sum otherwise,
 // and tests/test_sphere_kernels.cpp, which compares the bits, would say so), and so do these.
 
-// std::min and std::max by value: the same selections (the second operand when it is strictly
-// less, or greater), which GCC turns into vector selects at every width; through std::min's
-// references it keeps a branch below AVX-512 and leaves the loop scalar.
-[[gnu::always_inline]] inline double least_of(double a, double b) { return b < a ? b : a; }
-[[gnu::always_inline]] inline double most_of(double a, double b) { return a < b ? b : a; }
+using detail::least_of;
+using detail::most_of;
 
 [[gnu::always_inline]] inline bool gather_body(const double* __restrict arm, const std::uint32_t* __restrict point,
                                                std::size_t count, double* __restrict x, double* __restrict y,
@@ -207,18 +204,7 @@ SEXTIC_SPHERE_KERNELS(avx512, __attribute__((target("arch=x86-64-v4"))))
 
 }  // namespace
 
-const Kernels& kernels(InstructionSet set) {
-#if SEXTIC_VECTOR_VERSIONS
-  switch (set) {
-    case InstructionSet::avx512: return kernels_avx512;
-    case InstructionSet::avx2: return kernels_avx2;
-    case InstructionSet::baseline: break;
-  }
-#else
-  (void)set;
-#endif
-  return kernels_baseline;
-}
+const Kernels& kernels(InstructionSet set) { return SEXTIC_VERSION_FOR(set, kernels); }
 
 const Kernels& kernels() {
   static const Kernels& picked = kernels(instruction_set());

@@ -8,10 +8,8 @@ namespace sextic::certify_kernels {
 
 namespace {
 
-// std::min and std::max by value (the same selections): GCC turns them into vector selects, where
-// through references it keeps a branch and the loop scalar.
-[[gnu::always_inline]] inline double least_of(double a, double b) { return b < a ? b : a; }
-[[gnu::always_inline]] inline double most_of(double a, double b) { return a < b ? b : a; }
+using detail::least_of;
+using detail::most_of;
 
 [[gnu::always_inline]] inline void box_gaps_body(const Ends& link, std::size_t count, const Aabb& box,
                                                  double* __restrict gap2) {
@@ -119,18 +117,7 @@ SEXTIC_CERTIFY_KERNELS(avx512, __attribute__((target("arch=x86-64-v4"))))
 
 }  // namespace
 
-const Kernels& kernels(InstructionSet set) {
-#if SEXTIC_VECTOR_VERSIONS
-  switch (set) {
-    case InstructionSet::avx512: return kernels_avx512;
-    case InstructionSet::avx2: return kernels_avx2;
-    case InstructionSet::baseline: break;
-  }
-#else
-  (void)set;
-#endif
-  return kernels_baseline;
-}
+const Kernels& kernels(InstructionSet set) { return SEXTIC_VERSION_FOR(set, kernels); }
 
 const Kernels& kernels() {
   static const Kernels& picked = kernels(instruction_set());

@@ -12,13 +12,15 @@
 #include "sextic/support/instruction_set.hpp"
 
 // The version of name_baseline / name_avx2 / name_avx512 for the instruction set
-// instruction_set() picks (only the baseline without vector versions).
+// instruction_set() picks, or (SEXTIC_VERSION_FOR) for `set` (only the baseline without vector
+// versions).
 #if SEXTIC_VECTOR_VERSIONS
-#define SEXTIC_PICK_VERSION(name) ::sextic::detail::pick_version(name##_baseline, name##_avx2, name##_avx512)
+#define SEXTIC_PICK_VERSION(name) SEXTIC_VERSION_FOR(::sextic::instruction_set(), name)
+#define SEXTIC_VERSION_FOR(set, name) ::sextic::detail::version_for(set, name##_baseline, name##_avx2, name##_avx512)
 namespace sextic::detail {
-template <class F>
-F pick_version(F baseline, F avx2, F avx512) {
-  switch (instruction_set()) {
+template <class T>
+const T& version_for(InstructionSet set, const T& baseline, const T& avx2, const T& avx512) {
+  switch (set) {
     case InstructionSet::avx512: return avx512;
     case InstructionSet::avx2: return avx2;
     case InstructionSet::baseline: break;
@@ -28,4 +30,14 @@ F pick_version(F baseline, F avx2, F avx512) {
 }  // namespace sextic::detail
 #else
 #define SEXTIC_PICK_VERSION(name) name##_baseline
+#define SEXTIC_VERSION_FOR(set, name) ((void)(set), name##_baseline)
 #endif
+
+namespace sextic::detail {
+// std::min and std::max by value: the same selections (the second operand when it is strictly
+// less, or greater), which GCC turns into vector selects at every width (with
+// -fno-trapping-math); through std::min's references it keeps a branch below AVX-512 and leaves
+// the loop scalar.
+[[gnu::always_inline]] inline double least_of(double a, double b) { return b < a ? b : a; }
+[[gnu::always_inline]] inline double most_of(double a, double b) { return a < b ? b : a; }
+}  // namespace sextic::detail

@@ -479,7 +479,9 @@ namespace {
 // positive time bound rules out contact: certification with and without the rule, side by side.
 class ContactTestCounter final : public CollisionChecker {
  public:
-  ContactTestCounter(std::unique_ptr<CollisionChecker> inner, bool rule) : inner_(std::move(inner)), rule_(rule) {}
+  // `rule`: the positive-bound rule; `clearance_rule`: the clearance's verdict when measuring.
+  ContactTestCounter(std::unique_ptr<CollisionChecker> inner, bool rule, bool clearance_rule)
+      : inner_(std::move(inner)), rule_(rule), clearance_rule_(clearance_rule) {}
   std::string_view name() const noexcept override { return inner_->name(); }
   ClearanceMeasure measure() const noexcept override { return inner_->measure(); }
   bool in_collision(std::span<const Vec3> arm) const override {
@@ -496,6 +498,9 @@ class ContactTestCounter final : public CollisionChecker {
     return inner_->time_lower_bound(arm, speeds);
   }
   bool time_bound_clears_contact() const override { return rule_ && inner_->time_bound_clears_contact(); }
+  bool clearance_decides_contact() const override {
+    return clearance_rule_ && inner_->clearance_decides_contact();
+  }
   double link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const override {
     return inner_->link_distance_lower_bound(link, a, b);
   }
@@ -505,14 +510,16 @@ class ContactTestCounter final : public CollisionChecker {
 
  private:
   std::unique_ptr<CollisionChecker> inner_;
-  bool rule_;
+  bool rule_, clearance_rule_;
 };
 
 }  // namespace
 
 TEST_CASE("certification with the positive-bound rule gives what it gives without it, joints at rest included") {
   // The verdict, the first contact's time and the number of checked times, to the bit, with and
-  // without skipping the contact test where the time bound is positive, on motions of the capsule
+  // without skipping the contact test where the time bound is positive, and a report's (which
+  // measures) with and without taking the clearance's verdict for the contact test's, where the
+  // checker says the two agree to the bit (the spherized Panda's), on motions of the capsule
   // Panda in the shelf and of the spherized Panda on table_pick_panda-0001 (near a certified motion
   // of each, and at random), and on the same with joint 1 at rest (start and goal equal, no free
   // coefficient): its link's speed is then 0, but a joint moves it, and its angle may change in the
@@ -542,18 +549,23 @@ TEST_CASE("certification with the positive-bound rule gives what it gives withou
   }
   std::mt19937_64 rng(37);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::size_t spared = 0;
-  for (const Case& test : cases) {
+  long long spared = 0;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const Case& test = cases[i];
     const Scenario& s = test.scenario;
     const World world{s.obstacles, s.link_radius, s.capsules, s.self_pairs};
-    auto with_rule = std::make_unique<ContactTestCounter>(
-        make_checker(s.collision, world, s.collision_options, s.collision_where), true);
-    auto without_rule = std::make_unique<ContactTestCounter>(
-        make_checker(s.collision, world, s.collision_options, s.collision_where), false);
-    const ContactTestCounter &counted_with = *with_rule, &counted_without = *without_rule;
-    const TrajectoryProblem a(s, std::move(with_rule)), b(s, std::move(without_rule));
+    auto counter = [&](bool rule, bool clearance_rule) {
+      return std::make_unique<ContactTestCounter>(
+          make_checker(s.collision, world, s.collision_options, s.collision_where), rule, clearance_rule);
+    };
+    auto with_rule = counter(true, true), without_rule = counter(false, false), bound_rule_only = counter(true, false);
+    const ContactTestCounter &counted_with = *with_rule, &counted_without = *without_rule,
+                             &counted_bound_only = *bound_rule_only;
+    const TrajectoryProblem a(s, std::move(with_rule)), b(s, std::move(without_rule)),
+        a_bound_only(s, std::move(bound_rule_only));
     const std::size_t per_joint = (a.dimension() - (s.free_duration() ? 1 : 0)) / s.start.size();
     int free = 0, contact = 0;
+    long long spared_bulk = 0, spared_measuring = 0;  // contact tests spared by the rules
     for (int trial = 0; trial < 12; ++trial) {
       std::vector<double> x = test.free;
       for (std::size_t k = 0; k < x.size(); ++k) {
@@ -563,7 +575,10 @@ TEST_CASE("certification with the positive-bound rule gives what it gives withou
                          : s.lower[k] + range * unit(rng);
       }
       if (test.resting) std::fill(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(per_joint), 0.0);
+      const std::size_t tests_with = counted_with.tests, tests_without = counted_without.tests;
       const Certification ca = a.certify(x, false), cb = b.certify(x, false);
+      spared_bulk += static_cast<long long>(counted_without.tests - tests_without) -
+                     static_cast<long long>(counted_with.tests - tests_with);
       INFO(s.name << ", trial " << trial);
       CHECK(ca.collision_free == cb.collision_free);
       REQUIRE(ca.first_contact_time.has_value() == cb.first_contact_time.has_value());
@@ -573,16 +588,36 @@ TEST_CASE("certification with the positive-bound rule gives what it gives withou
       CHECK(ca.steps == cb.steps);
       CHECK(ca.note == cb.note);
       (ca.collision_free ? free : contact) += 1;
+      // The report's pass: the same verdict, first contact, checked times and deepest point.
+      const std::size_t measured_with = counted_with.tests, measured_bound_only = counted_bound_only.tests;
+      const Certification ma = a.certify(x, true), mb = b.certify(x, true);
+      (void)a_bound_only.certify(x, true);
+      spared_measuring += static_cast<long long>(counted_bound_only.tests - measured_bound_only) -
+                          static_cast<long long>(counted_with.tests - measured_with);
+      CHECK(ma.collision_free == mb.collision_free);
+      CHECK(ma.collision_free == ca.collision_free);
+      REQUIRE(ma.first_contact_time.has_value() == mb.first_contact_time.has_value());
+      if (ma.first_contact_time)
+        CHECK(std::bit_cast<std::uint64_t>(*ma.first_contact_time) ==
+              std::bit_cast<std::uint64_t>(*mb.first_contact_time));
+      CHECK(ma.steps == mb.steps);
+      CHECK(ma.note == mb.note);
+      CHECK(std::bit_cast<std::uint64_t>(ma.min_clearance) == std::bit_cast<std::uint64_t>(mb.min_clearance));
+      CHECK(std::bit_cast<std::uint64_t>(ma.min_clearance_time) ==
+            std::bit_cast<std::uint64_t>(mb.min_clearance_time));
     }
     INFO(s.name << ": " << free << " free, " << contact << " in contact");
     if (test.resting) {
-      CHECK(counted_with.tests == counted_without.tests);
+      CHECK(spared_bulk == 0);
     } else {
       CHECK(free > 0);
       CHECK(contact > 0);
-      CHECK(counted_with.tests < counted_without.tests);
+      CHECK(spared_bulk > 0);
     }
-    spared += counted_without.tests - counted_with.tests;
+    // Only the spherized Panda's checker decides contact by its clearance (the capsules' by GJK).
+    CHECK((spared_measuring > 0) == (i % 2 == 1));
+    CHECK(spared_measuring >= 0);
+    spared += spared_bulk;
   }
   CHECK(spared > 100);
 }

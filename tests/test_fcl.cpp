@@ -3,10 +3,12 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <random>
+#include <variant>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -188,4 +190,91 @@ TEST_CASE("the fcl checker's spheres: contact as FCL's GJK says, clearance <= 0 
   bad[kSpheres - 1].y() = std::numeric_limits<double>::quiet_NaN();
   CHECK_THROWS_AS(checker.in_collision(bad), std::invalid_argument);
   CHECK_THROWS_AS(checker.time_lower_bound(bad, LinkSpeeds{{}, {}, 1.0}), std::invalid_argument);
+}
+
+TEST_CASE("the fcl checker's spheres in runs: far obstacles and a repeated pose skipped, every value to the bit") {
+  // A spherized robot's shape: 48 spheres in 6 clusters (links) along a chain, among 22 obstacles
+  // (long boards, some rotated, boxes, spheres, cylinders) in a 1.4 m cube, at poses from clear to deep
+  // in contact. The spheres' distances skip, run by run, obstacles that cannot hold a least distance,
+  // and return the last pose's distances when asked again (each sphere's distance is seen through a
+  // time bound with that sphere alone moving); the reference is the same robot and
+  // obstacles with 60 far boxes after them, whose links take the scalar path (segment_distance(),
+  // obstacle by obstacle). Two checkers asked in turn at one pose must not see each other's values.
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> unit(-1, 1), angle(-3, 3), radius(8, 45);
+  std::vector<Obstacle> obstacles;
+  for (int i = 0; i < 22; ++i) {
+    const Vec3 center = 700.0 * Vec3(unit(rng), unit(rng), unit(rng));
+    const Mat3 rotation = rotation_from_rpy(angle(rng), angle(rng), angle(rng));
+    if (i < 12)
+      obstacles.push_back(Box{center, Vec3(500 + 100 * unit(rng), 20, 250), i % 2 ? rotation : Mat3::Identity()});
+    else if (i < 16)
+      obstacles.push_back(Box{center, Vec3(80, 60, 120) * (1.5 + unit(rng)), rotation});
+    else if (i < 19)
+      obstacles.push_back(Sphere{center, 60 + 30 * unit(rng)});
+    else
+      obstacles.push_back(Cylinder{center, 40 + 20 * unit(rng), 200 + 80 * unit(rng), rotation});
+  }
+  constexpr std::size_t kClusters = 6, kPerCluster = 8, kSpheres = kClusters * kPerCluster;
+  World world{obstacles, 0.0};
+  for (std::size_t k = 0; k < kSpheres; ++k)
+    world.capsules.push_back({k, k, radius(rng), "link" + std::to_string(k / kPerCluster)});
+  World far = world;
+  for (int i = 0; i < 60; ++i) far.obstacles.push_back(Box{Vec3(1e5 + 300.0 * i, 1e5, 1e5), Vec3(50, 50, 50)});
+  World moved = world;  // the same robot, other obstacles
+  for (Obstacle& o : moved.obstacles) std::visit([](auto& shape) { shape.center += Vec3(35, -20, 10); }, o);
+  World moved_far = moved;
+  moved_far.obstacles = far.obstacles;
+  for (std::size_t o = 0; o < moved.obstacles.size(); ++o) moved_far.obstacles[o] = moved.obstacles[o];
+  const FclChecker checker(world), scalar(far), other(moved), other_scalar(moved_far);
+  REQUIRE(checker.time_bound_clears_contact());
+  REQUIRE(checker.clearance_decides_contact());
+  int clear = 0, touching = 0;
+  std::vector<Vec3> previous;
+  for (int trial = 0; trial < 250; ++trial) {
+    // A chain of clusters: each 100 to 200 mm from the last, its spheres within 60 mm of its centre.
+    std::vector<Vec3> arm(kSpheres);
+    Vec3 at = 300.0 * Vec3(unit(rng), unit(rng), unit(rng));
+    for (std::size_t cluster = 0; cluster < kClusters; ++cluster) {
+      at += (150.0 + 50.0 * unit(rng)) * Vec3(unit(rng), unit(rng), unit(rng)).normalized();
+      for (std::size_t k = 0; k < kPerCluster; ++k)
+        arm[cluster * kPerCluster + k] = at + 60.0 * Vec3(unit(rng), unit(rng), unit(rng));
+    }
+    std::vector<double> speed(kSpheres);
+    for (double& v : speed) v = 100.0 + 900.0 * std::abs(unit(rng));
+    const LinkSpeeds speeds{speed, {}, 1000.0};
+    auto same = [](const PoseClearance& a, const PoseClearance& b) {
+      CHECK(std::bit_cast<std::uint64_t>(a.clearance) == std::bit_cast<std::uint64_t>(b.clearance));
+      CHECK(a.link == b.link);
+      CHECK(a.obstacle == b.obstacle);
+    };
+    // This pose, the last pose again (the repeated-pose path, after another pose), this one twice,
+    // and the other checker at this pose in between.
+    for (const std::vector<Vec3>* pose : {&arm, previous.empty() ? &arm : &previous, &arm, &arm}) {
+      const PoseClearance expected = scalar.clearance(*pose);
+      same(checker.clearance(*pose), expected);
+      same(other.clearance(*pose), other_scalar.clearance(*pose));
+      same(checker.clearance(*pose), expected);
+      for (const double cutoff : {-40.0, 0.0, 30.0, expected.clearance + 1.0}) {
+        const PoseClearance below = checker.clearance_below(*pose, cutoff);
+        if (expected.clearance < cutoff)
+          same(below, expected);
+        else
+          CHECK(below.clearance >= cutoff);
+      }
+      CHECK(checker.time_lower_bound(*pose, speeds) == scalar.time_lower_bound(*pose, speeds));
+      CHECK(checker.in_collision(*pose) == (expected.clearance <= 0.0));
+    }
+    // Each sphere's own distance, seen through a time bound with only that sphere moving.
+    for (std::size_t k = 0; k < kSpheres; ++k) {
+      std::vector<double> one(kSpheres, 0.0);
+      one[k] = 500.0;
+      const LinkSpeeds alone{one, {}, 500.0};
+      CHECK(checker.time_lower_bound(arm, alone) == scalar.time_lower_bound(arm, alone));
+    }
+    (scalar.clearance(arm).clearance > 0.0 ? clear : touching) += 1;
+    previous = arm;
+  }
+  CHECK(clear > 25);
+  CHECK(touching > 25);
 }

@@ -2,6 +2,7 @@
 #include "sextic/support/overloaded.hpp"
 #include "sextic/model/obstacle_tree.hpp"
 #include "collision/sphere_kernels.hpp"
+#include "support/vector_versions.hpp"
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -12,7 +13,9 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <limits>
 #include <stdexcept>
@@ -72,6 +75,12 @@ constexpr std::size_t kSphereLoopObstacles = 64;
 }  // namespace
 
 struct FclChecker::Impl {
+  // Tells this checker's results apart from any other's, alive or gone (an address can be reused).
+  std::uint64_t id = next_id();
+  static std::uint64_t next_id() {
+    static std::atomic<std::uint64_t> count{0};
+    return ++count;
+  }
   ArmLinks links;
   std::vector<Obstacle> shapes;
   std::vector<std::unique_ptr<fcl::CollisionObject<S>>> obstacles;
@@ -95,6 +104,12 @@ struct FclChecker::Impl {
     std::vector<std::size_t> link;  // its index in the ArmLinks order
     std::vector<Aabb> obstacle_boxes;  // grown by the largest radius and kBoundsSlack
     std::vector<sphere_kernels::ShapeForm> forms;
+    // For the distances, the spheres in runs of sphere_kernels::kRun (in link order, so close
+    // together along the arm), each run's largest radius, the radii padded to whole runs, and each
+    // obstacle's bounds grown by kBoundsSlack, as the rows box_gaps() reads.
+    std::vector<double> run_radius;
+    std::vector<double> padded_radius;
+    std::vector<double> shape_boxes;
     bool only = false;  // every link is a sphere
     bool active() const noexcept { return !point.empty(); }
   } spheres;
@@ -148,6 +163,8 @@ FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
         spheres.point.push_back(static_cast<std::uint32_t>(c.a));
         spheres.radius.push_back(c.radius);
         spheres.link.push_back(l);
+        if ((spheres.point.size() - 1) % sphere_kernels::kRun == 0) spheres.run_radius.push_back(0.0);
+        spheres.run_radius.back() = std::max(spheres.run_radius.back(), c.radius);
       }
     if (spheres.point.size() > kMaxArmPoints) spheres = {};  // more than a robot has: each link on its own
     if (spheres.active()) {
@@ -157,6 +174,17 @@ FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
         spheres.obstacle_boxes.push_back({box.lo.array() - reach, box.hi.array() + reach});
         spheres.forms.push_back(sphere_kernels::shape_form(obstacle));
       }
+      const std::size_t n = world.obstacles.size();
+      spheres.shape_boxes.resize(6 * n);
+      for (std::size_t o = 0; o < n; ++o) {
+        const Aabb box = obstacle_bounds(world.obstacles[o]);
+        for (std::size_t axis = 0; axis < 3; ++axis) {
+          spheres.shape_boxes[axis * n + o] = box.lo[static_cast<Eigen::Index>(axis)] - kBoundsSlack;
+          spheres.shape_boxes[(3 + axis) * n + o] = box.hi[static_cast<Eigen::Index>(axis)] + kBoundsSlack;
+        }
+      }
+      spheres.padded_radius = spheres.radius;
+      spheres.padded_radius.resize(spheres.run_radius.size() * sphere_kernels::kRun, 0.0);
       spheres.only = spheres.point.size() == world.capsules.size();
     }
   }
@@ -263,12 +291,82 @@ bool FclChecker::spheres_hit(std::span<const Vec3> arm) const {
 void FclChecker::sphere_distances(std::span<const Vec3> arm, std::span<double> least) const {
   const Impl::Spheres& spheres = impl_->spheres;
   const std::size_t count = spheres.point.size();
+  // The last pose's distances, per thread: a report's steps ask for the clearance and then the
+  // time bound at one pose, both from these distances. The same centres, to the bit, by the same
+  // checker, give the same distances.
+  thread_local struct {
+    std::uint64_t checker = 0;
+    Centres c;
+    alignas(64) std::array<double, kMaxArmPoints> least;
+  } last;
   Centres c;
   gather_centres(arm, spheres.point, c);
-  std::fill(least.begin(), least.begin() + static_cast<std::ptrdiff_t>(count), std::numeric_limits<double>::infinity());
+  const std::size_t bytes = count * sizeof(double);
+  if (last.checker == impl_->id && std::memcmp(last.c.x.data(), c.x.data(), bytes) == 0 &&
+      std::memcmp(last.c.y.data(), c.y.data(), bytes) == 0 && std::memcmp(last.c.z.data(), c.z.data(), bytes) == 0) {
+    std::copy_n(last.least.begin(), count, least.begin());
+    return;
+  }
+  const std::size_t padded = spheres.padded_radius.size();  // whole runs, at most kMaxArmPoints
+  std::fill(least.begin(), least.begin() + static_cast<std::ptrdiff_t>(padded), std::numeric_limits<double>::infinity());
   const auto& kernels = sphere_kernels::kernels();
-  for (const sphere_kernels::ShapeForm& form : spheres.forms)
-    kernels.lower_distance(c.x.data(), c.y.data(), c.z.data(), spheres.radius.data(), count, form, least.data());
+  const std::size_t shapes = spheres.forms.size();
+  if (shapes < 2) {
+    for (const sphere_kernels::ShapeForm& form : spheres.forms)
+      kernels.lower_distance(c.x.data(), c.y.data(), c.z.data(), spheres.radius.data(), count, form, least.data());
+  } else {
+    sphere_runs_distances(c.x.data(), c.y.data(), c.z.data(), least);
+  }
+  last.checker = impl_->id;
+  std::copy_n(c.x.begin(), count, last.c.x.begin());
+  std::copy_n(c.y.begin(), count, last.c.y.begin());
+  std::copy_n(c.z.begin(), count, last.c.z.begin());
+  std::copy_n(least.begin(), count, last.least.begin());
+}
+
+void FclChecker::sphere_runs_distances(double* cx, double* cy, double* cz, std::span<double> least) const {
+  const Impl::Spheres& spheres = impl_->spheres;
+  const std::size_t count = spheres.point.size(), padded = spheres.padded_radius.size(), shapes = spheres.forms.size();
+  const auto& kernels = sphere_kernels::kernels();
+  // Run by run, the obstacles that could hold a run's least distances, in index order. Each
+  // distance is the minimum over obstacles, the first of equals kept; an obstacle strictly farther
+  // from every sphere of the run than some obstacle is can never be that minimum, so leaving it out
+  // changes no bit. Left out: an obstacle whose box (grown by kBoundsSlack) lies apart from the box
+  // of the run's centres by more than the run's largest radius, a margin far above the rounding,
+  // and the largest of the run's distances to the obstacle whose box is nearest. A last run shorter
+  // than kRun is padded with copies of its last centre (`least` holds kMaxArmPoints, a whole number
+  // of runs), whose values are ignored.
+  constexpr std::size_t kRun = sphere_kernels::kRun;
+  static_assert(kMaxArmPoints % kRun == 0);
+  for (std::size_t k = count; k < padded; ++k) cx[k] = cx[count - 1], cy[k] = cy[count - 1], cz[k] = cz[count - 1];
+  alignas(64) std::array<double, kRun> nearest;
+  alignas(64) std::array<double, kSphereLoopObstacles> gap;
+  for (std::size_t first = 0, run = 0; first < count; first += kRun, ++run) {
+    const std::size_t size = std::min(kRun, count - first);
+    const double *x = cx + first, *y = cy + first, *z = cz + first;
+    const double* radius = spheres.padded_radius.data() + first;
+    double box[6] = {x[0], y[0], z[0], x[0], y[0], z[0]};
+    for (std::size_t k = 1; k < size; ++k) {
+      box[0] = std::min(box[0], x[k]), box[1] = std::min(box[1], y[k]), box[2] = std::min(box[2], z[k]);
+      box[3] = std::max(box[3], x[k]), box[4] = std::max(box[4], y[k]), box[5] = std::max(box[5], z[k]);
+    }
+    kernels.box_gaps(box, spheres.shape_boxes.data(), shapes, gap.data());
+    const std::size_t closest =
+        static_cast<std::size_t>(std::min_element(gap.begin(), gap.begin() + static_cast<std::ptrdiff_t>(shapes)) -
+                                 gap.begin());
+    nearest.fill(std::numeric_limits<double>::infinity());
+    kernels.lower_distance_run(x, y, z, radius, spheres.forms[closest], nearest.data());
+    const double upper = *std::max_element(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(size));
+    const double skip = upper + spheres.run_radius[run];
+    double* out = least.data() + first;
+    for (std::size_t o = 0; o < shapes; ++o) {
+      if (o == closest) {  // its distances are at hand: folded in as the kernel would fold them
+        for (std::size_t k = 0; k < kRun; ++k) out[k] = detail::least_of(out[k], nearest[k]);
+      } else if (!(gap[o] > 0.0 && gap[o] - 1e-6 * (1.0 + gap[o]) > skip)) {
+        kernels.lower_distance_run(x, y, z, radius, spheres.forms[o], out);
+      }
+    }
+  }
 }
 
 bool FclChecker::in_collision(std::span<const Vec3> arm) const {
@@ -465,6 +563,8 @@ double FclChecker::time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds&
 }
 
 bool FclChecker::time_bound_clears_contact() const { return impl_->all_spheres; }
+
+bool FclChecker::clearance_decides_contact() const { return impl_->all_spheres; }
 
 double FclChecker::link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const {
   // As distance_lower_bound(), for one link.

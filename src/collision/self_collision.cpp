@@ -163,8 +163,16 @@ PoseClearance SelfCollisionChecker::self_clearance_below(std::span<const Vec3> a
   // cutoff (or apart at all, for a cutoff below 0), sphere pairs whose centres are farther apart
   // than their radii plus the cutoff, and other pairs whose midpoint bound leaves room for it.
   const double inf = std::numeric_limits<double>::infinity();
-  thread_local std::vector<double> gaps;
-  gaps.assign(pairs_.size(), inf);
+  // The least gap computed, the lowest pair index among equals, as one scan of every pair in pair
+  // order would find it (the pairs left out count as infinitely far, which is never below).
+  PoseClearance best;
+  std::size_t best_pair = SIZE_MAX;
+  auto consider = [&](std::size_t p, double gap) {
+    if (gap < best.clearance || (best_pair != SIZE_MAX && gap == best.clearance && p < best_pair)) {
+      best = {gap, static_cast<int>(pairs_[p][0]), -1, static_cast<int>(pairs_[p][1])};
+      best_pair = p;
+    }
+  };
   thread_local std::vector<Aabb> boxes;
   const bool bounded = cutoff < inf;
   if (bounded) group_boxes(arm, boxes);
@@ -189,7 +197,7 @@ PoseClearance SelfCollisionChecker::self_clearance_below(std::span<const Vec3> a
       }
       const double centre[4] = {c.x[row.centre], c.y[row.centre], c.z[row.centre], sphere_radius_[row.centre]};
       kernels.row_gaps(centre, x, y, z, sphere_radius_.data() + row.first, row.count, row_gap.data());
-      for (std::size_t k = 0; k < row.count; ++k) gaps[spheres.pair[row.at + k]] = row_gap[k];
+      for (std::size_t k = 0; k < row.count; ++k) consider(spheres.pair[row.at + k], row_gap[k]);
     }
     for (const std::size_t index : block.others) {
       const LinkCapsule& a = capsules_[pairs_[index][0]];
@@ -198,12 +206,9 @@ PoseClearance SelfCollisionChecker::self_clearance_below(std::span<const Vec3> a
                              b.radius >
                          cutoff + 1e-6)
         continue;
-      gaps[index] = segment_pair_distance(arm[a.a], arm[a.b], arm[b.a], arm[b.b]).distance - a.radius - b.radius;
+      consider(index, segment_pair_distance(arm[a.a], arm[a.b], arm[b.a], arm[b.b]).distance - a.radius - b.radius);
     }
   }
-  PoseClearance best;
-  for (std::size_t p = 0; p < pairs_.size(); ++p)
-    if (gaps[p] < best.clearance) best = {gaps[p], static_cast<int>(pairs_[p][0]), -1, static_cast<int>(pairs_[p][1])};
   return best;
 }
 

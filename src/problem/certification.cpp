@@ -156,6 +156,8 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
   // Measuring: every checked time and its clearance, in time order, for refine().
   thread_local std::vector<std::pair<double, double>> measured;
   measured.clear();
+  // Measuring, a checker whose clearance decides contact to the bit needs no contact test.
+  const bool clearance_decides = measure_clearance && checker_->clearance_decides_contact();
   // `judge`: whether the check may settle the verdict (refine()'s checks, out of time order, may
   // not: the first contact is the advancement's). `clear`: the pose at t (already posed) is known
   // to be out of contact.
@@ -163,6 +165,7 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
     last_checked = t;
     double& depth = last_depth;
     depth = 0.0;
+    bool touching = false;
     if (measure_clearance) {
       const PoseClearance pc = checker_->clearance(arm_view);
       if (pc.clearance < c.min_clearance) {
@@ -171,9 +174,10 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
       }
       depth = std::max(0.0, -pc.clearance);
       measured.emplace_back(t, pc.clearance);
+      touching = pc.clearance <= 0.0;
     }
     // After the first contact the verdict and its time are settled (a report measures on).
-    if (judge && c.collision_free && !clear && checker_->in_collision(arm_view)) {
+    if (judge && c.collision_free && !clear && (clearance_decides ? touching : checker_->in_collision(arm_view))) {
       c.first_contact_time = t;
       c.collision_free = false;
     }

@@ -136,6 +136,11 @@ class CollisionChecker {
   // Certification then spares the contact test at the times it steps to between two checks.
   virtual bool time_bound_clears_contact() const { return false; }
 
+  // Whether clearance(arm).clearance <= 0 is in_collision(arm) to the bit at every pose (the
+  // contract above, with no tolerance between the two tests): a report, which measures the
+  // clearance at each time it checks, then needs no contact test there.
+  virtual bool clearance_decides_contact() const { return false; }
+
   // distance_lower_bound() for link `link` alone (ArmLinks order), its segment's ends at a and b;
   // -inf (the default) when the checker cannot tell one link's distance apart: certification then
   // checks the interval step by step.

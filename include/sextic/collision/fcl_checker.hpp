@@ -36,6 +36,8 @@ class FclChecker final : public CollisionChecker {
   // Only when every link is a sphere: their contact is decided by the distance the bound uses;
   // a capsule's by FCL's GJK, which agrees with it only to its tolerance.
   bool time_bound_clears_contact() const override;
+  // The same: a sphere's contact is its clearance <= 0.
+  bool clearance_decides_contact() const override;
   double link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const override;
   std::span<const Aabb> contact_bounds() const override { return contact_bounds_; }
 
@@ -54,8 +56,12 @@ class FclChecker final : public CollisionChecker {
   bool link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle, double radius) const;
   // Whether any of the robot's spheres touches an obstacle (Impl::Spheres).
   bool spheres_hit(std::span<const Vec3> arm) const;
-  // least[k] = the exact distance of sphere k (Impl::Spheres) to the nearest obstacle.
+  // least[k] = the exact distance of sphere k (Impl::Spheres) to the nearest obstacle (`least`
+  // holds kMaxArmPoints).
   void sphere_distances(std::span<const Vec3> arm, std::span<double> least) const;
+  // The same from the spheres' centres side by side (with room for whole runs, which the last run's
+  // padding takes), run by run; for two or more obstacles.
+  void sphere_runs_distances(double* x, double* y, double* z, std::span<double> least) const;
   // The obstacle segment_distance() names for sphere k at that distance.
   int nearest_obstacle(std::span<const Vec3> arm, std::size_t sphere, double distance) const;
   struct Impl;

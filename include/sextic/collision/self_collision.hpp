@@ -32,6 +32,8 @@ class SelfCollisionChecker final : public CollisionChecker {
   double time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const override;
   // The pairs' bound is their exact gap (less 1e-6 mm), or a lower bound on it.
   bool time_bound_clears_contact() const override { return inner_->time_bound_clears_contact(); }
+  // A pair's contact is its exact gap <= 0, the gap its clearance reports.
+  bool clearance_decides_contact() const override { return inner_->clearance_decides_contact(); }
   double link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const override {
     return inner_->link_distance_lower_bound(link, a, b);
   }

@@ -192,14 +192,14 @@ TEST_CASE("the fcl checker's spheres: contact as FCL's GJK says, clearance <= 0 
   CHECK_THROWS_AS(checker.time_lower_bound(bad, LinkSpeeds{{}, {}, 1.0}), std::invalid_argument);
 }
 
-TEST_CASE("the fcl checker's spheres in runs: far obstacles and a repeated pose skipped, every value to the bit") {
+TEST_CASE("the fcl checker's spheres among many obstacles: a repeated pose's distances reused, to the bit") {
   // A spherized robot's shape: 48 spheres in 6 clusters (links) along a chain, among 22 obstacles
-  // (long boards, some rotated, boxes, spheres, cylinders) in a 1.4 m cube, at poses from clear to deep
-  // in contact. The spheres' distances skip, run by run, obstacles that cannot hold a least distance,
-  // and return the last pose's distances when asked again (each sphere's distance is seen through a
-  // time bound with that sphere alone moving); the reference is the same robot and
-  // obstacles with 60 far boxes after them, whose links take the scalar path (segment_distance(),
-  // obstacle by obstacle). Two checkers asked in turn at one pose must not see each other's values.
+  // (long boards, some rotated, boxes, spheres, cylinders) in a 1.4 m cube, at poses from clear to
+  // deep in contact. The clearance remembers the spheres' distances of its pose, and the time bound
+  // and clearance_below() at that pose reuse them; each sphere's own distance is seen through a time
+  // bound with that sphere alone moving. The reference is the same robot and obstacles with 60 far
+  // boxes after them, whose links take the scalar path (segment_distance(), obstacle by obstacle).
+  // Two checkers asked in turn at one pose must not see each other's values.
   std::mt19937_64 rng(29);
   std::uniform_real_distribution<double> unit(-1, 1), angle(-3, 3), radius(8, 45);
   std::vector<Obstacle> obstacles;

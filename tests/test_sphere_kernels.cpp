@@ -15,7 +15,6 @@
 #include "sextic/collision/checker.hpp"
 #include "sextic/collision/self_collision.hpp"
 #include "sextic/model/obstacle.hpp"
-#include "sextic/model/obstacle_tree.hpp"
 #include "sextic/model/segment_distance.hpp"
 #include "sextic/support/instruction_set.hpp"
 
@@ -76,28 +75,6 @@ TEST_CASE("sphere loops: each distance is signed_distance's to the bit, in every
         kernels.lower_distance(x.data(), y.data(), z.data(), r.data(), kCount, sphere_kernels::shape_form(o),
                                all.data());
       CHECK(all == least);
-      // The same for runs of kRun spheres, and each run's box's gaps to the shapes' boxes as
-      // ObstacleTree::gap() gives them (rows of lo x, y, z, hi x, y, z).
-      constexpr std::size_t kWhole = kCount / sphere_kernels::kRun * sphere_kernels::kRun;
-      std::vector<double> runs(kWhole, std::numeric_limits<double>::infinity());
-      for (const Obstacle& o : obstacles)
-        for (std::size_t first = 0; first < kWhole; first += sphere_kernels::kRun)
-          kernels.lower_distance_run(x.data() + first, y.data() + first, z.data() + first, r.data() + first,
-                                     sphere_kernels::shape_form(o), runs.data() + first);
-      CHECK(runs == std::vector<double>(least.begin(), least.begin() + kWhole));
-      const std::size_t n = obstacles.size();
-      std::vector<double> rows(6 * n), gaps(n);
-      for (std::size_t i = 0; i < n; ++i) {
-        const Aabb b = obstacle_bounds(obstacles[i]);
-        for (int axis = 0; axis < 3; ++axis) {
-          rows[static_cast<std::size_t>(axis) * n + i] = b.lo[axis];
-          rows[static_cast<std::size_t>(3 + axis) * n + i] = b.hi[axis];
-        }
-      }
-      const Aabb query{Vec3(x[0], y[0], z[0]), Vec3(x[0], y[0], z[0]) + Vec3(r[1], r[2], r[3])};
-      const double q[6] = {query.lo.x(), query.lo.y(), query.lo.z(), query.hi.x(), query.hi.y(), query.hi.z()};
-      kernels.box_gaps(q, rows.data(), n, gaps.data());
-      for (std::size_t i = 0; i < n; ++i) CHECK(gaps[i] == ObstacleTree::gap(query, obstacle_bounds(obstacles[i])));
     }
     CHECK(inside > 200);  // inside and outside shapes alike
   }
@@ -269,14 +246,14 @@ TEST_CASE("self-collision between spheres: contact is clearance <= 0, and the st
   CHECK(frees > 30);
 }
 
-TEST_CASE("self-collision between spheres: of equal least gaps the first pair in pair order, whatever the blocks' order") {
+TEST_CASE("self-collision between spheres: of equal least gaps, the first pair in pair order") {
   // Pairs 0 and 2 share a block (links a and b), pair 1 has its own (links c and d), so the blocks
   // visit pair 2 before pair 1. Pairs 1 and 2 have the same least gap (centres 100 mm apart, radii
   // 10: 80 mm exactly); the answer is pair 1, as a scan of the pairs in their order gives it.
   World world{{Sphere{Vec3(5000, 5000, 5000), 10}}, 0.0};
   world.capsules = {{0, 0, 10.0, "a"}, {1, 1, 10.0, "b"}, {2, 2, 10.0, "c"}, {3, 3, 10.0, "d"}, {4, 4, 10.0, "a"}};
   world.self_pairs = {{0, 1}, {2, 3}, {4, 1}};
-  const auto checker = make_checker("fcl", world);
+  const auto checker = make_checker("superquadric", world);
   const auto* self = dynamic_cast<const SelfCollisionChecker*>(checker.get());
   REQUIRE(self);
   const std::vector<Vec3> arm{Vec3(0, 0, 0), Vec3(300, 0, 0), Vec3(0, 500, 0), Vec3(0, 600, 0), Vec3(200, 0, 0)};

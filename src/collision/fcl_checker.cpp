@@ -2,7 +2,6 @@
 #include "sextic/support/overloaded.hpp"
 #include "sextic/model/obstacle_tree.hpp"
 #include "collision/sphere_kernels.hpp"
-#include "support/vector_versions.hpp"
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -104,12 +103,6 @@ struct FclChecker::Impl {
     std::vector<std::size_t> link;  // its index in the ArmLinks order
     std::vector<Aabb> obstacle_boxes;  // grown by the largest radius and kBoundsSlack
     std::vector<sphere_kernels::ShapeForm> forms;
-    // For the distances, the spheres in runs of sphere_kernels::kRun (in link order, so close
-    // together along the arm), each run's largest radius, the radii padded to whole runs, and each
-    // obstacle's bounds grown by kBoundsSlack, as the rows box_gaps() reads.
-    std::vector<double> run_radius;
-    std::vector<double> padded_radius;
-    std::vector<double> shape_boxes;
     bool only = false;  // every link is a sphere
     bool active() const noexcept { return !point.empty(); }
   } spheres;
@@ -163,8 +156,6 @@ FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
         spheres.point.push_back(static_cast<std::uint32_t>(c.a));
         spheres.radius.push_back(c.radius);
         spheres.link.push_back(l);
-        if ((spheres.point.size() - 1) % sphere_kernels::kRun == 0) spheres.run_radius.push_back(0.0);
-        spheres.run_radius.back() = std::max(spheres.run_radius.back(), c.radius);
       }
     if (spheres.point.size() > kMaxArmPoints) spheres = {};  // more than a robot has: each link on its own
     if (spheres.active()) {
@@ -174,17 +165,6 @@ FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
         spheres.obstacle_boxes.push_back({box.lo.array() - reach, box.hi.array() + reach});
         spheres.forms.push_back(sphere_kernels::shape_form(obstacle));
       }
-      const std::size_t n = world.obstacles.size();
-      spheres.shape_boxes.resize(6 * n);
-      for (std::size_t o = 0; o < n; ++o) {
-        const Aabb box = obstacle_bounds(world.obstacles[o]);
-        for (std::size_t axis = 0; axis < 3; ++axis) {
-          spheres.shape_boxes[axis * n + o] = box.lo[static_cast<Eigen::Index>(axis)] - kBoundsSlack;
-          spheres.shape_boxes[(3 + axis) * n + o] = box.hi[static_cast<Eigen::Index>(axis)] + kBoundsSlack;
-        }
-      }
-      spheres.padded_radius = spheres.radius;
-      spheres.padded_radius.resize(spheres.run_radius.size() * sphere_kernels::kRun, 0.0);
       spheres.only = spheres.point.size() == world.capsules.size();
     }
   }
@@ -288,12 +268,12 @@ bool FclChecker::spheres_hit(std::span<const Vec3> arm) const {
   return false;
 }
 
-void FclChecker::sphere_distances(std::span<const Vec3> arm, std::span<double> least) const {
+void FclChecker::sphere_distances(std::span<const Vec3> arm, std::span<double> least, bool remember) const {
   const Impl::Spheres& spheres = impl_->spheres;
   const std::size_t count = spheres.point.size();
-  // The last pose's distances, per thread: a report's steps ask for the clearance and then the
-  // time bound at one pose, both from these distances. The same centres, to the bit, by the same
-  // checker, give the same distances.
+  // The distances of the last pose they were remembered for, per thread: a report's steps ask for
+  // the clearance (which remembers) and then the time bound at one pose. The same centres, to the
+  // bit, by the same checker, give the same distances.
   thread_local struct {
     std::uint64_t checker = 0;
     Centres c;
@@ -307,66 +287,16 @@ void FclChecker::sphere_distances(std::span<const Vec3> arm, std::span<double> l
     std::copy_n(last.least.begin(), count, least.begin());
     return;
   }
-  const std::size_t padded = spheres.padded_radius.size();  // whole runs, at most kMaxArmPoints
-  std::fill(least.begin(), least.begin() + static_cast<std::ptrdiff_t>(padded), std::numeric_limits<double>::infinity());
+  std::fill(least.begin(), least.begin() + static_cast<std::ptrdiff_t>(count), std::numeric_limits<double>::infinity());
   const auto& kernels = sphere_kernels::kernels();
-  const std::size_t shapes = spheres.forms.size();
-  if (shapes < 2) {
-    for (const sphere_kernels::ShapeForm& form : spheres.forms)
-      kernels.lower_distance(c.x.data(), c.y.data(), c.z.data(), spheres.radius.data(), count, form, least.data());
-  } else {
-    sphere_runs_distances(c.x.data(), c.y.data(), c.z.data(), least);
-  }
+  for (const sphere_kernels::ShapeForm& form : spheres.forms)
+    kernels.lower_distance(c.x.data(), c.y.data(), c.z.data(), spheres.radius.data(), count, form, least.data());
+  if (!remember) return;
   last.checker = impl_->id;
   std::copy_n(c.x.begin(), count, last.c.x.begin());
   std::copy_n(c.y.begin(), count, last.c.y.begin());
   std::copy_n(c.z.begin(), count, last.c.z.begin());
   std::copy_n(least.begin(), count, last.least.begin());
-}
-
-void FclChecker::sphere_runs_distances(double* cx, double* cy, double* cz, std::span<double> least) const {
-  const Impl::Spheres& spheres = impl_->spheres;
-  const std::size_t count = spheres.point.size(), padded = spheres.padded_radius.size(), shapes = spheres.forms.size();
-  const auto& kernels = sphere_kernels::kernels();
-  // Run by run, the obstacles that could hold a run's least distances, in index order. Each
-  // distance is the minimum over obstacles, the first of equals kept; an obstacle strictly farther
-  // from every sphere of the run than some obstacle is can never be that minimum, so leaving it out
-  // changes no bit. Left out: an obstacle whose box (grown by kBoundsSlack) lies apart from the box
-  // of the run's centres by more than the run's largest radius, a margin far above the rounding,
-  // and the largest of the run's distances to the obstacle whose box is nearest. A last run shorter
-  // than kRun is padded with copies of its last centre (`least` holds kMaxArmPoints, a whole number
-  // of runs), whose values are ignored.
-  constexpr std::size_t kRun = sphere_kernels::kRun;
-  static_assert(kMaxArmPoints % kRun == 0);
-  for (std::size_t k = count; k < padded; ++k) cx[k] = cx[count - 1], cy[k] = cy[count - 1], cz[k] = cz[count - 1];
-  alignas(64) std::array<double, kRun> nearest;
-  alignas(64) std::array<double, kSphereLoopObstacles> gap;
-  for (std::size_t first = 0, run = 0; first < count; first += kRun, ++run) {
-    const std::size_t size = std::min(kRun, count - first);
-    const double *x = cx + first, *y = cy + first, *z = cz + first;
-    const double* radius = spheres.padded_radius.data() + first;
-    double box[6] = {x[0], y[0], z[0], x[0], y[0], z[0]};
-    for (std::size_t k = 1; k < size; ++k) {
-      box[0] = std::min(box[0], x[k]), box[1] = std::min(box[1], y[k]), box[2] = std::min(box[2], z[k]);
-      box[3] = std::max(box[3], x[k]), box[4] = std::max(box[4], y[k]), box[5] = std::max(box[5], z[k]);
-    }
-    kernels.box_gaps(box, spheres.shape_boxes.data(), shapes, gap.data());
-    const std::size_t closest =
-        static_cast<std::size_t>(std::min_element(gap.begin(), gap.begin() + static_cast<std::ptrdiff_t>(shapes)) -
-                                 gap.begin());
-    nearest.fill(std::numeric_limits<double>::infinity());
-    kernels.lower_distance_run(x, y, z, radius, spheres.forms[closest], nearest.data());
-    const double upper = *std::max_element(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(size));
-    const double skip = upper + spheres.run_radius[run];
-    double* out = least.data() + first;
-    for (std::size_t o = 0; o < shapes; ++o) {
-      if (o == closest) {  // its distances are at hand: folded in as the kernel would fold them
-        for (std::size_t k = 0; k < kRun; ++k) out[k] = detail::least_of(out[k], nearest[k]);
-      } else if (!(gap[o] > 0.0 && gap[o] - 1e-6 * (1.0 + gap[o]) > skip)) {
-        kernels.lower_distance_run(x, y, z, radius, spheres.forms[o], out);
-      }
-    }
-  }
 }
 
 bool FclChecker::in_collision(std::span<const Vec3> arm) const {
@@ -446,7 +376,7 @@ PoseClearance FclChecker::clearance(std::span<const Vec3> arm) const {
   alignas(64) std::array<double, kMaxArmPoints> least;
   SphereCursor sphere{spheres.link};
   std::size_t nearest_sphere = SIZE_MAX;
-  if (spheres.active()) sphere_distances(arm, least);
+  if (spheres.active()) sphere_distances(arm, least, true);
   PoseClearance best;
   impl_->links.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t g) {
     if (const std::size_t k = sphere.at(link); k != SIZE_MAX) {
@@ -500,7 +430,7 @@ PoseClearance FclChecker::clearance_below(std::span<const Vec3> arm, double cuto
   alignas(64) std::array<double, kMaxArmPoints> least;
   SphereCursor sphere{spheres.link};
   std::size_t nearest_sphere = SIZE_MAX;
-  if (spheres.active()) sphere_distances(arm, least);
+  if (spheres.active()) sphere_distances(arm, least, false);
   PoseClearance best;
   impl_->links.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t g) {
     if (const std::size_t k = sphere.at(link); k != SIZE_MAX) {
@@ -548,7 +478,7 @@ double FclChecker::time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds&
   const Impl::Spheres& spheres = impl_->spheres;
   alignas(64) std::array<double, kMaxArmPoints> least;
   SphereCursor sphere{spheres.link};
-  if (spheres.active()) sphere_distances(arm, least);
+  if (spheres.active()) sphere_distances(arm, least, false);
   impl_->links.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t g) {
     const std::size_t k = sphere.at(link);
     const double speed = link < speeds.link.size() ? speeds.link[link] : speeds.any_point;

@@ -171,19 +171,6 @@ using detail::most_of;
   }
 }
 
-[[gnu::always_inline]] inline void box_gaps_body(const double* query, const double* __restrict boxes,
-                                                 std::size_t count, double* __restrict gap) {
-  const double *lx = boxes, *ly = boxes + count, *lz = boxes + 2 * count;
-  const double *hx = boxes + 3 * count, *hy = boxes + 4 * count, *hz = boxes + 5 * count;
-  const double qlx = query[0], qly = query[1], qlz = query[2], qhx = query[3], qhy = query[4], qhz = query[5];
-  for (std::size_t k = 0; k < count; ++k) {
-    const double gx = most_of(most_of(qlx - hx[k], lx[k] - qhx), 0.0);
-    const double gy = most_of(most_of(qly - hy[k], ly[k] - qhy), 0.0);
-    const double gz = most_of(most_of(qlz - hz[k], lz[k] - qhz), 0.0);
-    gap[k] = std::sqrt((gx * gx + gy * gy) + gz * gz);
-  }
-}
-
 #define SEXTIC_SPHERE_KERNELS(suffix, attributes)                                                                    \
   attributes bool gather_##suffix(const double* arm, const std::uint32_t* point, std::size_t count, double* x,     \
                                   double* y, double* z) {                                                          \
@@ -197,10 +184,6 @@ using detail::most_of;
                                           std::size_t count, const ShapeForm& shape, double* least) {              \
     lower_distance_body(x, y, z, radius, count, shape, least);                                                     \
   }                                                                                                                \
-  attributes void lower_distance_run_##suffix(const double* x, const double* y, const double* z,                   \
-                                              const double* radius, const ShapeForm& shape, double* least) {       \
-    lower_distance_body(x, y, z, radius, kRun, shape, least);                                                      \
-  }                                                                                                                \
   attributes bool row_within_##suffix(const double* c, const double* x, const double* y, const double* z,          \
                                       const double* reach, std::size_t count, std::int64_t* near) {                \
     return row_within_body(c, x, y, z, reach, count, near);                                                        \
@@ -209,12 +192,8 @@ using detail::most_of;
                                     const double* r, std::size_t count, double* gap) {                             \
     row_gaps_body(c, x, y, z, r, count, gap);                                                                      \
   }                                                                                                                \
-  attributes void box_gaps_##suffix(const double* query, const double* boxes, std::size_t count, double* gap) {    \
-    box_gaps_body(query, boxes, count, gap);                                                                       \
-  }                                                                                                                \
-  const Kernels kernels_##suffix{gather_##suffix,         in_box_##suffix,     lower_distance_##suffix,            \
-                                 lower_distance_run_##suffix, row_within_##suffix, row_gaps_##suffix,              \
-                                 box_gaps_##suffix};
+  const Kernels kernels_##suffix{gather_##suffix, in_box_##suffix, lower_distance_##suffix, row_within_##suffix,   \
+                                 row_gaps_##suffix};
 
 SEXTIC_SPHERE_KERNELS(baseline, )
 #if SEXTIC_VECTOR_VERSIONS

@@ -29,9 +29,6 @@ struct ShapeForm {
 };
 ShapeForm shape_form(const Obstacle& obstacle);
 
-// The spheres of a run: lower_distance_run() takes exactly this many, with no loop to set up.
-inline constexpr std::size_t kRun = 8;
-
 struct Kernels {
   // x, y, z[k] = the coordinates of arm point point[k] (`arm`: three packed coordinates per point);
   // false when one of them is not finite.
@@ -43,10 +40,6 @@ struct Kernels {
   // least[k] = min(least[k], signed_distance(shape, centre k) - radius[k]).
   void (*lower_distance)(const double* x, const double* y, const double* z, const double* radius, std::size_t count,
                          const ShapeForm& shape, double* least);
-  // lower_distance() for exactly kRun spheres (lanes past the real spheres must hold finite values;
-  // their results are written too).
-  void (*lower_distance_run)(const double* x, const double* y, const double* z, const double* radius,
-                             const ShapeForm& shape, double* least);
   // near[k] = 1 where centre c = {x, y, z} and centre k, (x, y, z)[k], may lie within reach[k] of
   // each other (a filter for a row of pairs, whose partners lie side by side: their distance is at
   // most reach[k] + 1e-6 mm, with a relative margin of 1e-9 on its square for the rounding, or not a
@@ -57,9 +50,6 @@ struct Kernels {
   // radius - r[k], to the bit.
   void (*row_gaps)(const double* c, const double* x, const double* y, const double* z, const double* r,
                    std::size_t count, double* gap);
-  // gap[k] = the distance between the box `query` = {lo x, y, z, hi x, y, z} and box k of `boxes`
-  // (each coordinate a row of `count`: lo x, lo y, lo z, hi x, hi y, hi z), 0 where they overlap.
-  void (*box_gaps)(const double* query, const double* boxes, std::size_t count, double* gap);
 };
 
 // The loops for the instruction set instruction_set() picks, or for `set` (the baseline's in a

@@ -56,12 +56,9 @@ class FclChecker final : public CollisionChecker {
   bool link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle, double radius) const;
   // Whether any of the robot's spheres touches an obstacle (Impl::Spheres).
   bool spheres_hit(std::span<const Vec3> arm) const;
-  // least[k] = the exact distance of sphere k (Impl::Spheres) to the nearest obstacle (`least`
-  // holds kMaxArmPoints).
-  void sphere_distances(std::span<const Vec3> arm, std::span<double> least) const;
-  // The same from the spheres' centres side by side (with room for whole runs, which the last run's
-  // padding takes), run by run; for two or more obstacles.
-  void sphere_runs_distances(double* x, double* y, double* z, std::span<double> least) const;
+  // least[k] = the exact distance of sphere k (Impl::Spheres) to the nearest obstacle; the last
+  // pose's values again when asked at a pose `remember` was set for.
+  void sphere_distances(std::span<const Vec3> arm, std::span<double> least, bool remember) const;
   // The obstacle segment_distance() names for sphere k at that distance.
   int nearest_obstacle(std::span<const Vec3> arm, std::size_t sphere, double distance) const;
   struct Impl;

@@ -476,7 +476,8 @@ TEST_CASE("a positive time bound rules out contact, for the checkers that say so
 namespace {
 
 // A checker that forwards to another, counts its contact tests, and may decline the rule that a
-// positive time bound rules out contact: certification with and without the rule, side by side.
+// positive time bound rules out contact, and a report's taking of the clearance's verdict for the
+// contact test: certification with and without the rules, side by side.
 class ContactTestCounter final : public CollisionChecker {
  public:
   // `rule`: the positive-bound rule; `clearance_rule`: the clearance's verdict when measuring.
@@ -550,8 +551,7 @@ TEST_CASE("certification with the positive-bound rule gives what it gives withou
   std::mt19937_64 rng(37);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   long long spared = 0;
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    const Case& test = cases[i];
+  for (const Case& test : cases) {
     const Scenario& s = test.scenario;
     const World world{s.obstacles, s.link_radius, s.capsules, s.self_pairs};
     auto counter = [&](bool rule, bool clearance_rule) {
@@ -590,8 +590,7 @@ TEST_CASE("certification with the positive-bound rule gives what it gives withou
       (ca.collision_free ? free : contact) += 1;
       // The report's pass: the same verdict, first contact, checked times and deepest point.
       const std::size_t measured_with = counted_with.tests, measured_bound_only = counted_bound_only.tests;
-      const Certification ma = a.certify(x, true), mb = b.certify(x, true);
-      (void)a_bound_only.certify(x, true);
+      const Certification ma = a.certify(x, true), mb = b.certify(x, true), mc = a_bound_only.certify(x, true);
       spared_measuring += static_cast<long long>(counted_bound_only.tests - measured_bound_only) -
                           static_cast<long long>(counted_with.tests - measured_with);
       CHECK(ma.collision_free == mb.collision_free);
@@ -605,6 +604,8 @@ TEST_CASE("certification with the positive-bound rule gives what it gives withou
       CHECK(std::bit_cast<std::uint64_t>(ma.min_clearance) == std::bit_cast<std::uint64_t>(mb.min_clearance));
       CHECK(std::bit_cast<std::uint64_t>(ma.min_clearance_time) ==
             std::bit_cast<std::uint64_t>(mb.min_clearance_time));
+      CHECK(mc.steps == ma.steps);
+      CHECK(std::bit_cast<std::uint64_t>(mc.min_clearance) == std::bit_cast<std::uint64_t>(ma.min_clearance));
     }
     INFO(s.name << ": " << free << " free, " << contact << " in contact");
     if (test.resting) {
@@ -615,7 +616,8 @@ TEST_CASE("certification with the positive-bound rule gives what it gives withou
       CHECK(spared_bulk > 0);
     }
     // Only the spherized Panda's checker decides contact by its clearance (the capsules' by GJK).
-    CHECK((spared_measuring > 0) == (i % 2 == 1));
+    CHECK(counted_with.clearance_decides_contact() == (s.capsules.front().a == s.capsules.front().b));
+    CHECK((spared_measuring > 0) == counted_with.clearance_decides_contact());
     CHECK(spared_measuring >= 0);
     spared += spared_bulk;
   }

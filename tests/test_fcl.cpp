@@ -8,9 +8,9 @@
 #include <limits>
 #include <memory>
 #include <random>
-#include <variant>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <fcl/geometry/shape/box.h>
@@ -198,8 +198,8 @@ TEST_CASE("the fcl checker's spheres among many obstacles: a repeated pose's dis
   // deep in contact. The clearance remembers the spheres' distances of its pose, and the time bound
   // and clearance_below() at that pose reuse them; each sphere's own distance is seen through a time
   // bound with that sphere alone moving. The reference is the same robot and obstacles with 60 far
-  // boxes after them, whose links take the scalar path (segment_distance(), obstacle by obstacle).
-  // Two checkers asked in turn at one pose must not see each other's values.
+  // boxes after them, whose links take the scalar path (segment_distance() through the obstacle
+  // tree). Two checkers asked in turn at one pose must not see each other's values.
   std::mt19937_64 rng(29);
   std::uniform_real_distribution<double> unit(-1, 1), angle(-3, 3), radius(8, 45);
   std::vector<Obstacle> obstacles;
@@ -248,8 +248,9 @@ TEST_CASE("the fcl checker's spheres among many obstacles: a repeated pose's dis
       CHECK(a.link == b.link);
       CHECK(a.obstacle == b.obstacle);
     };
-    // This pose, the last pose again (the repeated-pose path, after another pose), this one twice,
-    // and the other checker at this pose in between.
+    // This pose, the last trial's pose (a pose the kept distances are not for: no stale values),
+    // this one twice; at each, the other checker at the same pose in between, then
+    // clearance_below() and the time bound, which take the kept distances.
     for (const std::vector<Vec3>* pose : {&arm, previous.empty() ? &arm : &previous, &arm, &arm}) {
       const PoseClearance expected = scalar.clearance(*pose);
       same(checker.clearance(*pose), expected);

@@ -247,16 +247,20 @@ TEST_CASE("self-collision between spheres: contact is clearance <= 0, and the st
 }
 
 TEST_CASE("self-collision between spheres: of equal least gaps, the first pair in pair order") {
-  // Pairs 0 and 2 share a block (links a and b), pair 1 has its own (links c and d), so the blocks
-  // visit pair 2 before pair 1. Pairs 1 and 2 have the same least gap (centres 100 mm apart, radii
-  // 10: 80 mm exactly); the answer is pair 1, as a scan of the pairs in their order gives it.
+  // Pairs 1 and 3 share a block (links a and b), pair 2 has its own (links c and d), so the blocks
+  // visit pair 3 before pair 2. Pairs 2 and 3 have the same least gap (centres 100 mm apart, radii
+  // 10: 80 mm exactly); the answer is pair 2, as a scan of the pairs in their order gives it. Pair
+  // 0's gap is not a number (a centre that is not), which the scan never took.
   World world{{Sphere{Vec3(5000, 5000, 5000), 10}}, 0.0};
-  world.capsules = {{0, 0, 10.0, "a"}, {1, 1, 10.0, "b"}, {2, 2, 10.0, "c"}, {3, 3, 10.0, "d"}, {4, 4, 10.0, "a"}};
-  world.self_pairs = {{0, 1}, {2, 3}, {4, 1}};
+  world.capsules = {{0, 0, 10.0, "a"}, {1, 1, 10.0, "b"}, {2, 2, 10.0, "c"},
+                    {3, 3, 10.0, "d"}, {4, 4, 10.0, "a"}, {5, 5, 10.0, "e"}};
+  world.self_pairs = {{5, 0}, {0, 1}, {2, 3}, {4, 1}};
   const auto checker = make_checker("superquadric", world);
   const auto* self = dynamic_cast<const SelfCollisionChecker*>(checker.get());
   REQUIRE(self);
-  const std::vector<Vec3> arm{Vec3(0, 0, 0), Vec3(300, 0, 0), Vec3(0, 500, 0), Vec3(0, 600, 0), Vec3(200, 0, 0)};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Vec3> arm{Vec3(0, 0, 0),   Vec3(300, 0, 0), Vec3(0, 500, 0),
+                              Vec3(0, 600, 0), Vec3(200, 0, 0), Vec3(nan, 0, 0)};
   for (const double cutoff : {std::numeric_limits<double>::infinity(), 100.0, 80.5}) {
     const PoseClearance least = self->self_clearance_below(arm, cutoff);
     CHECK(least.clearance == 80.0);

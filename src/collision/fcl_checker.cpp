@@ -494,7 +494,9 @@ double FclChecker::time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds&
 
 bool FclChecker::time_bound_clears_contact() const { return impl_->all_spheres; }
 
-bool FclChecker::clearance_decides_contact() const { return impl_->all_spheres; }
+// (With no obstacle, the clearance asks nothing of the arm, while the contact test refuses a
+// non-finite one: it keeps the test.)
+bool FclChecker::clearance_decides_contact() const { return impl_->all_spheres && !impl_->shapes.empty(); }
 
 double FclChecker::link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const {
   // As distance_lower_bound(), for one link.

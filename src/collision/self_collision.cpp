@@ -156,7 +156,7 @@ PoseClearance SelfCollisionChecker::self_clearance(std::span<const Vec3> arm) co
 
 PoseClearance SelfCollisionChecker::self_clearance_below(std::span<const Vec3> arm, double cutoff) const {
   // The gaps of the pairs that may lie below the cutoff, the spheres' rows from the vector loop
-  // (the scalar expression's bits), then the least in pair order, the first of equals kept. A pair
+  // (the scalar expression's bits), and the least of them, the first in pair order of equals. A pair
   // left out has a gap of at least the cutoff, so it could never be the least below it: the
   // result is self_clearance()'s whenever that is below the cutoff. Left out, with margins far
   // above the rounding: two links whose boxes (grown by the radii) are farther apart than the

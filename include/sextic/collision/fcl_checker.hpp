@@ -36,7 +36,7 @@ class FclChecker final : public CollisionChecker {
   // Only when every link is a sphere: their contact is decided by the distance the bound uses;
   // a capsule's by FCL's GJK, which agrees with it only to its tolerance.
   bool time_bound_clears_contact() const override;
-  // The same: a sphere's contact is its clearance <= 0.
+  // The same, given obstacles: a sphere's contact is its clearance <= 0.
   bool clearance_decides_contact() const override;
   double link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const override;
   std::span<const Aabb> contact_bounds() const override { return contact_bounds_; }

@@ -551,6 +551,15 @@ TEST_CASE("certification with the positive-bound rule gives what it gives withou
   std::mt19937_64 rng(37);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   long long spared = 0;
+  // The verdict, its first contact's time (to the bit), the checked times and the note.
+  auto same_verdict = [](const Certification& x, const Certification& y) {
+    CHECK(x.collision_free == y.collision_free);
+    REQUIRE(x.first_contact_time.has_value() == y.first_contact_time.has_value());
+    if (x.first_contact_time)
+      CHECK(std::bit_cast<std::uint64_t>(*x.first_contact_time) == std::bit_cast<std::uint64_t>(*y.first_contact_time));
+    CHECK(x.steps == y.steps);
+    CHECK(x.note == y.note);
+  };
   for (const Case& test : cases) {
     const Scenario& s = test.scenario;
     const World world{s.obstacles, s.link_radius, s.capsules, s.self_pairs};
@@ -580,27 +589,15 @@ TEST_CASE("certification with the positive-bound rule gives what it gives withou
       spared_bulk += static_cast<long long>(counted_without.tests - tests_without) -
                      static_cast<long long>(counted_with.tests - tests_with);
       INFO(s.name << ", trial " << trial);
-      CHECK(ca.collision_free == cb.collision_free);
-      REQUIRE(ca.first_contact_time.has_value() == cb.first_contact_time.has_value());
-      if (ca.first_contact_time)
-        CHECK(std::bit_cast<std::uint64_t>(*ca.first_contact_time) ==
-              std::bit_cast<std::uint64_t>(*cb.first_contact_time));
-      CHECK(ca.steps == cb.steps);
-      CHECK(ca.note == cb.note);
+      same_verdict(ca, cb);
       (ca.collision_free ? free : contact) += 1;
       // The report's pass: the same verdict, first contact, checked times and deepest point.
       const std::size_t measured_with = counted_with.tests, measured_bound_only = counted_bound_only.tests;
       const Certification ma = a.certify(x, true), mb = b.certify(x, true), mc = a_bound_only.certify(x, true);
       spared_measuring += static_cast<long long>(counted_bound_only.tests - measured_bound_only) -
                           static_cast<long long>(counted_with.tests - measured_with);
-      CHECK(ma.collision_free == mb.collision_free);
+      same_verdict(ma, mb);
       CHECK(ma.collision_free == ca.collision_free);
-      REQUIRE(ma.first_contact_time.has_value() == mb.first_contact_time.has_value());
-      if (ma.first_contact_time)
-        CHECK(std::bit_cast<std::uint64_t>(*ma.first_contact_time) ==
-              std::bit_cast<std::uint64_t>(*mb.first_contact_time));
-      CHECK(ma.steps == mb.steps);
-      CHECK(ma.note == mb.note);
       CHECK(std::bit_cast<std::uint64_t>(ma.min_clearance) == std::bit_cast<std::uint64_t>(mb.min_clearance));
       CHECK(std::bit_cast<std::uint64_t>(ma.min_clearance_time) ==
             std::bit_cast<std::uint64_t>(mb.min_clearance_time));

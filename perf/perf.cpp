@@ -611,14 +611,16 @@ BENCHMARK(BM_Certify)
 
 // ---------------------------------------------------------------- single link tests
 
-// One link against the paper's box: a link near the box (not rejected by bounding boxes) and one
-// far away.
+// One link against the paper's box: a link near the box (one end inside it: in contact), one that
+// passes 2.8 mm outside one of its edges (their bounding boxes overlap: the narrow phase decides)
+// and one far away.
+const std::array<Vec3, 2> kNearLink{Vec3(-260, -150, 100), Vec3(-100, -150, 300)};
+const std::array<Vec3, 2> kApartLink{Vec3(-238, -108, 100), Vec3(-258, -88, 100)};
+const std::array<Vec3, 2> kFarLink{Vec3(200, 300, 100), Vec3(300, 300, 300)};
 template <class Checker>
-void link_test(benchmark::State& state, bool near, bool distance) {
+void link_test(benchmark::State& state, const std::array<Vec3, 2>& link, bool distance) {
   const sextic::World world{{sextic::Box{Vec3(-400, -200, 0), Vec3(300, 200, 500)}}, 0.0};
   const Checker checker(world);
-  const std::array<Vec3, 2> link = near ? std::array<Vec3, 2>{Vec3(-260, -150, 100), Vec3(-100, -150, 300)}
-                                        : std::array<Vec3, 2>{Vec3(200, 300, 100), Vec3(300, 300, 300)};
   for (auto _ : state) {
     if (distance)
       benchmark::DoNotOptimize(checker.clearance(link).clearance);
@@ -626,16 +628,22 @@ void link_test(benchmark::State& state, bool near, bool distance) {
       benchmark::DoNotOptimize(checker.in_collision(link));
   }
 }
-void BM_Link_Superquadric_HitTest_Near(benchmark::State& s) { link_test<sextic::SuperquadricChecker>(s, true, false); }
-void BM_Link_Superquadric_HitTest_Far(benchmark::State& s) { link_test<sextic::SuperquadricChecker>(s, false, false); }
-void BM_Link_Superquadric_Clearance(benchmark::State& s) { link_test<sextic::SuperquadricChecker>(s, true, true); }
-void BM_Link_Fcl_HitTest_Near(benchmark::State& s) { link_test<sextic::FclChecker>(s, true, false); }
-void BM_Link_Fcl_HitTest_Far(benchmark::State& s) { link_test<sextic::FclChecker>(s, false, false); }
-void BM_Link_Fcl_Distance(benchmark::State& s) { link_test<sextic::FclChecker>(s, true, true); }
+void BM_Link_Superquadric_HitTest_Near(benchmark::State& s) {
+  link_test<sextic::SuperquadricChecker>(s, kNearLink, false);
+}
+void BM_Link_Superquadric_HitTest_Far(benchmark::State& s) {
+  link_test<sextic::SuperquadricChecker>(s, kFarLink, false);
+}
+void BM_Link_Superquadric_Clearance(benchmark::State& s) { link_test<sextic::SuperquadricChecker>(s, kNearLink, true); }
+void BM_Link_Fcl_HitTest_Near(benchmark::State& s) { link_test<sextic::FclChecker>(s, kNearLink, false); }
+void BM_Link_Fcl_HitTest_Apart(benchmark::State& s) { link_test<sextic::FclChecker>(s, kApartLink, false); }
+void BM_Link_Fcl_HitTest_Far(benchmark::State& s) { link_test<sextic::FclChecker>(s, kFarLink, false); }
+void BM_Link_Fcl_Distance(benchmark::State& s) { link_test<sextic::FclChecker>(s, kNearLink, true); }
 BENCHMARK(BM_Link_Superquadric_HitTest_Near);
 BENCHMARK(BM_Link_Superquadric_HitTest_Far);
 BENCHMARK(BM_Link_Superquadric_Clearance);
 BENCHMARK(BM_Link_Fcl_HitTest_Near);
+BENCHMARK(BM_Link_Fcl_HitTest_Apart);
 BENCHMARK(BM_Link_Fcl_HitTest_Far);
 BENCHMARK(BM_Link_Fcl_Distance);
 

@@ -168,6 +168,49 @@ Scenario panda_problem(const std::string& name) {
 
 }  // namespace
 
+TEST_CASE("exact reports on spheres: the spheres' vector loops pass over only what the scan would not keep") {
+  // exact_pose() takes each sphere's least distance from the vector loops and scans only the
+  // spheres below the least so far. The reference is distance_profile()'s plain scan of every
+  // capsule and obstacle (the least over samples, then capsules, in order, and its obstacle). The
+  // spherized Panda among 7 objects (a plain loop) and 21 (the obstacle tree), alone and with
+  // capsules between some of its spheres (segments among the spheres, either kind the nearest).
+  if (!sextic_test::has_backend("fcl") || !sextic_test::has_backend("urdf")) return;
+  int compared = 0, capsules_nearest = 0;
+  for (const char* name : {"box_panda-0001", "bookshelf_thin_panda-0001"})
+    for (const bool mixed : {false, true}) {
+      Scenario s = panda_problem(name);
+      const std::size_t spheres = s.capsules.size();
+      if (mixed)
+        for (std::size_t i = 0; i + 3 < spheres; i += 5)
+          s.capsules.push_back({s.capsules[i].a, s.capsules[i + 3].a, 90.0, s.capsules[i].link});
+      const TrajectoryProblem problem(s);
+      std::mt19937_64 rng(9);
+      for (int trial = 0; trial < 5; ++trial) {
+        std::vector<double> x(problem.dimension());
+        for (std::size_t d = 0; d < x.size(); ++d)
+          x[d] = trial == 0 && d + 1 < x.size()
+                     ? 0.0  // the straight line
+                     : std::uniform_real_distribution<double>(problem.lower()[d], problem.upper()[d])(rng);
+        const ExactApproach got = exact_closest(problem, x).obstacles;
+        const DistanceProfile profile = distance_profile(problem, x);
+        ExactApproach want;
+        for (std::size_t k = 0; k < profile.distance.front().size(); ++k)
+          for (std::size_t i = 0; i < profile.distance.size(); ++i)
+            if (profile.distance[i][k] < want.distance)
+              want = {profile.distance[i][k], 0.0, k, static_cast<int>(i), profile.obstacle[i][k], -1};
+        INFO(name << (mixed ? " with capsules" : "") << ", trial " << trial);
+        CHECK(std::bit_cast<std::uint64_t>(got.distance) == std::bit_cast<std::uint64_t>(want.distance));
+        CHECK(got.sample == want.sample);
+        CHECK(got.link == want.link);
+        CHECK(got.obstacle == want.obstacle);
+        ++compared;
+        capsules_nearest += static_cast<std::size_t>(got.link) >= spheres ? 1 : 0;
+      }
+    }
+  CHECK(compared == 20);
+  CHECK(capsules_nearest > 0);
+}
+
 TEST_CASE("point reach bounds how fast each joint moves each arm point") {
   // |d p_i / d q_j| = |axis_j x (p_i - o_j)| <= |p_i - o_j|: the bound must hold at every pose,
   // be 0 for the joints that do not move the point, and never exceed the whole arm's reach.

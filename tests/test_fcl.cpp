@@ -79,6 +79,78 @@ TEST_CASE("the fcl checker's distances agree with FCL's own GJK distance") {
   CHECK(compared > 300);
 }
 
+TEST_CASE("the fcl checker's capsules: contact as FCL's collide() says, right at the surface too") {
+  // The contact test skips FCL where a closed-form bound puts the link more than a micrometre away.
+  // Each segment's exact distance d to a rotated box, sphere or cylinder (closed form; Brent's
+  // search to 1e-9 mm for the cylinder) sets the capsule's radius d - delta: apart by delta, or
+  // overlapping when delta < 0. The reference is FCL's own collide() on the same capsule: a bound
+  // above the distance would skip a contact (caught from delta = -0.01), one near the threshold
+  // would disagree with FCL at the surface.
+  std::mt19937_64 rng(33);
+  std::uniform_real_distribution<double> coordinate(-400, 400), angle(-3, 3), size(40, 300);
+  int compared = 0, contacts = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Mat3 rotation = rotation_from_rpy(angle(rng), angle(rng), angle(rng));
+    const Vec3 center(coordinate(rng) * 0.3, coordinate(rng) * 0.3, coordinate(rng) * 0.3);
+    Obstacle obstacle;
+    std::shared_ptr<fcl::CollisionGeometryd> geometry;
+    switch (trial % 3) {
+      case 0: {
+        const Vec3 dims(size(rng), size(rng), size(rng));
+        obstacle = Box{center, dims, rotation};
+        geometry = std::make_shared<fcl::Boxd>(dims);
+        break;
+      }
+      case 1: {
+        const double r = 0.5 * size(rng);
+        obstacle = Sphere{center, r};
+        geometry = std::make_shared<fcl::Sphered>(r);
+        break;
+      }
+      default: {
+        const double r = 0.3 * size(rng), length = size(rng);
+        obstacle = Cylinder{center, r, length, rotation};
+        geometry = std::make_shared<fcl::Cylinderd>(r, length);
+        break;
+      }
+    }
+    const std::array<Vec3, 2> link{Vec3(coordinate(rng), coordinate(rng), coordinate(rng)),
+                                   Vec3(coordinate(rng), coordinate(rng), coordinate(rng))};
+    const double d = segment_signed_distance(obstacle, link[0], link[1], 1e-9);
+    const double bound = segment_distance_lower_bound(obstacle, link[0], link[1]);
+    INFO("trial " << trial << ", " << shape_name(obstacle) << ", distance " << d << ", bound " << bound);
+    if (std::holds_alternative<Cylinder>(obstacle))
+      CHECK(bound <= d + 1e-9);
+    else
+      CHECK(bound == (d > 0.0 ? d : bound));  // exact apart (inside, any value <= 0 will do)
+    if (!(d > 2.0)) continue;
+    fcl::Transform3d obstacle_pose = fcl::Transform3d::Identity();
+    obstacle_pose.linear() = std::holds_alternative<Sphere>(obstacle) ? Mat3::Identity() : rotation;
+    obstacle_pose.translation() = center;
+    const Vec3 axis = link[1] - link[0];
+    fcl::Transform3d link_pose = fcl::Transform3d::Identity();
+    link_pose.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis).toRotationMatrix();
+    link_pose.translation() = 0.5 * (link[0] + link[1]);
+    for (const double delta : {1.0, 0.05, 0.01, 2e-3, -0.01, -1.0}) {
+      const double radius = d - delta;
+      fcl::CollisionObjectd a(std::make_shared<fcl::Capsuled>(radius, axis.norm()), link_pose);
+      fcl::CollisionObjectd b(geometry, obstacle_pose);
+      fcl::CollisionRequestd request;
+      request.gjk_solver_type = fcl::GST_LIBCCD;
+      fcl::CollisionResultd result;
+      fcl::collide(&a, &b, request, result);
+      const FclChecker checker(World{{obstacle}, radius});
+      INFO("delta " << delta);
+      CHECK(checker.in_collision(link) == result.isCollision());
+      CHECK(result.isCollision() == (delta < 0.0));  // FCL itself, a micrometre from the surface
+      ++compared;
+      contacts += result.isCollision() ? 1 : 0;
+    }
+  }
+  CHECK(compared > 1000);
+  CHECK(contacts > 300);
+}
+
 TEST_CASE("the fcl checker's spheres: contact as FCL's GJK says, clearance <= 0 to the bit, steps as link by link") {
   // A robot of spheres (links whose two ends are one point, tested in closed form and in vector
   // loops) with one capsule among them (FCL's narrow phase), against rotated boxes, spheres and

@@ -227,6 +227,10 @@ bool FclChecker::link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle, d
   // exact distance to every shape: clearance() computes this very expression, so the verdict is
   // clearance <= 0 to the bit, at a small part of GJK's cost (its setup alone is most of a test).
   if (a == b) return signed_distance(impl_->shapes[obstacle], a) - radius <= 0.0;
+  // Apart by more than FCL's tolerances and the rounding of the link's placement (both far below a
+  // micrometre): its test could only say no, and costs some ten times the closed-form bound.
+  constexpr double kApart = 1e-3;  // mm
+  if (segment_distance_lower_bound(impl_->shapes[obstacle], a, b) - radius > kApart) return false;
   LinkObject& link = link_object(a, b, radius);
   fcl::CollisionRequest<S> request;
   request.gjk_solver_type = fcl::GST_LIBCCD;

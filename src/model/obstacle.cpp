@@ -1,5 +1,6 @@
 #include "sextic/model/obstacle.hpp"
 #include "sextic/model/obstacle_tree.hpp"
+#include "sextic/model/segment_distance.hpp"
 #include "sextic/support/overloaded.hpp"
 
 #include <algorithm>
@@ -307,10 +308,8 @@ SegmentDistance box_segment_distance(const Vec3& half, const Vec3& la, const Vec
   return best;
 }
 
-}  // namespace
-
-SegmentDistance closest_on_segment(const Obstacle& obstacle, const Vec3& a, const Vec3& b, double tolerance) {
-  ++obstacle_tests();
+// closest_on_segment() without the count of tests (for the bound, a filter before tests).
+SegmentDistance on_segment(const Obstacle& obstacle, const Vec3& a, const Vec3& b, double tolerance) {
   const Vec3 d = b - a;
   const double length = d.norm();
   if (length == 0.0) return {signed_distance(obstacle, a), 0.0};
@@ -338,6 +337,20 @@ SegmentDistance closest_on_segment(const Obstacle& obstacle, const Vec3& a, cons
                         },
                     },
                     obstacle);
+}
+}  // namespace
+
+SegmentDistance closest_on_segment(const Obstacle& obstacle, const Vec3& a, const Vec3& b, double tolerance) {
+  ++obstacle_tests();
+  return on_segment(obstacle, a, b, tolerance);
+}
+
+double segment_distance_lower_bound(const Obstacle& obstacle, const Vec3& a, const Vec3& b) {
+  if (const auto* c = std::get_if<Cylinder>(&obstacle)) {
+    const Vec3 half_axis = (0.5 * c->length) * c->rotation.col(2);
+    return segment_pair_distance(a, b, c->center - half_axis, c->center + half_axis).distance - c->radius;
+  }
+  return on_segment(obstacle, a, b, 0.0).distance;  // closed form, the tolerance unused
 }
 
 }  // namespace sextic

@@ -28,11 +28,12 @@ def main() -> int:
                                  capture_output=True, text=True, check=True).stdout
             for bm in json.loads(out)["benchmarks"]:
                 if bm.get("aggregate_name") == "median":
-                    times[label].setdefault(bm["run_name"], []).append(bm["cpu_time"])
+                    times[label].setdefault((bm["run_name"], bm["time_unit"]), []).append(bm["cpu_time"])
     for label in binaries:
-        for name, values in sorted(times[label].items()):
-            print(f"{label:6s} {name:36s} median {statistics.median(values):9.0f} ns   "
-                  f"min {min(values):9.0f}   max {max(values):9.0f}   rounds {len(values)}")
+        for (name, unit), values in sorted(times[label].items()):
+            # Each benchmark's own unit (ns, us, ms), to four significant digits.
+            print(f"{label:6s} {name:36s} median {statistics.median(values):9.4g} {unit}   "
+                  f"min {min(values):9.4g}   max {max(values):9.4g}   rounds {len(values)}")
     return 0
 
 

@@ -6,9 +6,16 @@ interleaving keeps it common to both binaries.
 
 usage: scripts/interleave_perf.py BEFORE_PERF AFTER_PERF [ROUNDS [FILTER [CPU]]]"""
 import json
+import math
 import statistics
 import subprocess
 import sys
+
+
+def four_digits(value: float) -> str:
+    """At least four significant digits, never in exponent form (2.095, 64.21, 24018)."""
+    places = max(0, 3 - math.floor(math.log10(abs(value)))) if value else 0
+    return f"{value:.{places}f}"
 
 
 def main() -> int:
@@ -31,9 +38,9 @@ def main() -> int:
                     times[label].setdefault((bm["run_name"], bm["time_unit"]), []).append(bm["cpu_time"])
     for label in binaries:
         for (name, unit), values in sorted(times[label].items()):
-            # Each benchmark's own unit (ns, us, ms), to four significant digits.
-            print(f"{label:6s} {name:36s} median {statistics.median(values):9.4g} {unit}   "
-                  f"min {min(values):9.4g}   max {max(values):9.4g}   rounds {len(values)}")
+            # Each benchmark's own unit (ns, us, ms).
+            print(f"{label:6s} {name:36s} median {four_digits(statistics.median(values)):>9s} {unit}   "
+                  f"min {four_digits(min(values)):>9s}   max {four_digits(max(values)):>9s}   rounds {len(values)}")
     return 0
 
 

@@ -18,6 +18,7 @@
 
 #include "cli_helpers.hpp"
 #include "sextic/collision/checker.hpp"
+#include "sextic/model/obstacle_tree.hpp"
 #include "sextic/problem/geometry_report.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
 #include "sextic/config/scenario_reader.hpp"
@@ -171,11 +172,14 @@ Scenario panda_problem(const std::string& name) {
 TEST_CASE("exact reports on spheres: the spheres' vector loops pass over only what the scan would not keep") {
   // exact_pose() takes each sphere's least distance from the vector loops and scans only the
   // spheres below the least so far. The reference is distance_profile()'s plain scan of every
-  // capsule and obstacle (the least over samples, then capsules, in order, and its obstacle). The
-  // spherized Panda among 7 objects (a plain loop) and 21 (the obstacle tree), alone and with
-  // capsules between some of its spheres (segments among the spheres, either kind the nearest).
+  // capsule and obstacle (the least over samples, then capsules, in order, and its obstacle), and
+  // the same problem with 70 far boxes after its objects, more than the loops take, so that every
+  // capsule is scanned (through the obstacle tree): the same report to the bit, with many more
+  // distances computed. The spherized Panda among 7 objects (a plain loop) and 21 (the tree), alone
+  // and with capsules between some of its spheres (either kind the nearest).
   if (!sextic_test::has_backend("fcl") || !sextic_test::has_backend("urdf")) return;
   int compared = 0, capsules_nearest = 0;
+  std::uint64_t with_loops = 0, without = 0;
   for (const char* name : {"box_panda-0001", "bookshelf_thin_panda-0001"})
     for (const bool mixed : {false, true}) {
       Scenario s = panda_problem(name);
@@ -184,6 +188,9 @@ TEST_CASE("exact reports on spheres: the spheres' vector loops pass over only wh
         for (std::size_t i = 0; i + 3 < spheres; i += 5)
           s.capsules.push_back({s.capsules[i].a, s.capsules[i + 3].a, 90.0, s.capsules[i].link});
       const TrajectoryProblem problem(s);
+      Scenario far = s;
+      for (int i = 0; i < 70; ++i) far.obstacles.push_back(Box{Vec3(1e5 + 300.0 * i, 1e5, 1e5), Vec3(50, 50, 50)});
+      const TrajectoryProblem scanned_only(far);
       std::mt19937_64 rng(9);
       for (int trial = 0; trial < 5; ++trial) {
         std::vector<double> x(problem.dimension());
@@ -191,7 +198,12 @@ TEST_CASE("exact reports on spheres: the spheres' vector loops pass over only wh
           x[d] = trial == 0 && d + 1 < x.size()
                      ? 0.0  // the straight line
                      : std::uniform_real_distribution<double>(problem.lower()[d], problem.upper()[d])(rng);
+        const std::uint64_t before = obstacle_tests();
         const ExactApproach got = exact_closest(problem, x).obstacles;
+        const std::uint64_t between = obstacle_tests();
+        const ExactApproach scan = exact_closest(scanned_only, x).obstacles;
+        with_loops += between - before;
+        without += obstacle_tests() - between;
         const DistanceProfile profile = distance_profile(problem, x);
         ExactApproach want;
         for (std::size_t k = 0; k < profile.distance.front().size(); ++k)
@@ -199,16 +211,20 @@ TEST_CASE("exact reports on spheres: the spheres' vector loops pass over only wh
             if (profile.distance[i][k] < want.distance)
               want = {profile.distance[i][k], 0.0, k, static_cast<int>(i), profile.obstacle[i][k], -1};
         INFO(name << (mixed ? " with capsules" : "") << ", trial " << trial);
-        CHECK(std::bit_cast<std::uint64_t>(got.distance) == std::bit_cast<std::uint64_t>(want.distance));
-        CHECK(got.sample == want.sample);
-        CHECK(got.link == want.link);
-        CHECK(got.obstacle == want.obstacle);
+        for (const ExactApproach& e : {got, scan}) {
+          CHECK(std::bit_cast<std::uint64_t>(e.distance) == std::bit_cast<std::uint64_t>(want.distance));
+          CHECK(e.sample == want.sample);
+          CHECK(e.link == want.link);
+          CHECK(e.obstacle == want.obstacle);
+        }
+        CHECK(std::bit_cast<std::uint64_t>(got.time) == std::bit_cast<std::uint64_t>(scan.time));
         ++compared;
-        capsules_nearest += static_cast<std::size_t>(got.link) >= spheres ? 1 : 0;
+        capsules_nearest += got.link >= static_cast<int>(spheres) ? 1 : 0;
       }
     }
   CHECK(compared == 20);
   CHECK(capsules_nearest > 0);
+  CHECK(with_loops * 4 < without);  // the spheres passed over are most of the scan's work
 }
 
 TEST_CASE("point reach bounds how fast each joint moves each arm point") {

@@ -23,55 +23,85 @@
 
 using namespace sextic;
 
+namespace {
+
+// A rotated box, sphere or cylinder (kind 0, 1, 2) near the origin, as Sextic and FCL each take it.
+struct TestShape {
+  Obstacle obstacle;
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  fcl::Transform3d pose = fcl::Transform3d::Identity();
+};
+TestShape random_shape(std::mt19937_64& rng, int kind, std::uniform_real_distribution<double>& coordinate) {
+  std::uniform_real_distribution<double> angle(-3, 3), size(40, 300);
+  const Mat3 rotation = rotation_from_rpy(angle(rng), angle(rng), angle(rng));
+  const Vec3 center(coordinate(rng) * 0.3, coordinate(rng) * 0.3, coordinate(rng) * 0.3);
+  TestShape shape;
+  shape.pose.linear() = rotation;
+  shape.pose.translation() = center;
+  switch (kind) {
+    case 0: {
+      const Vec3 dims(size(rng), size(rng), size(rng));
+      shape.obstacle = Box{center, dims, rotation};
+      shape.geometry = std::make_shared<fcl::Boxd>(dims);
+      break;
+    }
+    case 1: {
+      const double r = 0.5 * size(rng);
+      shape.obstacle = Sphere{center, r};
+      shape.geometry = std::make_shared<fcl::Sphered>(r);
+      shape.pose.linear() = Mat3::Identity();
+      break;
+    }
+    default: {
+      const double r = 0.3 * size(rng), length = size(rng);
+      shape.obstacle = Cylinder{center, r, length, rotation};
+      shape.geometry = std::make_shared<fcl::Cylinderd>(r, length);
+      break;
+    }
+  }
+  return shape;
+}
+
+// The pose of FCL's capsule along the link [a, b] (z along the link, centred), as the checker places it.
+fcl::Transform3d link_pose(const std::array<Vec3, 2>& link) {
+  fcl::Transform3d pose = fcl::Transform3d::Identity();
+  pose.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), link[1] - link[0]).toRotationMatrix();
+  pose.translation() = 0.5 * (link[0] + link[1]);
+  return pose;
+}
+
+// FCL's own verdict on the capsule of `radius` around the link, against the shape.
+bool fcl_collides(const std::array<Vec3, 2>& link, double radius, const TestShape& shape) {
+  fcl::CollisionObjectd a(std::make_shared<fcl::Capsuled>(radius, (link[1] - link[0]).norm()), link_pose(link));
+  fcl::CollisionObjectd b(shape.geometry, shape.pose);
+  fcl::CollisionRequestd request;
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::CollisionResultd result;
+  fcl::collide(&a, &b, request, result);
+  return result.isCollision();
+}
+
+}  // namespace
+
 TEST_CASE("the fcl checker's distances agree with FCL's own GJK distance") {
   // Its clearances come from the exact distance functions; FCL's GJK (libccd) is the independent
   // reference, for capsules against rotated boxes, spheres and cylinders that they do not touch.
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> coordinate(-500, 500), angle(-3, 3), size(40, 300);
+  std::uniform_real_distribution<double> coordinate(-500, 500);
   int compared = 0;
   for (int trial = 0; trial < 600; ++trial) {
-    const Mat3 rotation = rotation_from_rpy(angle(rng), angle(rng), angle(rng));
-    const Vec3 center(coordinate(rng) * 0.3, coordinate(rng) * 0.3, coordinate(rng) * 0.3);
-    Obstacle obstacle;
-    std::shared_ptr<fcl::CollisionGeometryd> geometry;
-    switch (trial % 3) {
-      case 0: {
-        const Vec3 dims(size(rng), size(rng), size(rng));
-        obstacle = Box{center, dims, rotation};
-        geometry = std::make_shared<fcl::Boxd>(dims);
-        break;
-      }
-      case 1: {
-        const double r = 0.5 * size(rng);
-        obstacle = Sphere{center, r};
-        geometry = std::make_shared<fcl::Sphered>(r);
-        break;
-      }
-      default: {
-        const double r = 0.3 * size(rng), length = size(rng);
-        obstacle = Cylinder{center, r, length, rotation};
-        geometry = std::make_shared<fcl::Cylinderd>(r, length);
-        break;
-      }
-    }
+    const TestShape shape = random_shape(rng, trial % 3, coordinate);
     const double radius = trial % 2 ? 10.0 : 0.0;
     const std::array<Vec3, 2> link{Vec3(coordinate(rng), coordinate(rng), coordinate(rng)),
                                    Vec3(coordinate(rng), coordinate(rng), coordinate(rng))};
-    fcl::Transform3d obstacle_pose = fcl::Transform3d::Identity();
-    obstacle_pose.linear() = std::holds_alternative<Sphere>(obstacle) ? Mat3::Identity() : rotation;
-    obstacle_pose.translation() = center;
-    const Vec3 axis = link[1] - link[0];
-    fcl::Transform3d link_pose = fcl::Transform3d::Identity();
-    link_pose.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis).toRotationMatrix();
-    link_pose.translation() = 0.5 * (link[0] + link[1]);
-    const auto capsule = std::make_shared<fcl::Capsuled>(radius, axis.norm());
-    fcl::CollisionObjectd a(capsule, link_pose), b(geometry, obstacle_pose);
+    const auto capsule = std::make_shared<fcl::Capsuled>(radius, (link[1] - link[0]).norm());
+    fcl::CollisionObjectd a(capsule, link_pose(link)), b(shape.geometry, shape.pose);
     fcl::DistanceRequestd request;
     request.gjk_solver_type = fcl::GST_LIBCCD;
     fcl::DistanceResultd result;
     fcl::distance(&a, &b, request, result);
     if (result.min_distance < 1.0) continue;  // touching or nearly: GJK's depth is not compared
-    const FclChecker checker(World{{obstacle}, radius});
+    const FclChecker checker(World{{shape.obstacle}, radius});
     INFO("trial " << trial);
     CHECK(checker.clearance(link).clearance == Approx(result.min_distance).margin(1e-3));
     ++compared;
@@ -83,37 +113,15 @@ TEST_CASE("the fcl checker's capsules: contact as FCL's collide() says, right at
   // The contact test skips FCL where a closed-form bound puts the link more than a micrometre away.
   // Each segment's exact distance d to a rotated box, sphere or cylinder (closed form; Brent's
   // search to 1e-9 mm for the cylinder) sets the capsule's radius d - delta: apart by delta, or
-  // overlapping when delta < 0. The reference is FCL's own collide() on the same capsule: a bound
-  // above the distance would skip a contact (caught from delta = -0.01), one near the threshold
-  // would disagree with FCL at the surface.
+  // overlapping when delta < 0, from 1 mm to 0.1 um either side. The reference is FCL's own
+  // collide() on the same capsule: a bound above the distance, or a threshold below FCL's
+  // tolerance, would skip a contact.
   std::mt19937_64 rng(33);
-  std::uniform_real_distribution<double> coordinate(-400, 400), angle(-3, 3), size(40, 300);
+  std::uniform_real_distribution<double> coordinate(-400, 400);
   int compared = 0, contacts = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    const Mat3 rotation = rotation_from_rpy(angle(rng), angle(rng), angle(rng));
-    const Vec3 center(coordinate(rng) * 0.3, coordinate(rng) * 0.3, coordinate(rng) * 0.3);
-    Obstacle obstacle;
-    std::shared_ptr<fcl::CollisionGeometryd> geometry;
-    switch (trial % 3) {
-      case 0: {
-        const Vec3 dims(size(rng), size(rng), size(rng));
-        obstacle = Box{center, dims, rotation};
-        geometry = std::make_shared<fcl::Boxd>(dims);
-        break;
-      }
-      case 1: {
-        const double r = 0.5 * size(rng);
-        obstacle = Sphere{center, r};
-        geometry = std::make_shared<fcl::Sphered>(r);
-        break;
-      }
-      default: {
-        const double r = 0.3 * size(rng), length = size(rng);
-        obstacle = Cylinder{center, r, length, rotation};
-        geometry = std::make_shared<fcl::Cylinderd>(r, length);
-        break;
-      }
-    }
+    const TestShape shape = random_shape(rng, trial % 3, coordinate);
+    const Obstacle& obstacle = shape.obstacle;
     const std::array<Vec3, 2> link{Vec3(coordinate(rng), coordinate(rng), coordinate(rng)),
                                    Vec3(coordinate(rng), coordinate(rng), coordinate(rng))};
     const double d = segment_signed_distance(obstacle, link[0], link[1], 1e-9);
@@ -121,34 +129,54 @@ TEST_CASE("the fcl checker's capsules: contact as FCL's collide() says, right at
     INFO("trial " << trial << ", " << shape_name(obstacle) << ", distance " << d << ", bound " << bound);
     if (std::holds_alternative<Cylinder>(obstacle))
       CHECK(bound <= d + 1e-9);
+    else if (d > 0.0)
+      CHECK(bound == d);  // exact apart
     else
-      CHECK(bound == (d > 0.0 ? d : bound));  // exact apart (inside, any value <= 0 will do)
+      CHECK(bound <= 0.0);
     if (!(d > 2.0)) continue;
-    fcl::Transform3d obstacle_pose = fcl::Transform3d::Identity();
-    obstacle_pose.linear() = std::holds_alternative<Sphere>(obstacle) ? Mat3::Identity() : rotation;
-    obstacle_pose.translation() = center;
-    const Vec3 axis = link[1] - link[0];
-    fcl::Transform3d link_pose = fcl::Transform3d::Identity();
-    link_pose.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis).toRotationMatrix();
-    link_pose.translation() = 0.5 * (link[0] + link[1]);
-    for (const double delta : {1.0, 0.05, 0.01, 2e-3, -0.01, -1.0}) {
+    for (const double delta : {1.0, 0.05, 0.01, 2e-3, 1.5e-3, 5e-4, 1e-4, -1e-4, -5e-4, -1e-3, -0.01, -1.0}) {
       const double radius = d - delta;
-      fcl::CollisionObjectd a(std::make_shared<fcl::Capsuled>(radius, axis.norm()), link_pose);
-      fcl::CollisionObjectd b(geometry, obstacle_pose);
-      fcl::CollisionRequestd request;
-      request.gjk_solver_type = fcl::GST_LIBCCD;
-      fcl::CollisionResultd result;
-      fcl::collide(&a, &b, request, result);
-      const FclChecker checker(World{{obstacle}, radius});
+      const bool fcl_says = fcl_collides(link, radius, shape);
       INFO("delta " << delta);
-      CHECK(checker.in_collision(link) == result.isCollision());
-      CHECK(result.isCollision() == (delta < 0.0));  // FCL itself, a micrometre from the surface
+      CHECK(FclChecker(World{{obstacle}, radius}).in_collision(link) == fcl_says);
+      CHECK(fcl_says == (delta < 0.0));  // FCL itself, 0.1 um from the surface
       ++compared;
-      contacts += result.isCollision() ? 1 : 0;
+      contacts += fcl_says ? 1 : 0;
     }
   }
-  CHECK(compared > 1000);
-  CHECK(contacts > 300);
+  CHECK(compared > 3000);
+  CHECK(contacts > 1200);
+}
+
+TEST_CASE("the fcl checker's capsules: a link nearly parallel to a cylinder's axis, as FCL says") {
+  // Segments within 1e-6 rad of parallel are taken for parallel by segment_pair_distance(), which
+  // the cylinder's bound uses: a 4 m link tilted 9e-7 rad toward the axis is measured from its far
+  // end, 3.6 um too far, unless the bound allows for it. Radii set as above, against FCL's collide().
+  const Mat3 rotation = rotation_from_rpy(0.4, -0.3, 1.1);
+  const Vec3 center(100, -50, 30), axis = rotation.col(2), side = rotation.col(0);
+  const double r = 40.0, length = 5000.0, gap = 5.0;
+  TestShape shape{Cylinder{center, r, length, rotation}, std::make_shared<fcl::Cylinderd>(r, length)};
+  shape.pose.linear() = rotation;
+  shape.pose.translation() = center;
+  const Obstacle& obstacle = shape.obstacle;
+  int compared = 0;
+  for (const double tilt : {0.0, 3e-7, 9e-7, 3e-6}) {
+    const std::array<Vec3, 2> link{center + (r + gap) * side - 2000.0 * axis,
+                                   center + (r + gap - 4000.0 * tilt) * side + 2000.0 * axis};
+    const double d = segment_signed_distance(obstacle, link[0], link[1], 1e-9);
+    INFO("tilt " << tilt << ", distance " << d);
+    CHECK(d == Approx(gap - 4000.0 * tilt).margin(1e-6));
+    CHECK(segment_distance_lower_bound(obstacle, link[0], link[1]) <= d + 1e-9);
+    for (const double delta : {0.01, 2e-3, 5e-4, -1e-4, -5e-4, -1e-3, -0.01}) {
+      const double radius = d - delta;
+      const bool fcl_says = fcl_collides(link, radius, shape);
+      INFO("delta " << delta);
+      CHECK(FclChecker(World{{obstacle}, radius}).in_collision(link) == fcl_says);
+      CHECK(fcl_says == (delta < 0.0));
+      ++compared;
+    }
+  }
+  CHECK(compared == 28);
 }
 
 TEST_CASE("the fcl checker's spheres: contact as FCL's GJK says, clearance <= 0 to the bit, steps as link by link") {

@@ -66,11 +66,6 @@ LinkObject& link_object(const Vec3& a, const Vec3& b, double radius) {
   return link;
 }
 
-// Up to this many obstacles the spheres' loops visit every obstacle (in place of the obstacle tree,
-// which links use from ObstacleTree::kMinObstacles on); above it, one tree query per sphere visits
-// fewer. Chosen, not measured beyond the MotionBenchMaker scenes' 7 to 21 obstacles.
-constexpr std::size_t kSphereLoopObstacles = 64;
-
 }  // namespace
 
 struct FclChecker::Impl {
@@ -94,17 +89,13 @@ struct FclChecker::Impl {
   // Every link is a sphere (World::capsules, each with one end point): each one's contact is then
   // decided by its exact distance (link_hits()), the distance the time bound uses.
   bool all_spheres = false;
-  // The links that are spheres (both ends one arm point, as a spherized robot's are), tested all at
-  // once against each obstacle's box (obstacle_bounds) and then in closed form (spheres_hit()),
-  // when there are few enough obstacles; the other links go through each().
-  struct Spheres {
-    std::vector<std::uint32_t> point;  // the arm point of each sphere's centre
-    std::vector<double> radius;
-    std::vector<std::size_t> link;  // its index in the ArmLinks order
+  // The links that are spheres (both ends one arm point, as a spherized robot's are), as the vector
+  // loops read them: tested all at once against each obstacle's box (obstacle_boxes) and then in
+  // closed form (spheres_hit()), when there are few enough obstacles; the other links go through
+  // each().
+  struct Spheres : sphere_kernels::SphereSet {
     std::vector<Aabb> obstacle_boxes;  // grown by the largest radius and kBoundsSlack
-    std::vector<sphere_kernels::ShapeForm> forms;
-    bool only = false;  // every link is a sphere
-    bool active() const noexcept { return !point.empty(); }
+    bool only = false;                 // every link is a sphere
   } spheres;
 };
 
@@ -149,24 +140,15 @@ FclChecker::FclChecker(const World& world) : impl_(std::make_unique<Impl>()) {
   }
   impl_->all_spheres = !world.capsules.empty() && std::all_of(world.capsules.begin(), world.capsules.end(),
                                                                [](const LinkCapsule& c) { return c.a == c.b; });
-  if (!world.obstacles.empty() && world.obstacles.size() <= kSphereLoopObstacles) {
-    Impl::Spheres& spheres = impl_->spheres;
-    for (std::size_t l = 0; l < world.capsules.size(); ++l)
-      if (const LinkCapsule& c = world.capsules[l]; c.a == c.b) {
-        spheres.point.push_back(static_cast<std::uint32_t>(c.a));
-        spheres.radius.push_back(c.radius);
-        spheres.link.push_back(l);
-      }
-    if (spheres.point.size() > kMaxArmPoints) spheres = {};  // more than a robot has: each link on its own
-    if (spheres.active()) {
-      const double reach = *std::max_element(spheres.radius.begin(), spheres.radius.end()) + kBoundsSlack;
-      for (const Obstacle& obstacle : world.obstacles) {
-        const Aabb box = obstacle_bounds(obstacle);
-        spheres.obstacle_boxes.push_back({box.lo.array() - reach, box.hi.array() + reach});
-        spheres.forms.push_back(sphere_kernels::shape_form(obstacle));
-      }
-      spheres.only = spheres.point.size() == world.capsules.size();
+  Impl::Spheres& spheres = impl_->spheres;
+  static_cast<sphere_kernels::SphereSet&>(spheres) = sphere_kernels::SphereSet(world.capsules, world.obstacles);
+  if (spheres.active()) {
+    const double reach = *std::max_element(spheres.radius.begin(), spheres.radius.end()) + kBoundsSlack;
+    for (const Obstacle& obstacle : world.obstacles) {
+      const Aabb box = obstacle_bounds(obstacle);
+      spheres.obstacle_boxes.push_back({box.lo.array() - reach, box.hi.array() + reach});
     }
+    spheres.only = spheres.point.size() == world.capsules.size();
   }
 }
 
@@ -228,7 +210,7 @@ bool FclChecker::link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle, d
   // clearance <= 0 to the bit, at a small part of GJK's cost (its setup alone is most of a test).
   if (a == b) return signed_distance(impl_->shapes[obstacle], a) - radius <= 0.0;
   // Apart by more than FCL's tolerances and the rounding of the link's placement (both far below a
-  // micrometre): its test could only say no, and costs some ten times the closed-form bound.
+  // micrometre): its test could only say no, and costs about seven times the closed-form bound.
   constexpr double kApart = 1e-3;  // mm
   if (segment_distance_lower_bound(impl_->shapes[obstacle], a, b) - radius > kApart) return false;
   LinkObject& link = link_object(a, b, radius);
@@ -291,10 +273,7 @@ void FclChecker::sphere_distances(std::span<const Vec3> arm, std::span<double> l
     std::copy_n(last.least.begin(), count, least.begin());
     return;
   }
-  std::fill(least.begin(), least.begin() + static_cast<std::ptrdiff_t>(count), std::numeric_limits<double>::infinity());
-  const auto& kernels = sphere_kernels::kernels();
-  for (const sphere_kernels::ShapeForm& form : spheres.forms)
-    kernels.lower_distance(c.x.data(), c.y.data(), c.z.data(), spheres.radius.data(), count, form, least.data());
+  spheres.least(c, least.data());
   if (!remember) return;
   last.checker = impl_->id;
   std::copy_n(c.x.begin(), count, last.c.x.begin());
@@ -378,7 +357,7 @@ PoseClearance FclChecker::clearance(std::span<const Vec3> arm) const {
   // (segment_distance()'s values, to the bit), and the obstacle of the nearest one found after.
   const Impl::Spheres& spheres = impl_->spheres;
   alignas(64) std::array<double, kMaxArmPoints> least;
-  SphereCursor sphere{spheres.link};
+  SphereCursor sphere{spheres.capsule};
   std::size_t nearest_sphere = SIZE_MAX;
   if (spheres.active()) sphere_distances(arm, least, true);
   PoseClearance best;
@@ -432,7 +411,7 @@ PoseClearance FclChecker::clearance_below(std::span<const Vec3> arm, double cuto
   // is.
   const Impl::Spheres& spheres = impl_->spheres;
   alignas(64) std::array<double, kMaxArmPoints> least;
-  SphereCursor sphere{spheres.link};
+  SphereCursor sphere{spheres.capsule};
   std::size_t nearest_sphere = SIZE_MAX;
   if (spheres.active()) sphere_distances(arm, least, false);
   PoseClearance best;
@@ -481,7 +460,7 @@ double FclChecker::time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds&
   // each link's step in the ArmLinks order as below.
   const Impl::Spheres& spheres = impl_->spheres;
   alignas(64) std::array<double, kMaxArmPoints> least;
-  SphereCursor sphere{spheres.link};
+  SphereCursor sphere{spheres.capsule};
   if (spheres.active()) sphere_distances(arm, least, false);
   impl_->links.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t g) {
     const std::size_t k = sphere.at(link);

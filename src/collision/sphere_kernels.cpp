@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sextic/support/overloaded.hpp"
 #include "support/vector_versions.hpp"
@@ -37,6 +38,29 @@ ShapeForm shape_form(const Obstacle& obstacle) {
              },
              obstacle);
   return form;
+}
+
+SphereSet::SphereSet(std::span<const LinkCapsule> capsules, std::span<const Obstacle> obstacles) {
+  if (obstacles.empty() || obstacles.size() > kMaxObstacles) return;
+  for (std::size_t l = 0; l < capsules.size(); ++l)
+    if (const LinkCapsule& c = capsules[l]; c.a == c.b) {
+      point.push_back(static_cast<std::uint32_t>(c.a));
+      radius.push_back(c.radius);
+      capsule.push_back(l);
+    }
+  if (point.size() > kMaxArmPoints) {  // more than a robot has: each capsule on its own
+    *this = {};
+    return;
+  }
+  if (active())
+    for (const Obstacle& obstacle : obstacles) forms.push_back(shape_form(obstacle));
+}
+
+void SphereSet::least(const Centres& c, double* out) const {
+  std::fill_n(out, point.size(), std::numeric_limits<double>::infinity());
+  const Kernels& loops = kernels();
+  for (const ShapeForm& form : forms)
+    loops.lower_distance(c.x.data(), c.y.data(), c.z.data(), radius.data(), point.size(), form, out);
 }
 
 namespace {

@@ -10,8 +10,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "sextic/model/aabb.hpp"
+#include "sextic/model/link_geometry.hpp"
 #include "sextic/model/obstacle.hpp"
 #include "sextic/model/robot.hpp"
 #include "sextic/support/instruction_set.hpp"
@@ -65,6 +67,24 @@ struct Centres {
     static_assert(sizeof(Vec3) == 3 * sizeof(double), "arm points are three packed coordinates");
     return kernels().gather(arm.data()->data(), point.data(), point.size(), x.data(), y.data(), z.data());
   }
+};
+
+// A robot's spheres (capsules whose two ends are one arm point) among a fixed set of obstacles, as
+// the loops read them. Empty without obstacles, with more than kMaxObstacles (one obstacle-tree query
+// per sphere then visits fewer; chosen, not measured beyond the MotionBenchMaker scenes' 7 to 21), or
+// with more spheres than a robot has arm points.
+struct SphereSet {
+  static constexpr std::size_t kMaxObstacles = 64;
+  std::vector<std::uint32_t> point;  // each sphere's centre, an arm point
+  std::vector<double> radius;
+  std::vector<std::size_t> capsule;  // its index among the capsules
+  std::vector<ShapeForm> forms;      // per obstacle
+
+  SphereSet() = default;
+  SphereSet(std::span<const LinkCapsule> capsules, std::span<const Obstacle> obstacles);
+  bool active() const noexcept { return !point.empty(); }
+  // out[k] = min over the obstacles of signed_distance(obstacle, centre k) - radius[k].
+  void least(const Centres& c, double* out) const;
 };
 
 }  // namespace sextic::sphere_kernels

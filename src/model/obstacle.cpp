@@ -348,7 +348,10 @@ SegmentDistance closest_on_segment(const Obstacle& obstacle, const Vec3& a, cons
 double segment_distance_lower_bound(const Obstacle& obstacle, const Vec3& a, const Vec3& b) {
   if (const auto* c = std::get_if<Cylinder>(&obstacle)) {
     const Vec3 half_axis = (0.5 * c->length) * c->rotation.col(2);
-    return segment_pair_distance(a, b, c->center - half_axis, c->center + half_axis).distance - c->radius;
+    // segment_pair_distance() takes segments within 1e-6 rad of parallel for parallel, which can put
+    // its value above their distance by up to 1e-6 of their lengths.
+    const double slack = 1e-6 * ((b - a).norm() + c->length);
+    return segment_pair_distance(a, b, c->center - half_axis, c->center + half_axis).distance - c->radius - slack;
   }
   return on_segment(obstacle, a, b, 0.0).distance;  // closed form, the tolerance unused
 }

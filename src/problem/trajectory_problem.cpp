@@ -51,27 +51,10 @@ const Scenario& checked(const Scenario& s) {
 
 }  // namespace
 
-// Each sphere's least distance to the obstacles at a pose, many spheres per instruction: the values
-// of exact_pose()'s scan, to the bit (sphere_kernels: signed_distance()'s expression, in its order).
-struct TrajectoryProblem::SphereDistances {
-  // Above this many obstacles the scan's obstacle tree visits fewer (as in the fcl checker).
-  static constexpr std::size_t kMaxObstacles = 64;
-  std::vector<std::uint32_t> point;  // per sphere: its centre's arm point
-  std::vector<double> radius;
-  std::vector<std::size_t> sphere;  // per capsule: its sphere, or SIZE_MAX
-  std::vector<sphere_kernels::ShapeForm> forms;
-
-  // least[k] = min over obstacles o of signed_distance(o, centre k) - radius[k]; false (and nothing
-  // written) when a centre is not finite.
-  bool least(std::span<const Vec3> arm, double* out) const {
-    sphere_kernels::Centres c;
-    if (!c.gather(arm, point)) return false;
-    std::fill_n(out, point.size(), std::numeric_limits<double>::infinity());
-    const auto& kernels = sphere_kernels::kernels();
-    for (const sphere_kernels::ShapeForm& form : forms)
-      kernels.lower_distance(c.x.data(), c.y.data(), c.z.data(), radius.data(), point.size(), form, out);
-    return true;
-  }
+// The sphere capsules among the obstacles, for the vector loops: each sphere's least distance at a
+// pose, exact_pose()'s values to the bit (signed_distance()'s expression, in its order).
+struct TrajectoryProblem::SphereDistances : sphere_kernels::SphereSet {
+  using SphereSet::SphereSet;
 };
 
 TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<CollisionChecker> checker)
@@ -151,17 +134,8 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
         std::count_if(position_limits_.begin(), position_limits_.end(), [](const auto& l) { return l.has_value(); }));
   for (const Obstacle& o : scenario_.obstacles) obstacle_bounds_.push_back(obstacle_bounds(o));
   obstacle_tree_ = ObstacleTree(obstacle_bounds_);
-  if (!scenario_.obstacles.empty() && scenario_.obstacles.size() <= SphereDistances::kMaxObstacles) {
-    auto spheres = std::make_shared<SphereDistances>();
-    for (const LinkCapsule& c : capsules_) {
-      spheres->sphere.push_back(c.a == c.b ? spheres->point.size() : SIZE_MAX);
-      if (c.a != c.b) continue;
-      spheres->point.push_back(static_cast<std::uint32_t>(c.a));
-      spheres->radius.push_back(c.radius);
-    }
-    for (const Obstacle& o : scenario_.obstacles) spheres->forms.push_back(sphere_kernels::shape_form(o));
-    if (!spheres->point.empty() && spheres->point.size() <= kMaxArmPoints) sphere_distances_ = std::move(spheres);
-  }
+  if (auto spheres = std::make_shared<SphereDistances>(capsules_, scenario_.obstacles); spheres->active())
+    sphere_distances_ = std::move(spheres);
 }
 
 bool TrajectoryProblem::position_within(std::span<const double> x, std::size_t j, const PolynomialExtremum& m) const {
@@ -428,15 +402,19 @@ double TrajectoryProblem::constraints(std::span<const double> g, std::span<doubl
 void TrajectoryProblem::exact_pose(std::span<const Vec3> arm, std::size_t k, double t, ExactClosest& closest) const {
   const Scenario& s = scenario_;
   ExactApproach& o = closest.obstacles;
+  // Each sphere's least distance (none for a centre that is not finite: then every capsule is scanned).
   alignas(64) std::array<double, kMaxArmPoints> sphere_least;
-  const bool spheres = sphere_distances_ && sphere_distances_->least(arm, sphere_least.data());
+  sphere_kernels::Centres centres;
+  const bool spheres = sphere_distances_ && centres.gather(arm, sphere_distances_->point);
+  if (spheres) sphere_distances_->least(centres, sphere_least.data());
+  std::size_t next_sphere = 0;  // the spheres are in the capsules' order
   for (std::size_t i = 0; i < capsules_.size(); ++i) {
     const LinkCapsule& capsule = capsules_[i];
     // A sphere none of whose distances is below the least so far changes nothing (the scan keeps
     // only a strictly nearer one): it is passed over; the others are scanned as before.
-    if (const std::size_t sphere = spheres ? sphere_distances_->sphere[i] : SIZE_MAX;
-        sphere != SIZE_MAX && !(sphere_least[sphere] < o.distance))
-      continue;
+    if (spheres && next_sphere < sphere_distances_->capsule.size() && sphere_distances_->capsule[next_sphere] == i) {
+      if (const double least = sphere_least[next_sphere++]; !(least < o.distance)) continue;
+    }
     const Vec3 &a = arm[capsule.a], &b = arm[capsule.b];
     auto measure = [&](std::size_t j) {
       const double d = segment_signed_distance(s.obstacles[j], a, b, 1e-6) - capsule.radius;

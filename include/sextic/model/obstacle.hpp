@@ -73,8 +73,9 @@ SegmentDistanceGradient segment_distance_gradient(const Obstacle& obstacle, cons
 SegmentDistance closest_on_segment(const Obstacle& obstacle, const Vec3& a, const Vec3& b, double tolerance = 1e-9);
 
 // A lower bound on the distance from the segment [a, b] to the shape, at most 0 where they meet, in
-// closed form: exact for spheres and boxes, for a cylinder the distance to the capsule of its radius
-// around its axis (which holds it). A filter before costlier exact tests.
+// closed form: exact for spheres and boxes; for a cylinder the distance to the capsule of its radius
+// around its axis (which holds it), less 1e-6 of both lengths (segment_pair_distance()'s allowance
+// for nearly parallel segments). A filter before costlier exact tests.
 double segment_distance_lower_bound(const Obstacle& obstacle, const Vec3& a, const Vec3& b);
 
 }  // namespace sextic

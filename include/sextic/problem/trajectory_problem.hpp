@@ -335,8 +335,9 @@ class TrajectoryProblem final : public Problem, public SmoothTerms, public Joint
   std::size_t position_terms_ = 0;                             // joints whose position limit is checked over the motion
   std::vector<Aabb> obstacle_bounds_;                          // per obstacle
   ObstacleTree obstacle_tree_;                                 // over obstacle_bounds_
-  // The sphere capsules' (both ends one arm point) least distances to the obstacles in vector loops,
-  // for exact_pose() (trajectory_problem.cpp); null without spheres or obstacles.
+  // The sphere capsules (both ends one arm point) among the obstacles, for exact_pose()'s vector
+  // loops (trajectory_problem.cpp); null where the loops take none (no sphere, no obstacle, or more
+  // than they take: sphere_kernels::SphereSet).
   struct SphereDistances;
   std::shared_ptr<const SphereDistances> sphere_distances_;
   mutable std::atomic<std::int64_t> count_{0};

@@ -222,13 +222,7 @@ bool FclChecker::link_hits(const Vec3& a, const Vec3& b, std::size_t obstacle, d
 }
 
 namespace {
-// Walks the spheres along ArmLinks::each(): at(link) is the sphere's index when `link` is the next
-// sphere (they are in the links' order), else SIZE_MAX.
-struct SphereCursor {
-  std::span<const std::size_t> links;
-  std::size_t next = 0;
-  std::size_t at(std::size_t link) noexcept { return next < links.size() && links[next] == link ? next++ : SIZE_MAX; }
-};
+using sphere_kernels::SphereCursor;
 using sphere_kernels::Centres;
 void gather_centres(std::span<const Vec3> arm, std::span<const std::uint32_t> point, Centres& out) {
   if (!out.gather(arm, point)) throw std::invalid_argument("an arm point is not finite; the fcl checker cannot test it");

@@ -87,4 +87,13 @@ struct SphereSet {
   void least(const Centres& c, double* out) const;
 };
 
+// Walks the spheres along the capsules (or ArmLinks::each()'s links, in the same order): at(l) is
+// the sphere's index when capsule l is the next sphere (SphereSet::capsule is in that order), else
+// SIZE_MAX.
+struct SphereCursor {
+  std::span<const std::size_t> capsules;
+  std::size_t next = 0;
+  std::size_t at(std::size_t l) noexcept { return next < capsules.size() && capsules[next] == l ? next++ : SIZE_MAX; }
+};
+
 }  // namespace sextic::sphere_kernels

@@ -407,14 +407,13 @@ void TrajectoryProblem::exact_pose(std::span<const Vec3> arm, std::size_t k, dou
   sphere_kernels::Centres centres;
   const bool spheres = sphere_distances_ && centres.gather(arm, sphere_distances_->point);
   if (spheres) sphere_distances_->least(centres, sphere_least.data());
-  std::size_t next_sphere = 0;  // the spheres are in the capsules' order
+  sphere_kernels::SphereCursor sphere{spheres ? std::span<const std::size_t>(sphere_distances_->capsule)
+                                               : std::span<const std::size_t>()};
   for (std::size_t i = 0; i < capsules_.size(); ++i) {
     const LinkCapsule& capsule = capsules_[i];
     // A sphere none of whose distances is below the least so far changes nothing (the scan keeps
     // only a strictly nearer one): it is passed over; the others are scanned as before.
-    if (spheres && next_sphere < sphere_distances_->capsule.size() && sphere_distances_->capsule[next_sphere] == i) {
-      if (const double least = sphere_least[next_sphere++]; !(least < o.distance)) continue;
-    }
+    if (const std::size_t at = sphere.at(i); at != SIZE_MAX && !(sphere_least[at] < o.distance)) continue;
     const Vec3 &a = arm[capsule.a], &b = arm[capsule.b];
     auto measure = [&](std::size_t j) {
       const double d = segment_signed_distance(s.obstacles[j], a, b, 1e-6) - capsule.radius;

@@ -33,7 +33,10 @@ option(SEXTIC_WITH_URDF "Build the URDF robot reader (urdfdom)" ON)
 option(SEXTIC_WITH_OMPL "Build the OMPL planner back end (RRTConnect, RRTstar, BITstar, PRM, ...)" ON)
 if(SEXTIC_WITH_URDF)
   find_package(urdfdom REQUIRED)
-  find_package(tinyxml2 REQUIRED)
+  find_package(tinyxml2 REQUIRED)  # the SRDF reader
+  # TinyXML 1, the XML reader urdfdom itself uses: the URDF's joint graph is checked on the same tree.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 endif()
 if(SEXTIC_WITH_FCL)
   find_package(fcl 0.7 REQUIRED)

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config ccache
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev catch2
-  libnlopt-cxx-dev libnlopt-dev coinor-libipopt-dev libfcl-dev libccd-dev libpagmo-dev liburdfdom-dev libtinyxml2-dev
+  libnlopt-cxx-dev libnlopt-dev coinor-libipopt-dev libfcl-dev libccd-dev libpagmo-dev liburdfdom-dev libtinyxml-dev libtinyxml2-dev
   libbenchmark-dev valgrind python3 python3-matplotlib python3-numpy
   python3-dev pybind11-dev python3-scipy python3-pandas python3-pytest
   liborocos-kdl-dev libkdl-parser-dev

@@ -123,7 +123,8 @@ if(SEXTIC_WITH_OMPL)
 endif()
 if(SEXTIC_WITH_URDF)
   sextic_library(sextic_urdf urdf config/urdf_robot.cpp config/srdf_reader.cpp)
-  target_link_libraries(sextic_urdf PUBLIC sextic_core PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
+  target_link_libraries(sextic_urdf PUBLIC sextic_core PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2
+                        PkgConfig::TINYXML)
 endif()
 
 set(SEXTIC_BACKEND_TARGETS "")

@@ -338,6 +338,28 @@ TEST_CASE("urdf: a DOCTYPE, a closed loop and a moving mimic joint are refused w
                               "base", "tool"),
                     Catch::Contains("form a closed loop of links") && Catch::Contains("'j1'") &&
                         Catch::Contains("'j2'") && Catch::Contains("is its own ancestor"));
+  // The same loops in XML that urdfdom's reader (TinyXML 1) accepts and a stricter one refuses: an
+  // unquoted attribute, "--" inside a comment. Checked on a stricter reader's tree, these reached
+  // urdfdom unchecked and the walk from the tip never ended (fuzz_urdf). j2 joining l2 to itself
+  // leaves l2 on the walk from the tool (the fuzzer's case); the cycle is l1 -> l2 -> l1.
+  for (const std::string& lenient : {std::string("<robot name=arm>"),
+                                     std::string("<!-- lenient -- XML -->\n<robot name=\"arm\">")}) {
+    INFO(lenient);
+    const auto loose = [&](const std::string& from, const std::string& to) {
+      std::string text = with(from, to);
+      const std::string robot = "<robot name=\"arm\">";
+      return text.replace(text.find(robot), robot.size(), lenient);
+    };
+    CHECK(load_urdf(write("lenient.urdf", loose("<robot", "<robot")), "base", "tool").dof() == 2);
+    CHECK_THROWS_WITH(load_urdf(write("lenient_self.urdf", loose("<parent link=\"l1\"/><child link=\"l2\"/>",
+                                                                 "<parent link=\"l2\"/><child link=\"l2\"/>")),
+                                "base", "tool"),
+                      Catch::Contains("joint 'j2' joins link 'l2' to itself: a closed loop"));
+    CHECK_THROWS_WITH(load_urdf(write("lenient_cycle.urdf", loose("<parent link=\"base\"/><child link=\"l1\"/>",
+                                                                  "<parent link=\"l2\"/><child link=\"l1\"/>")),
+                                "base", "tool"),
+                      Catch::Contains("form a closed loop of links") && Catch::Contains("is its own ancestor"));
+  }
   // j2 mimicking j1: not an independent variable.
   CHECK_THROWS_WITH(load_urdf(write("mimic.urdf", with("<limit velocity=\"2.5\" effort=\"10\"/></joint>",
                                                        "<limit velocity=\"2.5\" effort=\"10\"/><mimic joint=\"j1\"/></joint>")),

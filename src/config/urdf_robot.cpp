@@ -12,7 +12,7 @@
 #include <stdexcept>
 
 #include <console_bridge/console.h>
-#include <tinyxml2.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "config/input_file.hpp"
@@ -78,19 +78,23 @@ std::invalid_argument two_parents(const std::string& file, const std::string& li
 // The joint graph, read from the XML before urdfdom builds its tree: a joint that joins a link to
 // itself, a link that is the child of two joints, or a cycle of links closes a loop, which a serial
 // chain cannot have (and urdfdom's tree of shared pointers would then never be freed: found by
-// fuzz_urdf). Text that is not XML is left to urdfdom's own message.
+// fuzz_urdf). Read with TinyXML 1 exactly as urdfdom reads it (the same library, the text up to its
+// first NUL): a stricter reader (tinyxml2 refuses unquoted attributes and "--" in comments) let
+// such a file through to urdfdom unchecked, and the walk from the tip then never ended (fuzz_urdf
+// again). Text that is not XML is left to urdfdom's own message.
 void check_joint_graph(const std::string& text, const std::string& file) {
-  tinyxml2::XMLDocument doc;
-  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) return;
-  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  TiXmlDocument doc;
+  doc.Parse(text.c_str());
+  if (doc.Error()) return;
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (!robot) return;
-  const auto link_of = [](const tinyxml2::XMLElement* joint, const char* which) -> std::string {
-    const tinyxml2::XMLElement* e = joint->FirstChildElement(which);
+  const auto link_of = [](const TiXmlElement* joint, const char* which) -> std::string {
+    const TiXmlElement* e = joint->FirstChildElement(which);
     const char* name = e ? e->Attribute("link") : nullptr;
     return name ? name : "";
   };
   std::map<std::string, std::pair<std::string, std::string>> parent;  // child link -> (joint, parent link)
-  for (const tinyxml2::XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
     const std::string name = j->Attribute("name") ? j->Attribute("name") : "";
     const std::string from = link_of(j, "parent"), to = link_of(j, "child");
     if (from.empty() || to.empty()) continue;  // urdfdom says what is missing
@@ -141,9 +145,15 @@ UrdfRobot load_urdf_model(const std::filesystem::path& file, const std::string& 
   if (!model)
     throw std::invalid_argument("'" + file.string() + "' is not a valid URDF file" +
                                 (parse_error.empty() ? std::string() : " (urdfdom: " + parse_error + ")"));
-  // Again on urdfdom's model, for text its XML reader accepts and tinyxml2 did not (check_joint_graph).
+  // Again on urdfdom's model, and the walk below refuses a link it meets twice: check_joint_graph
+  // reads the same text with the same reader, and these keep a loop from hanging the walk if the
+  // two ever parted.
   std::map<std::string, std::string> parent_joint;
   for (const auto& [name, joint] : model->joints_) {
+    if (joint->parent_link_name == joint->child_link_name)
+      throw std::invalid_argument("URDF '" + file.string() + "': joint '" + name + "' joins link '" +
+                                  joint->child_link_name +
+                                  "' to itself: a closed loop, which a serial chain cannot have");
     const auto [it, inserted] = parent_joint.emplace(joint->child_link_name, name);
     if (!inserted) throw two_parents(file.string(), joint->child_link_name, it->second, name);
   }
@@ -154,7 +164,11 @@ UrdfRobot load_urdf_model(const std::filesystem::path& file, const std::string& 
   // From the tip up to the base, then reversed.
   std::vector<ChainJoint> joints;
   std::string link = tip_link;
+  std::set<std::string> walked;
   while (link != base_link) {
+    if (!walked.insert(link).second)
+      throw std::invalid_argument("URDF '" + file.string() + "': link '" + link +
+                                  "' is its own ancestor: a closed loop, which a serial chain cannot have");
     const urdf::LinkConstSharedPtr l = model->getLink(link);
     const urdf::JointConstSharedPtr j = l->parent_joint;
     if (!j)

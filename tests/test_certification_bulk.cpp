@@ -534,20 +534,13 @@ TEST_CASE("a positive time bound rules out contact, for the checkers that say so
 
 namespace {
 
-// A checker that forwards to another, counts its contact tests, and may decline the rule that a
-// positive time bound rules out contact, and a report's taking of the clearance's verdict for the
-// contact test: certification with and without the rules, side by side.
-class ContactTestCounter final : public CollisionChecker {
+// A checker that forwards every call to another, for the wrappers below to change a few.
+class Forwarding : public CollisionChecker {
  public:
-  // `rule`: the positive-bound rule; `clearance_rule`: the clearance's verdict when measuring.
-  ContactTestCounter(std::unique_ptr<CollisionChecker> inner, bool rule, bool clearance_rule)
-      : inner_(std::move(inner)), rule_(rule), clearance_rule_(clearance_rule) {}
+  explicit Forwarding(std::unique_ptr<CollisionChecker> inner) : inner_(std::move(inner)) {}
   std::string_view name() const noexcept override { return inner_->name(); }
   ClearanceMeasure measure() const noexcept override { return inner_->measure(); }
-  bool in_collision(std::span<const Vec3> arm) const override {
-    ++tests;
-    return inner_->in_collision(arm);
-  }
+  bool in_collision(std::span<const Vec3> arm) const override { return inner_->in_collision(arm); }
   PoseClearance clearance(std::span<const Vec3> arm) const override { return inner_->clearance(arm); }
   PoseClearance clearance_below(std::span<const Vec3> arm, double cutoff) const override {
     return inner_->clearance_below(arm, cutoff);
@@ -557,19 +550,37 @@ class ContactTestCounter final : public CollisionChecker {
   double time_lower_bound(std::span<const Vec3> arm, const LinkSpeeds& speeds) const override {
     return inner_->time_lower_bound(arm, speeds);
   }
-  bool time_bound_clears_contact() const override { return rule_ && inner_->time_bound_clears_contact(); }
-  bool clearance_decides_contact() const override {
-    return clearance_rule_ && inner_->clearance_decides_contact();
-  }
+  bool time_bound_clears_contact() const override { return inner_->time_bound_clears_contact(); }
+  bool clearance_decides_contact() const override { return inner_->clearance_decides_contact(); }
   double link_distance_lower_bound(std::size_t link, const Vec3& a, const Vec3& b) const override {
     return inner_->link_distance_lower_bound(link, a, b);
   }
   std::span<const Aabb> contact_bounds() const override { return inner_->contact_bounds(); }
   std::size_t first_collision(const ArmBatch& batch) const override { return inner_->first_collision(batch); }
+
+ protected:
+  std::unique_ptr<CollisionChecker> inner_;
+};
+
+// Counts its contact tests, and may decline the rule that a positive time bound rules out contact,
+// and a report's taking of the clearance's verdict for the contact test: certification with and
+// without the rules, side by side.
+class ContactTestCounter final : public Forwarding {
+ public:
+  // `rule`: the positive-bound rule; `clearance_rule`: the clearance's verdict when measuring.
+  ContactTestCounter(std::unique_ptr<CollisionChecker> inner, bool rule, bool clearance_rule)
+      : Forwarding(std::move(inner)), rule_(rule), clearance_rule_(clearance_rule) {}
+  bool in_collision(std::span<const Vec3> arm) const override {
+    ++tests;
+    return inner_->in_collision(arm);
+  }
+  bool time_bound_clears_contact() const override { return rule_ && inner_->time_bound_clears_contact(); }
+  bool clearance_decides_contact() const override {
+    return clearance_rule_ && inner_->clearance_decides_contact();
+  }
   mutable std::size_t tests = 0;
 
  private:
-  std::unique_ptr<CollisionChecker> inner_;
   bool rule_, clearance_rule_;
 };
 
@@ -678,4 +689,187 @@ TEST_CASE("certification with the positive-bound rule gives what it gives withou
     spared += spared_bulk;
   }
   CHECK(spared > 100);
+}
+
+namespace {
+
+// Counts the poses whose clearance it is asked for; `full`: measures every one in full
+// (clearance_below() is clearance(), and no pose has a lower bound), as reports did before they
+// skipped what cannot come below the least so far; else clearance_below() says no more than its
+// contract: a clearance not below the cutoff comes back as +inf, with no pair.
+class PoseCounter final : public Forwarding {
+ public:
+  PoseCounter(std::unique_ptr<CollisionChecker> inner, bool full) : Forwarding(std::move(inner)), full_(full) {}
+  PoseClearance clearance(std::span<const Vec3> arm) const override {
+    ++poses;
+    return inner_->clearance(arm);
+  }
+  PoseClearance clearance_below(std::span<const Vec3> arm, double cutoff) const override {
+    ++poses;
+    ++below_calls;
+    if (full_) return inner_->clearance(arm);
+    const PoseClearance below = inner_->clearance_below(arm, cutoff);
+    if (below.clearance < cutoff) return below;
+    ++above;
+    return {};
+  }
+  double clearance_lower_bound(std::span<const Vec3> arm) const override {
+    return full_ ? -std::numeric_limits<double>::infinity() : inner_->clearance_lower_bound(arm);
+  }
+  // Poses asked for, of them found not below the cutoff, and the calls of clearance_below().
+  mutable std::size_t poses = 0, above = 0, below_calls = 0;
+
+ private:
+  bool full_;
+};
+
+bool same_bits(double x, double y) { return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y); }
+
+}  // namespace
+
+TEST_CASE("a report that skips what cannot come below the least so far reports what measuring every pose does") {
+  // evaluate() measures at each sample only the pairs that could come below the least so far, and
+  // its certification's measuring pass the same out of contact (refine() measuring in full the
+  // values it uses beside a contact). The checker here says no more than clearance_below()'s
+  // contract (a value not below the cutoff comes back as +inf, with no pair). Against the same problem
+  // measuring every pair of every pose: the whole report to the bit, the least clearance's time and
+  // pair, the first collision's, the certification's deepest point, checked times (one clearance
+  // asked for at each: values measured again in full are not checked times) and note, on the
+  // paper scenario, 3 and 24 random boxes, spheres and cylinders (with a 0.5 and a 20 mm
+  // tolerance), the capsule Panda in its shelf and the spherized Panda on table_pick_panda-0001 and
+  // bookshelf_thin_panda-0001, at random G (free and in contact), with every checker.
+  struct Case {
+    Scenario scenario;
+    double spread;  // of x around 0, as a share of each bound's range
+    int trials = 10;
+    std::vector<double> fixed;  // a first x, when given
+  };
+  std::vector<Case> cases{{paper_scenario(), 0.25, 10, {}}};
+  for (const int count : {3, 24}) {
+    Scenario s = paper_scenario();
+    s.name = std::to_string(count) + " random obstacles";
+    std::mt19937_64 rng(static_cast<std::uint64_t>(count));
+    std::uniform_real_distribution<double> where(-600.0, 600.0), size(30.0, 200.0), angle(-3.0, 3.0);
+    s.obstacles.clear();
+    for (int i = 0; i < count; ++i) {
+      const Vec3 c(where(rng), where(rng), 300.0 + where(rng) / 2);
+      const Mat3 r = rotation_from_rpy(angle(rng), angle(rng), angle(rng));
+      if (i % 3 == 0)
+        s.obstacles.push_back(Box{c, Vec3(size(rng), size(rng), size(rng)), r});
+      else if (i % 3 == 1)
+        s.obstacles.push_back(Sphere{c, size(rng) / 2});
+      else
+        s.obstacles.push_back(Cylinder{c, size(rng) / 4, size(rng), r});
+    }
+    cases.push_back({s, 1.0, 10, {}});
+    // Coarse steps (a 20 mm tolerance): a check just before a contact may then lie above the least
+    // so far, a value refine() must measure in full.
+    s.name += ", 20 mm tolerance";
+    s.certify_tolerance = 20.0;
+    cases.push_back({s, 1.0, 40, {}});
+  }
+  if (sextic_test::has_backend("fcl") && sextic_test::has_backend("urdf")) {
+    cases.push_back(
+        {load_scenario(std::filesystem::path(SEXTIC_SOURCE_DIR) / "configs/panda_shelf_capsules.yaml"), 0.3, 10, {}});
+    cases.push_back({panda_problem("table_pick_panda-0001"), 0.05, 10, {}});
+    // The final point of an OMPL RRTConnect + BOBYQA chain on bookshelf_thin_panda-0001, in contact,
+    // where checked times beside its contacts are found not below the least so far and are measured
+    // in full again (their poses are not checked times: the number of steps does not change).
+    cases.push_back({panda_problem("bookshelf_thin_panda-0001"), 0.05, 2,
+                     {-0.16986581750875995,  -0.08793427366612327,  -0.37010744161368336, 0.1686854296418545,
+                      -0.06746130164488129,  0.10045516503099972,   -0.0008204741349207012, 0.11963303496151223,
+                      0.15158380531410298,   0.30435204229774904,   0.437036520379122,     0.6037416150596062,
+                      0.4576980039058931,    0.3514791921833833,    0.26257787170038416,   0.19664543876709217,
+                      -0.10217276316096768,  -0.1510657705477101,   -0.2528665563786534,   -0.26152655501494504,
+                      -0.13159565909862803,  -0.08046881584070675,  0.006944953623048811,  0.0887117575853793,
+                      0.02606390935901537,   -0.026024255913350558, 0.10695161810876552,   -0.07974980473403903,
+                      0.05741509386976329,   -0.030081955740742572, -8.533372643082515e-05, -0.03253833375874038,
+                      0.16362838015282133,   0.2880677776184415,    0.45825459503681554,   0.49597356775782764,
+                      0.4278566483772863,    0.3369105166917672,    0.25887273416825085,   0.21908188748716562,
+                      0.19161384555557248,   0.27113707198686576,   0.5109646335551439,    0.39609778179937916,
+                      0.43469272229538447,   0.252275725585025,     0.1939099056431859,    0.09441603377651564,
+                      -0.33757531435264543,  -0.45386210436953167,  -0.3470863538181055,   -0.6141300977769175,
+                      -0.5654757028843749,   -0.26020317399419035,  -0.18433061179545795,  0.12307320141765299,
+                      2.869370468030402}});
+  }
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int contact = 0, refined = 0;
+  std::size_t above = 0, poses = 0;
+  for (Case& test : cases) {
+    Scenario& s = test.scenario;
+    std::vector<std::string> checkers{s.collision};
+    if (s.capsules.empty()) {
+      checkers = {"superquadric", "superquadric_conservative"};
+      if (sextic_test::has_backend("fcl")) checkers.push_back("fcl");
+    }
+    for (const std::string& name : checkers) {
+      s.collision = name;
+      const World world{s.obstacles, s.link_radius, s.capsules, s.self_pairs};
+      auto checker = [&](bool in_full) {
+        return std::make_unique<PoseCounter>(make_checker(name, world, s.collision_options, s.collision_where),
+                                             in_full);
+      };
+      auto full_checker = checker(true), pruned_checker = checker(false);
+      const PoseCounter& full_count = *full_checker;
+      const PoseCounter& pruned_count = *pruned_checker;
+      const TrajectoryProblem full(s, std::move(full_checker)), pruned(s, std::move(pruned_checker));
+      // A quarter under AddressSanitizer (about 15 times slower).
+      for (int trial = 0, trials = sextic_test::under_asan() ? test.trials / 4 : test.trials; trial < trials;
+           ++trial) {
+        std::vector<double> x(full.dimension());
+        for (std::size_t k = 0; k < x.size(); ++k) {
+          const double middle = 0.5 * (full.lower()[k] + full.upper()[k]);
+          x[k] = std::clamp(middle + 0.5 * test.spread * (full.upper()[k] - full.lower()[k]) * unit(rng),
+                            full.lower()[k], full.upper()[k]);
+        }
+        if (trial == 0 && !test.fixed.empty()) x = test.fixed;
+        const Evaluation a = full.evaluate(x), b = pruned.evaluate(x);
+        INFO(s.name << ", " << name << ", trial " << trial);
+        CHECK(same_bits(a.min_clearance, b.min_clearance));
+        CHECK(same_bits(a.min_clearance_time, b.min_clearance_time));
+        CHECK(a.min_clearance_link == b.min_clearance_link);
+        CHECK(a.min_clearance_obstacle == b.min_clearance_obstacle);
+        CHECK(a.min_clearance_other_link == b.min_clearance_other_link);
+        CHECK(same_bits(a.min_distance, b.min_distance));
+        REQUIRE(a.first_collision.has_value() == b.first_collision.has_value());
+        if (a.first_collision) {
+          CHECK(a.first_collision->sample == b.first_collision->sample);
+          CHECK(a.first_collision->link == b.first_collision->link);
+          CHECK(a.first_collision->obstacle == b.first_collision->obstacle);
+          CHECK(a.first_collision->other_link == b.first_collision->other_link);
+        }
+        const Certification &ca = a.certification, &cb = b.certification;
+        CHECK(ca.collision_free == cb.collision_free);
+        CHECK(same_bits(ca.min_clearance, cb.min_clearance));
+        CHECK(same_bits(ca.min_clearance_time, cb.min_clearance_time));
+        REQUIRE(ca.first_contact_time.has_value() == cb.first_contact_time.has_value());
+        if (ca.first_contact_time) CHECK(same_bits(*ca.first_contact_time, *cb.first_contact_time));
+        CHECK(ca.steps == cb.steps);
+        CHECK(ca.note == cb.note);
+        CHECK(a.feasible == b.feasible);
+        CHECK(same_bits(a.fitness, b.fitness));
+        CHECK(same_bits(a.violation, b.violation));
+        // The measuring pass asks once per checked time; the values it measures again in full are
+        // not checked times.
+        const std::size_t calls = pruned_count.below_calls;
+        const Certification measured = pruned.certify(x, true);
+        CHECK(pruned_count.below_calls - calls == measured.steps);
+        CHECK(measured.steps == cb.steps);
+        CHECK(full.certify(x, true).steps == ca.steps);  // (and the poses asked for stay the same)
+        contact += a.first_collision.has_value() || !ca.collision_free;
+        refined += ca.min_clearance < 0.0;
+      }
+      // The same poses asked for, and some found not below the least so far (the contract's path).
+      INFO(s.name << ", " << name << ": " << pruned_count.above << " of " << pruned_count.poses
+                  << " poses not below the cutoff");
+      CHECK(pruned_count.poses == full_count.poses);
+      CHECK(pruned_count.above > 0);
+      above += pruned_count.above;
+      poses += pruned_count.poses;
+    }
+  }
+  CHECK(contact > 20);
+  CHECK(refined > 10);
+  CHECK(above > poses / 5);
 }

@@ -97,6 +97,58 @@ TEST_CASE("superquadric: clearance sign matches the hit test, and the link radiu
   }
 }
 
+TEST_CASE("superquadric: beside a box's face the clearance lower bound is the clearance, nearly") {
+  // Beside the face across a box's shortest half-extent r (inflated by the link radius) the bound
+  // r (m - 1) (m: the largest over the axes of the least |u_k| along the segment) is the distance
+  // to the face. The first-order clearance is exactly that distance where the segment's nearest
+  // point is on the shortest axis (there grad F is that axis over r), and exceeds it elsewhere only
+  // by the rounding of the face's edges (the box is a superquadric of high exponent). Links
+  // parallel to that face, 1 um to 100 mm from it, boxes rotated at random: centred on the axis,
+  // the bound below the clearance by no more than its rounding margin (1e-9 (1 + |bound|) mm);
+  // anywhere over the middle of the face, below it, and from 1 mm within 10 % of it (the bound from
+  // the circumscribed ball is -R there).
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), size(20.0, 300.0);
+  constexpr double kRadius = 10.0;
+  int checked = 0;
+  for (int t = 0; t < 300; ++t) {
+    const Vec3 centre(300 * unit(rng), 300 * unit(rng), 300 * unit(rng));
+    const Mat3 r = rotation_from_rpy(3 * unit(rng), 3 * unit(rng), 3 * unit(rng));
+    const Vec3 full(size(rng), size(rng), size(rng));
+    const SuperquadricChecker checker(World{{Box{centre, full, r}}, kRadius});
+    const Vec3 half = full / 2 + Vec3::Constant(kRadius);
+    Eigen::Index shortest = 0;
+    half.minCoeff(&shortest);
+    const Eigen::Index along = (shortest + 1) % 3;
+    for (const double gap : {1e-3, 0.1, 1.0, 10.0, 100.0}) {
+      const double side = unit(rng) < 0.0 ? -1.0 : 1.0;
+      for (const bool centred : {true, false}) {
+        Vec3 ua = Vec3::Zero(), ub = Vec3::Zero();
+        if (centred) {
+          ua[along] = -0.5 * half[along];
+          ub[along] = 0.5 * half[along];
+        } else {
+          for (Eigen::Index k = 0; k < 3; ++k) {
+            ua[k] = 0.5 * half[k] * unit(rng);
+            ub[k] = 0.5 * half[k] * unit(rng);
+          }
+        }
+        ua[shortest] = ub[shortest] = side * (half[shortest] + gap);
+        const std::vector<Vec3> link{centre + r * ua, centre + r * ub};
+        const double bound = checker.clearance_lower_bound(link), exact = checker.clearance(link).clearance;
+        CAPTURE(t, gap, centred, half.transpose(), bound, exact);
+        CHECK(bound <= exact);
+        if (centred)
+          CHECK(bound >= exact - 2e-9 * (1.0 + exact));
+        else if (gap >= 1.0)  // nearer, the edges' rounding (a few um off the axis) is a large share
+          CHECK(bound >= 0.9 * exact);
+        ++checked;
+      }
+    }
+  }
+  CHECK(checked == 3000);
+}
+
 TEST_CASE("superquadric: the clearance lower bound is below the clearance, for every shape") {
   // The bound the exact smallest clearance over the samples (the constrained form's c[0]) prunes
   // poses and pairs with. Random segments against random boxes, spheres and cylinders, one at a time

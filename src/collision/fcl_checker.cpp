@@ -407,7 +407,8 @@ PoseClearance FclChecker::clearance_below(std::span<const Vec3> arm, double cuto
   alignas(64) std::array<double, kMaxArmPoints> least;
   SphereCursor sphere{spheres.capsule};
   std::size_t nearest_sphere = SIZE_MAX;
-  if (spheres.active()) sphere_distances(arm, least, false);
+  // Remembered, as clearance() does: a report's measuring steps ask for the time bound next.
+  if (spheres.active()) sphere_distances(arm, least, true);
   PoseClearance best;
   impl_->links.each(arm.size(), [&](std::size_t link, std::size_t i, std::size_t j, std::size_t g) {
     if (const std::size_t k = sphere.at(link); k != SIZE_MAX) {

@@ -264,8 +264,9 @@ PoseClearance SelfCollisionChecker::clearance(std::span<const Vec3> arm) const {
 }
 
 PoseClearance SelfCollisionChecker::clearance_below(std::span<const Vec3> arm, double cutoff) const {
+  // Neither part matters at or above the cutoff (the obstacles' value may then be above their least).
   const PoseClearance obstacles = inner_->clearance_below(arm, cutoff);
-  const PoseClearance self = self_clearance_below(arm, obstacles.clearance);
+  const PoseClearance self = self_clearance_below(arm, std::min(cutoff, obstacles.clearance));
   return self.clearance < obstacles.clearance ? self : obstacles;
 }
 

@@ -432,21 +432,31 @@ void keep_least(PoseClearance& best, double c, std::size_t link, std::size_t obs
 }  // namespace
 
 double SuperquadricChecker::pair_bound(const Vec3& a, const Vec3& b, const Shape& shape) {
-  // A lower bound on segment_clearance(a, b, shape) from the distance d between the segment and the
-  // shape's centre. Boxes and spheres (equal exponents): the clearance is the gauge's first-order
-  // distance (F - 1) / |grad F|, with F >= d / R and |grad F| <= 1 / r (r, R: in- and circumradius
-  // of the surface), so at least (r / R)(d - R) outside the circumscribed ball and at least -R
-  // anywhere. Cylinders: only the floor -max half that segment_clearance keeps. (The distance to the
-  // shape's box, used here before, is no such bound: the first-order clearance is below the distance.)
+  // A lower bound on segment_clearance(a, b, shape). Boxes and spheres (equal exponents): the
+  // clearance is the gauge's first-order distance (F - 1) / |grad F| at the segment's least F, with
+  // |grad F| <= 1 / r (r, R: in- and circumradius of the surface). So it is at least (r / R)(d - R)
+  // at distance d from the centre (F >= d / R), -R anywhere, and, the shape lying in the box of its
+  // half-extents (F >= max_k |u_k|, u the local point over the half-extents), r (m - 1) where m,
+  // the largest over the axes of the least |u_k| along the segment, is at least 1 (a link beside a
+  // face, which the first bound sees only from beyond the circumscribed ball). Cylinders: only the
+  // floor -max half that segment_clearance keeps. (The distance to the shape's box is no such
+  // bound: the first-order clearance is below the distance.)
   const bool uniform = shape.exponent[0] == shape.exponent[1] && shape.exponent[1] == shape.exponent[2];
   if (!uniform) return -shape.half.maxCoeff();
   const double r = shape.half.minCoeff();
-  const double R = shape.exponent[0] == 2 ? r : shape.half.norm();  // the sphere's gauge is exact
+  const bool round = shape.exponent[0] == 2;
+  const double R = round ? r : shape.half.norm();  // the sphere's gauge is exact
   const Vec3 ab = b - a;
   const double length2 = ab.squaredNorm();
   const double t = length2 > 0.0 ? std::clamp((shape.center - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
   const double d = (a + t * ab - shape.center).norm();
-  const double bound = d >= R ? (r / R) * (d - R) : -R;
+  double bound = d >= R ? (r / R) * (d - R) : -R;
+  if (!round) {
+    const Vec3 ua = (shape.to_local * (a - shape.center)).cwiseProduct(shape.inv_half);
+    const Vec3 ub = (shape.to_local * (b - shape.center)).cwiseProduct(shape.inv_half);
+    const double m = ua.cwiseMin(ub).cwiseMax(-ua.cwiseMax(ub)).maxCoeff();
+    if (m >= 1.0) bound = std::max(bound, r * (m - 1.0));
+  }
   return bound - 1e-9 * (1.0 + std::abs(bound));  // room for rounding in either value
 }
 

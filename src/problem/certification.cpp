@@ -105,9 +105,12 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
     c.note = "not certified: the arm moves too far for the tolerance (more than 2e6 checks)";
     return c;
   }
-  auto pose_at = [&](double t) {
+  auto place = [&](double t) {
     for (std::size_t j = 0; j < n; ++j) q[j] = motion.position(j, t);
     s.robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
+  };
+  auto pose_at = [&](double t) {  // a checked time
+    place(t);
     ++c.steps;
   };
 
@@ -153,8 +156,17 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
   // contact (inside one, a report measuring on steps further and refine() covers the gaps). False
   // at a contact. `from` is checked unless it was the last time checked.
   double last_checked = -1.0, last_depth = 0.0;
-  // Measuring: every checked time and its clearance, in time order, for refine().
-  thread_local std::vector<std::pair<double, double>> measured;
+  // Measuring: every checked time and its clearance, in time order, for refine(). Out of contact
+  // only a clearance below the least so far can change the report, so there the pairs that cannot
+  // come below it are not measured (clearance_below(), clearance() to the bit below its cutoff), and
+  // the value kept is then only known to be at least that least (`exact` false): refine(), which
+  // needs exact values only beside a contact, measures those it uses in full. Once a contact is
+  // seen, every pose is measured in full.
+  struct Measured {
+    double t, clearance;
+    bool exact;
+  };
+  thread_local std::vector<Measured> measured;
   measured.clear();
   // Measuring, a checker whose clearance decides contact to the bit needs no contact test.
   const bool clearance_decides = measure_clearance && checker_->clearance_decides_contact();
@@ -167,13 +179,14 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
     depth = 0.0;
     bool touching = false;
     if (measure_clearance) {
-      const PoseClearance pc = checker_->clearance(arm_view);
+      const double cutoff = c.min_clearance > 0.0 ? c.min_clearance : std::numeric_limits<double>::infinity();
+      const PoseClearance pc = checker_->clearance_below(arm_view, cutoff);
       if (pc.clearance < c.min_clearance) {
         c.min_clearance = pc.clearance;
         c.min_clearance_time = t;
       }
       depth = std::max(0.0, -pc.clearance);
-      measured.emplace_back(t, pc.clearance);
+      measured.push_back({t, pc.clearance, pc.clearance < cutoff || cutoff == std::numeric_limits<double>::infinity()});
       touching = pc.clearance <= 0.0;
     }
     // After the first contact the verdict and its time are settled (a report measures on).
@@ -200,10 +213,19 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
     thread_local std::vector<std::array<double, 4>> open;  // t_a, c_a, t_b, c_b
     open.clear();
     // (A clearance that is not a number bounds nothing: its intervals are left as checked.)
+    // A value not measured in full is at least a positive least, so above 0 as its exact value is:
+    // the same intervals open, and the values they use are then measured in full.
+    auto exact = [&](Measured& at) {
+      if (!at.exact) {
+        place(at.t);  // a time already checked: not a step
+        at = {at.t, checker_->clearance(arm_view).clearance, true};
+      }
+      return at.clearance;
+    };
     for (std::size_t i = measured.size(); i-- > 1;) {
-      const double ca = measured[i - 1].second, cb = measured[i].second;
+      const double ca = measured[i - 1].clearance, cb = measured[i].clearance;
       if ((ca < 0.0 || cb < 0.0) && !std::isnan(ca) && !std::isnan(cb))
-        open.push_back({measured[i - 1].first, ca, measured[i].first, cb});
+        open.push_back({measured[i - 1].t, exact(measured[i - 1]), measured[i].t, exact(measured[i])});
     }
     while (!open.empty()) {
       const auto [ta, ca, tb, cb] = open.back();
@@ -212,7 +234,7 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
       const double tm = 0.5 * (ta + tb);
       if (!(ta < tm && tm < tb)) continue;  // as fine as time can be split
       check(tm, false);
-      const double cm = measured.back().second;
+      const double cm = measured.back().clearance;
       if (std::isnan(cm)) continue;
       open.push_back({tm, cm, tb, cb});
       open.push_back({ta, ca, tm, cm});

@@ -516,8 +516,12 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
   auto time_of = [&](std::size_t k) { return motion_->sample_time(k, g); };
   PathMetrics path;
   walk_samples(g, path, [&](std::size_t k, std::span<const Vec3> arm) {
-    const PoseClearance c = checker_->clearance(arm);
-    if (c.clearance < e.min_clearance) {
+    // Only a pose strictly below the least so far changes the least, and below its cutoff
+    // clearance_below() is clearance() to the bit, its pair too: the pairs that cannot come below
+    // the least so far are not measured.
+    const double least = e.min_clearance;
+    const PoseClearance c = checker_->clearance_below(arm, least);
+    if (c.clearance < least) {
       e.min_clearance = c.clearance;
       e.min_clearance_time = time_of(k);
       e.min_clearance_link = c.link;
@@ -525,8 +529,10 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
       e.min_clearance_other_link = c.other_link;
     }
     exact_pose(arm, k, time_of(k), exact);
-    if (!e.first_collision && checker_->in_collision(arm))
-      e.first_collision = CollisionEvent{time_of(k), k, c.link, c.obstacle, c.other_link};
+    if (!e.first_collision && checker_->in_collision(arm)) {
+      const PoseClearance hit = c.clearance < least ? c : checker_->clearance(arm);
+      e.first_collision = CollisionEvent{time_of(k), k, hit.link, hit.obstacle, hit.other_link};
+    }
     return true;
   });
   e.min_distance = exact.distance();

@@ -103,9 +103,10 @@ class CollisionChecker {
   // in_collision() is true.
   virtual PoseClearance clearance(std::span<const Vec3> arm) const = 0;
 
-  // The same where it is below `cutoff`; pairs of link and obstacle that provably cannot come
-  // below it (by bounding spheres) may be skipped, and then the result is only known to be
-  // >= cutoff. For callers that want the minimum over many poses.
+  // The same where it is below `cutoff` (value and pair, to the bit: a report's least clearance
+  // relies on it); pairs of link and obstacle that provably cannot come below it may be skipped,
+  // and then the result is only known to be >= cutoff. For callers that want the minimum over
+  // many poses.
   virtual PoseClearance clearance_below(std::span<const Vec3> arm, double cutoff) const {
     (void)cutoff;
     return clearance(arm);

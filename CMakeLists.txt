@@ -34,9 +34,15 @@ option(SEXTIC_WITH_OMPL "Build the OMPL planner back end (RRTConnect, RRTstar, B
 if(SEXTIC_WITH_URDF)
   find_package(urdfdom REQUIRED)
   find_package(tinyxml2 REQUIRED)  # the SRDF reader
-  # TinyXML 1, the XML reader urdfdom itself uses: the URDF's joint graph is checked on the same tree.
+  # TinyXML 1, the XML reader urdfdom 3 itself uses: the URDF's joint graph is checked on the same
+  # tree (src/config/urdf_robot.cpp). urdfdom 4 reads with tinyxml2, so the check would read otherwise.
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+  pkg_check_modules(URDFDOM_PC QUIET urdfdom)
+  if(URDFDOM_PC_VERSION VERSION_GREATER_EQUAL 4)
+    message(FATAL_ERROR "urdfdom ${URDFDOM_PC_VERSION} reads URDF with tinyxml2; Sextic's joint-graph check "
+                        "reads it as urdfdom 3 does (TinyXML 1): use urdfdom 3 or -DSEXTIC_WITH_URDF=OFF")
+  endif()
 endif()
 if(SEXTIC_WITH_FCL)
   find_package(fcl 0.7 REQUIRED)

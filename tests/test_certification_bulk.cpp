@@ -815,8 +815,8 @@ TEST_CASE("a report that skips what cannot come below the least so far reports w
       const PoseCounter& pruned_count = *pruned_checker;
       const TrajectoryProblem full(s, std::move(full_checker)), pruned(s, std::move(pruned_checker));
       // A quarter under AddressSanitizer (about 15 times slower).
-      for (int trial = 0, trials = sextic_test::under_asan() ? test.trials / 4 : test.trials; trial < trials;
-           ++trial) {
+      const int trials = sextic_test::under_asan() ? std::max(1, test.trials / 4) : test.trials;
+      for (int trial = 0; trial < trials; ++trial) {
         std::vector<double> x(full.dimension());
         for (std::size_t k = 0; k < x.size(); ++k) {
           const double middle = 0.5 * (full.lower()[k] + full.upper()[k]);

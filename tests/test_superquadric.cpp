@@ -106,7 +106,7 @@ TEST_CASE("superquadric: beside a box's face the clearance lower bound is the cl
   // parallel to that face, 1 um to 100 mm from it, boxes rotated at random: centred on the axis,
   // the bound below the clearance by no more than its rounding margin (1e-9 (1 + |bound|) mm);
   // anywhere over the middle of the face, below it, and from 1 mm within 10 % of it (the bound from
-  // the circumscribed ball is -R there).
+  // the circumscribed ball is mostly -R there).
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), size(20.0, 300.0);
   constexpr double kRadius = 10.0;

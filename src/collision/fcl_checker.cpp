@@ -421,15 +421,18 @@ PoseClearance FclChecker::clearance_below(std::span<const Vec3> arm, double cuto
     const Impl::Group& group = impl_->groups[g];
     bool near = false;
     const double limit = std::min(cutoff, best.clearance);
+    // The bounding-sphere bound is exact for a link aimed at a sphere's centre: room for its rounding.
+    auto may_be_near = [&](const Obstacle& o) {
+      const double bound = sextic::distance_lower_bound(o, arm[i], arm[j], group.radius);
+      return bound - 1e-9 * (1.0 + std::abs(bound)) < limit;
+    };
     if (group.tree.active()) {
       // Obstacles the tree skips are at least `limit` away; the result is then only known to be
       // >= cutoff, as the interface allows.
-      group.tree.near(segment_box(arm[i], arm[j]), group.radius, limit, [&](std::size_t o) {
-        near = near || sextic::distance_lower_bound(impl_->shapes[o], arm[i], arm[j], group.radius) < limit;
-      });
+      group.tree.near(segment_box(arm[i], arm[j]), group.radius, limit,
+                      [&](std::size_t o) { near = near || may_be_near(impl_->shapes[o]); });
     } else {
-      for (const Obstacle& o : impl_->shapes)
-        near = near || sextic::distance_lower_bound(o, arm[i], arm[j], group.radius) < limit;
+      for (const Obstacle& o : impl_->shapes) near = near || may_be_near(o);
     }
     if (!near) return;
     int obstacle = -1;

@@ -151,9 +151,9 @@ UrdfRobot load_urdf_model(const std::filesystem::path& file, const std::string& 
   std::map<std::string, std::string> parent_joint;
   for (const auto& [name, joint] : model->joints_) {
     if (joint->parent_link_name == joint->child_link_name)
-      throw std::invalid_argument("URDF '" + file.string() + "': joint '" + name + "' joins link '" +
+      throw std::invalid_argument("URDF '" + file.string() + "': joint '" + name + "' has link '" +
                                   joint->child_link_name +
-                                  "' to itself: a closed loop, which a serial chain cannot have");
+                                  "' as its own parent: a closed loop, which a serial chain cannot have");
     const auto [it, inserted] = parent_joint.emplace(joint->child_link_name, name);
     if (!inserted) throw two_parents(file.string(), joint->child_link_name, it->second, name);
   }

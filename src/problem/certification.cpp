@@ -213,8 +213,8 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
     thread_local std::vector<std::array<double, 4>> open;  // t_a, c_a, t_b, c_b
     open.clear();
     // (A clearance that is not a number bounds nothing: its intervals are left as checked.)
-    // A value not measured in full is at least a positive least, so above 0 as its exact value is:
-    // the same intervals open, and the values they use are then measured in full.
+    // A value not measured in full stands for one at least a positive least, so above 0 (whatever
+    // the checker returned for it): the same intervals open, and their values are measured in full.
     auto exact = [&](Measured& at) {
       if (!at.exact) {
         place(at.t);  // a time already checked: not a step
@@ -223,9 +223,9 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
       return at.clearance;
     };
     for (std::size_t i = measured.size(); i-- > 1;) {
-      const double ca = measured[i - 1].clearance, cb = measured[i].clearance;
-      if ((ca < 0.0 || cb < 0.0) && !std::isnan(ca) && !std::isnan(cb))
-        open.push_back({measured[i - 1].t, exact(measured[i - 1]), measured[i].t, exact(measured[i])});
+      if (!(measured[i - 1].clearance < 0.0 || measured[i].clearance < 0.0)) continue;
+      const double ca = exact(measured[i - 1]), cb = exact(measured[i]);
+      if (!std::isnan(ca) && !std::isnan(cb)) open.push_back({measured[i - 1].t, ca, measured[i].t, cb});
     }
     while (!open.empty()) {
       const auto [ta, ca, tb, cb] = open.back();

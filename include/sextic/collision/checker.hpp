@@ -105,8 +105,8 @@ class CollisionChecker {
 
   // The same where it is below `cutoff` (value and pair, to the bit: a report's least clearance
   // relies on it); pairs of link and obstacle that provably cannot come below it may be skipped,
-  // and then the result is only known to be >= cutoff. For callers that want the minimum over
-  // many poses.
+  // and then the result is only known to be >= cutoff (a value >= cutoff; +inf will do). For
+  // callers that want the minimum over many poses.
   virtual PoseClearance clearance_below(std::span<const Vec3> arm, double cutoff) const {
     (void)cutoff;
     return clearance(arm);

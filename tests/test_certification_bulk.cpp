@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cli_helpers.hpp"
+#include "paper_fixtures.hpp"
 #include "sextic/collision/checker.hpp"
 #include "sextic/model/obstacle_tree.hpp"
 #include "sextic/problem/geometry_report.hpp"
@@ -694,9 +695,9 @@ TEST_CASE("certification with the positive-bound rule gives what it gives withou
 namespace {
 
 // Counts the poses whose clearance it is asked for; `full`: measures every one in full
-// (clearance_below() is clearance(), and no pose has a lower bound), as reports did before they
-// skipped what cannot come below the least so far; else clearance_below() says no more than its
-// contract: a clearance not below the cutoff comes back as +inf, with no pair.
+// (clearance_below() is clearance()), as reports did before they skipped what cannot come below
+// the least so far; else clearance_below() says no more than its contract: a clearance not below
+// the cutoff comes back as +inf, with no pair.
 class PoseCounter final : public Forwarding {
  public:
   PoseCounter(std::unique_ptr<CollisionChecker> inner, bool full) : Forwarding(std::move(inner)), full_(full) {}
@@ -712,9 +713,6 @@ class PoseCounter final : public Forwarding {
     if (below.clearance < cutoff) return below;
     ++above;
     return {};
-  }
-  double clearance_lower_bound(std::span<const Vec3> arm) const override {
-    return full_ ? -std::numeric_limits<double>::infinity() : inner_->clearance_lower_bound(arm);
   }
   // Poses asked for, of them found not below the cutoff, and the calls of clearance_below().
   mutable std::size_t poses = 0, above = 0, below_calls = 0;
@@ -749,18 +747,7 @@ TEST_CASE("a report that skips what cannot come below the least so far reports w
     Scenario s = paper_scenario();
     s.name = std::to_string(count) + " random obstacles";
     std::mt19937_64 rng(static_cast<std::uint64_t>(count));
-    std::uniform_real_distribution<double> where(-600.0, 600.0), size(30.0, 200.0), angle(-3.0, 3.0);
-    s.obstacles.clear();
-    for (int i = 0; i < count; ++i) {
-      const Vec3 c(where(rng), where(rng), 300.0 + where(rng) / 2);
-      const Mat3 r = rotation_from_rpy(angle(rng), angle(rng), angle(rng));
-      if (i % 3 == 0)
-        s.obstacles.push_back(Box{c, Vec3(size(rng), size(rng), size(rng)), r});
-      else if (i % 3 == 1)
-        s.obstacles.push_back(Sphere{c, size(rng) / 2});
-      else
-        s.obstacles.push_back(Cylinder{c, size(rng) / 4, size(rng), r});
-    }
+    s.obstacles = sextic_test::random_obstacles(count, rng);
     cases.push_back({s, 1.0, 10, {}});
     // Coarse steps (a 20 mm tolerance): a check just before a contact may then lie above the least
     // so far, a value refine() must measure in full.

@@ -114,18 +114,7 @@ TEST_CASE("the constrained form's smallest clearance is evaluate()'s, with boxes
   for (const int count : {3, 24}) {
     Scenario s = paper_scenario();
     std::mt19937_64 rng(static_cast<std::uint64_t>(count));
-    std::uniform_real_distribution<double> where(-600.0, 600.0), size(30.0, 200.0), angle(-3.0, 3.0);
-    s.obstacles.clear();
-    for (int i = 0; i < count; ++i) {
-      const Vec3 c(where(rng), where(rng), 300.0 + where(rng) / 2);
-      const Mat3 r = rotation_from_rpy(angle(rng), angle(rng), angle(rng));
-      if (i % 3 == 0)
-        s.obstacles.push_back(Box{c, Vec3(size(rng), size(rng), size(rng)), r});
-      else if (i % 3 == 1)
-        s.obstacles.push_back(Sphere{c, size(rng) / 2});
-      else
-        s.obstacles.push_back(Cylinder{c, size(rng) / 4, size(rng), r});
-    }
+    s.obstacles = sextic_test::random_obstacles(count, rng);
     std::vector<std::string> checkers{"superquadric", "superquadric_conservative"};
     if (CheckerRegistry::instance().find("fcl")) checkers.push_back("fcl");
     for (const std::string& checker : checkers) {

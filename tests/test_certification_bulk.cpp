@@ -860,3 +860,77 @@ TEST_CASE("a report that skips what cannot come below the least so far reports w
   CHECK(refined > 10);
   CHECK(above > poses / 5);
 }
+
+TEST_CASE("a report's contacts at the samples are violation()'s and the contact test's, to the bit") {
+  // evaluate() sums the samples' depths in its own walk and hands them to violation(), and where
+  // the checker's clearance decides contact (the spherized Panda's) it takes contact from the
+  // clearance it measured, measuring below 0 only where that was not below the least so far.
+  // Against violation() walking the samples itself (the fitness's), and against the same report
+  // with the contact test at every sample (the clearance's verdict declined): the violation, the
+  // fitness and the first collision to the bit, with every checker, at random G, free and in
+  // contact, checked at the samples and in continuous time.
+  std::vector<Scenario> cases;
+  for (const int count : {3, 24}) {
+    Scenario s = paper_scenario();
+    s.name = std::to_string(count) + " random obstacles";
+    std::mt19937_64 rng(static_cast<std::uint64_t>(100 + count));
+    s.obstacles = sextic_test::random_obstacles(count, rng);
+    cases.push_back(s);
+  }
+  if (sextic_test::has_backend("fcl") && sextic_test::has_backend("urdf"))
+    for (const char* name : {"table_pick_panda-0001", "box_panda-0002", "bookshelf_thin_panda-0001"})
+      cases.push_back(panda_problem(name));
+  std::mt19937_64 rng(43);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int in_contact = 0, deciding = 0;
+  for (Scenario& s : cases) {
+    s.infeasible = InfeasibleScore::graded;
+    std::vector<std::string> checkers{s.collision};
+    if (s.capsules.empty()) {
+      checkers = {"superquadric", "superquadric_conservative"};
+      if (sextic_test::has_backend("fcl")) checkers.push_back("fcl");
+    }
+    for (const CollisionTime time : {CollisionTime::samples, CollisionTime::continuous}) {
+      s.collision_time = time;
+      for (const std::string& name : checkers) {
+        s.collision = name;
+        const World world{s.obstacles, s.link_radius, s.capsules, s.self_pairs};
+        const TrajectoryProblem problem(s);
+        const TrajectoryProblem tested(
+            s, std::make_unique<ContactTestCounter>(make_checker(name, world, s.collision_options, s.collision_where),
+                                                    true, false));
+        const int trials = sextic_test::under_asan() ? 2 : 8;
+        for (int trial = 0; trial < trials; ++trial) {
+          std::vector<double> x(problem.dimension());
+          for (std::size_t k = 0; k < x.size(); ++k) {
+            const double middle = 0.5 * (problem.lower()[k] + problem.upper()[k]);
+            const double spread = s.capsules.empty() ? 0.5 : 0.05;
+            x[k] = std::clamp(middle + spread * (problem.upper()[k] - problem.lower()[k]) * unit(rng),
+                              problem.lower()[k], problem.upper()[k]);
+          }
+          INFO(s.name << ", " << name << ", " << (time == CollisionTime::samples ? "samples" : "continuous")
+                      << ", trial " << trial);
+          const Evaluation e = problem.evaluate(x), t = tested.evaluate(x);
+          CHECK(same_bits(e.violation, problem.violation(x)));
+          CHECK(same_bits(e.fitness, problem.fitness(x)));
+          CHECK(same_bits(e.violation, t.violation));
+          CHECK(same_bits(e.fitness, t.fitness));
+          REQUIRE(e.first_collision.has_value() == t.first_collision.has_value());
+          if (e.first_collision) {
+            CHECK(e.first_collision->sample == t.first_collision->sample);
+            CHECK(same_bits(e.first_collision->time, t.first_collision->time));
+            CHECK(e.first_collision->link == t.first_collision->link);
+            CHECK(e.first_collision->obstacle == t.first_collision->obstacle);
+            CHECK(e.first_collision->other_link == t.first_collision->other_link);
+          }
+          const bool contact = e.first_collision.has_value();
+          in_contact += contact;
+          deciding += contact && problem.checker().clearance_decides_contact();
+        }
+      }
+    }
+  }
+  INFO(in_contact << " reports in contact at a sample, " << deciding << " by the clearance's verdict");
+  CHECK(in_contact > 20);
+  if (sextic_test::has_backend("fcl") && sextic_test::has_backend("urdf")) CHECK(deciding > 5);
+}

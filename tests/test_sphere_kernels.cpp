@@ -9,6 +9,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "collision/sphere_kernels.hpp"
@@ -289,4 +290,60 @@ TEST_CASE("two spheres' midpoint bound is their distance to the bit, as certific
     }
   }
   CHECK(compared == 80000);
+}
+
+TEST_CASE("sphere sets: remembered distances are reused only by a set of the same spheres and obstacles") {
+  // A report asks for the spheres' distances at one pose through its checker and its problem, each
+  // with a set of its own: the second takes the first's values, when the sets are the same to the
+  // bit. A set that differs in one obstacle, one radius or one sphere's centre point computes its own.
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> coordinate(-450, 450), radius(1, 80);
+  const std::vector<Obstacle> obstacles = shapes(rng);
+  std::vector<LinkCapsule> capsules;
+  std::vector<Vec3> arm;
+  for (std::size_t k = 0; k < kCount; ++k) {
+    arm.emplace_back(coordinate(rng), coordinate(rng), coordinate(rng));
+    capsules.push_back({k, k, radius(rng), "sphere " + std::to_string(k)});
+  }
+  capsules.push_back({0, 1, 5.0, "a capsule, not a sphere"});
+  const sphere_kernels::SphereSet first(capsules, obstacles), same(capsules, obstacles), copy = first;
+  std::vector<Obstacle> nudged = obstacles;
+  std::get<Box>(nudged[0]).center.x() = std::nextafter(std::get<Box>(nudged[0]).center.x(), 1e9);
+  std::vector<Obstacle> moved = obstacles;
+  std::get<Box>(moved[0]).center.x() += 1.0;
+  std::vector<LinkCapsule> wider = capsules, shifted = capsules;
+  wider[7].radius = std::nextafter(wider[7].radius, 1e9);
+  shifted[7].a = shifted[7].b = 8;
+  const sphere_kernels::SphereSet one_ulp(capsules, nudged), other(capsules, moved), wider_set(wider, obstacles),
+      shifted_set(shifted, obstacles);
+  REQUIRE(first.point.size() == kCount);
+  CHECK(first.same_as(same));
+  CHECK(same.same_as(first));
+  CHECK(copy.serial == first.serial);
+  CHECK(same.serial != first.serial);
+  CHECK_FALSE(first.same_as(one_ulp));
+  CHECK_FALSE(first.same_as(other));
+  CHECK_FALSE(first.same_as(wider_set));
+  CHECK_FALSE(first.same_as(shifted_set));
+
+  sphere_kernels::Centres c;
+  REQUIRE(c.gather(arm, first.point));
+  auto distances = [&](const sphere_kernels::SphereSet& set, bool reusing, bool remember) {
+    std::vector<double> out(set.point.size());
+    if (reusing)
+      set.least_reusing(c, out.data(), remember);
+    else
+      set.least(c, out.data());
+    return out;
+  };
+  const std::vector<double> expected = distances(first, false, false);
+  CHECK(distances(first, true, true) == expected);  // remembered
+  CHECK(distances(same, true, false) == expected);
+  CHECK(distances(copy, true, false) == expected);
+  // A set that differs computes its own: the moved box changes some sphere's distance.
+  const std::vector<double> own = distances(other, false, false);
+  REQUIRE(own != expected);
+  CHECK(distances(other, true, false) == own);
+  CHECK(distances(wider_set, true, false) == distances(wider_set, false, false));
+  CHECK(distances(first, true, false) == expected);  // still remembered
 }

@@ -12,9 +12,7 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cstdint>
-#include <cstring>
 #include <span>
 #include <limits>
 #include <stdexcept>
@@ -69,12 +67,6 @@ LinkObject& link_object(const Vec3& a, const Vec3& b, double radius) {
 }  // namespace
 
 struct FclChecker::Impl {
-  // Tells this checker's results apart from any other's, alive or gone (an address can be reused).
-  std::uint64_t id = next_id();
-  static std::uint64_t next_id() {
-    static std::atomic<std::uint64_t> count{0};
-    return ++count;
-  }
   ArmLinks links;
   std::vector<Obstacle> shapes;
   std::vector<std::unique_ptr<fcl::CollisionObject<S>>> obstacles;
@@ -249,31 +241,11 @@ bool FclChecker::spheres_hit(std::span<const Vec3> arm) const {
 }
 
 void FclChecker::sphere_distances(std::span<const Vec3> arm, std::span<double> least, bool remember) const {
-  const Impl::Spheres& spheres = impl_->spheres;
-  const std::size_t count = spheres.point.size();
-  // The distances of the last pose they were remembered for, per thread: a report's steps ask for
-  // the clearance (which remembers) and then the time bound at one pose. The same centres, to the
-  // bit, by the same checker, give the same distances.
-  thread_local struct {
-    std::uint64_t checker = 0;
-    Centres c;
-    alignas(64) std::array<double, kMaxArmPoints> least;
-  } last;
+  // Remembered per thread: a report's steps ask for the clearance (which remembers) and then the
+  // time bound at one pose, and its samples the clearance and then the problem's exact distances.
   Centres c;
-  gather_centres(arm, spheres.point, c);
-  const std::size_t bytes = count * sizeof(double);
-  if (last.checker == impl_->id && std::memcmp(last.c.x.data(), c.x.data(), bytes) == 0 &&
-      std::memcmp(last.c.y.data(), c.y.data(), bytes) == 0 && std::memcmp(last.c.z.data(), c.z.data(), bytes) == 0) {
-    std::copy_n(last.least.begin(), count, least.begin());
-    return;
-  }
-  spheres.least(c, least.data());
-  if (!remember) return;
-  last.checker = impl_->id;
-  std::copy_n(c.x.begin(), count, last.c.x.begin());
-  std::copy_n(c.y.begin(), count, last.c.y.begin());
-  std::copy_n(c.z.begin(), count, last.c.z.begin());
-  std::copy_n(least.begin(), count, last.least.begin());
+  gather_centres(arm, impl_->spheres.point, c);
+  impl_->spheres.least_reusing(c, least.data(), remember);
 }
 
 bool FclChecker::in_collision(std::span<const Vec3> arm) const {

@@ -1,7 +1,10 @@
 #include "collision/sphere_kernels.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <limits>
 
 #include "sextic/support/overloaded.hpp"
@@ -52,8 +55,10 @@ SphereSet::SphereSet(std::span<const LinkCapsule> capsules, std::span<const Obst
     *this = {};
     return;
   }
-  if (active())
-    for (const Obstacle& obstacle : obstacles) forms.push_back(shape_form(obstacle));
+  if (!active()) return;
+  for (const Obstacle& obstacle : obstacles) forms.push_back(shape_form(obstacle));
+  static std::atomic<std::uint64_t> constructions{0};
+  serial = ++constructions;
 }
 
 void SphereSet::least(const Centres& c, double* out) const {
@@ -61,6 +66,58 @@ void SphereSet::least(const Centres& c, double* out) const {
   const Kernels& loops = kernels();
   for (const ShapeForm& form : forms)
     loops.lower_distance(c.x.data(), c.y.data(), c.z.data(), radius.data(), point.size(), form, out);
+}
+
+bool SphereSet::same_as(const SphereSet& other) const noexcept {
+  auto same_bits = [](const auto& u, const auto& v) {
+    return u.size() == v.size() && std::memcmp(u.data(), v.data(), u.size() * sizeof(u[0])) == 0;
+  };
+  if (!same_bits(point, other.point) || !same_bits(radius, other.radius) || !same_bits(capsule, other.capsule) ||
+      forms.size() != other.forms.size())
+    return false;
+  // Field by field: the padding after `kind` holds no value.
+  constexpr std::size_t kNumbers = sizeof(ShapeForm::center) + sizeof(ShapeForm::to_local) + sizeof(ShapeForm::size);
+  static_assert(offsetof(ShapeForm, size) + sizeof(ShapeForm::size) - offsetof(ShapeForm, center) == kNumbers,
+                "a form's numbers lie side by side");
+  for (std::size_t o = 0; o < forms.size(); ++o)
+    if (forms[o].kind != other.forms[o].kind || std::memcmp(forms[o].center, other.forms[o].center, kNumbers) != 0)
+      return false;
+  return true;
+}
+
+void SphereSet::least_reusing(const Centres& c, double* out, bool remember) const {
+  thread_local struct {
+    bool valid = false;
+    SphereSet set;            // the spheres and obstacles they are of
+    std::uint64_t alias = 0;  // the serial of another set found the same as `set`
+    Centres c;
+    alignas(64) std::array<double, kMaxArmPoints> least;
+  } last;
+  auto same_set = [&] {
+    if (serial == last.set.serial || serial == last.alias) return true;
+    if (!same_as(last.set)) return false;
+    last.alias = serial;
+    return true;
+  };
+  const std::size_t count = point.size();
+  const std::size_t bytes = count * sizeof(double);
+  if (last.valid && std::memcmp(last.c.x.data(), c.x.data(), bytes) == 0 &&
+      std::memcmp(last.c.y.data(), c.y.data(), bytes) == 0 && std::memcmp(last.c.z.data(), c.z.data(), bytes) == 0 &&
+      same_set()) {
+    std::copy_n(last.least.begin(), count, out);
+    return;
+  }
+  least(c, out);
+  if (!remember) return;
+  if (!last.valid || !same_set()) {
+    last.set = *this;
+    last.alias = 0;
+  }
+  last.valid = true;
+  std::copy_n(c.x.begin(), count, last.c.x.begin());
+  std::copy_n(c.y.begin(), count, last.c.y.begin());
+  std::copy_n(c.z.begin(), count, last.c.z.begin());
+  std::copy_n(out, count, last.least.begin());
 }
 
 namespace {

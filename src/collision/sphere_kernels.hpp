@@ -85,6 +85,17 @@ struct SphereSet {
   bool active() const noexcept { return !point.empty(); }
   // out[k] = min over the obstacles of signed_distance(obstacle, centre k) - radius[k].
   void least(const Centres& c, double* out) const;
+  // The same values, taken from those this thread last remembered when they were computed for these
+  // centres by a set of the same spheres and obstacles (both to the bit): a report asks for them at
+  // one pose for its clearance, its time bound and its exact distances, through the checker and the
+  // problem, each with a set of its own. `remember` keeps these for the next call.
+  void least_reusing(const Centres& c, double* out, bool remember) const;
+  // The same spheres and obstacles, to the bit.
+  bool same_as(const SphereSet& other) const noexcept;
+
+  // Which construction the members come from (a copy's are the same; they are not changed after):
+  // sets of one construction need no comparison.
+  std::uint64_t serial = 0;
 };
 
 // Walks the spheres along the capsules (or ArmLinks::each()'s links, in the same order): at(l) is

@@ -262,7 +262,7 @@ double TrajectoryProblem::infeasible_score(std::span<const double> g) const {
   return scenario_.infeasible == InfeasibleScore::zero ? 0.0 : graded_score(violation(g));
 }
 
-double TrajectoryProblem::violation(std::span<const double> g) const { return violation(g, nullptr); }
+double TrajectoryProblem::violation(std::span<const double> g) const { return violation(g, nullptr, nullptr); }
 
 double TrajectoryProblem::clearance_at(const Trajectory& motion, double t) const {
   const std::size_t n = joints(), points = scenario_.robot.arm_point_count();
@@ -273,7 +273,8 @@ double TrajectoryProblem::clearance_at(const Trajectory& motion, double t) const
   return checker_->clearance(std::span<const Vec3>(arm.data(), points)).clearance;
 }
 
-double TrajectoryProblem::violation(std::span<const double> g, const Certification* bulk) const {
+double TrajectoryProblem::violation(std::span<const double> g, const Certification* bulk,
+                                    const SampleContacts* samples) const {
   motion_->check(g);
   const Scenario& s = scenario_;
   const std::size_t n = joints();
@@ -287,16 +288,20 @@ double TrajectoryProblem::violation(std::span<const double> g, const Certificati
     if (checks_positions())
       if (const auto& l = position_limits_[j]) over += excess(position_value(g, j, maxima.joint[j].position), l->half);
   }
-  double depth = 0.0;
-  bool contact = false;
-  PathMetrics path;
-  walk_samples(g, path, [&](std::size_t, std::span<const Vec3> arm) {
-    if (checker_->in_collision(arm)) {
-      contact = true;
-      depth += std::max(0.0, -checker_->clearance_below(arm, 0.0).clearance);  // <= 0 here: exact
-    }
-    return true;
-  });
+  SampleContacts measured;
+  if (!samples) {
+    PathMetrics path;
+    walk_samples(g, path, [&](std::size_t, std::span<const Vec3> arm) {
+      if (checker_->in_collision(arm)) {
+        measured.any = true;
+        measured.depth += std::max(0.0, -checker_->clearance_below(arm, 0.0).clearance);  // <= 0 here: exact
+      }
+      return true;
+    });
+    samples = &measured;
+  }
+  const bool contact = samples->any;
+  double depth = samples->depth;
   if (!contact && s.collision_time == CollisionTime::continuous) {
     // Between the samples: the deepest point of the first contact certification finds, followed
     // through that contact with steps of a tenth of its depth (at least the tolerance), as
@@ -406,7 +411,9 @@ void TrajectoryProblem::exact_pose(std::span<const Vec3> arm, std::size_t k, dou
   alignas(64) std::array<double, kMaxArmPoints> sphere_least;
   sphere_kernels::Centres centres;
   const bool spheres = sphere_distances_ && centres.gather(arm, sphere_distances_->point);
-  if (spheres) sphere_distances_->least(centres, sphere_least.data());
+  // (The checker's, when it measured this pose with the same spheres and obstacles: the fcl
+  // checker's clearance at the sample.)
+  if (spheres) sphere_distances_->least_reusing(centres, sphere_least.data(), false);
   sphere_kernels::SphereCursor sphere{spheres ? std::span<const std::size_t>(sphere_distances_->capsule)
                                                : std::span<const std::size_t>()};
   for (std::size_t i = 0; i < capsules_.size(); ++i) {
@@ -515,6 +522,8 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
   ExactClosest exact;
   auto time_of = [&](std::size_t k) { return motion_->sample_time(k, g); };
   PathMetrics path;
+  SampleContacts contacts;  // violation()'s, summed as it sums them
+  const bool clearance_decides = checker_->clearance_decides_contact();
   walk_samples(g, path, [&](std::size_t k, std::span<const Vec3> arm) {
     // Only a pose strictly below the least so far changes the least, and below its cutoff
     // clearance_below() is clearance() to the bit, its pair too: the pairs that cannot come below
@@ -529,9 +538,33 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
       e.min_clearance_other_link = c.other_link;
     }
     exact_pose(arm, k, time_of(k), exact);
-    if (!e.first_collision && checker_->in_collision(arm)) {
-      const PoseClearance hit = c.clearance < least ? c : checker_->clearance(arm);
-      e.first_collision = CollisionEvent{time_of(k), k, hit.link, hit.obstacle, hit.other_link};
+    // Contact at the sample, and the clearance where it is at most 0 (else any value >= 0), for the
+    // first collision and violation(): where the clearance decides contact, from the clearance (the
+    // one above when it came below the least so far; none below a positive least, which it is not
+    // below; else measured below the least positive number); elsewhere the contact test and then
+    // the clearance below 0, as violation() measures it. The contact test's verdicts and
+    // violation()'s values, to the bit.
+    bool touching = false;
+    double below_zero = 0.0;
+    if (clearance_decides) {
+      if (c.clearance < least)
+        below_zero = c.clearance;
+      else if (least > 0.0)
+        below_zero = least;
+      else
+        below_zero = checker_->clearance_below(arm, std::numeric_limits<double>::denorm_min()).clearance;
+      touching = below_zero <= 0.0;
+    } else if (checker_->in_collision(arm)) {
+      touching = true;
+      below_zero = c.clearance < least ? c.clearance : checker_->clearance_below(arm, 0.0).clearance;
+    }
+    if (touching) {
+      contacts.any = true;
+      contacts.depth += std::max(0.0, -below_zero);
+      if (!e.first_collision) {
+        const PoseClearance hit = c.clearance < least ? c : checker_->clearance(arm);
+        e.first_collision = CollisionEvent{time_of(k), k, hit.link, hit.obstacle, hit.other_link};
+      }
     }
     return true;
   });
@@ -573,7 +606,7 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
   if (e.feasible) {
     e.fitness = paper_fitness(e.cost);
   } else {
-    e.violation = violation(g, bulk ? &*bulk : nullptr);
+    e.violation = violation(g, bulk ? &*bulk : nullptr, &contacts);
     e.fitness = s.infeasible == InfeasibleScore::zero ? 0.0 : graded_score(e.violation);
   }
   return e;

@@ -269,8 +269,15 @@ class TrajectoryProblem final : public Problem, public SmoothTerms, public Joint
   // certify(g, true), and in `bulk` the bulk pass its verdict came from, when it ran (evaluate()
   // hands it to violation(), which would run it again).
   Certification certify_measured(std::span<const double> g, std::optional<Certification>* bulk) const;
-  // violation(g), with the bulk certification of g when the caller has it.
-  double violation(std::span<const double> g, const Certification* bulk) const;
+  // Whether any time sample is in contact, and the sum over the samples of their depths (the
+  // clearance below 0): violation()'s first term.
+  struct SampleContacts {
+    bool any = false;
+    double depth = 0.0;
+  };
+  // violation(g), with the bulk certification of g and the samples' contacts when the caller has
+  // them (evaluate() measures both).
+  double violation(std::span<const double> g, const Certification* bulk, const SampleContacts* samples) const;
   // The checker's clearance of the arm at time t of the motion.
   double clearance_at(const Trajectory& motion, double t) const;
   // limit_maxima(g, true).within, for the fitness, which needs only the verdict: for the sextic a

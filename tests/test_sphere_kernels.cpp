@@ -337,13 +337,37 @@ TEST_CASE("sphere sets: remembered distances are reused only by a set of the sam
     return out;
   };
   const std::vector<double> expected = distances(first, false, false);
-  CHECK(distances(first, true, true) == expected);  // remembered
-  CHECK(distances(same, true, false) == expected);
-  CHECK(distances(copy, true, false) == expected);
+  // Reused: no distances computed; computed: one computation, and the set's own values.
+  auto reused = [&](const sphere_kernels::SphereSet& set, bool remember, const std::vector<double>& values) {
+    const std::uint64_t before = sphere_kernels::SphereSet::computed_on_this_thread();
+    const bool same_values = distances(set, true, remember) == values;
+    return same_values && sphere_kernels::SphereSet::computed_on_this_thread() == before;
+  };
+  auto computed = [&](const sphere_kernels::SphereSet& set, bool remember) {
+    const std::vector<double> own = distances(set, false, false);
+    const std::uint64_t before = sphere_kernels::SphereSet::computed_on_this_thread();
+    const bool same_values = distances(set, true, remember) == own;
+    return same_values && sphere_kernels::SphereSet::computed_on_this_thread() == before + 1;
+  };
+  CHECK(computed(first, true));  // and remembered
+  CHECK(reused(first, false, expected));
+  CHECK(reused(same, false, expected));  // compared in full, then known to be the same
+  CHECK(reused(copy, false, expected));
+  CHECK(reused(same, false, expected));
   // A set that differs computes its own: the moved box changes some sphere's distance.
-  const std::vector<double> own = distances(other, false, false);
-  REQUIRE(own != expected);
-  CHECK(distances(other, true, false) == own);
-  CHECK(distances(wider_set, true, false) == distances(wider_set, false, false));
-  CHECK(distances(first, true, false) == expected);  // still remembered
+  REQUIRE(distances(other, false, false) != expected);
+  CHECK(computed(other, false));
+  CHECK(computed(wider_set, false));
+  CHECK(computed(one_ulp, false));
+  CHECK(reused(first, false, expected));  // still remembered
+  // Another set remembers at the same centres: `same`, known to be the same as `first` until then,
+  // now computes its own.
+  CHECK(computed(other, true));
+  CHECK(computed(same, false));
+  // Sets the constructor did not fill (serial 0) are compared in full, whatever their serials say.
+  sphere_kernels::SphereSet by_hand = first, other_by_hand = other;
+  by_hand.serial = other_by_hand.serial = 0;
+  CHECK(computed(by_hand, true));
+  CHECK(computed(other_by_hand, false));
+  CHECK(reused(first, false, expected));
 }

@@ -61,7 +61,14 @@ SphereSet::SphereSet(std::span<const LinkCapsule> capsules, std::span<const Obst
   serial = ++constructions;
 }
 
+namespace {
+thread_local std::uint64_t computations = 0;
+}  // namespace
+
+std::uint64_t SphereSet::computed_on_this_thread() noexcept { return computations; }
+
 void SphereSet::least(const Centres& c, double* out) const {
+  ++computations;
   std::fill_n(out, point.size(), std::numeric_limits<double>::infinity());
   const Kernels& loops = kernels();
   for (const ShapeForm& form : forms)
@@ -94,7 +101,8 @@ void SphereSet::least_reusing(const Centres& c, double* out, bool remember) cons
     alignas(64) std::array<double, kMaxArmPoints> least;
   } last;
   auto same_set = [&] {
-    if (serial == last.set.serial || serial == last.alias) return true;
+    // (Serial 0 is a set the constructor did not fill: compared in full.)
+    if (serial != 0 && (serial == last.set.serial || serial == last.alias)) return true;
     if (!same_as(last.set)) return false;
     last.alias = serial;
     return true;

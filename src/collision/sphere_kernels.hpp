@@ -92,9 +92,12 @@ struct SphereSet {
   void least_reusing(const Centres& c, double* out, bool remember) const;
   // The same spheres and obstacles, to the bit.
   bool same_as(const SphereSet& other) const noexcept;
+  // How many times least() has run on this thread (for the tests of the reuse).
+  static std::uint64_t computed_on_this_thread() noexcept;
 
-  // Which construction the members come from (a copy's are the same; they are not changed after):
-  // sets of one construction need no comparison.
+  // Which construction the members come from (a copy's are the same; they must not be changed
+  // after it): sets of one construction need no comparison. 0 for a set the constructor did not
+  // fill, which is then compared in full.
   std::uint64_t serial = 0;
 };
 

@@ -538,12 +538,12 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
       e.min_clearance_other_link = c.other_link;
     }
     exact_pose(arm, k, time_of(k), exact);
-    // Contact at the sample, and the clearance where it is at most 0 (else any value >= 0), for the
-    // first collision and violation(): where the clearance decides contact, from the clearance (the
-    // one above when it came below the least so far; none below a positive least, which it is not
-    // below; else measured below the least positive number); elsewhere the contact test and then
-    // the clearance below 0, as violation() measures it. The contact test's verdicts and
-    // violation()'s values, to the bit.
+    // Contact at the sample, and the clearance where it is at most 0 (else a value that is not:
+    // >= 0 or NaN), for the first collision and violation(). Where the clearance decides contact,
+    // from the clearance: the one above when it came below the least so far; no contact when the
+    // least so far is positive and this pose did not come below it; else the clearance below the
+    // least positive number. Elsewhere the contact test, and then the clearance below 0 as
+    // violation() measures it. The contact test's verdicts and violation()'s values, to the bit.
     bool touching = false;
     double below_zero = 0.0;
     if (clearance_decides) {

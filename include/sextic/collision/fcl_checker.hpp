@@ -57,7 +57,8 @@ class FclChecker final : public CollisionChecker {
   // Whether any of the robot's spheres touches an obstacle (Impl::Spheres).
   bool spheres_hit(std::span<const Vec3> arm) const;
   // least[k] = the exact distance of sphere k (Impl::Spheres) to the nearest obstacle; the values
-  // this thread remembered again when asked at their pose (SphereSet::least_reusing()).
+  // this thread remembered, for the same centres by a set of the same spheres and obstacles, again
+  // (SphereSet::least_reusing()).
   void sphere_distances(std::span<const Vec3> arm, std::span<double> least, bool remember) const;
   // The obstacle segment_distance() names for sphere k at that distance.
   int nearest_obstacle(std::span<const Vec3> arm, std::size_t sphere, double distance) const;

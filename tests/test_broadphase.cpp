@@ -189,9 +189,83 @@ TEST_CASE("through the tree each checker gives what one checker per obstacle giv
       const PoseClearance got_below = all->clearance_below(arm, cutoff);
       CHECK(got_below.clearance == below.clearance);
       CHECK(got_below.obstacle == below.obstacle);
+      // With no cutoff (a report's first pose): the first least clearance over every pair, and
+      // link by link (each link then the first, searched with no least so far).
+      constexpr double kNone = std::numeric_limits<double>::infinity();
+      const PoseClearance got_unbounded = all->clearance_below(arm, kNone);
+      CHECK(got_unbounded.clearance == expected.clearance);
+      CHECK(got_unbounded.link == expected.link);
+      CHECK(got_unbounded.obstacle == expected.obstacle);
+      for (std::size_t i = 0; i + 1 < arm.size(); ++i) {
+        const std::span<const Vec3> link(arm.data() + i, 2);
+        PoseClearance least;
+        for (std::size_t k = 0; k < single.size(); ++k) {
+          const PoseClearance c = single[k]->clearance(link);
+          if (c.clearance < least.clearance) least = {c.clearance, 0, static_cast<int>(k)};
+        }
+        const PoseClearance got_link = all->clearance_below(link, kNone);
+        CHECK(got_link.clearance == least.clearance);
+        CHECK(got_link.obstacle == least.obstacle);
+      }
       hits += expected_hit;
     }
     CHECK(hits > 10);  // the poses test contact and clearance alike
     CHECK(hits < 290);
+  }
+}
+
+TEST_CASE("a report in a world of each obstacle twice is the report of the world once (to the bit)") {
+  // 12 obstacles take the plain loops; the same 12 twice (24, the second copies after the first)
+  // take the trees: the bulk certification's box gaps, the checkers' searches (16 boxes and spheres
+  // for the superquadric's), at a report's first pose with no cutoff too. A copy changes no least
+  // and, coming later, no index.
+  std::mt19937_64 rng(23);
+  Scenario once = paper_scenario();
+  once.obstacles = sextic_test::random_obstacles(12, rng);
+  Scenario twice = once;
+  twice.obstacles.insert(twice.obstacles.end(), once.obstacles.begin(), once.obstacles.end());
+  std::uniform_real_distribution<double> scale(-1.5, 1.5), any(-1e-4, 1e-4);
+  std::vector<std::vector<double>> points;
+  for (int i = 0; i < 24; ++i) {
+    std::vector<double> g = kPaperG;
+    for (double& x : g) x = i % 2 ? x * scale(rng) : any(rng);
+    points.push_back(g);
+  }
+  std::vector<std::string> checkers{"superquadric", "superquadric_conservative"};
+  if (CheckerRegistry::instance().find("fcl")) checkers.push_back("fcl");
+  for (const std::string& checker : checkers) {
+    CAPTURE(checker);
+    once.collision = twice.collision = checker;
+    const TrajectoryProblem small(once), doubled(twice);
+    int certified = 0, colliding = 0;
+    for (const std::vector<double>& g : points) {
+      CAPTURE(g);
+      const Evaluation a = small.evaluate(g), b = doubled.evaluate(g);
+      CHECK(b.fitness == a.fitness);
+      CHECK(b.violation == a.violation);
+      CHECK(b.collision == a.collision);
+      CHECK(b.min_clearance == a.min_clearance);
+      CHECK(b.min_clearance_time == a.min_clearance_time);
+      CHECK(b.min_clearance_link == a.min_clearance_link);
+      CHECK(b.min_clearance_obstacle == a.min_clearance_obstacle);
+      CHECK(b.min_distance == a.min_distance);
+      CHECK(b.first_collision.has_value() == a.first_collision.has_value());
+      if (a.first_collision && b.first_collision) {
+        CHECK(b.first_collision->sample == a.first_collision->sample);
+        CHECK(b.first_collision->obstacle == a.first_collision->obstacle);
+      }
+      const Certification &x = a.certification, &y = b.certification;
+      CHECK(y.collision_free == x.collision_free);
+      CHECK(y.steps == x.steps);
+      CHECK(y.first_contact_time == x.first_contact_time);
+      CHECK(y.min_clearance == x.min_clearance);
+      CHECK(y.min_clearance_time == x.min_clearance_time);
+      CHECK(y.note == x.note);
+      certified += x.collision_free;
+      colliding += a.collision;
+    }
+    // The points test clear motions, near misses and contacts alike.
+    CHECK(certified >= 3);
+    CHECK(colliding >= 3);
   }
 }

@@ -934,3 +934,46 @@ TEST_CASE("a report's contacts at the samples are violation()'s and the contact 
   CHECK(in_contact > 20);
   if (sextic_test::has_backend("fcl") && sextic_test::has_backend("urdf")) CHECK(deciding > 5);
 }
+
+TEST_CASE("the certified fitness certifies the kinematics its own walk computed, whatever came before") {
+  // The fitness hands certification the blocks its sample walk computed (kept per thread from call
+  // to call); a block left from another point would change verdicts. Forward and backward through
+  // the same points, each fitness against the report's (whose certification computes its own
+  // verdict) and against certify(), which computes its blocks.
+  std::mt19937_64 rng(41);
+  Scenario s = paper_scenario();
+  s.collision_time = CollisionTime::continuous;
+  std::vector<Obstacle> extra = sextic_test::random_obstacles(6, rng);
+  s.obstacles.insert(s.obstacles.end(), extra.begin(), extra.end());
+  // Around the paper's G and around a motion that passes through the paper's box between samples.
+  std::uniform_real_distribution<double> scale(-1.2, 1.2), near(0.97, 1.03);
+  std::vector<std::vector<double>> points;
+  for (int i = 0; i < 40; ++i) {
+    std::vector<double> g = i % 2 ? sextic_test::kPaperG : sextic_test::kBetweenSamples;
+    for (double& x : g) x *= i % 2 ? scale(rng) : near(rng);
+    points.push_back(g);
+  }
+  int certified = 0, refused = 0;  // over the checkers
+  for (const std::string checker : {"superquadric", "fcl"}) {
+    if (!CheckerRegistry::instance().find(checker)) continue;
+    CAPTURE(checker);
+    s.collision = checker;
+    const TrajectoryProblem forward(s), backward(s);
+    std::vector<double> ahead(points.size()), behind(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) ahead[i] = forward.fitness(points[i]);
+    for (std::size_t i = points.size(); i-- > 0;) behind[i] = backward.fitness(points[i]);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      CAPTURE(i);
+      CHECK(std::bit_cast<std::uint64_t>(ahead[i]) == std::bit_cast<std::uint64_t>(behind[i]));
+      const Evaluation e = forward.evaluate(points[i]);
+      CHECK(std::bit_cast<std::uint64_t>(ahead[i]) == std::bit_cast<std::uint64_t>(e.fitness));
+      if (e.within_velocity_limit && e.within_acceleration_limit && !e.first_collision) {
+        const bool clear = forward.certify(points[i]).collision_free;
+        CHECK(e.feasible == clear);
+        (clear ? certified : refused) += 1;
+      }
+    }
+  }
+  CHECK(certified >= 10);  // both verdicts are tested (the superquadric's surface around the box
+  CHECK(refused >= 3);     // is met between samples)
+}

@@ -177,3 +177,71 @@ TEST_CASE("certification loops: box gaps, pair bounds and speeds are the scalar 
     CHECK(loops.tight(before.data(), after.data(), speed.data(), 0.04, 1e-6, before.size(), tight.data()) == want_any);
   }
 }
+
+namespace certify_kernels_test {
+// The boxes least_box_gaps() computes, counted through a copy of the loops.
+std::size_t box_gap_calls = 0;
+void (*real_box_gaps)(const Ends&, std::size_t, const Aabb&, double*) = nullptr;
+void counting_box_gaps(const Ends& link, std::size_t count, const Aabb& box, double* gap2) {
+  ++box_gap_calls;
+  real_box_gaps(link, count, box, gap2);
+}
+}  // namespace certify_kernels_test
+
+TEST_CASE("certification loops: the least box gaps through the tree are the loop's over every box, to the bit") {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> where(-1500, 1500), size(10, 200), step(-15, 15), start(0, 4e5);
+  for (const InstructionSet set : supported_instruction_sets()) {
+    INFO(std::string(instruction_set_name(set)));
+    certify_kernels::Kernels loops = certify_kernels::kernels(set);
+    real_box_gaps = loops.box_gaps;
+    loops.box_gaps = counting_box_gaps;
+    std::size_t calls = 0, plain_calls = 0;
+    for (const std::size_t count : {std::size_t{3}, std::size_t{15}, std::size_t{60}, std::size_t{400}}) {
+      std::vector<Aabb> boxes(count);
+      for (Aabb& b : boxes) {
+        b.lo = Vec3(where(rng), where(rng), where(rng));
+        b.hi = b.lo + Vec3(size(rng), size(rng), size(rng));
+      }
+      boxes[count - 1] = boxes[0];  // two boxes alike: a tie
+      const ObstacleTree tree(boxes);
+      for (int trial = 0; trial < 40; ++trial) {
+        CAPTURE(count, trial);
+        // A link moving through kLanes samples, as in a block (ends a spheres' point twice in some
+        // trials); in every eighth trial the lanes of segments() with its infinities and NaNs.
+        Segments s;
+        if (trial % 8 == 7) {
+          s = segments(rng, boxes[0], false);
+        } else {
+          for (auto& r : s.row) r.resize(kLanes);
+          Vec3 a(where(rng), where(rng), where(rng)), b = a + Vec3(step(rng), step(rng), step(rng)) * 20.0;
+          if (trial % 4 == 0) b = a;
+          for (std::size_t k = 0; k < kLanes; ++k) {
+            for (int i = 0; i < 3; ++i) {
+              s.row[i][k] = a[i];
+              s.row[i + 3][k] = b[i];
+            }
+            const Vec3 d(step(rng), step(rng), step(rng));
+            a += d;
+            b += trial % 4 == 0 ? Vec3::Zero() : Vec3(d + Vec3(step(rng), step(rng), step(rng)) * 0.2);
+            if (trial % 4 == 0) b = a;
+          }
+        }
+        // From infinity, as the bulk pass starts, or from values of the caller's own.
+        std::vector<double> got(kLanes, std::numeric_limits<double>::infinity());
+        if (trial % 3 == 2)
+          for (double& v : got) v = start(rng);
+        std::vector<double> want = got;
+        for (const Aabb& b : boxes) real_box_gaps(s.ends(), kLanes, b, want.data());
+        box_gap_calls = 0;
+        certify_kernels::least_box_gaps(loops, tree, boxes, s.ends(), kLanes, got.data());
+        for (std::size_t k = 0; k < kLanes; ++k) CHECK(same_bits(got[k], want[k]));
+        (count >= ObstacleTree::kMinObstacles && trial % 8 != 7 ? calls : plain_calls) += box_gap_calls;
+        if (trial % 8 == 7 || count < ObstacleTree::kMinObstacles) CHECK(box_gap_calls == count);
+      }
+    }
+    // Through the tree only a small part of the boxes is computed (60 and 400 boxes, 35 trials each).
+    CHECK(calls < (60 + 400) * 35 / 4);
+    CHECK(plain_calls > 0);
+  }
+}

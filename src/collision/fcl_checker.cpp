@@ -400,9 +400,14 @@ PoseClearance FclChecker::clearance_below(std::span<const Vec3> arm, double cuto
     };
     if (group.tree.active()) {
       // Obstacles the tree skips are at least `limit` away; the result is then only known to be
-      // >= cutoff, as the interface allows.
-      group.tree.near(segment_box(arm[i], arm[j]), group.radius, limit,
-                      [&](std::size_t o) { near = near || may_be_near(impl_->shapes[o]); });
+      // >= cutoff, as the interface allows. One obstacle that may be near settles it: the search
+      // then keeps to the boxes that overlap (with no finite limit it would visit every obstacle).
+      double reach = limit;
+      group.tree.near(segment_box(arm[i], arm[j]), group.radius, reach, [&](std::size_t o) {
+        if (near || !may_be_near(impl_->shapes[o])) return;
+        near = true;
+        reach = -std::numeric_limits<double>::infinity();
+      });
     } else {
       for (const Obstacle& o : impl_->shapes) near = near || may_be_near(o);
     }

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -30,11 +31,11 @@ certify_kernels::Ends block_ends(const ArmBatch& ab, const LinkCapsule& link) {
 // otherwise ends "infeasible" at a point its own objective scored feasible). The measurement keeps
 // its clearances, and says so when it saw what the verdict did not.
 Certification TrajectoryProblem::certify(std::span<const double> g, bool measure_clearance) const {
-  return measure_clearance ? certify_measured(g, nullptr) : certify_pass(g, false);
+  return measure_clearance ? certify_measured(g, nullptr, {}) : certify_pass(g, false);
 }
 
-Certification TrajectoryProblem::certify_measured(std::span<const double> g,
-                                                  std::optional<Certification>* bulk) const {
+Certification TrajectoryProblem::certify_measured(std::span<const double> g, std::optional<Certification>* bulk,
+                                                  std::span<const ArmBatch> blocks) const {
   Certification measured = certify_pass(g, true);
   // A contact deeper than the tolerance in the true distance is one the bulk pass cannot miss, so
   // its verdict is known (twice the tolerance: a margin for rounding in the bounds).
@@ -42,7 +43,7 @@ Certification TrajectoryProblem::certify_measured(std::span<const double> g,
     return measured;
   std::optional<Certification> kept;
   std::optional<Certification>& pass = bulk ? *bulk : kept;
-  pass = certify_pass(g, false);
+  pass = certify_pass(g, false, blocks);
   const Certification& verdict = *pass;
   if (verdict.collision_free == measured.collision_free) return measured;
   if (verdict.collision_free) {
@@ -67,14 +68,20 @@ Certification TrajectoryProblem::certify_measured(std::span<const double> g,
   return measured;
 }
 
-Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool measure_clearance) const {
+Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool measure_clearance,
+                                              std::span<const ArmBatch> blocks) const {
   motion_->check(g);
   const std::size_t n = joints();
   const Scenario& s = scenario_;
   // The motion over [0, T] of x (T follows x with a free duration); for the sextic its polynomials
-  // are SexticJoint's, to the bit.
-  const Trajectory motion = motion_->trajectory(g);
-  const double duration = motion.duration();
+  // are SexticJoint's, to the bit. Built when first needed: a motion the bulk test clears whole
+  // needs none (the trajectory's duration is duration(g), to the bit).
+  std::optional<Trajectory> built;
+  auto motion = [&]() -> const Trajectory& {
+    if (!built) built.emplace(motion_->trajectory(g));
+    return *built;
+  };
+  const double duration = motion_->duration(g);
   Certification c;
   c.tolerance = s.certify_tolerance;
   // Per joint, max |qd| over [0, T], for the global speed bound, and max |qdd|, for the local ones
@@ -106,7 +113,7 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
     return c;
   }
   auto place = [&](double t) {
-    for (std::size_t j = 0; j < n; ++j) q[j] = motion.position(j, t);
+    for (std::size_t j = 0; j < n; ++j) q[j] = motion().position(j, t);
     s.robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
   };
   auto pose_at = [&](double t) {  // a checked time
@@ -122,7 +129,10 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
   // links turn them as one body and do not change it).
   std::array<double, kMaxJoints> local{};
   const std::size_t links = capsules_.size(), pairs = s.self_pairs.size();
-  std::vector<double> entry_speed(links + pairs);  // every link's, then every pair's
+  // Every link's, then every pair's (kept per thread, as the buffers below: allocating them at
+  // every call was a tenth of the paper's certified fitness).
+  thread_local std::vector<double> entry_speed;
+  entry_speed.assign(links + pairs, 0.0);
   const std::span<const double> link_speed = std::span<const double>(entry_speed).first(links);
   const std::span<const double> pair_speed = std::span<const double>(entry_speed).subspan(links);
   auto local_speeds = [&](double a, double b) {
@@ -131,7 +141,7 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
       accelerations = true;
     }
     for (std::size_t j = 0; j < n; ++j)
-      local[j] = std::min(top_speed[j], 0.5 * (std::abs(motion.velocity(j, a)) + std::abs(motion.velocity(j, b)) +
+      local[j] = std::min(top_speed[j], 0.5 * (std::abs(motion().velocity(j, a)) + std::abs(motion().velocity(j, b)) +
                                                top_acceleration[j] * (b - a)));
   };
   auto any_point_speed = [&] {
@@ -324,20 +334,25 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
   }
   const certify_kernels::Kernels& loops = certify_kernels::kernels();
   JointBatch qb;
-  ArmBatch ab;
+  ArmBatch computed;
+  const ArmBatch* block = &computed;  // the block's kinematics, computed or kept
+  if (!blocks.empty() && blocks.size() != (m + kBatchSamples - 1) / kBatchSamples)
+    throw std::logic_error("certification was handed the kinematics of other samples");
   alignas(64) double gap[kBatchSamples], pair_gap[kBatchSamples];
   double previous_gap = 0.0, previous_pair_gap = 0.0;
   std::array<Vec3, kMaxArmPoints> previous_arm;  // the last sample of the block before
   auto point = [&](std::size_t index, std::size_t lane, bool earlier) {
-    return earlier && lane == 0 ? previous_arm[index] : ab.point(index, earlier ? lane - 1 : lane);
+    return earlier && lane == 0 ? previous_arm[index] : block->point(index, earlier ? lane - 1 : lane);
   };
   // Per block, link by link and lane by lane, the squared gap between the link's box and the
   // nearest contact box; pair by pair, half the midpoint bound (the loops below compute them for
   // the smallest gaps, and keep them here), and the same at the previous block's last sample.
   // (Written before they are read: no need to clear them.)
-  const auto link_gap2 = std::make_unique_for_overwrite<double[]>(links * kBatchSamples);
-  const auto half_apart = std::make_unique_for_overwrite<double[]>(pairs * kBatchSamples);
-  std::vector<double> previous_link_gap2(links), previous_half_apart(pairs);
+  thread_local std::vector<double> link_gap2, half_apart, previous_link_gap2, previous_half_apart;
+  link_gap2.resize(links * kBatchSamples);
+  half_apart.resize(pairs * kBatchSamples);
+  previous_link_gap2.assign(links, 0.0);
+  previous_half_apart.assign(pairs, 0.0);
   // Lane by lane, every link's and pair's gap at the block's samples, side by side (row k + 1 for
   // lane k; row 0 the previous block's last sample), for each_clear()'s vector test: a link's the
   // root of its least squared box gap (ObstacleTree::gap's value: the root is monotone and
@@ -415,16 +430,21 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
     const std::size_t count = std::min(kBatchSamples, m - first);
     block_count = count;
     lanes_ready = false;
-    sample_block(g, first, count, qb);
-    s.robot.arm_points(qb, ab);
+    if (blocks.empty()) {
+      sample_block(g, first, count, qb);
+      s.robot.arm_points(qb, computed);
+    } else {
+      block = &blocks[first / kBatchSamples];
+    }
+    const ArmBatch& ab = *block;
     // Squared gaps, the smallest over links and boxes, as vector loops across samples.
     for (std::size_t k = 0; k < kBatchSamples; ++k) gap[k] = std::numeric_limits<double>::infinity();
     for (std::size_t l = 0; l < links; ++l) {
       const LinkCapsule& link = capsules_[l];
-      double* const link_gap = link_gap2.get() + l * kBatchSamples;
+      double* const link_gap = link_gap2.data() + l * kBatchSamples;
       for (std::size_t k = 0; k < kBatchSamples; ++k) link_gap[k] = std::numeric_limits<double>::infinity();
       const certify_kernels::Ends ends = block_ends(ab, link);
-      for (const Aabb& box : boxes) loops.box_gaps(ends, kBatchSamples, box, link_gap);
+      certify_kernels::least_box_gaps(loops, contact_tree_, boxes, ends, kBatchSamples, link_gap);
       for (std::size_t k = 0; k < kBatchSamples; ++k) gap[k] = std::min(gap[k], link_gap[k]);
     }
     for (std::size_t k = 0; k < count; ++k) gap[k] = std::sqrt(gap[k]);
@@ -435,7 +455,7 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
       const CapsulePair& pair = s.self_pairs[p];
       const LinkCapsule &u = capsules_[pair[0]], &v = capsules_[pair[1]];
       loops.pair_gaps(block_ends(ab, u), block_ends(ab, v), pair_of_spheres_[p] != 0, u.radius + v.radius,
-                      kBatchSamples, half_apart.get() + p * kBatchSamples, pair_gap);
+                      kBatchSamples, half_apart.data() + p * kBatchSamples, pair_gap);
     }
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t i = first + k;

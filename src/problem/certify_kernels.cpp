@@ -1,5 +1,6 @@
 #include "problem/certify_kernels.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "support/vector_versions.hpp"
@@ -122,6 +123,43 @@ const Kernels& kernels(InstructionSet set) { return SEXTIC_VERSION_FOR(set, kern
 const Kernels& kernels() {
   static const Kernels& picked = kernels(instruction_set());
   return picked;
+}
+
+// The least is exact and the same whatever the order the boxes come in: the squared gaps have no
+// -0, and a lane with a coordinate that is not finite (whose selections do depend on the order)
+// makes the whole call the plain loop.
+void least_box_gaps(const Kernels& kernels, const ObstacleTree& tree, std::span<const Aabb> boxes, const Ends& link,
+                    std::size_t count, double* gap2) {
+  if (!tree.active()) {
+    for (const Aabb& box : boxes) kernels.box_gaps(link, count, box, gap2);
+    return;
+  }
+  Aabb around;
+  bool finite = true;
+  for (int axis = 0; axis < 3; ++axis)
+    for (std::size_t k = 0; k < count; ++k)
+      for (const double v : {link.a[axis][k], link.b[axis][k]}) {
+        finite = finite && std::isfinite(v);
+        around.lo[axis] = std::min(around.lo[axis], v);
+        around.hi[axis] = std::max(around.hi[axis], v);
+      }
+  if (!finite) {
+    for (const Aabb& box : boxes) kernels.box_gaps(link, count, box, gap2);
+    return;
+  }
+  // Every lane's segment lies in `around`, and a box's squared gap to a lane is at least its gap to
+  // `around` squared: a box farther from `around` than the square root of the largest least so far
+  // lowers no lane's least (the tree skips with a margin for the rounding of either gap).
+  auto widest = [&] {
+    double w = 0.0;
+    for (std::size_t k = 0; k < count; ++k) w = std::max(w, gap2[k]);
+    return std::sqrt(w);
+  };
+  double cutoff = widest();
+  tree.near(around, 0.0, cutoff, [&](std::size_t i) {
+    kernels.box_gaps(link, count, boxes[i], gap2);
+    cutoff = widest();
+  });
 }
 
 }  // namespace sextic::certify_kernels

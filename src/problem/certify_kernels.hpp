@@ -7,7 +7,10 @@
 #include <cstddef>
 #include <cstdint>
 
+#include <span>
+
 #include "sextic/model/aabb.hpp"
+#include "sextic/model/obstacle_tree.hpp"
 #include "sextic/support/instruction_set.hpp"
 
 namespace sextic::certify_kernels {
@@ -40,5 +43,11 @@ struct Kernels {
 // the CPU runs it).
 const Kernels& kernels();
 const Kernels& kernels(InstructionSet set);
+
+// kernels.box_gaps(link, count, box, gap2) for every box of `boxes`, with `tree` (over `boxes`)
+// passing over the boxes that cannot lower any lane's least: the same bits as the loop over all of
+// them, fewer boxes when they are many and far.
+void least_box_gaps(const Kernels& kernels, const ObstacleTree& tree, std::span<const Aabb> boxes, const Ends& link,
+                    std::size_t count, double* gap2);
 
 }  // namespace sextic::certify_kernels

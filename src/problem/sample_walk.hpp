@@ -35,18 +35,20 @@ inline void add_joint_increments(const JointBatch& q, std::size_t j0, std::size_
 }
 
 template <class Visit>
-bool TrajectoryProblem::walk_blocks(std::span<const double> g, PathMetrics& path, Visit&& visit) const {
+bool TrajectoryProblem::walk_blocks(std::span<const double> g, PathMetrics& path, Visit&& visit,
+                                    std::span<ArmBatch> keep) const {
   constexpr std::size_t K = kBatchSamples;
   const std::size_t n = joints();
   const std::size_t m = motion_->samples();
   const Robot& robot = scenario_.robot;
   JointBatch q;
-  ArmBatch arm;
+  ArmBatch own;
   std::array<double, kMaxJoints> previous{}, theta_sum{};
   double previous_tip[3] = {0.0, 0.0, 0.0};
   alignas(64) double step[K];
   for (std::size_t first = 0; first < m; first += K) {
     const std::size_t count = std::min(K, m - first);
+    ArmBatch& arm = keep.empty() ? own : keep[first / K];
     sample_block(g, first, count, q);
     robot.arm_points(q, arm);
     const std::size_t accepted = visit(first, static_cast<const ArmBatch&>(arm));
@@ -74,7 +76,8 @@ bool TrajectoryProblem::walk_blocks(std::span<const double> g, PathMetrics& path
 }
 
 template <class Visit>
-bool TrajectoryProblem::walk_samples(std::span<const double> g, PathMetrics& path, Visit&& visit) const {
+bool TrajectoryProblem::walk_samples(std::span<const double> g, PathMetrics& path, Visit&& visit,
+                                     std::span<ArmBatch> keep) const {
   std::array<Vec3, kMaxArmPoints> arm;
   return walk_blocks(g, path, [&](std::size_t first, const ArmBatch& batch) {
     const std::span<Vec3> view(arm.data(), batch.points);
@@ -83,7 +86,7 @@ bool TrajectoryProblem::walk_samples(std::span<const double> g, PathMetrics& pat
       if (!visit(first + k, std::span<const Vec3>(view))) return k;
     }
     return batch.samples;
-  });
+  }, keep);
 }
 
 }  // namespace sextic

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -18,6 +19,25 @@
 
 namespace sextic {
 namespace {
+
+// Room for a walk's blocks, kept per thread from call to call (ArmBatch is large, and its
+// coordinates are written before they are read: not cleared).
+class BlockStore {
+ public:
+  std::span<ArmBatch> take(std::size_t count) {
+    if (count > size_) {
+      blocks_ = std::make_unique_for_overwrite<ArmBatch[]>(count);
+      size_ = count;
+    }
+    return {blocks_.get(), count};
+  }
+
+ private:
+  std::unique_ptr<ArmBatch[]> blocks_;
+  std::size_t size_ = 0;
+};
+
+std::size_t block_count(std::size_t samples) { return (samples + kBatchSamples - 1) / kBatchSamples; }
 
 // A cost of zero (no motion at all) would divide by zero; the floor keeps the fitness finite.
 constexpr double kCostFloor = 1e-12;
@@ -134,6 +154,8 @@ TrajectoryProblem::TrajectoryProblem(Scenario scenario, std::unique_ptr<Collisio
         std::count_if(position_limits_.begin(), position_limits_.end(), [](const auto& l) { return l.has_value(); }));
   for (const Obstacle& o : scenario_.obstacles) obstacle_bounds_.push_back(obstacle_bounds(o));
   obstacle_tree_ = ObstacleTree(obstacle_bounds_);
+  const std::span<const Aabb> contact_bounds = checker_->contact_bounds();
+  contact_tree_ = ObstacleTree(std::vector<Aabb>(contact_bounds.begin(), contact_bounds.end()));
   if (auto spheres = std::make_shared<SphereDistances>(capsules_, scenario_.obstacles); spheres->active())
     sphere_distances_ = std::move(spheres);
 }
@@ -250,9 +272,16 @@ double TrajectoryProblem::fitness(std::span<const double> g) const {
   // Limits first: a trajectory that breaks one scores 0 without any collision test (the paper).
   if (!within_limits(g)) return infeasible_score(g);
   PathMetrics path;
-  if (!walk_blocks(g, path, [&](std::size_t, const ArmBatch& arm) { return checker_->first_collision(arm); }))
+  // Certifying in continuous time, the walk keeps its blocks for the bulk pass at the same samples.
+  const bool continuous = s.collision_time == CollisionTime::continuous;
+  std::span<ArmBatch> keep;
+  if (continuous) {
+    thread_local BlockStore blocks;
+    keep = blocks.take(block_count(motion_->samples()));
+  }
+  if (!walk_blocks(g, path, [&](std::size_t, const ArmBatch& arm) { return checker_->first_collision(arm); }, keep))
     return infeasible_score(g);
-  if (s.collision_time == CollisionTime::continuous && !certify(g).collision_free) return infeasible_score(g);
+  if (continuous && !certify_pass(g, false, keep).collision_free) return infeasible_score(g);
   const double cost = total_cost(path, g);
   if (!std::isfinite(cost)) return infeasible_score(g);  // cannot be judged: infeasible (evaluate() reports why)
   return paper_fitness(cost);
@@ -524,6 +553,9 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
   PathMetrics path;
   SampleContacts contacts;  // violation()'s, summed as it sums them
   const bool clearance_decides = checker_->clearance_decides_contact();
+  // The walk keeps its blocks for the bulk certification below (at the same samples).
+  thread_local BlockStore blocks;
+  const std::span<ArmBatch> keep = blocks.take(block_count(motion_->samples()));
   walk_samples(g, path, [&](std::size_t k, std::span<const Vec3> arm) {
     // Only a pose strictly below the least so far changes the least, and below its cutoff
     // clearance_below() is clearance() to the bit, its pair too: the pairs that cannot come below
@@ -567,7 +599,7 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
       }
     }
     return true;
-  });
+  }, keep);
   e.min_distance = exact.distance();
   {
     std::array<double, kMaxJoints> previous{}, q{};
@@ -588,7 +620,7 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
                (e.within_position_limit || !checks_positions());
   e.cost = total_cost(path, g);
   std::optional<Certification> bulk;  // the verdict's pass, for violation() below
-  e.certification = certify_measured(g, &bulk);
+  e.certification = certify_measured(g, &bulk, keep);
   e.certification.checker = std::string(checker().name());
   e.certification.measure = checker().measure();
   e.certified_collision_free = e.certification.collision_free;

@@ -265,10 +265,14 @@ class TrajectoryProblem final : public Problem, public SmoothTerms, public Joint
  private:
   // One pass of certification: the bulk one (intervals cleared in blocks, stops at the first
   // contact) or, measuring, the step-by-step one that follows every contact to its deepest point.
-  Certification certify_pass(std::span<const double> g, bool measure_clearance) const;
+  // `blocks`, when given, are the samples' kinematics walk_blocks() kept (the bulk pass computes them
+  // otherwise: the same bits).
+  Certification certify_pass(std::span<const double> g, bool measure_clearance,
+                             std::span<const ArmBatch> blocks = {}) const;
   // certify(g, true), and in `bulk` the bulk pass its verdict came from, when it ran (evaluate()
-  // hands it to violation(), which would run it again).
-  Certification certify_measured(std::span<const double> g, std::optional<Certification>* bulk) const;
+  // hands it to violation(), which would run it again); `blocks` as certify_pass() takes them.
+  Certification certify_measured(std::span<const double> g, std::optional<Certification>* bulk,
+                                 std::span<const ArmBatch> blocks) const;
   // Whether any time sample is in contact, and the sum over the samples of their depths (the
   // clearance below 0): violation()'s first term.
   struct SampleContacts {
@@ -291,11 +295,13 @@ class TrajectoryProblem final : public Problem, public SmoothTerms, public Joint
     double f_theta = 0.0;
     double f_c = 0.0;
   };
+  // With `keep`, block b's kinematics is computed into keep[b] (which must hold every block) and left
+  // there, for the bulk certification at the same samples.
   template <class Visit>
-  bool walk_blocks(std::span<const double> g, PathMetrics& path, Visit&& visit) const;
+  bool walk_blocks(std::span<const double> g, PathMetrics& path, Visit&& visit, std::span<ArmBatch> keep = {}) const;
   // The same sample by sample: visit(sample, arm polyline) returns false to stop.
   template <class Visit>
-  bool walk_samples(std::span<const double> g, PathMetrics& path, Visit&& visit) const;
+  bool walk_samples(std::span<const double> g, PathMetrics& path, Visit&& visit, std::span<ArmBatch> keep = {}) const;
   // The smallest checker clearance over the samples, exactly; fills the path metrics.
   double min_sample_clearance(std::span<const double> g, PathMetrics& path) const;
   void count() const noexcept { count_.fetch_add(1, std::memory_order_relaxed); }
@@ -342,6 +348,7 @@ class TrajectoryProblem final : public Problem, public SmoothTerms, public Joint
   std::size_t position_terms_ = 0;                             // joints whose position limit is checked over the motion
   std::vector<Aabb> obstacle_bounds_;                          // per obstacle
   ObstacleTree obstacle_tree_;                                 // over obstacle_bounds_
+  ObstacleTree contact_tree_;  // over checker_->contact_bounds(), for the bulk certification's box gaps
   // The sphere capsules (both ends one arm point) among the obstacles, for exact_pose()'s vector
   // loops (trajectory_problem.cpp); null where the loops take none (no sphere, no obstacle, or more
   // than they take: sphere_kernels::SphereSet).

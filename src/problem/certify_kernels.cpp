@@ -125,9 +125,9 @@ const Kernels& kernels() {
   return picked;
 }
 
-// The least is exact and the same whatever the order the boxes come in: the squared gaps have no
-// -0, and a lane with a coordinate that is not finite (whose selections do depend on the order)
-// makes the whole call the plain loop.
+// The least is exact and the same whatever the order the boxes come in (each squared gap is a
+// number >= +0: the selections against 0 drop a NaN). A lane with a coordinate that is not finite,
+// which the box around the lanes need not hold, makes the whole call the plain loop.
 void least_box_gaps(const Kernels& kernels, const ObstacleTree& tree, std::span<const Aabb> boxes, const Ends& link,
                     std::size_t count, double* gap2) {
   if (!tree.active()) {

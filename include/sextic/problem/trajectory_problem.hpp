@@ -296,7 +296,8 @@ class TrajectoryProblem final : public Problem, public SmoothTerms, public Joint
     double f_c = 0.0;
   };
   // With `keep`, block b's kinematics is computed into keep[b] (which must hold every block) and left
-  // there, for the bulk certification at the same samples.
+  // there, for the bulk certification at the same samples (whole only when the walk went through:
+  // past a stop the blocks are another call's).
   template <class Visit>
   bool walk_blocks(std::span<const double> g, PathMetrics& path, Visit&& visit, std::span<ArmBatch> keep = {}) const;
   // The same sample by sample: visit(sample, arm polyline) returns false to stop.

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "problem/certify_kernels.hpp"
+#include "support/scratch.hpp"
 #include "sextic/model/detail/arm_batch.hpp"
 #include "sextic/model/segment_distance.hpp"
 #include "sextic/problem/trajectory_problem.hpp"
@@ -22,6 +23,7 @@ namespace {
 certify_kernels::Ends block_ends(const ArmBatch& ab, const LinkCapsule& link) {
   return {{ab.x[link.a], ab.y[link.a], ab.z[link.a]}, {ab.x[link.b], ab.y[link.b], ab.z[link.b]}};
 }
+
 }  // namespace
 
 // Both passes keep the same promise (no contact deeper than the tolerance falls between checked
@@ -113,7 +115,8 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
     return c;
   }
   auto place = [&](double t) {
-    for (std::size_t j = 0; j < n; ++j) q[j] = motion().position(j, t);
+    const Trajectory& path = motion();
+    for (std::size_t j = 0; j < n; ++j) q[j] = path.position(j, t);
     s.robot.arm_points(std::span<const double>(q.data(), n), std::span<Vec3>(arm.data(), points));
   };
   auto pose_at = [&](double t) {  // a checked time
@@ -129,8 +132,8 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
   // links turn them as one body and do not change it).
   std::array<double, kMaxJoints> local{};
   const std::size_t links = capsules_.size(), pairs = s.self_pairs.size();
-  // Every link's, then every pair's (kept per thread, as the buffers below: allocating them at
-  // every call was a tenth of the paper's certified fitness).
+  // Every link's, then every pair's (kept per thread, as the buffers below, not allocated at every
+  // call).
   thread_local std::vector<double> entry_speed;
   entry_speed.assign(links + pairs, 0.0);
   const std::span<const double> link_speed = std::span<const double>(entry_speed).first(links);
@@ -140,8 +143,9 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
       for (std::size_t j = 0; j < n; ++j) top_acceleration[j] = sextic_->joint(j, g).max_abs_acceleration().value;
       accelerations = true;
     }
+    const Trajectory& path = motion();
     for (std::size_t j = 0; j < n; ++j)
-      local[j] = std::min(top_speed[j], 0.5 * (std::abs(motion().velocity(j, a)) + std::abs(motion().velocity(j, b)) +
+      local[j] = std::min(top_speed[j], 0.5 * (std::abs(path.velocity(j, a)) + std::abs(path.velocity(j, b)) +
                                                top_acceleration[j] * (b - a)));
   };
   auto any_point_speed = [&] {
@@ -348,9 +352,10 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
   // nearest contact box; pair by pair, half the midpoint bound (the loops below compute them for
   // the smallest gaps, and keep them here), and the same at the previous block's last sample.
   // (Written before they are read: no need to clear them.)
-  thread_local std::vector<double> link_gap2, half_apart, previous_link_gap2, previous_half_apart;
-  link_gap2.resize(links * kBatchSamples);
-  half_apart.resize(pairs * kBatchSamples);
+  thread_local Scratch<double> link_gap2_store, half_apart_store;
+  double* const link_gap2 = link_gap2_store.take(links * kBatchSamples).data();
+  double* const half_apart = half_apart_store.take(pairs * kBatchSamples).data();
+  thread_local std::vector<double> previous_link_gap2, previous_half_apart;
   previous_link_gap2.assign(links, 0.0);
   previous_half_apart.assign(pairs, 0.0);
   // Lane by lane, every link's and pair's gap at the block's samples, side by side (row k + 1 for
@@ -441,7 +446,7 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
     for (std::size_t k = 0; k < kBatchSamples; ++k) gap[k] = std::numeric_limits<double>::infinity();
     for (std::size_t l = 0; l < links; ++l) {
       const LinkCapsule& link = capsules_[l];
-      double* const link_gap = link_gap2.data() + l * kBatchSamples;
+      double* const link_gap = link_gap2 + l * kBatchSamples;
       for (std::size_t k = 0; k < kBatchSamples; ++k) link_gap[k] = std::numeric_limits<double>::infinity();
       const certify_kernels::Ends ends = block_ends(ab, link);
       certify_kernels::least_box_gaps(loops, contact_tree_, boxes, ends, kBatchSamples, link_gap);
@@ -455,7 +460,7 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
       const CapsulePair& pair = s.self_pairs[p];
       const LinkCapsule &u = capsules_[pair[0]], &v = capsules_[pair[1]];
       loops.pair_gaps(block_ends(ab, u), block_ends(ab, v), pair_of_spheres_[p] != 0, u.radius + v.radius,
-                      kBatchSamples, half_apart.data() + p * kBatchSamples, pair_gap);
+                      kBatchSamples, half_apart + p * kBatchSamples, pair_gap);
     }
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t i = first + k;

@@ -6,7 +6,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -15,27 +14,11 @@
 #include "collision/sphere_kernels.hpp"
 #include "problem/certify_kernels.hpp"
 #include "problem/sample_walk.hpp"
+#include "support/scratch.hpp"
 #include "sextic/model/segment_distance.hpp"
 
 namespace sextic {
 namespace {
-
-// Room for a walk's blocks, kept per thread from call to call (ArmBatch is large, and its
-// coordinates are written before they are read: not cleared).
-class BlockStore {
- public:
-  std::span<ArmBatch> take(std::size_t count) {
-    if (count > size_) {
-      blocks_ = std::make_unique_for_overwrite<ArmBatch[]>(count);
-      size_ = count;
-    }
-    return {blocks_.get(), count};
-  }
-
- private:
-  std::unique_ptr<ArmBatch[]> blocks_;
-  std::size_t size_ = 0;
-};
 
 std::size_t block_count(std::size_t samples) { return (samples + kBatchSamples - 1) / kBatchSamples; }
 
@@ -276,7 +259,7 @@ double TrajectoryProblem::fitness(std::span<const double> g) const {
   const bool continuous = s.collision_time == CollisionTime::continuous;
   std::span<ArmBatch> keep;
   if (continuous) {
-    thread_local BlockStore blocks;
+    thread_local Scratch<ArmBatch> blocks;
     keep = blocks.take(block_count(motion_->samples()));
   }
   if (!walk_blocks(g, path, [&](std::size_t, const ArmBatch& arm) { return checker_->first_collision(arm); }, keep))
@@ -554,7 +537,7 @@ Evaluation TrajectoryProblem::evaluate(std::span<const double> g) const {
   SampleContacts contacts;  // violation()'s, summed as it sums them
   const bool clearance_decides = checker_->clearance_decides_contact();
   // The walk keeps its blocks for the bulk certification below (at the same samples).
-  thread_local BlockStore blocks;
+  thread_local Scratch<ArmBatch> blocks;
   const std::span<ArmBatch> keep = blocks.take(block_count(motion_->samples()));
   walk_samples(g, path, [&](std::size_t k, std::span<const Vec3> arm) {
     // Only a pose strictly below the least so far changes the least, and below its cutoff

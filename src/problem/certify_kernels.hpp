@@ -6,7 +6,6 @@
 
 #include <cstddef>
 #include <cstdint>
-
 #include <span>
 
 #include "sextic/model/aabb.hpp"

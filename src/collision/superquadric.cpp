@@ -520,37 +520,27 @@ void SuperquadricChecker::link_clearance_below(const Vec3& a, const Vec3& b, std
                                                std::vector<std::size_t>& near) const {
   const ShapeSet& set = sets_[group];
   if (set.tree.active()) {
-    // The plain loop's result is the first shape, in index order, of least clearance among those
-    // with pair_bound() below min(cutoff, best) (`limit`): the cylinders, and the boxes and spheres
-    // the gauge tree finds within slope * limit (see clearance()). They are measured in the loop's
-    // order, by its rule. With no finite limit (a pose with no least yet) the first box or sphere
-    // the tree visits sets one: its clearance c0 bounds the least, so shapes with pair_bound() at
-    // or above c0's successor cannot be it, and far obstacles are neither kept nor sorted (c0 is
-    // kept for the loop).
+    // With no finite limit (a pose with no least yet) every shape may be the least: clearance()'s
+    // search, which narrows its reach as it finds nearer ones, is this loop's result to the bit.
+    const double limit = std::min(cutoff, best.clearance);
+    if (limit == std::numeric_limits<double>::infinity()) {
+      link_clearance(a, b, link, group, best);
+      return;
+    }
+    // The shapes the loop below would measure have pair_bound() < min(cutoff, best): the
+    // cylinders, and the boxes and spheres the gauge tree finds within slope times that (see
+    // clearance()). They are measured in the loop's order, by its rule.
     near.clear();
-    double limit = std::min(cutoff, best.clearance);
-    std::size_t probed = SIZE_MAX;
-    double probed_clearance = 0.0;
     auto keep = [&](std::size_t k) {
       if (pair_bound(a, b, set.shapes[k]) < limit) near.push_back(k);
     };
     for (const std::size_t k : set.other_shapes) keep(k);
-    auto reach_of = [&](double bound) { return bound > 0.0 ? set.slope * bound : 0.0; };
-    double reach = reach_of(limit);
-    set.gauge_tree.near(segment_box(a, b), 0.0, reach, [&](std::size_t leaf) {
-      const std::size_t k = set.gauge_shapes[leaf];
-      if (!(pair_bound(a, b, set.shapes[k]) < limit)) return;
-      near.push_back(k);
-      if (std::isfinite(limit) || probed != SIZE_MAX) return;
-      probed = k;
-      probed_clearance = segment_clearance(a, b, k, group);
-      limit = std::min(limit, std::nextafter(probed_clearance, std::numeric_limits<double>::infinity()));
-      reach = reach_of(limit);
-    });
+    const double reach = limit > 0.0 ? set.slope * limit : 0.0;
+    set.gauge_tree.near(segment_box(a, b), 0.0, reach, [&](std::size_t leaf) { keep(set.gauge_shapes[leaf]); });
     std::sort(near.begin(), near.end());
     for (const std::size_t k : near) {
       if (pair_bound(a, b, set.shapes[k]) >= std::min(cutoff, best.clearance)) continue;
-      const double c = k == probed ? probed_clearance : segment_clearance(a, b, k, group);
+      const double c = segment_clearance(a, b, k, group);
       if (c < best.clearance) best = {c, static_cast<int>(link), static_cast<int>(k)};
     }
     return;

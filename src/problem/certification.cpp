@@ -340,7 +340,7 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
   JointBatch qb;
   ArmBatch computed;
   const ArmBatch* block = &computed;  // the block's kinematics, computed or kept
-  if (!blocks.empty() && blocks.size() != (m + kBatchSamples - 1) / kBatchSamples)
+  if (!blocks.empty() && blocks.size() != block_count(m))
     throw std::logic_error("certification was handed the kinematics of other samples");
   alignas(64) double gap[kBatchSamples], pair_gap[kBatchSamples];
   double previous_gap = 0.0, previous_pair_gap = 0.0;
@@ -369,19 +369,19 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
   thread_local std::vector<double> lane_gaps;
   thread_local std::vector<std::int64_t> tight;
   bool lanes_ready = false;
-  std::size_t block_count = 0;
+  std::size_t block_samples = 0;  // the current block's
   auto fill_lanes = [&] {
     lane_gaps.resize((kBatchSamples + 1) * entry_count);
     tight.resize(entry_count);
     for (std::size_t l = 0; l < links; ++l) {
       lane_gaps[l] = std::sqrt(previous_link_gap2[l]);
-      for (std::size_t k = 0; k < block_count; ++k)
+      for (std::size_t k = 0; k < block_samples; ++k)
         lane_gaps[(k + 1) * entry_count + l] = std::sqrt(link_gap2[l * kBatchSamples + k]);
     }
     for (std::size_t p = 0; p < pairs; ++p) {
       const double ru = pair_radius_u_[p], rv = pair_radius_v_[p];
       lane_gaps[links + p] = previous_half_apart[p] - ru - rv;
-      for (std::size_t k = 0; k < block_count; ++k)
+      for (std::size_t k = 0; k < block_samples; ++k)
         lane_gaps[(k + 1) * entry_count + links + p] = half_apart[p * kBatchSamples + k] - ru - rv;
     }
     lanes_ready = true;
@@ -433,7 +433,7 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
   };
   for (std::size_t first = 0; first < m; first += kBatchSamples) {
     const std::size_t count = std::min(kBatchSamples, m - first);
-    block_count = count;
+    block_samples = count;
     lanes_ready = false;
     if (blocks.empty()) {
       sample_block(g, first, count, qb);

@@ -20,8 +20,6 @@
 namespace sextic {
 namespace {
 
-std::size_t block_count(std::size_t samples) { return (samples + kBatchSamples - 1) / kBatchSamples; }
-
 // A cost of zero (no motion at all) would divide by zero; the floor keeps the fitness finite.
 constexpr double kCostFloor = 1e-12;
 

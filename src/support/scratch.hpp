@@ -1,7 +1,7 @@
 #pragma once
 // A buffer a hot path keeps (per thread, as a thread_local) from call to call: grown when too small
-// and never cleared, for values written before they are read. Allocating it at every call costs
-// more than the work on the paper's small problems.
+// and never cleared, for values written before they are read (on the paper's small problems an
+// allocation at every call is a share of the work one can measure).
 
 #include <cstddef>
 #include <memory>

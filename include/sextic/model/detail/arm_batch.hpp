@@ -14,6 +14,11 @@ namespace sextic {
 // Samples per block: a multiple of every vector width, and small enough to live on the stack.
 inline constexpr std::size_t kBatchSamples = 32;
 
+// The blocks that hold `samples` time samples.
+inline constexpr std::size_t block_count(std::size_t samples) noexcept {
+  return (samples + kBatchSamples - 1) / kBatchSamples;
+}
+
 // The lanes that hold a block's `samples` in whole vectors of 8: vector loops that only need the
 // valid samples stop there (the lanes past it are filler, copies of the last sample).
 inline constexpr std::size_t vector_lanes(std::size_t samples) noexcept {

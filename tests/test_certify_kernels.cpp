@@ -63,7 +63,7 @@ Segments segments(std::mt19937_64& rng, const Aabb& box, bool points) {
 
 using namespace certify_kernels_test;
 
-TEST_CASE("certification loops: box gaps, pair bounds and speeds are the scalar loops' to the bit, in every "
+TEST_CASE("certification loops: box gaps, least rows, pair bounds and speeds are the scalar loops' to the bit, in every "
           "instruction set") {
   std::mt19937_64 rng(29);
   const Aabb box{Vec3(-50, -120, 10), Vec3(80, 40, 200)};
@@ -124,6 +124,32 @@ TEST_CASE("certification loops: box gaps, pair bounds and speeds are the scalar 
     }
     CHECK(zero_gaps > 20);  // both branches of the gap were exercised
     CHECK(positive_gaps > 300);
+
+    // The least of two rows: std::min(least, value), lane by lane; -0 against +0 and a NaN on
+    // either side decide which operand a selection keeps.
+    {
+      std::uniform_real_distribution<double> u(-5, 5);
+      std::vector<double> values(kLanes), least(kLanes), want(kLanes);
+      for (std::size_t k = 0; k < kLanes; ++k) {
+        values[k] = std::round(u(rng));  // ties too
+        least[k] = std::round(u(rng));
+      }
+      values[2] = -0.0;
+      least[2] = 0.0;
+      values[3] = 0.0;
+      least[3] = -0.0;
+      values[6] = std::numeric_limits<double>::quiet_NaN();
+      least[8] = std::numeric_limits<double>::quiet_NaN();
+      values[11] = -std::numeric_limits<double>::infinity();
+      least[12] = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < kLanes; ++k) want[k] = std::min(least[k], values[k]);
+      loops.lower(values.data(), kLanes - 2, least.data());  // the last two lanes untouched
+      for (std::size_t k = 0; k + 2 < kLanes; ++k) CHECK(same_bits(least[k], want[k]));
+      CHECK(std::bit_cast<std::uint64_t>(least[2]) == std::bit_cast<std::uint64_t>(0.0));
+      CHECK(std::bit_cast<std::uint64_t>(least[3]) == std::bit_cast<std::uint64_t>(-0.0));
+      CHECK(std::isnan(least[8]));
+      CHECK(least[6] == want[6]);
+    }
 
     // Speeds: joint-ordered sums from 0.0 and their largest; a NaN rate is passed over as
     // std::max(largest, x) passes it over.

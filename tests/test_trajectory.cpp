@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <random>
 
@@ -111,4 +113,31 @@ TEST_CASE("closed-form maxima equal the generic polynomial root finder") {
     ++checked;
   }
   CHECK(checked == 20000);
+}
+
+TEST_CASE("the peak velocity without the joint is the joint's, value and time, to the bit") {
+  // Over durations, G far outside the paper's bounds, G of either zero, no motion, motions whose
+  // quintic terms vanish and ones so small that some coefficients are subnormal.
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  std::uniform_real_distribution<double> exponent(-12.0, 2.0);
+  std::uniform_real_distribution<double> duration(0.05, 40.0);
+  auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  int interior = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double T = duration(rng);
+    const double q0 = angle(rng);
+    const double qf = trial % 40 == 0 ? q0 : trial % 40 == 1 ? q0 + 1e-310 : angle(rng);
+    double G = (trial % 2 ? 1.0 : -1.0) * std::pow(10.0, exponent(rng));
+    if (trial % 9 == 0) G = 0.0;
+    if (trial % 9 == 1) G = -0.0;
+    if (trial % 97 == 5) G = 4.9e-324;
+    const auto want = SexticJoint(q0, qf, T, G).max_abs_velocity();
+    const auto got = SexticJoint::peak_velocity(q0, qf, T, G);
+    INFO(q0 << " " << qf << " " << T << " " << G);
+    CHECK(bits(got.value) == bits(want.value));
+    CHECK(bits(got.at) == bits(want.at));
+    interior += want.value > 0.0 ? 1 : 0;
+  }
+  CHECK(interior > 19000);
 }

@@ -92,7 +92,7 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
   bool accelerations = !sextic_;
   for (std::size_t j = 0; j < n; ++j) {
     if (sextic_) {
-      top_speed[j] = sextic_->joint(j, g).max_abs_velocity().value;
+      top_speed[j] = sextic_->max_velocity(g, j).value;
     } else {
       const JointMaxima m = motion_->joint_maxima(g, j, false);
       top_speed[j] = m.velocity.value;
@@ -296,7 +296,10 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
 
   const std::span<const double> times = sample_times();
   const std::size_t m = times.size();
-  auto time_at = [&](std::size_t k) { return motion_->sample_time(k, g); };
+  // The sample times of x's motion (the sextic's are fixed: read without a virtual call at every
+  // sample).
+  const std::span<const double> fixed_times = sextic_ ? sextic_->times() : std::span<const double>();
+  auto time_at = [&](std::size_t k) { return sextic_ ? fixed_times[k] : motion_->sample_time(k, g); };
   // With no obstacles there are no boxes, and the links' gaps stay infinite.
   const std::span<const Aabb> boxes = checker_->contact_bounds();
   if (measure_clearance || (boxes.empty() && !s.obstacles.empty()) || c.speed_bound <= 0.0) {
@@ -343,7 +346,7 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
   if (!blocks.empty() && blocks.size() != block_count(m))
     throw std::logic_error("certification was handed the kinematics of other samples");
   alignas(64) double gap[kBatchSamples], pair_gap[kBatchSamples];
-  double previous_gap = 0.0, previous_pair_gap = 0.0;
+  double previous_gap = 0.0, previous_pair_gap = 0.0, previous_time = 0.0;
   std::array<Vec3, kMaxArmPoints> previous_arm;  // the last sample of the block before
   auto point = [&](std::size_t index, std::size_t lane, bool earlier) {
     return earlier && lane == 0 ? previous_arm[index] : block->point(index, earlier ? lane - 1 : lane);
@@ -442,30 +445,32 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
       block = &blocks[first / kBatchSamples];
     }
     const ArmBatch& ab = *block;
-    // Squared gaps, the smallest over links and boxes, as vector loops across samples.
-    for (std::size_t k = 0; k < kBatchSamples; ++k) gap[k] = std::numeric_limits<double>::infinity();
+    // Squared gaps, the smallest over links and boxes, as vector loops across the block's samples
+    // (only those: the lanes past them are never read).
+    for (std::size_t k = 0; k < count; ++k) gap[k] = std::numeric_limits<double>::infinity();
     for (std::size_t l = 0; l < links; ++l) {
       const LinkCapsule& link = capsules_[l];
       double* const link_gap = link_gap2 + l * kBatchSamples;
-      for (std::size_t k = 0; k < kBatchSamples; ++k) link_gap[k] = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < count; ++k) link_gap[k] = std::numeric_limits<double>::infinity();
       const certify_kernels::Ends ends = block_ends(ab, link);
-      certify_kernels::least_box_gaps(loops, contact_tree_, boxes, ends, kBatchSamples, link_gap);
-      for (std::size_t k = 0; k < kBatchSamples; ++k) gap[k] = std::min(gap[k], link_gap[k]);
+      certify_kernels::least_box_gaps(loops, contact_tree_, boxes, ends, count, link_gap);
+      loops.lower(link_gap, count, gap);
     }
     for (std::size_t k = 0; k < count; ++k) gap[k] = std::sqrt(gap[k]);
     // The smallest midpoint gap over the pairs: every point of a segment is within half its length
     // of its midpoint.
-    for (std::size_t k = 0; k < kBatchSamples; ++k) pair_gap[k] = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < count; ++k) pair_gap[k] = std::numeric_limits<double>::infinity();
     for (std::size_t p = 0; p < pairs; ++p) {
       const CapsulePair& pair = s.self_pairs[p];
       const LinkCapsule &u = capsules_[pair[0]], &v = capsules_[pair[1]];
-      loops.pair_gaps(block_ends(ab, u), block_ends(ab, v), pair_of_spheres_[p] != 0, u.radius + v.radius,
-                      kBatchSamples, half_apart + p * kBatchSamples, pair_gap);
+      loops.pair_gaps(block_ends(ab, u), block_ends(ab, v), pair_of_spheres_[p] != 0, u.radius + v.radius, count,
+                      half_apart + p * kBatchSamples, pair_gap);
     }
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t i = first + k;
+      const double b = time_at(i);
       if (i > 0) {
-        const double a = time_at(i - 1), b = time_at(i), h = b - a;
+        const double a = previous_time, h = b - a;
         const double links_clear = previous_gap + gap[k] - kMargin, pairs_clear = previous_pair_gap + pair_gap[k] - kMargin;
         if (!(links_clear > c.speed_bound * h) || (pairs > 0 && !(pairs_clear > top_rate * h))) {
           LinkSpeeds speeds;
@@ -477,6 +482,7 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
       }
       previous_gap = gap[k];
       previous_pair_gap = pair_gap[k];
+      previous_time = b;
     }
     for (std::size_t p = 0; p < points; ++p) previous_arm[p] = ab.point(p, count - 1);
     for (std::size_t l = 0; l < links; ++l) previous_link_gap2[l] = link_gap2[l * kBatchSamples + count - 1];

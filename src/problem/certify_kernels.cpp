@@ -26,6 +26,11 @@ using detail::most_of;
   }
 }
 
+[[gnu::always_inline]] inline void lower_body(const double* __restrict values, std::size_t count,
+                                              double* __restrict least) {
+  for (std::size_t k = 0; k < count; ++k) least[k] = least_of(least[k], values[k]);
+}
+
 [[gnu::always_inline]] inline void pair_gaps_body(const Ends& u, const Ends& v, bool spheres, double radii,
                                                   std::size_t count, double* __restrict half,
                                                   double* __restrict least) {
@@ -95,6 +100,9 @@ using detail::most_of;
   attributes void box_gaps_##suffix(const Ends& link, std::size_t count, const Aabb& box, double* gap2) {       \
     box_gaps_body(link, count, box, gap2);                                                                      \
   }                                                                                                             \
+  attributes void lower_##suffix(const double* values, std::size_t count, double* least) {                       \
+    lower_body(values, count, least);                                                                           \
+  }                                                                                                             \
   attributes void pair_gaps_##suffix(const Ends& u, const Ends& v, bool spheres, double radii, std::size_t count, \
                                      double* half, double* least) {                                             \
     pair_gaps_body(u, v, spheres, radii, count, half, least);                                                   \
@@ -107,7 +115,8 @@ using detail::most_of;
                                  double margin, std::size_t count, std::int64_t* tight) {                       \
     return tight_body(before, after, speed, h, margin, count, tight);                                           \
   }                                                                                                             \
-  const Kernels kernels_##suffix{box_gaps_##suffix, pair_gaps_##suffix, speeds_##suffix, tight_##suffix};
+  const Kernels kernels_##suffix{box_gaps_##suffix, lower_##suffix, pair_gaps_##suffix, speeds_##suffix,            \
+                                  tight_##suffix};
 
 SEXTIC_CERTIFY_KERNELS(baseline, )
 #if SEXTIC_VECTOR_VERSIONS
@@ -128,12 +137,8 @@ const Kernels& kernels() {
 // The least is exact and the same whatever the order the boxes come in (each squared gap is a
 // number >= +0: the selections against 0 drop a NaN). A lane with a coordinate that is not finite,
 // which the box around the lanes need not hold, makes the whole call the plain loop.
-void least_box_gaps(const Kernels& kernels, const ObstacleTree& tree, std::span<const Aabb> boxes, const Ends& link,
-                    std::size_t count, double* gap2) {
-  if (!tree.active()) {
-    for (const Aabb& box : boxes) kernels.box_gaps(link, count, box, gap2);
-    return;
-  }
+void tree_box_gaps(const Kernels& kernels, const ObstacleTree& tree, std::span<const Aabb> boxes, const Ends& link,
+                   std::size_t count, double* gap2) {
   Aabb around;
   bool finite = true;
   for (int axis = 0; axis < 3; ++axis)
@@ -144,7 +149,7 @@ void least_box_gaps(const Kernels& kernels, const ObstacleTree& tree, std::span<
         around.hi[axis] = std::max(around.hi[axis], v);
       }
   if (!finite) {
-    for (const Aabb& box : boxes) kernels.box_gaps(link, count, box, gap2);
+    every_box_gaps(kernels, boxes, link, count, gap2);
     return;
   }
   // Every lane's segment lies in `around`, and a box's squared gap to a lane is at least its gap to

@@ -24,6 +24,8 @@ struct Ends {
 struct Kernels {
   // gap2[k] = min(gap2[k], the squared gap between segment k's box and `box`), k < count.
   void (*box_gaps)(const Ends& link, std::size_t count, const Aabb& box, double* gap2);
+  // least[k] = min(least[k], values[k]) (std::min's selection), k < count.
+  void (*lower)(const double* values, std::size_t count, double* least);
   // Two links' midpoint bound: half[k] = (|(u0 + u1) - (v0 + v1)| - |u1 - u0| - |v1 - v0|) / 2 (for
   // two spheres |2 u - 2 v| / 2), and least[k] = min(least[k], half[k] - radii), k < count.
   void (*pair_gaps)(const Ends& u, const Ends& v, bool spheres, double radii, std::size_t count, double* half,
@@ -43,10 +45,25 @@ struct Kernels {
 const Kernels& kernels();
 const Kernels& kernels(InstructionSet set);
 
-// kernels.box_gaps(link, count, box, gap2) for every box of `boxes`, with `tree` (over `boxes`)
-// passing over the boxes that cannot lower any lane's least: the same bits as the loop over all of
-// them, fewer boxes when they are many and far.
-void least_box_gaps(const Kernels& kernels, const ObstacleTree& tree, std::span<const Aabb> boxes, const Ends& link,
-                    std::size_t count, double* gap2);
+// kernels.box_gaps(link, count, box, gap2) for every box of `boxes`.
+inline void every_box_gaps(const Kernels& kernels, std::span<const Aabb> boxes, const Ends& link, std::size_t count,
+                           double* gap2) {
+  for (const Aabb& box : boxes) kernels.box_gaps(link, count, box, gap2);
+}
+
+// every_box_gaps(), with `tree` (over `boxes`, active) passing over the boxes that cannot lower any
+// lane's least: the same bits, fewer boxes when they are many and far.
+void tree_box_gaps(const Kernels& kernels, const ObstacleTree& tree, std::span<const Aabb> boxes, const Ends& link,
+                   std::size_t count, double* gap2);
+
+// The same bits by the tree when it is active, else over every box (inline: certification calls it
+// for every link of every block, and most scenes have too few boxes for a tree).
+inline void least_box_gaps(const Kernels& kernels, const ObstacleTree& tree, std::span<const Aabb> boxes,
+                           const Ends& link, std::size_t count, double* gap2) {
+  if (tree.active())
+    tree_box_gaps(kernels, tree, boxes, link, count, gap2);
+  else
+    every_box_gaps(kernels, boxes, link, count, gap2);
+}
 
 }  // namespace sextic::certify_kernels

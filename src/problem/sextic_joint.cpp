@@ -9,18 +9,29 @@
 
 namespace sextic {
 
-SexticJoint::SexticJoint(double q0, double qf, double duration, double g) : duration_(duration), g_(g), goal_(qf) {
-  if (!(duration > 0.0)) throw std::invalid_argument("trajectory duration must be positive");
-  const double T = duration;
+namespace {
+
+// q(t) = q0 + a3 t^3 + a4 t^4 + a5 t^5 + g t^6 and alpha = 30 D / T^5, one computation for the
+// joint and for peak_velocity() (so the same bits).
+struct Expanded {
+  double a3, a4, a5, alpha;
+};
+Expanded expand(double q0, double qf, double T, double g) noexcept {
   const double D = qf - q0;
   const double T2 = T * T;
   const double T3 = T2 * T;
   // quintic(q0, qf, T) + g t^3 (t - T)^3, expanded: g (t^6 - 3T t^5 + 3T^2 t^4 - T^3 t^3).
-  const double a3 = 10.0 * D / T3 - g * T3;
-  const double a4 = -15.0 * D / (T3 * T) + 3.0 * g * T2;
-  const double a5 = 6.0 * D / (T3 * T2) - 3.0 * g * T;
-  alpha_ = 30.0 * D / (T3 * T2);
-  position_ = Polynomial{q0, 0.0, 0.0, a3, a4, a5, g};
+  return {10.0 * D / T3 - g * T3, -15.0 * D / (T3 * T) + 3.0 * g * T2, 6.0 * D / (T3 * T2) - 3.0 * g * T,
+          30.0 * D / (T3 * T2)};
+}
+
+}  // namespace
+
+SexticJoint::SexticJoint(double q0, double qf, double duration, double g) : duration_(duration), g_(g), goal_(qf) {
+  if (!(duration > 0.0)) throw std::invalid_argument("trajectory duration must be positive");
+  const Expanded e = expand(q0, qf, duration, g);
+  alpha_ = e.alpha;
+  position_ = Polynomial{q0, 0.0, 0.0, e.a3, e.a4, e.a5, g};
   velocity_ = position_.derivative();
   acceleration_ = velocity_.derivative();
 }
@@ -62,22 +73,35 @@ struct Factored {
   }
 };
 
-}  // namespace
-
-Polynomial::Extremum SexticJoint::max_abs_velocity() const noexcept {
+// max |qd| over [0, T] from alpha and gamma = 3 G T, with qd the velocity polynomial.
+Polynomial::Extremum velocity_peak(double alpha, double gamma, double duration, const Polynomial& velocity) noexcept {
   // qd = 0 at both ends, so the maximum is at an interior root of the quadratic.
-  const Factored f{alpha_, 3.0 * g_ * duration_};
+  const Factored f{alpha, gamma};
   std::array<double, 2> v{};
   const int count = f.quadratic_roots(v);
   Polynomial::Extremum best{0.0, 0.0};
   for (int i = 0; i < count; ++i) {
     const double vi = v[static_cast<std::size_t>(i)];
     if (!(vi > -1.0 && vi < 1.0)) continue;
-    const double t = 0.5 * duration_ * (vi + 1.0);
+    const double t = 0.5 * duration * (vi + 1.0);
     const double value = std::abs(velocity(t));
     if (value > best.value) best = {value, t};
   }
   return best;
+}
+
+}  // namespace
+
+Polynomial::Extremum SexticJoint::max_abs_velocity() const noexcept {
+  return velocity_peak(alpha_, 3.0 * g_ * duration_, duration_, velocity_);
+}
+
+Polynomial::Extremum SexticJoint::peak_velocity(double q0, double qf, double duration, double g) noexcept {
+  const Expanded e = expand(q0, qf, duration, g);
+  // position_.derivative()'s coefficients (k c_k, from {q0, 0, 0, a3, a4, a5, g}) and its degree:
+  // a coefficient of the position is 0 exactly when k times it is.
+  const double c[] = {1.0 * 0.0, 2.0 * 0.0, 3.0 * e.a3, 4.0 * e.a4, 5.0 * e.a5, 6.0 * g};
+  return velocity_peak(e.alpha, 3.0 * g * duration, duration, Polynomial::from_coefficients(c, 6));
 }
 
 Polynomial::Extremum SexticJoint::max_abs_acceleration() const noexcept {

@@ -63,8 +63,8 @@ Segments segments(std::mt19937_64& rng, const Aabb& box, bool points) {
 
 using namespace certify_kernels_test;
 
-TEST_CASE("certification loops: box gaps, least rows, pair bounds and speeds are the scalar loops' to the bit, in every "
-          "instruction set") {
+TEST_CASE("certification loops: box gaps, least rows, pair bounds and speeds are the scalar loops' to the bit, "
+          "in every instruction set") {
   std::mt19937_64 rng(29);
   const Aabb box{Vec3(-50, -120, 10), Vec3(80, 40, 200)};
   const Aabb zero_faced{Vec3(0, -300, -40), Vec3(120, 0, 0)};  // faces at 0: gaps of -0 and +0
@@ -142,13 +142,15 @@ TEST_CASE("certification loops: box gaps, least rows, pair bounds and speeds are
       least[8] = std::numeric_limits<double>::quiet_NaN();
       values[11] = -std::numeric_limits<double>::infinity();
       least[12] = std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < kLanes; ++k) want[k] = std::min(least[k], values[k]);
-      loops.lower(values.data(), kLanes - 2, least.data());  // the last two lanes untouched
-      for (std::size_t k = 0; k + 2 < kLanes; ++k) CHECK(same_bits(least[k], want[k]));
+      for (std::size_t k = 0; k + 2 < kLanes; ++k) want[k] = std::min(least[k], values[k]);
+      want[kLanes - 2] = least[kLanes - 2];  // past the count: untouched
+      want[kLanes - 1] = least[kLanes - 1];
+      values[kLanes - 2] = values[kLanes - 1] = -1e300;
+      loops.lower(values.data(), kLanes - 2, least.data());
+      for (std::size_t k = 0; k < kLanes; ++k) CHECK(same_bits(least[k], want[k]));
       CHECK(std::bit_cast<std::uint64_t>(least[2]) == std::bit_cast<std::uint64_t>(0.0));
       CHECK(std::bit_cast<std::uint64_t>(least[3]) == std::bit_cast<std::uint64_t>(-0.0));
       CHECK(std::isnan(least[8]));
-      CHECK(least[6] == want[6]);
     }
 
     // Speeds: joint-ordered sums from 0.0 and their largest; a NaN rate is passed over as

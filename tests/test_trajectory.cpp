@@ -115,7 +115,7 @@ TEST_CASE("closed-form maxima equal the generic polynomial root finder") {
   CHECK(checked == 20000);
 }
 
-TEST_CASE("the peak velocity without the joint is the joint's, value and time, to the bit") {
+TEST_CASE("max |qd| without building the joint is the joint's, value and time, to the bit") {
   // Over durations, G far outside the paper's bounds, G of either zero, no motion, motions whose
   // quintic terms vanish and ones so small that some coefficients are subnormal.
   std::mt19937_64 rng(13);
@@ -126,14 +126,17 @@ TEST_CASE("the peak velocity without the joint is the joint's, value and time, t
   int interior = 0;
   for (int trial = 0; trial < 20000; ++trial) {
     const double T = duration(rng);
-    const double q0 = angle(rng);
-    const double qf = trial % 40 == 0 ? q0 : trial % 40 == 1 ? q0 + 1e-310 : angle(rng);
+    // D = 0, a subnormal D from 0 (coefficients subnormal or 0) and a D of one ulp.
+    double q0 = angle(rng), qf = angle(rng);
+    if (trial % 40 == 0) qf = q0;
+    if (trial % 40 == 1) q0 = 0.0, qf = 1e-310;
+    if (trial % 40 == 2) qf = std::nextafter(q0, 4.0);
     double G = (trial % 2 ? 1.0 : -1.0) * std::pow(10.0, exponent(rng));
     if (trial % 9 == 0) G = 0.0;
     if (trial % 9 == 1) G = -0.0;
     if (trial % 97 == 5) G = 4.9e-324;
     const auto want = SexticJoint(q0, qf, T, G).max_abs_velocity();
-    const auto got = SexticJoint::peak_velocity(q0, qf, T, G);
+    const auto got = SexticJoint::max_abs_velocity(q0, qf, T, G);
     INFO(q0 << " " << qf << " " << T << " " << G);
     CHECK(bits(got.value) == bits(want.value));
     CHECK(bits(got.at) == bits(want.at));

@@ -100,7 +100,7 @@ using detail::most_of;
   attributes void box_gaps_##suffix(const Ends& link, std::size_t count, const Aabb& box, double* gap2) {       \
     box_gaps_body(link, count, box, gap2);                                                                      \
   }                                                                                                             \
-  attributes void lower_##suffix(const double* values, std::size_t count, double* least) {                       \
+  attributes void lower_##suffix(const double* values, std::size_t count, double* least) {                      \
     lower_body(values, count, least);                                                                           \
   }                                                                                                             \
   attributes void pair_gaps_##suffix(const Ends& u, const Ends& v, bool spheres, double radii, std::size_t count, \
@@ -115,7 +115,7 @@ using detail::most_of;
                                  double margin, std::size_t count, std::int64_t* tight) {                       \
     return tight_body(before, after, speed, h, margin, count, tight);                                           \
   }                                                                                                             \
-  const Kernels kernels_##suffix{box_gaps_##suffix, lower_##suffix, pair_gaps_##suffix, speeds_##suffix,            \
+  const Kernels kernels_##suffix{box_gaps_##suffix, lower_##suffix, pair_gaps_##suffix, speeds_##suffix,        \
                                   tight_##suffix};
 
 SEXTIC_CERTIFY_KERNELS(baseline, )

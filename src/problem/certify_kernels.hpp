@@ -24,7 +24,7 @@ struct Ends {
 struct Kernels {
   // gap2[k] = min(gap2[k], the squared gap between segment k's box and `box`), k < count.
   void (*box_gaps)(const Ends& link, std::size_t count, const Aabb& box, double* gap2);
-  // least[k] = min(least[k], values[k]) (std::min's selection), k < count.
+  // least[k] = std::min(least[k], values[k]) (the same selection, in that operand order), k < count.
   void (*lower)(const double* values, std::size_t count, double* least);
   // Two links' midpoint bound: half[k] = (|(u0 + u1) - (v0 + v1)| - |u1 - u0| - |v1 - v0|) / 2 (for
   // two spheres |2 u - 2 v| / 2), and least[k] = min(least[k], half[k] - radii), k < count.

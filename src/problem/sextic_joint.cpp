@@ -12,7 +12,7 @@ namespace sextic {
 namespace {
 
 // q(t) = q0 + a3 t^3 + a4 t^4 + a5 t^5 + g t^6 and alpha = 30 D / T^5, one computation for the
-// joint and for peak_velocity() (so the same bits).
+// joint and for the static max_abs_velocity() (so the same bits).
 struct Expanded {
   double a3, a4, a5, alpha;
 };
@@ -96,7 +96,7 @@ Polynomial::Extremum SexticJoint::max_abs_velocity() const noexcept {
   return velocity_peak(alpha_, 3.0 * g_ * duration_, duration_, velocity_);
 }
 
-Polynomial::Extremum SexticJoint::peak_velocity(double q0, double qf, double duration, double g) noexcept {
+Polynomial::Extremum SexticJoint::max_abs_velocity(double q0, double qf, double duration, double g) noexcept {
   const Expanded e = expand(q0, qf, duration, g);
   // position_.derivative()'s coefficients (k c_k, from {q0, 0, 0, a3, a4, a5, g}) and its degree:
   // a coefficient of the position is 0 exactly when k times it is.

@@ -119,7 +119,7 @@ class SexticParameterization final : public Parameterization {
   double jerk_derivative(double t) const noexcept;
 
   PolynomialExtremum max_velocity(std::span<const double> g, std::size_t j) const override {
-    return SexticJoint::peak_velocity(start_[j], goal_[j], duration_, g[j]);
+    return SexticJoint::max_abs_velocity(start_[j], goal_[j], duration_, g[j]);
   }
   PolynomialExtremum max_acceleration(std::span<const double> g, std::size_t j) const override {
     return joint(j, g).max_abs_acceleration();

@@ -26,8 +26,9 @@ class SexticJoint {
   Polynomial::Extremum max_abs_velocity() const noexcept;
   Polynomial::Extremum max_abs_acceleration() const noexcept;
   // SexticJoint(q0, qf, duration, g).max_abs_velocity(), to the bit, without building the joint's
-  // three polynomials (certification asks it of every joint at every call).
-  static Polynomial::Extremum peak_velocity(double q0, double qf, double duration, double g) noexcept;
+  // three polynomials (certification asks it of every joint at every call). duration > 0, not
+  // checked here (the constructor checks it).
+  static Polynomial::Extremum max_abs_velocity(double q0, double qf, double duration, double g) noexcept;
   // max |q(t) - centre| over [0, T] and where: qd = t^2 (T - t)^2 (30 D / T^5 + 3 G (2t - T)) has
   // one interior zero at most, t* = T/2 - 5 D / (G T^5), so the extremes are among q(0) = q0,
   // q(T) = qf (taken exactly) and q(t*).

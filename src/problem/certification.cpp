@@ -296,10 +296,9 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
 
   const std::span<const double> times = sample_times();
   const std::size_t m = times.size();
-  // The sample times of x's motion (the sextic's are fixed: read without a virtual call at every
-  // sample).
-  const std::span<const double> fixed_times = sextic_ ? sextic_->times() : std::span<const double>();
-  auto time_at = [&](std::size_t k) { return sextic_ ? fixed_times[k] : motion_->sample_time(k, g); };
+  // The sample times of x's motion: the sextic's are `times` (its own are a copy), read without a
+  // virtual call at every sample.
+  auto time_at = [&](std::size_t k) { return sextic_ ? times[k] : motion_->sample_time(k, g); };
   // With no obstacles there are no boxes, and the links' gaps stay infinite.
   const std::span<const Aabb> boxes = checker_->contact_bounds();
   if (measure_clearance || (boxes.empty() && !s.obstacles.empty()) || c.speed_bound <= 0.0) {
@@ -445,25 +444,26 @@ Certification TrajectoryProblem::certify_pass(std::span<const double> g, bool me
       block = &blocks[first / kBatchSamples];
     }
     const ArmBatch& ab = *block;
-    // Squared gaps, the smallest over links and boxes, as vector loops across the block's samples
-    // (only those: the lanes past them are never read).
-    for (std::size_t k = 0; k < count; ++k) gap[k] = std::numeric_limits<double>::infinity();
+    // Squared gaps, the smallest over links and boxes, as vector loops across the vectors that hold
+    // the block's samples (the lanes past the samples are filler, copies of the last, and never read).
+    const std::size_t lanes = vector_lanes(count);
+    for (std::size_t k = 0; k < lanes; ++k) gap[k] = std::numeric_limits<double>::infinity();
     for (std::size_t l = 0; l < links; ++l) {
       const LinkCapsule& link = capsules_[l];
       double* const link_gap = link_gap2 + l * kBatchSamples;
-      for (std::size_t k = 0; k < count; ++k) link_gap[k] = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < lanes; ++k) link_gap[k] = std::numeric_limits<double>::infinity();
       const certify_kernels::Ends ends = block_ends(ab, link);
-      certify_kernels::least_box_gaps(loops, contact_tree_, boxes, ends, count, link_gap);
-      loops.lower(link_gap, count, gap);
+      certify_kernels::least_box_gaps(loops, contact_tree_, boxes, ends, lanes, link_gap);
+      loops.lower(link_gap, lanes, gap);
     }
     for (std::size_t k = 0; k < count; ++k) gap[k] = std::sqrt(gap[k]);
     // The smallest midpoint gap over the pairs: every point of a segment is within half its length
     // of its midpoint.
-    for (std::size_t k = 0; k < count; ++k) pair_gap[k] = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < lanes; ++k) pair_gap[k] = std::numeric_limits<double>::infinity();
     for (std::size_t p = 0; p < pairs; ++p) {
       const CapsulePair& pair = s.self_pairs[p];
       const LinkCapsule &u = capsules_[pair[0]], &v = capsules_[pair[1]];
-      loops.pair_gaps(block_ends(ab, u), block_ends(ab, v), pair_of_spheres_[p] != 0, u.radius + v.radius, count,
+      loops.pair_gaps(block_ends(ab, u), block_ends(ab, v), pair_of_spheres_[p] != 0, u.radius + v.radius, lanes,
                       half_apart + p * kBatchSamples, pair_gap);
     }
     for (std::size_t k = 0; k < count; ++k) {
